@@ -1,0 +1,127 @@
+"""Brian2 groups of DYNAP-SE neurons, built from the equations and a profile."""
+import numpy as np
+from brian2 import NeuronGroup, Synapses, amp, farad, volt
+
+from relnet import equations, mismatch
+from relnet.errors import ProfileError, UsageError
+from relnet.profiles import check_current
+from relnet.quantities import parse_quantity
+
+_UNIT = {"amp": amp, "farad": farad}
+
+
+def namespace(profile):
+    """Return the Brian2 namespace of shared physical constants of ``profile``."""
+    c = profile.constants
+    return {"Ut": c["Ut"] * volt, "kappa": c["kappa"], "I0": c["I0"] * amp}
+
+
+def parse_overrides(items, profile, what="--set"):
+    """Parse ``["Itau_mem=10pA", ...]`` into ``{name: SI value}``, checked against the model.
+
+    Raises
+    ------
+    UsageError
+        Unknown parameter name, missing ``=``, wrong unit, or a non-physical current.
+    """
+    known = {n: "amp" for n in equations.PARAMETERS["currents"]}
+    known.update({n: "farad" for n in equations.PARAMETERS["capacitances"]})
+    values = {}
+    for item in items or ():
+        name, sep, text = item.partition("=")
+        name = name.strip()
+        if not sep:
+            raise UsageError(f"{what} {item!r}: expected NAME=VALUE, e.g. Itau_mem=10pA")
+        if name not in known:
+            raise UsageError(f"{what} {item!r}: unknown parameter {name!r}; known: "
+                             f"{', '.join(sorted(known))}")
+        value = parse_quantity(text, known[name], f"{what} {name}")
+        if known[name] == "amp":
+            try:
+                check_current(name, value, profile.constants["I0"], what, text)
+            except ProfileError as err:
+                raise UsageError(str(err)) from None
+        elif value <= 0:
+            raise UsageError(f"{what} {name}={text}: a capacitance must be positive")
+        values[name] = value
+    return values
+
+
+def nominal_parameters(profile, n, overrides=None):
+    """Return ``{name: array (n,)}`` of the profile's per-core parameters with overrides."""
+    values = dict(profile.neuron)
+    values.update(overrides or {})
+    return {name: np.full(n, float(values[name])) for name in equations.all_parameters()}
+
+
+def make_neuron_group(n, profile, parameters=None, seed=None, name="neurons",
+                      model=None, dt=None):
+    """Build a NeuronGroup of ``n`` DYNAP-SE neurons.
+
+    Parameters
+    ----------
+    n : int
+        Number of neurons.
+    profile : Profile
+        Supplies the constants, default biases and mismatch sigma/mu.
+    parameters : dict, optional
+        ``{name: scalar or array (n,)}`` in SI units, replacing the profile's defaults
+        (e.g. each core's parameter set). Missing names take the profile's value.
+    seed : int, optional
+        Chip seed for device mismatch; ``None`` gives a group without mismatch.
+    name : str
+        Brian2 name of the group.
+    model : str, optional
+        Replacement for :data:`relnet.equations.NEURON_EQUATIONS` (a user's edit).
+    dt : brian2 Quantity, optional
+        Time step of the group's clock.
+
+    Returns
+    -------
+    brian2.NeuronGroup
+    """
+    values = nominal_parameters(profile, n)
+    for key, value in (parameters or {}).items():
+        if key not in values:
+            raise UsageError(f"unknown neuron parameter {key!r}")
+        values[key] = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
+    values = mismatch.apply(values, mismatch.draw_factors(profile, n, seed))
+    eqs = (model or equations.NEURON_EQUATIONS) + "\n" + equations.parameter_declarations()
+    group = NeuronGroup(n, eqs, threshold=equations.THRESHOLD, reset=equations.RESET,
+                        refractory="t_refr", method=equations.METHOD,
+                        namespace=namespace(profile), name=name, dt=dt)
+    for key, value in values.items():
+        unit = amp if key in equations.PARAMETERS["currents"] else farad
+        setattr(group, key, value * unit)
+    i0 = profile.constants["I0"] * amp
+    for var in equations.state_variables():
+        setattr(group, var, i0)
+    return group
+
+
+def make_synapses(source, target, synapse_type, pre, post, multiplicity, name=None,
+                  delay=None):
+    """Connect ``source[pre[k]] -> target[post[k]]`` with the given synapse type.
+
+    One Synapses object per type (and source group) keeps the network cheap: the
+    synaptic current lives in the target neuron, the synapse only adds to it.
+
+    Parameters
+    ----------
+    source, target : brian2 groups
+    synapse_type : str
+        One of :data:`relnet.equations.SYNAPSE_TYPES`.
+    pre, post : array of int
+        Indices of the connected pairs.
+    multiplicity : array of int
+        CAM entries per pair: the weight is ``multiplicity * Iw_<type>`` of the target.
+    """
+    if synapse_type not in equations.SYNAPSE_TYPES:
+        raise UsageError(f"unknown synapse type {synapse_type!r}; known: "
+                         f"{', '.join(equations.SYNAPSE_TYPES)}")
+    syn = Synapses(source, target, model=equations.SYNAPSE_EQUATIONS,
+                   on_pre=equations.ON_PRE.format(type=synapse_type), name=name,
+                   delay=delay)
+    syn.connect(i=np.asarray(pre, dtype=int), j=np.asarray(post, dtype=int))
+    syn.multiplicity = np.asarray(multiplicity, dtype=float)
+    return syn

@@ -1,0 +1,15 @@
+"""Shared fixtures. Brian2 compiles each new model once (Cython cache); the fixtures
+keep the number of distinct simulations small so the suite stays quick."""
+import pytest
+
+from relnet.profiles import load_profile
+
+
+@pytest.fixture(scope="session")
+def dynapse1():
+    return load_profile("dynapse1")
+
+
+@pytest.fixture(scope="session")
+def ideal():
+    return load_profile("ideal")
