@@ -47,7 +47,37 @@ def build_parser():
     p.add_argument("--plot", metavar="FILE", help="write a figure (PNG or PDF)")
     _add_json(p)
     p.set_defaults(handler=_cmd_neuron)
+
+    p = sub.add_parser("check", help="check that a netlist fits the chip; list every "
+                       "violation")
+    p.add_argument("--netlist", metavar="FILE", help="netlist JSON (default: the "
+                   "relational network); placed by relnet unless it holds a placement")
+    _add_profile(p)
+    _add_json(p)
+    p.set_defaults(handler=_cmd_check)
+
+    p = sub.add_parser("export-netlist", help="write the relational network's netlist "
+                       "with its placement")
+    p.add_argument("--out", required=True, metavar="FILE")
+    _add_profile(p)
+    _add_network(p)
+    p.set_defaults(handler=_cmd_export)
     return parser
+
+
+def _add_network(p):
+    p.add_argument("--n", type=int, default=16, help="values per input population "
+                   "(default 16, the paper's)")
+    p.add_argument("--without", default="", metavar="LIST",
+                   help="comma-separated counter-measures to switch off: twin, hprime, "
+                   "lateral_h, lateral_c, direction")
+
+
+def network_config(args):
+    """Return the RelationalConfig of ``--n`` and ``--without``."""
+    from relnet.network import RelationalConfig
+    without = tuple(w.strip() for w in args.without.split(",") if w.strip())
+    return RelationalConfig(n=args.n, without=without)
 
 
 def _add_profile(p):
@@ -103,6 +133,90 @@ def _cmd_neuron(args):
               f"{r['tau_measured_s'] * 1e3:10.2f} ms {r['peak_amp'] * 1e12:6.1f} pA")
     if args.plot:
         print(f"\nfigure written to {args.plot}")
+    return 0
+
+
+def _cmd_check(args):
+    from relnet import netlist as nl
+    from relnet.checker import check
+    from relnet.errors import PlacementError
+    from relnet.network import relational_netlist
+    from relnet.placement import place
+    from relnet.profiles import load_profile
+
+    profile = load_profile(args.profile)
+    net = nl.load(args.netlist) if args.netlist else relational_netlist()
+    placement = net.placement
+    try:
+        if not placement:
+            placement = place(net, profile)
+        report = check(net, placement, profile)
+    except PlacementError as err:
+        report = _unplaceable_report(net, profile, err)
+        placement = {}
+    data = report.to_json()
+    data["netlist"] = args.netlist or net.name
+    if args.json:
+        print(json.dumps(data))
+    else:
+        _print_check(net, placement, report, data["netlist"])
+    return 0 if report.ok else 1
+
+
+def _unplaceable_report(net, profile, err):
+    from relnet.checker import Report
+    return Report(profile=profile.name, neurons=net.neurons, inputs=net.inputs, cores_used=0,
+                  chips_used=0, max_fan_in=0, max_fan_out=0, neurons_per_core={},
+                  violations=list(err.violations))
+
+
+def _print_check(net, placement, report, name):
+    verdict = "fits" if report.ok else f"does NOT fit: {len(report.violations)} violation(s)"
+    print(f"netlist {name} on {report.profile}: {verdict}")
+    print(f"  {report.neurons} neurons, {report.inputs} input generators, "
+          f"{report.cores_used} cores on {report.chips_used} chip(s), max fan-in "
+          f"{report.max_fan_in} CAM, max fan-out {report.max_fan_out} SRAM")
+    if placement:
+        pops = {p.name: p for p in net.populations}
+        rows = {}
+        for name_, entries in placement.items():
+            if pops[name_].kind == "input":
+                continue
+            for e in entries:
+                rows.setdefault((e.chip, e.core), []).append((e.offset, name_, e.count,
+                                                              pops[name_].params))
+        print(f"\n  {'chip.core':<9} {'used':>8}  {'parameter set':<14} populations")
+        for key in sorted(rows):
+            items = sorted(rows[key])
+            used = report.neurons_per_core.get(key, 0)
+            params = ", ".join(sorted({p for *_, p in items}))
+            pops_ = ", ".join(f"{n}[{c}]@{o}" for o, n, c, _ in items)
+            print(f"  {key[0]}.{key[1]:<7} {used:>4}/256  {params:<14} {pops_}")
+    if report.violations:
+        print("\n  violations by kind:")
+        by_kind = {}
+        for v in report.violations:
+            by_kind.setdefault(v.kind, []).append(v)
+        for kind, items in by_kind.items():
+            print(f"  {kind} ({len(items)}):")
+            for v in items[:5]:
+                print(f"    - {v.detail}  [{', '.join(f'{k}={x}' for k, x in v.where.items())}]")
+            if len(items) > 5:
+                print(f"    ... and {len(items) - 5} more (see --json)")
+
+
+def _cmd_export(args):
+    from relnet import netlist as nl
+    from relnet.network import relational_netlist
+    from relnet.placement import place
+    from relnet.profiles import load_profile
+
+    profile = load_profile(args.profile)
+    net = relational_netlist(network_config(args))
+    net.placement = place(net, profile)
+    nl.save(net, args.out)
+    print(f"wrote {args.out}: {net.neurons} neurons, {len(net.projections)} projections, "
+          f"placed on {profile.name}")
     return 0
 
 
