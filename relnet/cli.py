@@ -62,7 +62,43 @@ def build_parser():
     _add_profile(p)
     _add_network(p)
     p.set_defaults(handler=_cmd_export)
+
+    run = sub.add_parser("run", help="run an experiment (openloop, step, dtp, sine)")
+    runs = run.add_subparsers(dest="experiment", metavar="EXPERIMENT")
+    p = runs.add_parser("openloop", help="hold a and b fixed and decode c from C")
+    what = p.add_mutually_exclusive_group()
+    what.add_argument("--grid", type=int, metavar="N", help="N x N neuron-centred pairs")
+    what.add_argument("--random", type=int, metavar="K", help="K random pairs in [0,1]^2")
+    p.add_argument("--a", type=float, help="target value in [0, 1] (with --b)")
+    p.add_argument("--b", type=float, help="encoder value in [0, 1] (with --a)")
+    p.add_argument("--hold", type=float, default=1.0, metavar="S",
+                   help="seconds each pair is held (default 1.0)")
+    p.add_argument("--tau", type=float, default=0.1, metavar="S",
+                   help="decoder trace time constant in s (default 0.1)")
+    _add_run_common(p)
+    _add_network(p)
+    p.set_defaults(handler=_cmd_openloop)
+    run.set_defaults(handler=lambda args: _missing_experiment(run))
     return parser
+
+
+def _missing_experiment(parser):
+    parser.print_help(sys.stderr)
+    return 2
+
+
+def _add_run_common(p):
+    _add_profile(p)
+    p.add_argument("--no-mismatch", action="store_true",
+                   help="switch device mismatch off (it is on for dynapse profiles)")
+    p.add_argument("--seed", type=int, default=1, help="seed of the Poisson noise (and of "
+                   "the chip's mismatch unless --chip-seed is given)")
+    p.add_argument("--chip-seed", type=int, default=None, help="seed of the device mismatch")
+    p.add_argument("--dt", type=float, default=0.1, metavar="MS", help="time step in ms")
+    p.add_argument("--save", metavar="DIR", help="write spikes, decoded values and "
+                   "parameters (JSON + npz) into DIR")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    _add_json(p)
 
 
 def _add_network(p):
@@ -203,6 +239,52 @@ def _print_check(net, placement, report, name):
                 print(f"    - {v.detail}  [{', '.join(f'{k}={x}' for k, x in v.where.items())}]")
             if len(items) > 5:
                 print(f"    ... and {len(items) - 5} more (see --json)")
+
+
+def _cmd_openloop(args):
+    from relnet import openloop
+    from relnet.profiles import load_profile
+
+    cfg = network_config(args)
+    if args.grid is not None:
+        points = openloop.grid_points(args.grid, cfg.n)
+    elif args.random is not None:
+        points = openloop.random_points(args.random, args.seed)
+    else:
+        if args.a is None or args.b is None:
+            raise UsageError("give --a A --b B, --grid N or --random K")
+        for name, v in (("--a", args.a), ("--b", args.b)):
+            if not (0.0 <= v <= 1.0):
+                raise UsageError(f"{name} {v}: must be in [0, 1]")
+        points = [(args.a, args.b)]
+    if (args.a is not None or args.b is not None) and (args.grid or args.random):
+        raise UsageError("--a/--b cannot be combined with --grid or --random")
+    profile = load_profile(args.profile)
+    settings = openloop.OpenLoopSettings(
+        profile=args.profile, mismatch=not args.no_mismatch, seed=args.seed,
+        chip_seed=args.chip_seed, hold_s=positive_float(args.hold, "--hold"),
+        tau_s=positive_float(args.tau, "--tau"), dt_ms=positive_float(args.dt, "--dt"),
+        n=cfg.n, without=cfg.without)
+    result = openloop.run_openloop(points, settings, profile, progress=not args.quiet)
+    if args.save:
+        openloop.save(result, args.save)
+    if args.json:
+        print(json.dumps(result.to_json()))
+        return 0
+    print(f"open loop on {profile.name} (mismatch {'off' if args.no_mismatch else 'on'}, "
+          f"seed {settings.seed}, chip seed {settings.chip_seed}), hold {settings.hold_s} s, "
+          f"trace tau {settings.tau_s} s" + (f", without {', '.join(cfg.without)}"
+                                             if cfg.without else ""))
+    print(f"\n  {'a':>6} {'b':>6} {'a-b':>7} {'decoded':>8} {'error':>7}")
+    for a, b, c in result.points:
+        print(f"  {a:6.3f} {b:6.3f} {a - b:7.3f} {c:8.3f} {c - (a - b):7.3f}")
+    print(f"\n  RMSE {result.rmse:.4f}, max |error| {result.max_abs_err:.4f}, median latency "
+          f"{result.latency_s:.3f} s")
+    print(f"  {result.brian_objects} Brian2 objects; {result.wall_s:.1f} s wall for "
+          f"{result.sim_s:.1f} s simulated ({result.wall_s / result.sim_s:.2f} s per s)")
+    if args.save:
+        print(f"  saved to {args.save}")
+    return 0
 
 
 def _cmd_export(args):

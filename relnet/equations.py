@@ -60,7 +60,10 @@ CONSTANTS = ("Ut", "kappa", "I0")
 # rate does not depend on its leak, so it would act much like subtraction.
 NEURON_EQUATIONS = """
 # ---- membrane (DPI) ----
-dImem/dt = Imem * (A_drive - B_leak * Imem) / (tau_mem * (Imem + Ith_mem)) : amp (unless refractory)
+dImem/dt = Imem * (A_drive - B_leak * Imem) / (tau_mem * (Imem + Ith_mem)) + I_floor / tau_mem : amp (unless refractory)
+# leakage floor: a subthreshold current never falls far below I0 (without it a long
+# silence drives Imem towards 0 and the neuron needs many time constants to recover)
+I_floor = clip(I0 - Imem, 0*amp, I0) : amp
 A_drive = (Ith_mem / Itau_mem) * (I_in + Ia - Iahp) - Ith_mem : amp
 B_leak = 1 + (Iahp - Ia) / Itau_mem : 1
 # shunting inhibition is a current divider at the input node: it divides the input

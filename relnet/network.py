@@ -38,9 +38,9 @@ COUNTER_MEASURES = ("twin", "hprime", "lateral_h", "lateral_c", "direction")
 #: Per-core parameter sets (overrides of the profile's defaults). One set per core.
 PARAMETER_SETS = {
     "input_layer": {"Iw_fast_exc": "10 pA", "Iw_slow_exc": "4 pA", "Iw_sub_inh": "12 pA"},
-    "hidden": {"Iw_fast_exc": "10 pA", "Iw_slow_exc": "3 pA", "Iw_sub_inh": "6 pA"},
-    "output": {"Iw_fast_exc": "10 pA", "Iw_slow_exc": "3 pA", "Iw_sub_inh": "8 pA"},
-    "inhibitory": {"Iw_fast_exc": "10 pA"},
+    "hidden": {"Iw_fast_exc": "15 pA", "Iw_slow_exc": "3 pA", "Iw_sub_inh": "20 pA"},
+    "output": {"Iw_fast_exc": "60 pA", "Iw_slow_exc": "3 pA", "Iw_sub_inh": "30 pA"},
+    "inhibitory": {"Iw_fast_exc": "40 pA"},
 }
 
 
@@ -51,18 +51,22 @@ class Weights:
     input_to_ab: int = 4          # generator -> A/B neuron
     ab_self: tuple = (3, 2, 1)    # Gaussian self-excitation in A/B at distance 0, 1, 2
     ab_to_inh: int = 1            # A/B -> its global inhibitory neuron
-    inh_to_ab: int = 3            # global inhibitory -> every A/B neuron
-    a_to_h: int = 5               # A[i] -> every H neuron of column i
-    b_to_h: int = 5               # B[j] -> every H neuron of row j
+    inh_to_ab: int = 1            # global inhibitory -> every A/B neuron
+    a_to_h: int = 2               # A[i] -> every H neuron of column i
+    b_to_h: int = 2               # B[j] -> every H neuron of row j
+    b_to_h_synapse: str = "fast_exc"  # or "slow_exc": gated by Imem, so B alone cannot drive H
     h_self: int = 1               # self : lateral = 1 : 3 (paper)
-    h_lateral: int = 3            # to the two neighbours on the same k-diagonal
-    h_to_hp: int = 2              # H[i,j] -> Hp[i,j]
+    h_lateral: int = 3            # to each lateral neighbour (see h_lateral_pattern)
+    #: "cross": the 4 nearest neighbours (row and column); "diagonal": the 2 neighbours
+    #: on the same k-diagonal
+    h_lateral_pattern: str = "cross"
+    h_to_hp: int = 4              # H[i,j] -> Hp[i,j]
     hp_to_h: int = 1              # Hp[i,j] -> H on its row, column and anti-diagonal
     h_to_c: int = 1               # every H neuron of diagonal k -> C[k]
     c_self: int = 1
-    c_lateral: int = 3            # to C[k +- 1]
+    c_lateral: int = 1            # to C[k +- 1]
     c_to_inh: int = 1
-    inh_to_c: int = 2
+    inh_to_c: int = 4
     c_to_direction: int = 1       # every neuron of a cluster -> every neuron of its group
     direction_to_c: int = 1       # every direction neuron -> every neuron of other clusters
 
@@ -78,6 +82,9 @@ class RelationalConfig:
     #: --: d < -small, -: -small <= d < 0, +: 0 < d <= small, ++: d > small; d = 0 in none.
     small_error: float = 0.25
     weights: Weights = field(default_factory=Weights)
+    #: Per-core parameter sets; defaults to :data:`PARAMETER_SETS`.
+    parameter_sets: dict = field(default_factory=lambda: {k: dict(v) for k, v in
+                                                          PARAMETER_SETS.items()})
 
     def __post_init__(self):
         if not isinstance(self.n, int) or self.n < 3:
@@ -161,12 +168,14 @@ def relational_netlist(config=None):
     diag = col - row + n - 1
     for h in hiddens:
         connect("A", h, "fast_exc", np.stack([col, h_idx], 1), w.a_to_h, f"A->{h} (columns)")
-        connect("B", h, "fast_exc", np.stack([row, h_idx], 1), w.b_to_h, f"B->{h} (rows)")
+        connect("B", h, w.b_to_h_synapse, np.stack([row, h_idx], 1), w.b_to_h, f"B->{h} (rows)")
         rec_pairs, rec_mult = [(k, k) for k in h_idx], [w.h_self] * (n * n)
         if "lateral_h" not in off:
+            steps = {"cross": ((1, 0), (-1, 0), (0, 1), (0, -1)),
+                     "diagonal": ((1, 1), (-1, -1))}[w.h_lateral_pattern]
             for k in h_idx:
-                for step in (-1, 1):
-                    i2, j2 = col[k] + step, row[k] + step
+                for di, dj in steps:
+                    i2, j2 = col[k] + di, row[k] + dj
                     if 0 <= i2 < n and 0 <= j2 < n:
                         rec_pairs.append((k, j2 * n + i2))
                         rec_mult.append(w.h_lateral)
@@ -209,12 +218,13 @@ def relational_netlist(config=None):
             "small_error": cfg.small_error, "weights": json.loads(json.dumps(asdict(w))),
             "clusters": {g: m.tolist() for g, m in clusters.items()}}
     return Netlist(populations=pops, projections=projs,
-                   parameter_sets={k: dict(_si(v)) for k, v in PARAMETER_SETS.items()},
+                   parameter_sets={k: dict(_si(v)) for k, v in cfg.parameter_sets.items()},
                    name=f"relational_n{n}" + (f"_without_{'_'.join(cfg.without)}"
                                               if cfg.without else ""), meta=meta)
 
 
 def _si(params):
     from relnet.quantities import parse_quantity
-    return {k: parse_quantity(v, "amp" if k.startswith("I") else "farad", f"parameter {k}")
+    return {k: (float(v) if isinstance(v, (int, float)) else
+                parse_quantity(v, "amp" if k.startswith("I") else "farad", f"parameter {k}"))
             for k, v in params.items()}

@@ -1,0 +1,88 @@
+"""Encoding values into Poisson rates (paper Eq. 1) and decoding C (Eqs. 2-3).
+
+The encoder sets the rates of a population's generators from a value in [0, 1]; the
+decoder keeps one exponentially decaying trace per C neuron, fed only by C's spikes,
+and reads their centre of mass.
+"""
+import numpy as np
+
+from relnet.errors import UsageError
+
+#: Paper values.
+RATE_MAX_HZ = 250.0
+SIGMA = 1.0
+
+
+def gaussian_rates(value, n, rate_max=RATE_MAX_HZ, sigma=SIGMA):
+    """Rates (Hz) of ``n`` generators encoding ``value`` in [0, 1] (paper Eq. 1).
+
+    ``rate_i = rate_max * exp(-(i - mu)^2 / (2 sigma^2))`` with ``mu = value * (n - 1)``.
+    """
+    if not (0.0 <= value <= 1.0) or not np.isfinite(value):
+        raise UsageError(f"encoded value {value!r} outside [0, 1]")
+    mu = value * (n - 1)
+    i = np.arange(n)
+    return rate_max * np.exp(-((i - mu) ** 2) / (2 * sigma ** 2))
+
+
+def centre_of_mass(traces):
+    """Decoded error ``c = 2 x_c - 1`` from the traces of the 2n-1 C neurons (Eq. 3).
+
+    ``x_c`` is the traces' centre of mass over neuron index 0..2n-2, normalised to [0, 1]
+    (so the middle neuron, index n-1, is c = 0). Returns ``nan`` when C is silent.
+    """
+    traces = np.asarray(traces, dtype=float)
+    total = traces.sum()
+    if total <= 0:
+        return float("nan")
+    x_c = (traces * np.arange(len(traces))).sum() / total / (len(traces) - 1)
+    return 2.0 * x_c - 1.0
+
+
+def neuron_value(k, n):
+    """The error value ``c`` that C neuron ``k`` (0..2n-2) stands for."""
+    return 2.0 * k / (2 * n - 2) - 1.0
+
+
+class TraceDecoder:
+    """Per-C-neuron traces (Eq. 2), updated from new C spikes at each read.
+
+    ``E_k <- E_k * exp(-dt/tau) + sum over new spikes of exp(-(t - t_s)/tau)``, i.e. the
+    trace that jumps by 1 at each spike and decays with ``tau``, read at time ``t``.
+
+    Parameters
+    ----------
+    spikes : brian2.SpikeMonitor
+        Monitor of the whole chip; only indices in ``c_slice`` are read.
+    c_slice : slice
+        Indices of C in the chip group.
+    tau_s : float
+        Trace time constant (paper: 0.005, 0.75 or 5 s).
+    """
+
+    def __init__(self, spikes, c_slice, tau_s):
+        if not (tau_s > 0 and np.isfinite(tau_s)):
+            raise UsageError(f"trace tau {tau_s!r} s: must be a finite number > 0")
+        self.spikes, self.tau = spikes, float(tau_s)
+        self.first, self.size = c_slice.start, c_slice.stop - c_slice.start
+        self.traces = np.zeros(self.size)
+        self.read_upto = 0
+        self.last_t = 0.0
+
+    def read(self, t):
+        """Advance the traces to time ``t`` (s) and return the decoded ``c`` (or nan)."""
+        i_all = self.spikes.i_
+        n_new = len(i_all)
+        idx = np.asarray(i_all[self.read_upto:n_new]) - self.first
+        ts = np.asarray(self.spikes.t_[self.read_upto:n_new])
+        self.read_upto = n_new
+        self.traces *= np.exp(-(t - self.last_t) / self.tau)
+        mine = (idx >= 0) & (idx < self.size)
+        np.add.at(self.traces, idx[mine], np.exp(-(t - ts[mine]) / self.tau))
+        self.last_t = t
+        return centre_of_mass(self.traces)
+
+    def reset(self):
+        """Forget all traces (e.g. between independent trials)."""
+        self.traces[:] = 0.0
+        self.read_upto = len(self.spikes.i_)

@@ -1,0 +1,73 @@
+"""Run many independent trials, in parallel, without losing or redoing finished ones.
+
+Each trial is a ``(key, function, kwargs)``; its result (a JSON-able dict) is written to
+``<directory>/<key>.json`` atomically when it finishes. A rerun skips every key whose
+file exists, so an interrupted sweep resumes where it stopped.
+"""
+import json
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+from tqdm import tqdm
+
+from relnet.netlist import write_json_atomic
+
+
+def result_path(directory, key):
+    """Path of the result file of trial ``key``."""
+    return Path(directory) / f"{key}.json"
+
+
+def load_result(directory, key):
+    """Return the stored result of ``key``, or None if the trial has not finished."""
+    path = result_path(directory, key)
+    if not path.exists():
+        return None
+    return json.loads(path.read_text(encoding="utf-8"))
+
+
+def run_trials(trials, directory, workers=1, desc="trials", progress=True, executor=None):
+    """Run the trials not finished yet; return ``{key: result}`` for all of them.
+
+    Parameters
+    ----------
+    trials : list of (key, callable, dict)
+        The callable is importable at module level (it runs in another process) and
+        returns a JSON-able dict.
+    directory : path
+        Where each trial's ``<key>.json`` goes.
+    workers : int
+        Local processes (1: run here, in this process).
+    executor : concurrent.futures.Executor, optional
+        Use this instead of a local pool (e.g. a dask ``Client.get_executor()``).
+    """
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    results = {key: load_result(directory, key) for key, _, _ in trials}
+    todo = [(k, f, kw) for k, f, kw in trials if results[k] is None]
+    bar = tqdm(total=len(trials), initial=len(trials) - len(todo), desc=desc, unit="trial",
+               disable=not progress)
+    try:
+        if workers <= 1 and executor is None:
+            for key, fn, kwargs in todo:
+                results[key] = _finish(directory, key, fn(**kwargs))
+                bar.update()
+        else:
+            pool = executor or ProcessPoolExecutor(max_workers=workers)
+            try:
+                futures = {pool.submit(fn, **kwargs): key for key, fn, kwargs in todo}
+                for future in as_completed(futures):
+                    key = futures[future]
+                    results[key] = _finish(directory, key, future.result())
+                    bar.update()
+            finally:
+                if executor is None:
+                    pool.shutdown(cancel_futures=True)
+    finally:
+        bar.close()
+    return results
+
+
+def _finish(directory, key, result):
+    write_json_atomic(result_path(directory, key), result)
+    return result
