@@ -78,6 +78,25 @@ def build_parser():
     _add_run_common(p)
     _add_network(p)
     p.set_defaults(handler=_cmd_openloop)
+    for kind, text in (("step", "step response"), ("dtp", "discrete target pursuit (0.3, "
+                       "0.85 at 10 s, 0.3 at 16 s)"), ("sine", "sinusoidal pursuit")):
+        p = runs.add_parser(kind, help=f"closed loop: {text}")
+        p.add_argument("--kp", type=float, default=100.0, help="proportional gain (default 100)")
+        p.add_argument("--tau", type=float, default=0.75, metavar="S",
+                       help="decoder trace time constant in s (default 0.75)")
+        p.add_argument("--duration", type=float, default=None, metavar="S",
+                       help="simulated seconds (default: step 41, dtp 26, sine 36)")
+        if kind == "step":
+            p.add_argument("--from", dest="start", type=float, default=0.3, metavar="A0",
+                           help="target before the step (default 0.3)")
+            p.add_argument("--to", dest="end", type=float, default=0.85, metavar="A1",
+                           help="target after the step at 1 s (default 0.85)")
+        if kind == "sine":
+            p.add_argument("--period", type=float, default=12.0, metavar="S",
+                           help="period of the target in s (default 12)")
+        _add_run_common(p)
+        _add_network(p)
+        p.set_defaults(handler=_cmd_closed_loop, kind=kind)
     run.set_defaults(handler=lambda args: _missing_experiment(run))
     return parser
 
@@ -282,6 +301,55 @@ def _cmd_openloop(args):
           f"{result.latency_s:.3f} s")
     print(f"  {result.brian_objects} Brian2 objects; {result.wall_s:.1f} s wall for "
           f"{result.sim_s:.1f} s simulated ({result.wall_s / result.sim_s:.2f} s per s)")
+    if args.save:
+        print(f"  saved to {args.save}")
+    return 0
+
+
+def _cmd_closed_loop(args):
+    from relnet.experiments import DURATIONS, make_schedule, save_trial_arrays
+    from relnet.loop import LoopSettings, run_closed_loop
+    from relnet.netlist import write_json_atomic
+    from relnet.profiles import load_profile
+
+    cfg = network_config(args)
+    if args.kind == "step":
+        schedule = make_schedule("step", start=args.start, end=args.end)
+    elif args.kind == "sine":
+        schedule = make_schedule("sine", period_s=positive_float(args.period, "--period"))
+    else:
+        schedule = make_schedule("dtp")
+    duration = DURATIONS[args.kind] if args.duration is None else args.duration
+    settings = LoopSettings(kp=args.kp, tau_s=args.tau, duration_s=duration,
+                            profile=args.profile, mismatch=not args.no_mismatch,
+                            seed=args.seed, chip_seed=args.chip_seed if args.chip_seed
+                            is not None else args.seed, dt_ms=args.dt, n=cfg.n,
+                            without=cfg.without)
+    profile = load_profile(args.profile)
+    result = run_closed_loop(schedule, settings, profile, progress=not args.quiet)
+    data = {"experiment": args.kind, **result.to_json()}
+    if args.save:
+        from pathlib import Path
+        save_trial_arrays(result, Path(args.save) / "trial.npz")
+        write_json_atomic(Path(args.save) / "trial.json", data)
+    if args.json:
+        print(json.dumps(data))
+        return 0
+    m = result.measures
+    print(f"{args.kind} on {profile.name}: Kp {settings.kp:g}, trace tau {settings.tau_s:g} s, "
+          f"scale {settings.scale_deg_s:g} deg/s, seed {settings.seed}, chip seed "
+          f"{settings.chip_seed}, {duration:g} s simulated")
+    rows = [("RMSE (target - encoder, 40 s after onset)", m["rmse"], ""),
+            ("rise time to 90 %", m["rise_time_s"], "s"),
+            ("overshoot (fraction of the step)", m["overshoot"], ""),
+            ("settling time (+-5 % band)", m["settling_time_s"], "s"),
+            ("steady-state error", m["steady_state_error"], ""),
+            ("final position", m["final_position"], ""),
+            ("decoded c vs target - encoder, RMSE", m["decode_rmse"], ""),
+            ("velocity commands at the 100 deg/s limit", m["saturated_fraction"], "")]
+    for label, value, unit in rows:
+        print(f"  {label:<44} {value:8.4f} {unit}")
+    print(f"  {result.wall_s:.1f} s wall ({result.wall_s / duration:.2f} s per simulated s)")
     if args.save:
         print(f"  saved to {args.save}")
     return 0

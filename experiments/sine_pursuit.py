@@ -1,0 +1,17 @@
+"""Sinusoidal target pursuit (paper Sec. III, Figs. raster_sin and curve_sin).
+
+Zhao et al., "Closed-loop spiking control on a neuromorphic processor implemented on the
+iCub". The target is 0.5 + 0.3 sin(2 pi t / 12 s); RMSE between target and encoder, for
+Kp in {50, 100, 150} at tau = 0.75 s. Resumable: finished trials are kept.
+
+    python experiments/sine_pursuit.py [--trials 3] [--chips 1] [--profile dynapse1_mm10]
+"""
+from _common import parse, print_table
+
+from relnet.experiments import run_experiment, summarise
+
+if __name__ == "__main__":
+    args = parse(__doc__)
+    results = run_experiment("sine", args.out, trials=args.trials, chips=args.chips,
+                             profile=args.profile, workers=args.workers)
+    print_table(summarise(results))

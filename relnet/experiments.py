@@ -1,0 +1,120 @@
+"""The paper's closed-loop experiments (Sec. III) as trials, sweeps and summaries.
+
+A trial is one run of the loop with one Poisson seed on one chip (mismatch seed).
+Each trial stores ``<key>.npz`` (trajectories, decoded error, spikes) and
+``<key>.json`` (measures and every parameter) under ``results/<experiment>/``; the JSON
+is written last, so its presence marks a finished trial and a rerun skips it.
+"""
+import math
+from pathlib import Path
+
+import numpy as np
+
+from relnet.errors import UsageError
+from relnet.loop import DiscretePursuit, LoopSettings, Sine, Step, run_closed_loop
+from relnet.openloop import save_npz_atomic
+from relnet.profiles import load_profile
+from relnet.sweep import run_trials
+
+#: The paper's settings: Kp sweep at tau = 0.75 s, tau sweep at Kp = 150.
+KP_SWEEP = (50.0, 100.0, 150.0)
+TAU_SWEEP = (0.005, 0.75, 5.0)
+KP_FOR_TAU = 150.0
+TAU_FOR_KP = 0.75
+#: Durations: the step's RMSE window is the 40 s after onset (paper).
+DURATIONS = {"step": 41.0, "dtp": 26.0, "sine": 36.0}
+#: Paper values, for the tables.
+PAPER = {"step_rmse_kp": {50: 0.0228, 100: 0.0237, 150: 0.0311},
+         "rise_kp": {50: 1.92, 100: 0.89, 150: 0.66},
+         "dtp_rmse_kp": {50: 0.0494, 100: 0.0407, 150: 0.048},
+         "step_rmse_tau": {0.005: 0.0254, 0.75: 0.0311, 5.0: 0.046},
+         "rise_tau": {0.005: 0.54, 0.75: 0.66, 5.0: 0.80}}
+
+
+def make_schedule(kind, **kw):
+    """The target schedule of an experiment: ``step``, ``dtp`` or ``sine``."""
+    if kind == "step":
+        return Step(start=kw.get("start", 0.3), end=kw.get("end", 0.85),
+                    onset_s=kw.get("onset_s", 1.0))
+    if kind == "dtp":
+        return DiscretePursuit()
+    if kind == "sine":
+        return Sine(period_s=kw.get("period_s", 12.0))
+    raise UsageError(f"unknown experiment {kind!r}: step, dtp or sine")
+
+
+def trial(kind, settings, schedule, directory, key, save_spikes=True):
+    """Run one trial, store its npz, return its JSON-able summary (module-level, so a
+    process pool or a dask cluster can run it)."""
+    settings = LoopSettings(**{k: tuple(v) if isinstance(v, list) else v
+                               for k, v in settings.items()})
+    sched = make_schedule(kind, **schedule)
+    result = run_closed_loop(sched, settings, load_profile(settings.profile), progress=False)
+    save_trial_arrays(result, Path(directory) / f"{key}.npz", save_spikes)
+    return {"key": key, "experiment": kind, **result.to_json()}
+
+
+def save_trial_arrays(result, path, save_spikes=True):
+    """Write the trajectories (and the spikes of A, B and C) of a trial to ``path``."""
+    s = result.series
+    arrays = {k: s[k] for k in ("t", "target", "position", "t_dec", "c", "command")}
+    if save_spikes:
+        built = s["built"]
+        i, t = np.asarray(built.spikes.i_), np.asarray(built.spikes.t_)
+        for name in ("A", "B", "C"):
+            sl = built.neuron_slices[name]
+            mine = (i >= sl.start) & (i < sl.stop)
+            arrays[f"spikes_{name}_t"] = t[mine]
+            arrays[f"spikes_{name}_i"] = (i[mine] - sl.start).astype(np.int16)
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    save_npz_atomic(path, **arrays)
+
+
+def protocol(kind, trials=3, chips=1, profile="dynapse1", kp_values=None, tau_values=None):
+    """The (key, settings, schedule) of every trial of an experiment, in the paper's
+    settings: the Kp sweep at tau 0.75 s and the tau sweep at Kp 150 (sine: Kp sweep)."""
+    kp_values = KP_SWEEP if kp_values is None else kp_values
+    tau_values = TAU_SWEEP if tau_values is None else tau_values
+    combos = [(kp, TAU_FOR_KP) for kp in kp_values]
+    if kind != "sine":
+        combos += [(KP_FOR_TAU, tau) for tau in tau_values if (KP_FOR_TAU, tau) not in combos]
+    out = []
+    for chip in range(1, chips + 1):
+        for kp, tau in combos:
+            for seed in range(1, trials + 1):
+                key = f"{kind}_{profile}_kp{kp:g}_tau{tau:g}_chip{chip}_trial{seed}"
+                settings = {"kp": kp, "tau_s": tau, "duration_s": DURATIONS[kind],
+                            "profile": profile, "seed": 1000 * chip + seed, "chip_seed": chip}
+                out.append((key, settings, {}))
+    return out
+
+
+def run_experiment(kind, out_dir, trials=3, chips=1, profile="dynapse1", workers=1,
+                   executor=None, progress=True, **kw):
+    """Run (or resume) every trial of ``kind``; return ``{key: summary}``."""
+    load_profile(profile)        # fail before starting a pool on a bad profile
+    directory = Path(out_dir) / kind
+    specs = protocol(kind, trials, chips, profile, **kw)
+    tasks = [(key, trial, dict(kind=kind, settings=s, schedule=sch, directory=str(directory),
+                                key=key)) for key, s, sch in specs]
+    return run_trials(tasks, directory, workers=workers, desc=kind, progress=progress,
+                      executor=executor)
+
+
+def summarise(results):
+    """Group trial summaries by (experiment, Kp, tau): mean and std of each measure."""
+    groups = {}
+    for r in results.values():
+        s = r["settings"]
+        groups.setdefault((r["experiment"], s["kp"], s["tau_s"]), []).append(r)
+    table = []
+    for (kind, kp, tau), rows in sorted(groups.items()):
+        entry = {"experiment": kind, "kp": kp, "tau_s": tau, "trials": len(rows)}
+        for m in ("rmse", "rise_time_s", "overshoot", "steady_state_error", "decode_rmse"):
+            vals = np.asarray([r[m] for r in rows], dtype=float)
+            ok = vals[np.isfinite(vals)]
+            entry[m] = float(ok.mean()) if ok.size else math.nan
+            entry[f"{m}_std"] = float(ok.std()) if ok.size else math.nan
+            entry[f"{m}_n"] = int(ok.size)
+        table.append(entry)
+    return table

@@ -1,0 +1,276 @@
+"""The closed loop: target and encoder -> relational network -> decoded error -> P command
+-> plant -> encoder.
+
+Every ``encode_period_s`` (20 ms) the plant advances under the current command, its
+encoder is read (b) and the target schedule gives a; both set the generators' rates.
+Every ``decode_period_s`` (60 ms) the traces of C are decoded into ``c`` and the joint
+is commanded ``Kp * c * SCALE_DEG_S`` deg/s. Both run as Brian2 ``network_operation``
+callbacks, in runtime mode.
+
+``SCALE_DEG_S`` is the one free scale of the reproduction: the paper multiplies the
+decoded error by Kp without units. It was calibrated once, on the dynapse1_mm10 chip
+(seed 1), so that Kp = 50 at tau = 0.75 s gives the paper's rise time of 1.92 s
+(2.64 deg/s gave 1.74 s, 1.8 deg/s gave 2.36 s), and is left alone for every other
+setting (see the README).
+"""
+import math
+import time
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+from brian2 import NetworkOperation, ms, second
+from brian2 import seed as brian_seed
+from tqdm import tqdm
+
+from relnet import metrics
+from relnet.builder import DEFAULT_DT_MS, build
+from relnet.encoding import TraceDecoder
+from relnet.errors import SimulationError, UsageError
+from relnet.network import RelationalConfig, relational_netlist
+from relnet.openloop import Encoder
+from relnet.placement import place
+from relnet.plant import PymunkYaw
+
+#: deg/s of joint velocity per unit of Kp * c (calibrated once; see module docstring).
+SCALE_DEG_S = 2.3
+
+
+def _check_target(value, what):
+    if not (isinstance(value, (int, float)) and math.isfinite(value) and 0 <= value <= 1):
+        raise UsageError(f"{what} = {value!r}: a target must be in [0, 1]")
+    return float(value)
+
+
+@dataclass
+class Step:
+    """``start`` until ``onset_s``, then ``end``."""
+
+    start: float = 0.3
+    end: float = 0.85
+    onset_s: float = 1.0
+    kind: str = "step"
+
+    def __post_init__(self):
+        _check_target(self.start, "--from")
+        _check_target(self.end, "--to")
+        if self.start == self.end:
+            raise UsageError(f"--from and --to are both {self.start}: no step")
+
+    def __call__(self, t):
+        return self.end if t >= self.onset_s else self.start
+
+
+@dataclass
+class DiscretePursuit:
+    """The paper's discrete target pursuit: 0.3, 0.85 at 10 s, back to 0.3 at 16 s."""
+
+    levels: tuple = (0.3, 0.85, 0.3)
+    switch_s: tuple = (10.0, 16.0)
+    kind: str = "dtp"
+
+    def __post_init__(self):
+        for k, v in enumerate(self.levels):
+            _check_target(v, f"level {k}")
+        if len(self.switch_s) != len(self.levels) - 1 or list(self.switch_s) != sorted(self.switch_s):
+            raise UsageError(f"switch times {self.switch_s}: need one increasing time per "
+                             f"change of level")
+
+    @property
+    def onset_s(self):
+        return self.switch_s[0]
+
+    def __call__(self, t):
+        return self.levels[int(np.searchsorted(self.switch_s, t, side="right"))]
+
+
+@dataclass
+class Sine:
+    """``centre + amplitude * sin(2 pi t / period)``."""
+
+    period_s: float = 12.0
+    centre: float = 0.5
+    amplitude: float = 0.3
+    onset_s: float = 0.0
+    kind: str = "sine"
+
+    def __post_init__(self):
+        if not (math.isfinite(self.period_s) and self.period_s > 0):
+            raise UsageError(f"--period {self.period_s!r}: must be a finite number > 0")
+        _check_target(self.centre - self.amplitude, "sine minimum")
+        _check_target(self.centre + self.amplitude, "sine maximum")
+
+    def __call__(self, t):
+        return self.centre + self.amplitude * math.sin(2 * math.pi * t / self.period_s)
+
+
+@dataclass
+class LoopSettings:
+    """Parameters of one closed-loop trial (all recorded with its results)."""
+
+    kp: float = 100.0
+    tau_s: float = 0.75
+    duration_s: float = 41.0
+    profile: str = "dynapse1"
+    mismatch: bool = True
+    seed: int = 1                    # Poisson noise: trials differ in it
+    chip_seed: int = 1               # device mismatch: fixed per chip
+    scale_deg_s: float = SCALE_DEG_S
+    start: float = None              # initial plant position (default: the first target)
+    dt_ms: float = DEFAULT_DT_MS
+    encode_period_s: float = 0.02
+    decode_period_s: float = 0.06
+    n: int = 16
+    without: tuple = ()
+    rate_max_hz: float = 250.0
+
+    def __post_init__(self):
+        for name in ("kp", "tau_s", "duration_s", "scale_deg_s", "dt_ms", "encode_period_s",
+                     "decode_period_s", "rate_max_hz"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) \
+                    or not math.isfinite(value) or value <= 0:
+                flag = {"kp": "--kp", "tau_s": "--tau", "duration_s": "--duration"}.get(name, name)
+                raise UsageError(f"{flag} {value!r}: must be a finite number > 0")
+        if self.start is not None:
+            _check_target(self.start, "start")
+
+
+@dataclass
+class LoopResult:
+    """Trajectories of one trial and its measures."""
+
+    settings: dict
+    schedule: dict
+    measures: dict
+    series: dict = field(repr=False, default_factory=dict)
+    wall_s: float = 0.0
+
+    def to_json(self):
+        return {**self.measures, "wall_s": self.wall_s,
+                "wall_per_sim_s": self.wall_s / self.settings["duration_s"],
+                "settings": self.settings, "schedule": self.schedule}
+
+
+def prepare(settings, profile):
+    """Place and build the network of ``settings`` (reusable across trials)."""
+    netlist = relational_netlist(RelationalConfig(n=settings.n, without=tuple(settings.without)))
+    netlist.placement = place(netlist, profile)
+    chip = settings.chip_seed if (settings.mismatch and profile.has_mismatch) else None
+    return build(netlist, profile, seed=chip, dt_ms=settings.dt_ms)
+
+
+def run_closed_loop(schedule, settings, profile, plant=None, progress=True, built=None):
+    """Run one closed-loop trial.
+
+    Parameters
+    ----------
+    schedule : Step, DiscretePursuit or Sine
+        The target a(t).
+    settings : LoopSettings
+    profile : Profile
+    plant : Plant, optional
+        Default: a :class:`~relnet.plant.PymunkYaw` starting at ``settings.start`` (or at
+        the first target).
+    built : Built, optional
+        A network from :func:`prepare`, used fresh (it must not have run yet).
+
+    Returns
+    -------
+    LoopResult
+
+    Raises
+    ------
+    SimulationError
+        The plant state or the command became non-finite (says when).
+    """
+    brian_seed(settings.seed)
+    wall0 = time.perf_counter()
+    built = built or prepare(settings, profile)
+    start = settings.start if settings.start is not None else schedule(0.0)
+    plant = plant or PymunkYaw(start=start)
+    encoder = Encoder(built, settings.n, settings.rate_max_hz)
+    decoder = TraceDecoder(built.spikes, built.neuron_slices["C"], settings.tau_s)
+    rec = {"t": [], "target": [], "position": [], "t_dec": [], "c": [], "command": []}
+    clock = {"plant_t": 0.0}
+
+    def sense():
+        t = float(built.network.t / second)
+        plant.advance(t - clock["plant_t"])
+        clock["plant_t"] = t
+        a, b = schedule(t), plant.position()
+        if not math.isfinite(b):
+            raise SimulationError(f"at t = {t:.3f} s the plant reported position {b!r}: "
+                                  f"its state is not finite")
+        # the encoder reads within the joint's range; a plant overshooting its own
+        # limits by a rounding error is read at the limit
+        encoder.set(a, min(1.0, max(0.0, b)))
+        encoder.apply()
+        rec["t"].append(t)
+        rec["target"].append(a)
+        rec["position"].append(b)
+
+    def act():
+        t = float(built.network.t / second)
+        c = decoder.read(t)
+        # a silent C carries no error: the joint holds still rather than guess
+        command = settings.kp * c * settings.scale_deg_s if math.isfinite(c) else 0.0
+        plant.command(command)
+        rec["t_dec"].append(t)
+        rec["c"].append(c)
+        rec["command"].append(command)
+
+    ops = [NetworkOperation(sense, dt=settings.encode_period_s * 1000 * ms, when="start",
+                            name="loop_sense"),
+           NetworkOperation(act, dt=settings.decode_period_s * 1000 * ms, when="end",
+                            name="loop_act")]
+    built.network.add(*ops)
+    chunk = 1.0
+    total = settings.duration_s
+    bar = tqdm(total=total, desc=f"{schedule.kind} Kp={settings.kp:g} tau={settings.tau_s:g}",
+               unit="sim s", disable=not progress, leave=False,
+               bar_format="{l_bar}{bar}| {n:.0f}/{total:.0f} sim s [{elapsed}<{remaining}]")
+    try:
+        done = 0.0
+        while done < total - 1e-9:
+            step = min(chunk, total - done)
+            built.network.run(step * second)
+            done += step
+            bar.update(step)
+    finally:
+        bar.close()
+        built.network.remove(*ops)
+    wall = time.perf_counter() - wall0
+    series = {k: np.asarray(v, dtype=float) for k, v in rec.items()}
+    series["built"] = built
+    measures = measure(schedule, series)
+    measures["saturated_fraction"] = plant.saturated_steps / max(1, plant.steps)
+    return LoopResult(settings=_json(settings), schedule=_json(schedule), measures=measures,
+                      series=series, wall_s=wall)
+
+
+def measure(schedule, series):
+    """The paper's measures (and overshoot, steady-state error) of a trajectory."""
+    t, a, b = series["t"], series["target"], series["position"]
+    onset = schedule.onset_s
+    out = {"rmse": metrics.rmse(t, a, b, t0=onset, window_s=40.0),
+           "final_position": float(b[-1]),
+           "steady_state_error": metrics.steady_state_error(t, a, b, last_s=min(5.0, t[-1] / 4))}
+    if schedule.kind in ("step", "dtp"):
+        start = schedule.start if schedule.kind == "step" else schedule.levels[0]
+        end = schedule.end if schedule.kind == "step" else schedule.levels[1]
+        window = t < (schedule.switch_s[1] if schedule.kind == "dtp" else np.inf)
+        out["rise_time_s"] = metrics.rise_time(t[window], b[window], onset, start, end)
+        out["overshoot"] = metrics.overshoot(t[window], b[window], onset, start, end)
+        out["settling_time_s"] = metrics.settling_time(t[window], b[window], onset, start, end)
+    else:
+        out["rise_time_s"] = out["overshoot"] = out["settling_time_s"] = float("nan")
+    c, t_dec = series["c"], series["t_dec"]
+    expected = np.interp(t_dec, t, a - b)
+    ok = np.isfinite(c) & (t_dec > 0.5)
+    out["decode_rmse"] = float(np.sqrt(np.mean((c[ok] - expected[ok]) ** 2))) if ok.any() else float("nan")
+    return out
+
+
+def _json(obj):
+    data = asdict(obj)
+    return {k: (list(v) if isinstance(v, tuple) else v) for k, v in data.items()}

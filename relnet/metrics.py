@@ -1,0 +1,53 @@
+"""Measures of a closed-loop trajectory, as in the paper's Sec. III.
+
+All take the encoder trajectory (normalised positions sampled at times ``t``) and the
+target it should follow; none looks inside the network.
+"""
+import numpy as np
+
+
+def rmse(t, target, position, t0=0.0, window_s=40.0):
+    """Root mean square of ``target - position`` over ``t0 <= t < t0 + window_s``."""
+    t, target, position = map(np.asarray, (t, target, position))
+    inside = (t >= t0) & (t < t0 + window_s)
+    if not inside.any():
+        return float("nan")
+    return float(np.sqrt(np.mean((target[inside] - position[inside]) ** 2)))
+
+
+def rise_time(t, position, t0, start, end, fraction=0.9):
+    """Time from ``t0`` until the position first covers ``fraction`` of ``start -> end``
+    (nan if it never does)."""
+    t, position = np.asarray(t), np.asarray(position)
+    after = t >= t0
+    progress = (position[after] - start) / (end - start)
+    reached = np.flatnonzero(progress >= fraction)
+    return float(t[after][reached[0]] - t0) if reached.size else float("nan")
+
+
+def overshoot(t, position, t0, start, end):
+    """Largest excursion beyond ``end``, as a fraction of the step (0 if none)."""
+    t, position = np.asarray(t), np.asarray(position)
+    after = t >= t0
+    beyond = (position[after] - end) / (end - start)
+    return float(max(0.0, beyond.max())) if beyond.size else float("nan")
+
+
+def settling_time(t, position, t0, start, end, band=0.05):
+    """Time from ``t0`` after which the position stays within ``band`` (fraction of the
+    target value, as the paper's +-5 % band) of ``end``; nan if it never settles."""
+    t, position = np.asarray(t), np.asarray(position)
+    after = t >= t0
+    outside = np.flatnonzero(np.abs(position[after] - end) > band * abs(end))
+    if outside.size == 0:
+        return 0.0
+    if outside[-1] + 1 >= after.sum():
+        return float("nan")
+    return float(t[after][outside[-1] + 1] - t0)
+
+
+def steady_state_error(t, target, position, last_s=5.0):
+    """Mean of ``|target - position|`` over the last ``last_s`` seconds."""
+    t, target, position = map(np.asarray, (t, target, position))
+    tail = t >= t[-1] - last_s
+    return float(np.mean(np.abs(target[tail] - position[tail])))

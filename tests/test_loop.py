@@ -1,0 +1,78 @@
+"""The closed loop: the head reaches the target; checked on trajectories and spikes."""
+import json
+
+import numpy as np
+import pytest
+
+from relnet.cli import main
+from relnet.encoding import centre_of_mass
+from relnet.errors import SimulationError
+from relnet.loop import LoopSettings, Step, run_closed_loop
+from relnet.plant import PymunkYaw
+
+
+@pytest.fixture(scope="module")
+def step_run(ideal):
+    settings = LoopSettings(kp=100, tau_s=0.75, duration_s=16.0, profile="ideal", seed=2)
+    return run_closed_loop(Step(0.3, 0.85, onset_s=1.0), settings, ideal, progress=False)
+
+
+def test_step_reaches_within_5_percent_and_stays(step_run):
+    t, b = step_run.series["t"], step_run.series["position"]
+    late = t > 12.0
+    assert np.all(np.abs(b[late] - 0.85) <= 0.05 * 0.85), b[late].min()
+    assert np.isfinite(step_run.measures["settling_time_s"])
+    assert step_run.measures["rise_time_s"] < 3.0
+
+
+def test_decoded_error_follows_target_minus_encoder_in_C_spikes(step_run):
+    """From C's spikes alone (not the decoder): the winner tracks a - b over time."""
+    built = step_run.series["built"]
+    c = built.neuron_slices["C"]
+    i, ts = np.asarray(built.spikes.i_), np.asarray(built.spikes.t_)
+    t, a, b = (step_run.series[k] for k in ("t", "target", "position"))
+    spikes_c, expected = [], []
+    for t0 in np.arange(0.5, 16.0, 0.25):
+        inside = (ts >= t0) & (ts < t0 + 0.25) & (i >= c.start) & (i < c.stop)
+        counts = np.bincount(i[inside] - c.start, minlength=31)
+        if counts.sum() >= 5:
+            spikes_c.append(centre_of_mass(counts))
+            expected.append(np.interp(t0 + 0.125, t, a - b))
+    spikes_c, expected = np.asarray(spikes_c), np.asarray(expected)
+    assert len(expected) > 40
+    assert expected.max() > 0.4                      # the step is in there
+    assert np.corrcoef(spikes_c, expected)[0, 1] > 0.9
+    assert np.sqrt(np.mean((spikes_c - expected) ** 2)) < 0.12
+
+
+class _BrokenPlant(PymunkYaw):
+    def position(self):
+        return float("nan") if self.t > 0.1 else super().position()
+
+
+def test_a_non_finite_plant_stops_the_run_saying_when(ideal):
+    settings = LoopSettings(kp=100, duration_s=1.0, profile="ideal")
+    with pytest.raises(SimulationError, match=r"at t = 0\.1\d\d s"):
+        run_closed_loop(Step(0.3, 0.85), settings, ideal, plant=_BrokenPlant(0.3),
+                        progress=False)
+
+
+@pytest.mark.parametrize("args", [["step", "--kp", "0"], ["step", "--kp", "inf"],
+                                  ["step", "--tau", "-1"], ["step", "--to", "1.2"],
+                                  ["step", "--from", "-0.1"], ["dtp", "--duration", "0"],
+                                  ["sine", "--period", "0"], ["step", "--profile", "nochip"]])
+def test_bad_input_is_one_line_and_exit_2(capsys, args):
+    assert main(["run", *args, "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "error" in err
+
+
+def test_cli_step_json(capsys, tmp_path):
+    assert main(["run", "step", "--profile", "ideal", "--duration", "3", "--quiet", "--json",
+                 "--save", str(tmp_path)]) == 0
+    data = json.loads(capsys.readouterr().out)
+    for key in ("rmse", "rise_time_s", "overshoot", "steady_state_error", "final_position"):
+        assert key in data
+    arrays = np.load(tmp_path / "trial.npz")
+    assert {"t", "target", "position", "c", "spikes_C_t"} <= set(arrays.files)
+    assert json.loads((tmp_path / "trial.json").read_text())["settings"]["kp"] == 100

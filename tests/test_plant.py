@@ -1,0 +1,59 @@
+"""The pymunk yaw rotor: velocity tracking, limits, velocity cap, integration."""
+import math
+
+import pytest
+
+from relnet.errors import SimulationError, UsageError
+from relnet.plant import PymunkYaw, YawParameters
+
+
+def test_reaches_the_commanded_velocity_and_integrates_position():
+    plant = PymunkYaw(start=0.5)
+    plant.command(40.0)
+    plant.advance(0.5)
+    assert plant.state()["velocity_deg_s"] == pytest.approx(40.0, rel=0.01)
+    # 40 deg/s for 0.5 s, less the first 10 ms physics step in which pymunk integrates
+    # the position before the motor has brought the rotor up to speed
+    assert plant.position() == pytest.approx(0.5 + 40 * (0.5 - 0.01) / 110, abs=1e-4)
+    plant.command(-20.0)
+    plant.advance(1.0)
+    assert plant.state()["angle_deg"] == pytest.approx(0.0, abs=0.3)
+
+
+def test_stops_at_the_limits():
+    plant = PymunkYaw(start=0.9)
+    plant.command(80.0)
+    plant.advance(3.0)
+    assert plant.state()["angle_deg"] == pytest.approx(55.0, abs=0.2)
+    assert plant.position() == pytest.approx(1.0, abs=2e-3)
+    plant.command(-80.0)
+    plant.advance(3.0)
+    assert plant.position() == pytest.approx(0.0, abs=2e-3)
+
+
+def test_never_exceeds_the_velocity_cap():
+    plant = PymunkYaw(start=0.0)
+    plant.command(500.0)
+    peak = 0.0
+    for _ in range(50):
+        plant.advance(0.02)
+        peak = max(peak, abs(plant.state()["velocity_deg_s"]))
+    assert peak <= YawParameters().velocity_limit_deg_s * 1.001
+    assert plant.saturated_steps == 1
+
+
+def test_substeps_are_at_most_10_ms():
+    plant = PymunkYaw(start=0.5)
+    calls = []
+    step = plant.space.step
+    plant.space.step = lambda dt: (calls.append(dt), step(dt))
+    plant.advance(0.06)
+    assert len(calls) == 6 and max(calls) <= 0.01 + 1e-12
+
+
+def test_bad_values_are_errors():
+    with pytest.raises(UsageError):
+        PymunkYaw(start=1.5)
+    plant = PymunkYaw()
+    with pytest.raises(SimulationError, match="not finite"):
+        plant.command(math.nan)
