@@ -98,7 +98,62 @@ def build_parser():
         _add_network(p)
         p.set_defaults(handler=_cmd_closed_loop, kind=kind)
     run.set_defaults(handler=lambda args: _missing_experiment(run))
+
+    p = sub.add_parser("reproduce", help="run every experiment the paper's figures need "
+                       "(skipping finished trials), then make every figure and table")
+    p.add_argument("--quick", action="store_true", help="1 trial per setting and a small "
+                   "ablation: same protocols, under 15 minutes on 2 cores")
+    p.add_argument("--workers", type=int, default=None, help="parallel processes "
+                   "(default: one per core)")
+    p.add_argument("--results", default="results", metavar="DIR")
+    p.add_argument("--figures", default="figures", metavar="DIR")
+    p.add_argument("--profile", default="dynapse1_mm10", metavar="NAME|FILE",
+                   help="chip of the closed-loop experiments (default dynapse1_mm10)")
+    p.add_argument("--figures-only", action="store_true", help="simulate nothing, redraw")
+    p.set_defaults(handler=_cmd_reproduce)
     return parser
+
+
+def _workers(value):
+    import os
+    if value is None:
+        return max(1, os.cpu_count() or 1)
+    if value < 1:
+        raise UsageError(f"--workers {value}: must be at least 1")
+    return value
+
+
+def _cmd_reproduce(args):
+    import time
+    from relnet import experiments, figures
+    from relnet.profiles import load_profile
+
+    load_profile(args.profile)
+    workers = _workers(args.workers)
+    trials = 1 if args.quick else 3
+    t0 = time.perf_counter()
+    if not args.figures_only:
+        warm_cache()
+        for kind in ("step", "dtp", "sine"):
+            experiments.run_experiment(kind, args.results, trials=trials, chips=1,
+                                       profile=args.profile, workers=workers)
+        experiments.run_ablation(args.results, seeds=1 if args.quick else 3,
+                                 points=8 if args.quick else 16, workers=workers)
+    made = figures.make_all(args.results, args.figures, args.profile)
+    print(f"made {len(made)} figures and tables in {args.figures}/ from {args.results}/ "
+          f"in {time.perf_counter() - t0:.0f} s:")
+    for path in made:
+        print(f"  {path}")
+    return 0
+
+
+def warm_cache():
+    """Compile the network's code once in this process, so that parallel workers find
+    Brian2's Cython cache warm instead of compiling the same code side by side."""
+    from relnet.loop import LoopSettings, Step, run_closed_loop
+    from relnet.profiles import load_profile
+    settings = LoopSettings(kp=50, duration_s=0.1, profile="ideal")
+    run_closed_loop(Step(0.3, 0.85), settings, load_profile("ideal"), progress=False)
 
 
 def _missing_experiment(parser):

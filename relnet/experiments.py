@@ -70,7 +70,8 @@ def save_trial_arrays(result, path, save_spikes=True):
     save_npz_atomic(path, **arrays)
 
 
-def protocol(kind, trials=3, chips=1, profile="dynapse1", kp_values=None, tau_values=None):
+def protocol(kind, trials=3, chips=1, profile="dynapse1", kp_values=None, tau_values=None,
+             duration_s=None):
     """The (key, settings, schedule) of every trial of an experiment, in the paper's
     settings: the Kp sweep at tau 0.75 s and the tau sweep at Kp 150 (sine: Kp sweep)."""
     kp_values = KP_SWEEP if kp_values is None else kp_values
@@ -83,7 +84,8 @@ def protocol(kind, trials=3, chips=1, profile="dynapse1", kp_values=None, tau_va
         for kp, tau in combos:
             for seed in range(1, trials + 1):
                 key = f"{kind}_{profile}_kp{kp:g}_tau{tau:g}_chip{chip}_trial{seed}"
-                settings = {"kp": kp, "tau_s": tau, "duration_s": DURATIONS[kind],
+                settings = {"kp": kp, "tau_s": tau,
+                            "duration_s": duration_s or DURATIONS[kind],
                             "profile": profile, "seed": 1000 * chip + seed, "chip_seed": chip}
                 out.append((key, settings, {}))
     return out
@@ -99,6 +101,40 @@ def run_experiment(kind, out_dir, trials=3, chips=1, profile="dynapse1", workers
                                 key=key)) for key, s, sch in specs]
     return run_trials(tasks, directory, workers=workers, desc=kind, progress=progress,
                       executor=executor)
+
+
+ABLATION_VARIANTS = ("full", "twin", "hprime", "lateral_h", "lateral_c", "direction")
+
+
+def ablation_trial(profile, without, seed, points, hold_s=1.0):
+    """Open-loop decode error of ``points`` random pairs on chip ``seed`` (module-level
+    so that a pool can run it)."""
+    from relnet.openloop import OpenLoopSettings, random_points, run_openloop
+    settings = OpenLoopSettings(profile=profile, seed=seed, hold_s=hold_s,
+                                without=tuple(without))
+    result = run_openloop(random_points(points, 1000 + seed), settings,
+                          load_profile(profile), progress=False)
+    return {"profile": profile, "without": list(without), "seed": seed,
+            "rmse": result.rmse, "max_abs_err": result.max_abs_err,
+            "latency_s": result.latency_s, "points": result.points,
+            "settings": result.settings}
+
+
+def run_ablation(out_dir, profiles=("dynapse1", "dynapse1_mm10", "ideal"), seeds=3, points=16,
+                 workers=1, executor=None, progress=True):
+    """Run (or resume) the counter-measure ablation; return ``{key: result}``."""
+    trials = []
+    for profile in profiles:
+        load_profile(profile)
+        for variant in ABLATION_VARIANTS:
+            without = [] if variant == "full" else [variant]
+            # the ideal chip has no mismatch: one chip says all
+            for seed in range(1, (1 if profile == "ideal" else seeds) + 1):
+                key = f"{profile}_{variant}_seed{seed}_p{points}"
+                trials.append((key, ablation_trial, dict(profile=profile, without=without,
+                                                         seed=seed, points=points)))
+    return run_trials(trials, Path(out_dir) / "openloop_accuracy", workers=workers,
+                      desc="ablation", progress=progress, executor=executor)
 
 
 def summarise(results):

@@ -1,0 +1,52 @@
+"""Make one figure (or all) of the paper from stored results.
+
+    python figures/make_figure.py NAME [--results results] [--out figures] [--profile P]
+
+NAME is one of: connectivity, tuning_curves, raster_dtp, raster_sine, step_kp, step_tau,
+dtp_kp, sine_trajectories, rmse_vs_kp, rmse_vs_tau, rise_time_tables, ablation, all.
+Each figure is written as PNG and PDF with a sidecar NAME.sources.json listing the result
+files it was made from. A missing result is named, with the command that makes it.
+"""
+import argparse
+import sys
+
+from relnet import figures
+from relnet.errors import RelnetError
+
+MAKERS = {
+    "connectivity": lambda a: figures.fig_connectivity(a.out),
+    "tuning_curves": lambda a: figures.fig_tuning(a.out),
+    "raster_dtp": lambda a: figures.fig_raster_dtp(a.results, a.out, a.profile),
+    "raster_sine": lambda a: figures.fig_raster_sine(a.results, a.out, a.profile),
+    "step_kp": lambda a: figures.fig_step_kp(a.results, a.out, a.profile),
+    "step_tau": lambda a: figures.fig_step_tau(a.results, a.out, a.profile),
+    "dtp_kp": lambda a: figures.fig_dtp_kp(a.results, a.out, a.profile),
+    "sine_trajectories": lambda a: figures.fig_sine(a.results, a.out, a.profile),
+    "rmse_vs_kp": lambda a: figures.fig_rmse_kp(a.results, a.out, a.profile),
+    "rmse_vs_tau": lambda a: figures.fig_rmse_tau(a.results, a.out, a.profile),
+    "rise_time_tables": lambda a: figures.rise_time_tables(a.results, a.out, a.profile),
+    "ablation": lambda a: figures.fig_ablation(a.results, a.out),
+    "all": lambda a: figures.make_all(a.results, a.out, a.profile),
+}
+
+
+def main(name=None):
+    """Parse the command line (NAME given by a per-figure script, or as an argument)."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    if name is None:
+        parser.add_argument("name", choices=sorted(MAKERS))
+    parser.add_argument("--results", default="results")
+    parser.add_argument("--out", default="figures")
+    parser.add_argument("--profile", default="dynapse1_mm10")
+    args = parser.parse_args()
+    if name is not None:
+        args.name = name
+    try:
+        print(MAKERS[args.name](args))
+    except RelnetError as err:
+        print(f"{args.name}: {err}", file=sys.stderr)
+        sys.exit(err.exit_code)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,7 @@
+"""Raster of A, B and C during discrete target pursuit, expected (black) and decoded (purple) error (paper Fig. raster_multi).
+
+    python figures/raster_dtp.py [--results results] [--out figures] [--profile P]
+"""
+from make_figure import main
+
+main("raster_dtp")

@@ -1,0 +1,7 @@
+"""Rise time vs Kp and vs tau (paper Tables I and II), Markdown and CSV.
+
+    python figures/rise_time_tables.py [--results results] [--out figures] [--profile P]
+"""
+from make_figure import main
+
+main("rise_time_tables")

@@ -1,0 +1,7 @@
+"""RMSE vs Kp, step and pursuit, mean +- std (paper Fig. Kp_mse).
+
+    python figures/rmse_vs_kp.py [--results results] [--out figures] [--profile P]
+"""
+from make_figure import main
+
+main("rmse_vs_kp")

@@ -1,0 +1,7 @@
+"""RMSE vs trace tau, step and pursuit, mean +- std (paper Fig. tau_mse).
+
+    python figures/rmse_vs_tau.py [--results results] [--out figures] [--profile P]
+"""
+from make_figure import main
+
+main("rmse_vs_tau")

@@ -1,0 +1,7 @@
+"""Target and encoder in sinusoidal pursuit (paper Fig. curve_sin).
+
+    python figures/sine_trajectories.py [--results results] [--out figures] [--profile P]
+"""
+from make_figure import main
+
+main("sine_trajectories")

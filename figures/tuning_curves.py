@@ -1,0 +1,7 @@
+"""The Gaussian input tuning curves of Eq. 1.
+
+    python figures/tuning_curves.py [--results results] [--out figures] [--profile P]
+"""
+from make_figure import main
+
+main("tuning_curves")

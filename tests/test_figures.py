@@ -1,0 +1,85 @@
+"""Figures and tables from results: made, traceable, and honest about what is missing."""
+import json
+import shutil
+
+import pytest
+
+from relnet import experiments, figures
+from relnet.cli import main
+
+EXPECTED = ["connectivity", "tuning_curves", "raster_dtp", "raster_sine", "step_kp",
+            "step_tau", "dtp_kp", "sine_trajectories", "rmse_vs_kp", "rmse_vs_tau",
+            "ablation"]
+
+
+@pytest.fixture(scope="module")
+def tiny_results(tmp_path_factory):
+    """Every protocol, 1 trial of 2 s on the ideal chip: small, but the real pipeline."""
+    root = tmp_path_factory.mktemp("results")
+    for kind in ("step", "dtp", "sine"):
+        experiments.run_experiment(kind, root, trials=1, profile="ideal", progress=False,
+                                   duration_s=2.0)
+    experiments.run_ablation(root, profiles=("ideal",), seeds=1, points=2, progress=False)
+    return root
+
+
+@pytest.fixture(scope="module")
+def made(tiny_results, tmp_path_factory):
+    out = tmp_path_factory.mktemp("figures")
+    return out, figures.make_all(tiny_results, out, "ideal")
+
+
+def test_every_figure_and_table_is_made(made):
+    out, _ = made
+    for name in EXPECTED:
+        assert (out / f"{name}.png").stat().st_size > 5000, name
+        assert (out / f"{name}.pdf").exists(), name
+    for table in ("rise_time_vs_kp", "rise_time_vs_tau"):
+        md = (out / f"{table}.md").read_text()
+        assert md.count("\n") == 5 and "paper_rise_time_s" in md
+        assert (out / f"{table}.csv").read_text().count("\n") == 4
+    assert "without hprime" in (out / "ablation.md").read_text()
+
+
+def test_figures_record_their_sources(made, tiny_results):
+    out, _ = made
+    side = json.loads((out / "step_kp.sources.json").read_text())
+    assert len(side["results"]) == 3
+    for path in side["results"]:
+        assert str(tiny_results) in path and json.loads(open(path).read())["settings"]
+    assert len(json.loads((out / "rmse_vs_tau.sources.json").read_text())["results"]) >= 5
+
+
+def test_rerun_simulates_nothing(tiny_results, monkeypatch):
+    def boom(**kwargs):
+        raise AssertionError("a finished trial was run again")
+    monkeypatch.setattr(experiments, "trial", boom)
+    monkeypatch.setattr(experiments, "ablation_trial", boom)
+    again = experiments.run_experiment("step", tiny_results, trials=1, profile="ideal",
+                                       progress=False, duration_s=2.0)
+    assert len(again) == 5
+    experiments.run_ablation(tiny_results, profiles=("ideal",), seeds=1, points=2,
+                             progress=False)
+
+
+def test_missing_results_say_what_and_how(tmp_path, tiny_results):
+    with pytest.raises(figures.MissingResults) as err:
+        figures.fig_step_kp(tmp_path, tmp_path, "ideal")
+    assert "Kp=50" in str(err.value) and "relnet reproduce" in str(err.value)
+    partial = tmp_path / "partial"
+    shutil.copytree(tiny_results, partial)
+    for path in (partial / "step").glob("*kp100_tau0.75*.json"):
+        path.unlink()
+    with pytest.raises(figures.MissingResults) as err:
+        figures.fig_step_kp(partial, tmp_path, "ideal")
+    message = str(err.value)
+    assert "Kp=100 tau=0.75" in message and "Kp=50" not in message
+    assert "experiments/step_response.py" in message
+
+
+def test_cli_reproduce_figures_only_without_results(tmp_path, capsys):
+    code = main(["reproduce", "--figures-only", "--results", str(tmp_path / "none"),
+                 "--figures", str(tmp_path / "figs"), "--profile", "ideal"])
+    assert code == 1
+    err = capsys.readouterr().err
+    assert "relnet reproduce" in err and err.count("\n") == 1
