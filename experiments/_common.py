@@ -9,7 +9,17 @@ def parse(doc):
     parser.add_argument("--profile", default="dynapse1_mm10")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", default="results")
+    parser.add_argument("--scheduler", metavar="ADDRESS",
+                        help="dask.distributed scheduler to run the trials on")
     return parser.parse_args()
+
+
+def executor(args):
+    """The dask executor of --scheduler, or None for a local process pool."""
+    if not args.scheduler:
+        return None
+    from relnet.sweep import cluster_executor
+    return cluster_executor(args.scheduler)
 
 
 def print_table(table):

@@ -8,12 +8,13 @@ tau = 0.75 s and for tau in {0.005, 0.75, 5} s at Kp = 150. Several trials per s
 
     python experiments/discrete_pursuit.py [--trials 3] [--chips 1] [--profile dynapse1_mm10]
 """
-from _common import parse, print_table
+from _common import executor, parse, print_table
 
 from relnet.experiments import run_experiment, summarise
 
 if __name__ == "__main__":
     args = parse(__doc__)
     results = run_experiment("dtp", args.out, trials=args.trials, chips=args.chips,
-                             profile=args.profile, workers=args.workers)
+                             profile=args.profile, workers=args.workers,
+                             executor=executor(args))
     print_table(summarise(results))

@@ -6,12 +6,13 @@ Kp in {50, 100, 150} at tau = 0.75 s. Resumable: finished trials are kept.
 
     python experiments/sine_pursuit.py [--trials 3] [--chips 1] [--profile dynapse1_mm10]
 """
-from _common import parse, print_table
+from _common import executor, parse, print_table
 
 from relnet.experiments import run_experiment, summarise
 
 if __name__ == "__main__":
     args = parse(__doc__)
     results = run_experiment("sine", args.out, trials=args.trials, chips=args.chips,
-                             profile=args.profile, workers=args.workers)
+                             profile=args.profile, workers=args.workers,
+                             executor=executor(args))
     print_table(summarise(results))

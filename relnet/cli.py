@@ -110,8 +110,42 @@ def build_parser():
     p.add_argument("--profile", default="dynapse1_mm10", metavar="NAME|FILE",
                    help="chip of the closed-loop experiments (default dynapse1_mm10)")
     p.add_argument("--figures-only", action="store_true", help="simulate nothing, redraw")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="run the trials on a "
+                   "dask.distributed cluster (e.g. tcp://10.0.0.5:8786) instead of local "
+                   "processes; needs pip install 'relnet[cluster]'")
     p.set_defaults(handler=_cmd_reproduce)
+
+    p = sub.add_parser("bench", help="measure simulation speed (wall s per simulated s)")
+    p.add_argument("--duration", type=float, default=5.0, metavar="S",
+                   help="simulated seconds per measurement (default 5)")
+    p.add_argument("--quick", action="store_true",
+                   help="1 s runs, no standalone build and no cold start (for CI)")
+    _add_json(p)
+    p.set_defaults(handler=_cmd_bench)
     return parser
+
+
+def _cmd_bench(args):
+    from relnet.bench import run_bench
+    duration = 1.0 if args.quick else positive_float(args.duration, "--duration")
+    say = None if args.json else (lambda text: print(f"  measuring: {text} ...", flush=True))
+    r = run_bench(duration, quick=args.quick, progress=say)
+    if args.json:
+        print(json.dumps(r))
+        return 0
+    fmt = lambda v, unit="": "n/a" if v is None else f"{v:.3f}{unit}"
+    print(f"relnet bench on {r['cpu']}, profile {r['profile']}, dt {r['dt_s'] * 1e3:g} ms, "
+          f"{r['duration_s']:g} s simulated per run")
+    print(f"  {'bare network, runtime (Cython)':<44} RTF {fmt(r['rtf_bare'])}")
+    print(f"  {'closed loop with pymunk, runtime':<44} RTF {fmt(r['rtf_closed_loop'])} "
+          f"({r['closed_loop_over_bare']:.2f}x bare)")
+    print(f"  {'bare network, cpp_standalone':<44} RTF {fmt(r['rtf_standalone_bare'])} "
+          f"(compile {fmt(r['standalone_compile_s'], ' s')})")
+    print(f"  {'cold start, empty Cython cache':<44} {fmt(r['cold_start_s'], ' s')}")
+    print(f"  Brian2 objects: {r['brian_objects']} (closed loop {r['brian_objects_closed_loop']})")
+    if r.get("skipped"):
+        print(f"  skipped: {r['skipped']}")
+    return 0
 
 
 def _workers(value):
@@ -133,12 +167,19 @@ def _cmd_reproduce(args):
     trials = 1 if args.quick else 3
     t0 = time.perf_counter()
     if not args.figures_only:
-        warm_cache()
+        executor = None
+        if args.scheduler:
+            from relnet.sweep import cluster_executor
+            executor = cluster_executor(args.scheduler)
+        else:
+            warm_cache()
         for kind in ("step", "dtp", "sine"):
             experiments.run_experiment(kind, args.results, trials=trials, chips=1,
-                                       profile=args.profile, workers=workers)
+                                       profile=args.profile, workers=workers,
+                                       executor=executor)
         experiments.run_ablation(args.results, seeds=1 if args.quick else 3,
-                                 points=8 if args.quick else 16, workers=workers)
+                                 points=8 if args.quick else 16, workers=workers,
+                                 executor=executor)
     made = figures.make_all(args.results, args.figures, args.profile)
     print(f"made {len(made)} figures and tables in {args.figures}/ from {args.results}/ "
           f"in {time.perf_counter() - t0:.0f} s:")

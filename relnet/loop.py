@@ -144,6 +144,7 @@ class LoopResult:
     measures: dict
     series: dict = field(repr=False, default_factory=dict)
     wall_s: float = 0.0
+    run_wall_s: float = 0.0          # time inside Network.run (no build, no compile)
 
     def to_json(self):
         return {**self.measures, "wall_s": self.wall_s,
@@ -229,11 +230,14 @@ def run_closed_loop(schedule, settings, profile, plant=None, progress=True, buil
     bar = tqdm(total=total, desc=f"{schedule.kind} Kp={settings.kp:g} tau={settings.tau_s:g}",
                unit="sim s", disable=not progress, leave=False,
                bar_format="{l_bar}{bar}| {n:.0f}/{total:.0f} sim s [{elapsed}<{remaining}]")
+    run_wall = 0.0
     try:
         done = 0.0
         while done < total - 1e-9:
             step = min(chunk, total - done)
+            tick = time.perf_counter()
             built.network.run(step * second)
+            run_wall += time.perf_counter() - tick
             done += step
             bar.update(step)
     finally:
@@ -245,7 +249,7 @@ def run_closed_loop(schedule, settings, profile, plant=None, progress=True, buil
     measures = measure(schedule, series)
     measures["saturated_fraction"] = plant.saturated_steps / max(1, plant.steps)
     return LoopResult(settings=_json(settings), schedule=_json(schedule), measures=measures,
-                      series=series, wall_s=wall)
+                      series=series, wall_s=wall, run_wall_s=run_wall)
 
 
 def measure(schedule, series):

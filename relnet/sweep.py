@@ -68,6 +68,34 @@ def run_trials(trials, directory, workers=1, desc="trials", progress=True, execu
     return results
 
 
+def cluster_executor(address):
+    """A ``concurrent.futures`` executor on the dask.distributed scheduler at ``address``
+    (``pip install relnet[cluster]``); the sweep code is the same as for a local pool."""
+    try:
+        from dask.distributed import Client
+    except ImportError:
+        from relnet.errors import UsageError
+        raise UsageError("--scheduler needs dask.distributed: pip install 'relnet[cluster]'") from None
+    try:
+        client = Client(address, timeout="10s")
+    except (OSError, TimeoutError) as err:
+        from relnet.errors import UsageError
+        raise UsageError(f"--scheduler {address}: cannot reach the dask scheduler ({err})") from None
+    prepare_dask_workers(client)
+    return client.get_executor()
+
+
+def _import_brian2():
+    import brian2  # noqa: F401  (installs its signal handler: main thread only)
+    return True
+
+
+def prepare_dask_workers(client):
+    """Import Brian2 in every worker's main thread: it installs a signal handler on
+    import, which fails in the worker threads that run dask's tasks."""
+    client.run(_import_brian2)
+
+
 def _finish(directory, key, result):
     write_json_atomic(result_path(directory, key), result)
     return result

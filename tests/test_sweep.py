@@ -3,7 +3,7 @@ import json
 
 import pytest
 
-from relnet.sweep import run_trials
+from relnet.sweep import prepare_dask_workers, run_trials
 
 CALLS = []
 
@@ -35,3 +35,28 @@ def test_parallel_pool_gives_the_same_results(tmp_path):
     serial = run_trials(trials, tmp_path / "a", workers=1, progress=False)
     parallel = run_trials(trials, tmp_path / "b", workers=2, progress=False)
     assert serial == parallel
+
+
+def _loop_trial(seed):
+    """A real (tiny) closed-loop trial: its measures must not depend on where it runs."""
+    from relnet.loop import LoopSettings, Step, run_closed_loop
+    from relnet.profiles import load_profile
+    settings = LoopSettings(kp=100, duration_s=0.6, profile="ideal", seed=seed)
+    result = run_closed_loop(Step(0.3, 0.85, onset_s=0.1), settings, load_profile("ideal"),
+                             progress=False)
+    return {k: result.measures[k] for k in ("rmse", "final_position", "decode_rmse")}
+
+
+def test_dask_local_cluster_gives_the_local_results(tmp_path):
+    distributed = pytest.importorskip("dask.distributed")
+    _loop_trial(1)       # compile here once, so the workers find a warm cache
+    trials = [(f"t{s}", _loop_trial, {"seed": s}) for s in (1, 2)]
+    local = run_trials(trials, tmp_path / "local", workers=1, progress=False)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  host="127.0.0.1", dashboard_address=None) as cluster:
+        with distributed.Client(cluster) as client:
+            prepare_dask_workers(client)
+            remote = run_trials(trials, tmp_path / "dask", progress=False,
+                                executor=client.get_executor())
+    assert remote == local
+    assert local["t1"] != local["t2"]          # different seeds, different trials

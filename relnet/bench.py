@@ -1,0 +1,138 @@
+"""``relnet bench``: how fast the simulation runs, measured, not asserted.
+
+RTF (real-time factor) is wall seconds per simulated second: below 1 the simulation is
+faster than the chip, which runs in real time. Measured after the code is compiled
+(the cold start is measured separately, in a scratch Cython cache).
+"""
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+from relnet.builder import DEFAULT_DT_MS
+
+#: What the bare network carries: the chip, its generators at fixed rates, and the one
+#: SpikeMonitor the decoder and the figures read.
+BENCH_PROFILE = "dynapse1"
+
+
+def cpu_name():
+    """The processor's model name (Linux), or what platform knows."""
+    try:
+        with open("/proc/cpuinfo") as handle:
+            for line in handle:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip() + f" ({os.cpu_count()} cores)"
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def _bare_network(profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS):
+    from relnet.encoding import gaussian_rates
+    from relnet.loop import LoopSettings, prepare
+    from relnet.profiles import load_profile
+    settings = LoopSettings(profile=profile_name, dt_ms=dt_ms)
+    built = prepare(settings, load_profile(profile_name))
+    rates = np.zeros(len(built.inputs))
+    rates[built.input_slices["A_in"]] = gaussian_rates(0.6, 16)
+    rates[built.input_slices["B_in"]] = gaussian_rates(0.4, 16)
+    built.inputs.rates_ = rates
+    return built
+
+
+def rtf_bare(duration_s, profile_name=BENCH_PROFILE):
+    """RTF of the network alone (Cython runtime), after a warm-up run that compiles."""
+    from brian2 import second
+    built = _bare_network(profile_name)
+    built.network.run(0.05 * second)
+    tick = time.perf_counter()
+    built.network.run(duration_s * second)
+    return (time.perf_counter() - tick) / duration_s, built.brian_objects()
+
+
+def rtf_closed_loop(duration_s, profile_name=BENCH_PROFILE):
+    """RTF of the whole loop with the pymunk plant (runtime, network_operations)."""
+    from relnet.loop import LoopSettings, Step, run_closed_loop
+    from relnet.profiles import load_profile
+    settings = LoopSettings(kp=100, tau_s=0.75, duration_s=duration_s, profile=profile_name)
+    result = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings,
+                             load_profile(profile_name), progress=False)
+    return result.run_wall_s / duration_s, result.series["built"].brian_objects() + 2
+
+
+def _subprocess(code):
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=False)
+    if out.returncode != 0:
+        return {"error": (out.stderr.strip().splitlines() or ["failed"])[-1]}
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def standalone_bare(duration_s, profile_name=BENCH_PROFILE):
+    """RTF of the same bare network in Brian2's cpp_standalone (the reference limit), and
+    its compile time; in a subprocess, since a device is chosen once per process."""
+    code = f"""
+import json, tempfile, time
+from brian2 import set_device, device, second
+set_device("cpp_standalone", directory=tempfile.mkdtemp(prefix="relnet_sa_"), build_on_run=False)
+from relnet.bench import _bare_network
+built = _bare_network({profile_name!r})
+built.network.run({duration_s} * second)
+tick = time.perf_counter()
+device.build(run=True)
+total = time.perf_counter() - tick
+run = device._last_run_time
+print(json.dumps({{"rtf": run / {duration_s}, "compile_s": total - run}}))
+"""
+    return _subprocess(code)
+
+
+def cold_start(profile_name=BENCH_PROFILE):
+    """Seconds from nothing to a first 0.1 s run, with an empty Cython cache."""
+    cache = tempfile.mkdtemp(prefix="relnet_cold_cache_")
+    code = f"""
+import json, time
+tick = time.perf_counter()
+from brian2 import prefs, second
+prefs.codegen.runtime.cython.cache_dir = {cache!r}
+from relnet.bench import _bare_network
+built = _bare_network({profile_name!r})
+built.network.run(0.1 * second)
+print(json.dumps({{"cold_start_s": time.perf_counter() - tick}}))
+"""
+    return _subprocess(code)
+
+
+def run_bench(duration_s=5.0, quick=False, progress=None):
+    """Measure everything ``relnet bench`` reports; return one dict."""
+    say = progress or (lambda text: None)
+    result = {"profile": BENCH_PROFILE, "duration_s": duration_s, "dt_s": DEFAULT_DT_MS * 1e-3,
+              "cpu": cpu_name(), "quick": quick}
+    say("bare network (runtime, Cython)")
+    result["rtf_bare"], result["brian_objects"] = rtf_bare(duration_s)
+    say("closed loop with the pymunk plant")
+    result["rtf_closed_loop"], result["brian_objects_closed_loop"] = rtf_closed_loop(duration_s)
+    result["closed_loop_over_bare"] = result["rtf_closed_loop"] / result["rtf_bare"]
+    if quick:
+        result["rtf_standalone_bare"] = result["standalone_compile_s"] = None
+        result["cold_start_s"] = None
+        result["skipped"] = "standalone and cold start (quick mode)"
+        return result
+    say("bare network in cpp_standalone (compiles)")
+    sa = standalone_bare(duration_s)
+    result["rtf_standalone_bare"] = sa.get("rtf")
+    result["standalone_compile_s"] = sa.get("compile_s")
+    if "error" in sa:
+        result["standalone_error"] = sa["error"]
+    say("cold start with an empty Cython cache")
+    cold = cold_start()
+    result["cold_start_s"] = cold.get("cold_start_s")
+    if "error" in cold:
+        result["cold_start_error"] = cold["error"]
+    return result
