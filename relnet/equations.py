@@ -21,7 +21,8 @@ circuit (Chicca et al., Proc. IEEE 102(9), 2014; Indiveri 2003; Moradi et al. 20
   ``shunt_inh`` shunting inhibitory: divides the input current by
                 ``1 + I_shunt_inh/Itau_mem`` (lowers the f-I slope).
 
-All time constants are derived from currents and capacitances; none is typed in.
+All time constants are derived from currents and capacitances (:data:`DERIVED`); none is
+typed in.
 Physical constants ``Ut``, ``kappa``, ``I0`` are shared (never mismatched) and come from
 the hardware profile into the namespace. Every other parameter is a per-neuron
 variable, so that device mismatch can give each neuron its own value.
@@ -70,28 +71,43 @@ B_leak = 1 + (Iahp - Ia) / Itau_mem : 1
 I_in = clip(I_exc, 0*amp, inf*amp) * Itau_mem / (Itau_mem + I_shunt_inh) : amp
 I_exc = Idc + I_fast_exc + I_slow_exc / (1 + Inmda_thr / Imem) - I_sub_inh : amp
 Ia = Iagain / (1 + exp(-(Imem - Iath) / Ianorm)) : amp
-tau_mem = Cmem * Ut / (kappa * Itau_mem) : second
 
 # ---- adaptation (AHP DPI) ----
 dIahp/dt = (I0 - Iahp) / tau_ahp : amp
-tau_ahp = C_ahp * Ut / (kappa * Itau_ahp) : second
-
-# ---- refractory period (pulse extender) ----
-t_refr = C_refr * Ut / (kappa * I_refr) : second
 
 # ---- synaptic DPIs, one per type, shared by all synapses of that type ----
 dI_fast_exc/dt = (I0 - I_fast_exc) / tau_fast_exc : amp
 dI_slow_exc/dt = (I0 - I_slow_exc) / tau_slow_exc : amp
 dI_sub_inh/dt = (I0 - I_sub_inh) / tau_sub_inh : amp
 dI_shunt_inh/dt = (I0 - I_shunt_inh) / tau_shunt_inh : amp
-tau_fast_exc = C_fast_exc * Ut / (kappa * Itau_fast_exc) : second
-tau_slow_exc = C_slow_exc * Ut / (kappa * Itau_slow_exc) : second
-tau_sub_inh = C_sub_inh * Ut / (kappa * Itau_sub_inh) : second
-tau_shunt_inh = C_shunt_inh * Ut / (kappa * Itau_shunt_inh) : second
 
 # ---- injected current (DC), e.g. for an f-I curve ----
 Idc : amp
+
+# ---- time constants: per neuron, derived from its currents and capacitances (DERIVED)
+tau_mem : second (constant)
+tau_ahp : second (constant)
+t_refr : second (constant)
+tau_fast_exc : second (constant)
+tau_slow_exc : second (constant)
+tau_sub_inh : second (constant)
+tau_shunt_inh : second (constant)
 """
+
+#: How each time constant follows from currents and capacitances (DPI: tau = C*Ut/(kappa*I);
+#: the refractory pulse extender has the same form). Brian2 evaluates these once per
+#: neuron when the group is built (see :func:`relnet.neuron.update_derived`) instead of at
+#: every time step: they do not change during a run, and that per-step work was a third
+#: of the state update.
+DERIVED = {
+    "tau_mem": "Cmem * Ut / (kappa * Itau_mem)",
+    "tau_ahp": "C_ahp * Ut / (kappa * Itau_ahp)",
+    "t_refr": "C_refr * Ut / (kappa * I_refr)",
+    "tau_fast_exc": "C_fast_exc * Ut / (kappa * Itau_fast_exc)",
+    "tau_slow_exc": "C_slow_exc * Ut / (kappa * Itau_slow_exc)",
+    "tau_sub_inh": "C_sub_inh * Ut / (kappa * Itau_sub_inh)",
+    "tau_shunt_inh": "C_shunt_inh * Ut / (kappa * Itau_shunt_inh)",
+}
 
 #: Spike: Imem crosses the threshold current.
 THRESHOLD = "Imem > Ispkthr"

@@ -93,10 +93,18 @@ def make_neuron_group(n, profile, parameters=None, seed=None, name="neurons",
     for key, value in values.items():
         unit = amp if key in equations.PARAMETERS["currents"] else farad
         setattr(group, key, value * unit)
+    update_derived(group)
     i0 = profile.constants["I0"] * amp
     for var in equations.state_variables():
         setattr(group, var, i0)
     return group
+
+
+def update_derived(group):
+    """(Re)compute each neuron's time constants from its currents and capacitances, by
+    :data:`relnet.equations.DERIVED`. Call it after changing a bias of a built group."""
+    for name, expression in equations.DERIVED.items():
+        setattr(group, name, expression)
 
 
 def make_synapses(source, target, synapse_type, pre, post, multiplicity, name=None,
