@@ -238,32 +238,15 @@ def check(netlist, placement, profile):
         tag = tag_of(topo, s_chip, s_core, s_slot)
         alias_rows.append(np.stack([t_chip, t_core, tag, source], 1))
 
-    for pop in netlist.populations:
-        if pop.kind == "input":
-            continue
-        counts = fan_in[gid[pop.name]:gid[pop.name] + pop.size]
-        chip, core, _ = loc[pop.name]
-        for i in np.flatnonzero(counts > topo.cam_per_neuron):
-            violations.append(Violation(
-                "fan_in", {"population": pop.name, "neuron": int(i), "chip": int(chip[i]),
-                           "core": int(core[i])},
-                f"needs {counts[i]:g} CAM entries, a neuron has {topo.cam_per_neuron}",
-                float(counts[i]), topo.cam_per_neuron))
     fan_out = np.zeros(start)
     if out_pairs:
         pairs = np.unique(np.concatenate(out_pairs), axis=0)
         np.add.at(fan_out, pairs[:, 0], 1)
-    for pop in netlist.populations:
-        if pop.kind == "input":
-            continue
-        counts = fan_out[gid[pop.name]:gid[pop.name] + pop.size]
-        chip, core, _ = loc[pop.name]
-        for i in np.flatnonzero(counts > topo.sram_usable):
-            violations.append(Violation(
-                "fan_out", {"population": pop.name, "neuron": int(i), "chip": int(chip[i]),
-                            "core": int(core[i])},
-                f"reaches {counts[i]:g} chips, a neuron has {topo.sram_usable} usable SRAM "
-                f"entries (one per destination chip)", float(counts[i]), topo.sram_usable))
+    violations += _over_limit("fan_in", fan_in, topo.cam_per_neuron, netlist, gid, loc,
+                              lambda n, lim: f"needs {n:g} CAM entries, a neuron has {lim}")
+    violations += _over_limit("fan_out", fan_out, topo.sram_usable, netlist, gid, loc,
+                              lambda n, lim: f"reaches {n:g} chips, a neuron has {lim} usable "
+                                             f"SRAM entries (one per destination chip)")
     if alias_rows:
         violations += _aliasing(np.unique(np.concatenate(alias_rows), axis=0), netlist, gid)
 
@@ -273,6 +256,21 @@ def check(netlist, placement, profile):
                   max_fan_in=int(fan_in.max()) if start else 0,
                   max_fan_out=int(fan_out.max()) if start else 0,
                   neurons_per_core=per_core, violations=violations)
+
+
+def _over_limit(kind, counts, limit, netlist, gid, loc, describe):
+    """One violation per chip neuron whose ``counts`` (indexed by global id) exceed ``limit``."""
+    found = []
+    for pop in netlist.populations:
+        if pop.kind == "input":
+            continue
+        mine = counts[gid[pop.name]:gid[pop.name] + pop.size]
+        chip, core, _ = loc[pop.name]
+        for i in np.flatnonzero(mine > limit):
+            found.append(Violation(
+                kind, {"population": pop.name, "neuron": int(i), "chip": int(chip[i]),
+                       "core": int(core[i])}, describe(mine[i], limit), float(mine[i]), limit))
+    return found
 
 
 def _aliasing(rows, netlist, gid):
