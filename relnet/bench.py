@@ -60,9 +60,12 @@ def rtf_closed_loop(duration_s, profile_name=BENCH_PROFILE):
     """RTF of the whole loop with the pymunk plant (runtime, network_operations)."""
     from relnet.loop import LoopSettings, Step, run_closed_loop
     from relnet.profiles import load_profile
+    profile = load_profile(profile_name)
+    # a first short loop loads the compiled code, which the measured one then reuses
+    warm = LoopSettings(kp=100, tau_s=0.75, duration_s=0.1, profile=profile_name)
+    run_closed_loop(Step(0.3, 0.85, onset_s=0.05), warm, profile, progress=False)
     settings = LoopSettings(kp=100, tau_s=0.75, duration_s=duration_s, profile=profile_name)
-    result = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings,
-                             load_profile(profile_name), progress=False)
+    result = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings, profile, progress=False)
     return result.run_wall_s / duration_s, result.series["built"].brian_objects() + 2
 
 
@@ -109,6 +112,30 @@ print(json.dumps({{"cold_start_s": time.perf_counter() - tick}}))
     return _subprocess(code)
 
 
+def _bench_trial(seed, duration_s):
+    from relnet.loop import LoopSettings, Step, run_closed_loop
+    from relnet.profiles import load_profile
+    settings = LoopSettings(kp=100, duration_s=duration_s, profile=BENCH_PROFILE, seed=seed)
+    result = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings,
+                             load_profile(BENCH_PROFILE), progress=False)
+    return {"rmse": result.measures["rmse"]}
+
+
+def parallel_efficiency(workers=2, trials=4, duration_s=3.0):
+    """Speed-up of ``trials`` independent trials on ``workers`` local processes over one
+    process, divided by ``workers`` (1.0 = perfect)."""
+    from relnet.sweep import run_trials
+    tasks = [(f"t{k}", _bench_trial, {"seed": k, "duration_s": duration_s})
+             for k in range(trials)]
+    walls = {}
+    for n in (1, workers):
+        with tempfile.TemporaryDirectory() as tmp:
+            tick = time.perf_counter()
+            run_trials(tasks, tmp, workers=n, progress=False)
+            walls[n] = time.perf_counter() - tick
+    return walls[1] / (workers * walls[workers]), walls
+
+
 def run_bench(duration_s=5.0, quick=False, progress=None):
     """Measure everything ``relnet bench`` reports; return one dict."""
     say = progress or (lambda text: None)
@@ -121,8 +148,8 @@ def run_bench(duration_s=5.0, quick=False, progress=None):
     result["closed_loop_over_bare"] = result["rtf_closed_loop"] / result["rtf_bare"]
     if quick:
         result["rtf_standalone_bare"] = result["standalone_compile_s"] = None
-        result["cold_start_s"] = None
-        result["skipped"] = "standalone and cold start (quick mode)"
+        result["cold_start_s"] = result["parallel_efficiency"] = None
+        result["skipped"] = "standalone, parallel efficiency and cold start (quick mode)"
         return result
     say("bare network in cpp_standalone (compiles)")
     sa = standalone_bare(duration_s)
@@ -130,6 +157,10 @@ def run_bench(duration_s=5.0, quick=False, progress=None):
     result["standalone_compile_s"] = sa.get("compile_s")
     if "error" in sa:
         result["standalone_error"] = sa["error"]
+    say("parallel efficiency (4 trials, 1 vs 2 processes)")
+    eff, walls = parallel_efficiency(workers=min(2, os.cpu_count() or 1))
+    result["parallel_efficiency"] = eff
+    result["parallel_walls_s"] = {str(k): v for k, v in walls.items()}
     say("cold start with an empty Cython cache")
     cold = cold_start()
     result["cold_start_s"] = cold.get("cold_start_s")

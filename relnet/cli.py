@@ -142,6 +142,7 @@ def _cmd_bench(args):
     print(f"  {'bare network, cpp_standalone':<44} RTF {fmt(r['rtf_standalone_bare'])} "
           f"(compile {fmt(r['standalone_compile_s'], ' s')})")
     print(f"  {'cold start, empty Cython cache':<44} {fmt(r['cold_start_s'], ' s')}")
+    print(f"  {'parallel efficiency, 2 local processes':<44} {fmt(r['parallel_efficiency'])}")
     print(f"  Brian2 objects: {r['brian_objects']} (closed loop {r['brian_objects_closed_loop']})")
     if r.get("skipped"):
         print(f"  skipped: {r['skipped']}")
