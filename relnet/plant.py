@@ -7,7 +7,7 @@ by implementing those three methods.
 The iCub simulator drives the joint in velocity mode through an ideal velocity source
 (an ODE motor with a torque cap) at a 10 ms physics step; here pymunk's SimpleMotor
 plays that part, with the yaw inertia and joint damping of the iCub model and hard
-limits at +-55 degrees (iCub simulator's head yaw range).
+stops at +-55 degrees (iCub simulator's head yaw range).
 
 Normalised position: ``b = (theta + 55 deg) / 110 deg``.
 """
@@ -80,11 +80,10 @@ class PymunkYaw(Plant):
         static = self.space.static_body
         self.motor = pymunk.SimpleMotor(static, self.body, 0.0)
         self.motor.max_force = p.torque_cap_n_m
-        limit = math.radians(p.limit_deg)
         self.space.add(self.body, pymunk.PivotJoint(static, self.body, (0, 0), (0, 0)),
-                       self.motor, pymunk.RotaryLimitJoint(static, self.body, -limit, limit))
+                       self.motor)
         self.t = 0.0
-        self.commanded = 0.0
+        self.commanded = self.applied = 0.0
         self.saturated_steps = 0
         self.steps = 0
 
@@ -98,25 +97,45 @@ class PymunkYaw(Plant):
         self.commanded = float(velocity_deg_s)
         cap = self.params.velocity_limit_deg_s
         # the joint's own velocity limit: the actuator saturates (counted, not hidden)
-        applied = max(-cap, min(cap, self.commanded))
-        self.saturated_steps += applied != self.commanded
+        self.applied = max(-cap, min(cap, self.commanded))
+        self.saturated_steps += self.applied != self.commanded
         self.steps += 1
-        # pymunk's SimpleMotor drives its second body at -rate relative to the first
-        self.motor.rate = -math.radians(applied)
 
     def advance(self, dt_s):
         if dt_s < 0:
             raise SimulationError(f"plant asked to go back in time by {-dt_s} s")
         n = max(1, math.ceil(dt_s / self.params.physics_dt_s - 1e-9)) if dt_s > 0 else 0
         for _ in range(n):
+            self.motor.rate = self._motor_rate()
             # joint damping; pymunk clears applied torques after every step
             self.body.torque = -self.params.damping_n_m_s * self.body.angular_velocity
             self.space.step(dt_s / n)
+            self._hard_stop()
         self.t += dt_s
         if not (math.isfinite(self.body.angle) and math.isfinite(self.body.angular_velocity)):
             raise SimulationError(f"at t = {self.t:.3f} s the plant state is not finite "
                                   f"(angle {self.body.angle}, velocity "
                                   f"{self.body.angular_velocity}): the physics diverged")
+
+    def _hard_stop(self):
+        """A hard mechanical stop at +-limit: the head stops there, velocity zero. (A
+        pymunk RotaryLimitJoint fighting a 1000 N m motor on a 0.0064 kg m^2 head
+        saturates both constraints, and the head then stays stuck at the stop for
+        seconds after the command reverses.)"""
+        limit = math.radians(self.params.limit_deg)
+        if abs(self.body.angle) > limit:
+            self.body.angle = math.copysign(limit, self.body.angle)
+            self.body.angular_velocity = 0.0
+
+    def _motor_rate(self):
+        """The motor's rate: the applied velocity, or 0 when that would push the joint
+        further into a stop (the robot's joint controller stops at its limits)."""
+        angle = math.degrees(self.body.angle)
+        limit = self.params.limit_deg
+        pushing_out = ((angle >= limit and self.applied > 0)
+                       or (angle <= -limit and self.applied < 0))
+        # pymunk's SimpleMotor drives its second body at -rate relative to the first
+        return 0.0 if pushing_out else -math.radians(self.applied)
 
     def state(self):
         return {"angle_deg": math.degrees(self.body.angle),

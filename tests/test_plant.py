@@ -31,6 +31,18 @@ def test_stops_at_the_limits():
     assert plant.position() == pytest.approx(0.0, abs=2e-3)
 
 
+@pytest.mark.parametrize("speed", [5.0, 20.0])
+def test_leaves_a_limit_it_was_pressed_into(speed):
+    """Regression: after pressing into the stop at full speed, a slow reversal must move
+    the head away (it used to stay stuck at the limit)."""
+    plant = PymunkYaw(start=0.9)
+    plant.command(100.0)
+    plant.advance(1.5)
+    plant.command(-speed)
+    plant.advance(0.5)
+    assert plant.state()["angle_deg"] == pytest.approx(55.0 - speed * 0.5, abs=speed * 0.011)
+
+
 def test_never_exceeds_the_velocity_cap():
     plant = PymunkYaw(start=0.0)
     plant.command(500.0)
