@@ -341,7 +341,8 @@ def fig_ablation(results_dir, out_dir):
     ax.set_xticks(np.arange(len(variants)) + width * (len(profiles) - 1) / 2,
                   ["full"] + [f"-{v}" for v in variants[1:]], rotation=30)
     ax.set(ylabel="decode RMSE of c = a - b", title="Ablation of the counter-measures")
-    ax.legend(frameon=False)
+    ax.set_ylim(0, ax.get_ylim()[1] * 1.25)
+    ax.legend(frameon=False, ncol=len(profiles), loc="upper center", fontsize=6)
     for v in variants:
         lines.append(f"| {'full network' if v == 'full' else 'without ' + v} | "
                      + " | ".join(cells[v]) + " |")
