@@ -8,9 +8,9 @@ Each neuron takes the parameter set of its population's core, then its own misma
 from dataclasses import dataclass, field
 
 import numpy as np
-from brian2 import Hz, Network, PoissonGroup, SpikeMonitor, amp, farad, ms
+from brian2 import Hz, Network, PoissonGroup, SpikeMonitor, ms
 
-from relnet import equations, mismatch
+from relnet import equations
 from relnet.neuron import make_neuron_group, make_synapses
 
 #: Time step of every simulation unless a caller asks otherwise (see the convergence test).

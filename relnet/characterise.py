@@ -7,7 +7,7 @@ the formulas it is compared with.
 from dataclasses import dataclass, field
 
 import numpy as np
-from brian2 import (Network, NeuronGroup, SpikeGeneratorGroup, SpikeMonitor,
+from brian2 import (Network, SpikeGeneratorGroup, SpikeMonitor,
                     StateMonitor, amp, ms, second)
 
 from relnet.equations import SYNAPSE_TYPES

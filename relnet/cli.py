@@ -172,8 +172,6 @@ def _cmd_reproduce(args):
         if args.scheduler:
             from relnet.sweep import cluster_executor
             executor = cluster_executor(args.scheduler)
-        else:
-            warm_cache()
         for kind in ("step", "dtp", "sine"):
             experiments.run_experiment(kind, args.results, trials=trials, chips=1,
                                        profile=args.profile, workers=workers,
@@ -189,13 +187,6 @@ def _cmd_reproduce(args):
     return 0
 
 
-def warm_cache():
-    """Compile the network's code once in this process, so that parallel workers find
-    Brian2's Cython cache warm instead of compiling the same code side by side."""
-    from relnet.loop import LoopSettings, Step, run_closed_loop
-    from relnet.profiles import load_profile
-    settings = LoopSettings(kp=50, duration_s=0.1, profile="ideal")
-    run_closed_loop(Step(0.3, 0.85), settings, load_profile("ideal"), progress=False)
 
 
 def _missing_experiment(parser):

@@ -91,6 +91,20 @@ def protocol(kind, trials=3, chips=1, profile="dynapse1", kp_values=None, tau_va
     return out
 
 
+_WARM = []
+
+
+def warm_cache():
+    """Compile the network's code once in this process, so that parallel workers find
+    Brian2's Cython cache warm instead of compiling the same code side by side."""
+    if _WARM:
+        return
+    from relnet.loop import LoopSettings, Step, run_closed_loop
+    settings = LoopSettings(kp=50, duration_s=0.1, profile="ideal")
+    run_closed_loop(Step(0.3, 0.85), settings, load_profile("ideal"), progress=False)
+    _WARM.append(True)
+
+
 def run_experiment(kind, out_dir, trials=3, chips=1, profile="dynapse1", workers=1,
                    executor=None, progress=True, **kw):
     """Run (or resume) every trial of ``kind``; return ``{key: summary}``."""
@@ -100,7 +114,7 @@ def run_experiment(kind, out_dir, trials=3, chips=1, profile="dynapse1", workers
     tasks = [(key, trial, dict(kind=kind, settings=s, schedule=sch, directory=str(directory),
                                 key=key)) for key, s, sch in specs]
     return run_trials(tasks, directory, workers=workers, desc=kind, progress=progress,
-                      executor=executor)
+                      executor=executor, before_pool=warm_cache)
 
 
 ABLATION_VARIANTS = ("full", "twin", "hprime", "lateral_h", "lateral_c", "direction")
@@ -134,7 +148,8 @@ def run_ablation(out_dir, profiles=("dynapse1", "dynapse1_mm10", "ideal"), seeds
                 trials.append((key, ablation_trial, dict(profile=profile, without=without,
                                                          seed=seed, points=points)))
     return run_trials(trials, Path(out_dir) / "openloop_accuracy", workers=workers,
-                      desc="ablation", progress=progress, executor=executor)
+                      desc="ablation", progress=progress, executor=executor,
+                      before_pool=warm_cache)
 
 
 def summarise(results):

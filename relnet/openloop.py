@@ -1,5 +1,4 @@
 """Open loop: hold a and b fixed, let the network settle, decode c from C's spikes."""
-import json
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path

@@ -26,7 +26,8 @@ def load_result(directory, key):
     return json.loads(path.read_text(encoding="utf-8"))
 
 
-def run_trials(trials, directory, workers=1, desc="trials", progress=True, executor=None):
+def run_trials(trials, directory, workers=1, desc="trials", progress=True, executor=None,
+               before_pool=None):
     """Run the trials not finished yet; return ``{key: result}`` for all of them.
 
     Parameters
@@ -40,6 +41,9 @@ def run_trials(trials, directory, workers=1, desc="trials", progress=True, execu
         Local processes (1: run here, in this process).
     executor : concurrent.futures.Executor, optional
         Use this instead of a local pool (e.g. a dask ``Client.get_executor()``).
+    before_pool : callable, optional
+        Called once before a local pool starts, and only if there is work for it (e.g.
+        to compile Brian2's code once instead of in every worker at the same time).
     """
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
@@ -52,7 +56,9 @@ def run_trials(trials, directory, workers=1, desc="trials", progress=True, execu
             for key, fn, kwargs in todo:
                 results[key] = _finish(directory, key, fn(**kwargs))
                 bar.update()
-        else:
+        elif todo:
+            if executor is None and before_pool is not None:
+                before_pool()
             pool = executor or ProcessPoolExecutor(max_workers=workers)
             try:
                 futures = {pool.submit(fn, **kwargs): key for key, fn, kwargs in todo}

@@ -3,15 +3,14 @@ import json
 
 import numpy as np
 import pytest
-from brian2 import NeuronGroup, PoissonGroup, Synapses, amp, second
-from brian2 import seed as brian_seed
+from brian2 import NeuronGroup, PoissonGroup, Synapses, amp
 
 from relnet.builder import build
 from relnet.cli import main
 from relnet.encoding import TraceDecoder, centre_of_mass, gaussian_rates, neuron_value
 from relnet.errors import UsageError
 from relnet.network import COUNTER_MEASURES, RelationalConfig, relational_netlist
-from relnet.openloop import Encoder, OpenLoopSettings, run_openloop
+from relnet.openloop import OpenLoopSettings, run_openloop
 from relnet.placement import place
 
 
