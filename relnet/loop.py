@@ -152,6 +152,17 @@ class LoopResult:
                 "settings": self.settings, "schedule": self.schedule}
 
 
+def require_runtime(what):
+    """Raise if Brian2's device is a standalone one: it would skip ``network_operation``
+    callbacks silently, and the loop (plant, encoder, decoder) would not run at all."""
+    from brian2 import get_device
+    from brian2.devices.device import RuntimeDevice
+    if not isinstance(get_device(), RuntimeDevice):
+        raise UsageError(f"{what} runs its plant, encoder and decoder in network_operation "
+                         f"callbacks, which Brian2's {type(get_device()).__name__} skips "
+                         f"silently; use the runtime device (the default)")
+
+
 def prepare(settings, profile):
     """Place and build the network of ``settings`` (reusable across trials)."""
     netlist = relational_netlist(RelationalConfig(n=settings.n, without=tuple(settings.without)))
@@ -184,6 +195,7 @@ def run_closed_loop(schedule, settings, profile, plant=None, progress=True, buil
     SimulationError
         The plant state or the command became non-finite (says when).
     """
+    require_runtime("the closed loop")
     brian_seed(settings.seed)
     wall0 = time.perf_counter()
     built = built or prepare(settings, profile)

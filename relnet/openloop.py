@@ -137,6 +137,8 @@ def run_openloop(points, settings, profile, progress=True, built=None):
         for v in (a, b):
             if v is not None and not (0.0 <= v <= 1.0):
                 raise UsageError(f"input value {v!r} outside [0, 1]")
+    from relnet.loop import require_runtime
+    require_runtime("the open-loop run")
     brian_seed(settings.seed)
     t_build = time.perf_counter()
     built = built or prepare(settings, profile)

@@ -76,3 +76,22 @@ def test_cli_step_json(capsys, tmp_path):
     arrays = np.load(tmp_path / "trial.npz")
     assert {"t", "target", "position", "c", "spikes_C_t"} <= set(arrays.files)
     assert json.loads((tmp_path / "trial.json").read_text())["settings"]["kp"] == 100
+
+
+def test_standalone_device_is_refused_not_silently_skipped():
+    """network_operations do not run in cpp_standalone: the loop must say so."""
+    import subprocess
+    import sys
+    code = ("from brian2 import set_device\n"
+            "set_device('cpp_standalone', build_on_run=False)\n"
+            "from relnet.errors import UsageError\n"
+            "from relnet.loop import LoopSettings, Step, run_closed_loop\n"
+            "from relnet.profiles import load_profile\n"
+            "try:\n"
+            "    run_closed_loop(Step(), LoopSettings(duration_s=0.1, profile='ideal'),\n"
+            "                    load_profile('ideal'), progress=False)\n"
+            "except UsageError as err:\n"
+            "    print('refused:', err)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout
+    assert "refused:" in out and "network_operation" in out
