@@ -140,3 +140,80 @@ class PymunkYaw(Plant):
     def state(self):
         return {"angle_deg": math.degrees(self.body.angle),
                 "velocity_deg_s": math.degrees(self.body.angular_velocity)}
+
+
+#: The same rotor as Brian2 code, so that a loop can run as one compiled program (where
+#: ``network_operation`` is not available). It is the discrete update pymunk performs
+#: every physics step, in pymunk's order: the position moves with the velocity of the
+#: previous step, then the motor sets the new velocity (the 1000 N m cap brings a
+#: 0.0064 kg m^2 head to any speed within one 10 ms step), then the hard stop.
+#: Angles in radians, velocities in rad/s (Hz); ``command`` is set by the controller.
+PLANT_MODEL = """
+theta : 1
+omega : Hz
+command : Hz
+position = (theta * 180 / pi + limit_deg) / (2 * limit_deg) : 1
+"""
+PLANT_STEP = """
+applied = clip(command, -omega_max, omega_max)
+pushing = int(theta >= theta_max and applied > 0*Hz) + int(theta <= -theta_max and applied < 0*Hz)
+theta = theta + omega * physics_dt
+omega = applied * (1 - pushing)
+stopped = int(abs(theta) > theta_max)
+theta = clip(theta, -theta_max, theta_max)
+omega = omega * (1 - stopped)
+"""
+
+
+def plant_namespace(params=None):
+    """The constants :data:`PLANT_STEP` needs, from :class:`YawParameters`."""
+    from brian2 import Hz, second
+    p = params or YawParameters()
+    return {"limit_deg": p.limit_deg, "theta_max": math.radians(p.limit_deg),
+            "omega_max": math.radians(p.velocity_limit_deg_s) * Hz,
+            "physics_dt": p.physics_dt_s * second}
+
+
+def make_plant_group(start=0.5, params=None, name="plant"):
+    """A one-row NeuronGroup holding the rotor, updated every physics step by
+    :data:`PLANT_STEP` (a ``run_regularly`` operation)."""
+    from brian2 import NeuronGroup, second
+    p = params or YawParameters()
+    if not (0.0 <= start <= 1.0):
+        raise UsageError(f"plant start position {start!r} outside [0, 1]")
+    group = NeuronGroup(1, PLANT_MODEL, namespace=plant_namespace(p), name=name)
+    group.theta = math.radians(p.angle(start))
+    group.run_regularly(PLANT_STEP, dt=p.physics_dt_s * second, when="start")
+    return group
+
+
+class EquationYaw(Plant):
+    """The rotor of :data:`PLANT_STEP`, behind the :class:`Plant` interface (runtime), to
+    validate it against :class:`PymunkYaw` with the same commands."""
+
+    def __init__(self, start=0.5, params=None):
+        from brian2 import Network
+        self.params = params or YawParameters()
+        self.group = make_plant_group(start, self.params, name="equation_plant")
+        self.network = Network(self.group)
+        self.t = 0.0
+
+    def position(self):
+        return float(self.group.position[0])
+
+    def command(self, velocity_deg_s):
+        from brian2 import Hz
+        if not math.isfinite(velocity_deg_s):
+            raise SimulationError(f"at t = {self.t:.3f} s the velocity command is "
+                                  f"{velocity_deg_s!r}: the controller's output is not finite")
+        self.group.command = math.radians(velocity_deg_s) * Hz
+
+    def advance(self, dt_s):
+        from brian2 import second
+        if dt_s > 0:
+            self.network.run(dt_s * second)
+        self.t += dt_s
+
+    def state(self):
+        return {"angle_deg": math.degrees(float(self.group.theta[0])),
+                "velocity_deg_s": math.degrees(float(self.group.omega_[0]))}

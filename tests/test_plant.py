@@ -69,3 +69,25 @@ def test_bad_values_are_errors():
     plant = PymunkYaw()
     with pytest.raises(SimulationError, match="not finite"):
         plant.command(math.nan)
+
+
+def test_equation_plant_matches_pymunk_at_every_control_step():
+    """The Brian2 rotor (for a compiled loop) and the pymunk one, fed the same commands
+    (changing every 60 ms, into and out of both stops), agree within 1e-3 every 20 ms."""
+    import numpy as np
+    from relnet.plant import EquationYaw
+    rng = np.random.default_rng(5)
+    commands = np.concatenate([rng.uniform(-150, 150, 40), [120] * 20, [-30] * 10,
+                               [-150] * 30, [40] * 10])
+    ref, eq = PymunkYaw(start=0.6), EquationYaw(start=0.6)
+    worst, reached = 0.0, set()
+    for k in range(len(commands) * 3):
+        if k % 3 == 0:
+            ref.command(float(commands[k // 3]))
+            eq.command(float(commands[k // 3]))
+        ref.advance(0.02)
+        eq.advance(0.02)
+        worst = max(worst, abs(ref.position() - eq.position()))
+        reached |= {round(ref.position(), 3)} & {0.0, 1.0}
+    assert worst <= 1e-3, worst
+    assert reached == {0.0, 1.0}           # both stops were exercised
