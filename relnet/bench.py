@@ -35,7 +35,8 @@ def cpu_name():
 
 def _bare_network(profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS):
     from relnet.encoding import gaussian_rates
-    from relnet.loop import LoopSettings, prepare
+    from relnet.loop import LoopSettings
+    from relnet.openloop import prepare
     from relnet.profiles import load_profile
     settings = LoopSettings(profile=profile_name, dt_ms=dt_ms)
     built = prepare(settings, load_profile(profile_name))

@@ -6,10 +6,10 @@ message and exit code 2 (1 when a check or run fails on valid input).
 """
 import argparse
 import json
-import math
 import sys
 
 from relnet.errors import RelnetError, UsageError
+from relnet.quantities import require_positive as positive_float
 
 
 def main(argv=None):
@@ -231,17 +231,6 @@ def _add_profile(p):
 
 def _add_json(p):
     p.add_argument("--json", action="store_true", help="print one JSON object")
-
-
-def positive_float(value, option):
-    """Return ``value`` as a finite float > 0, or raise a UsageError naming ``option``."""
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        raise UsageError(f"{option} {value!r}: expected a number") from None
-    if not math.isfinite(number) or number <= 0:
-        raise UsageError(f"{option} {value!r}: must be a finite number > 0")
-    return number
 
 
 def _cmd_neuron(args):

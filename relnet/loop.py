@@ -23,12 +23,11 @@ from brian2 import seed as brian_seed
 from tqdm import tqdm
 
 from relnet import metrics
-from relnet.builder import DEFAULT_DT_MS, build
+from relnet.builder import DEFAULT_DT_MS
 from relnet.encoding import TraceDecoder
 from relnet.errors import SimulationError, UsageError
-from relnet.network import RelationalConfig, relational_netlist
-from relnet.openloop import Encoder
-from relnet.placement import place
+from relnet.quantities import require_positive
+from relnet.openloop import Encoder, prepare
 from relnet.plant import PymunkYaw
 
 #: deg/s of joint velocity per unit of Kp * c (calibrated once; see module docstring).
@@ -124,13 +123,10 @@ class LoopSettings:
     rate_max_hz: float = 250.0
 
     def __post_init__(self):
+        flags = {"kp": "--kp", "tau_s": "--tau", "duration_s": "--duration"}
         for name in ("kp", "tau_s", "duration_s", "scale_deg_s", "dt_ms", "encode_period_s",
                      "decode_period_s", "rate_max_hz"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)) \
-                    or not math.isfinite(value) or value <= 0:
-                flag = {"kp": "--kp", "tau_s": "--tau", "duration_s": "--duration"}.get(name, name)
-                raise UsageError(f"{flag} {value!r}: must be a finite number > 0")
+            require_positive(getattr(self, name), flags.get(name, name))
         if self.start is not None:
             _check_target(self.start, "start")
 
@@ -163,14 +159,6 @@ def require_runtime(what):
                          f"silently; use the runtime device (the default)")
 
 
-def prepare(settings, profile):
-    """Place and build the network of ``settings`` (reusable across trials)."""
-    netlist = relational_netlist(RelationalConfig(n=settings.n, without=tuple(settings.without)))
-    netlist.placement = place(netlist, profile)
-    chip = settings.chip_seed if (settings.mismatch and profile.has_mismatch) else None
-    return build(netlist, profile, seed=chip, dt_ms=settings.dt_ms)
-
-
 def run_closed_loop(schedule, settings, profile, plant=None, progress=True, built=None):
     """Run one closed-loop trial.
 
@@ -184,7 +172,8 @@ def run_closed_loop(schedule, settings, profile, plant=None, progress=True, buil
         Default: a :class:`~relnet.plant.PymunkYaw` starting at ``settings.start`` (or at
         the first target).
     built : Built, optional
-        A network from :func:`prepare`, used fresh (it must not have run yet).
+        A network from :func:`relnet.openloop.prepare`, used fresh (it must not have run
+        yet).
 
     Returns
     -------

@@ -11,6 +11,7 @@ from tqdm import tqdm
 from relnet.builder import DEFAULT_DT_MS, build
 from relnet.encoding import TraceDecoder, gaussian_rates, neuron_value
 from relnet.errors import UsageError
+from relnet.quantities import require_positive
 from relnet.netlist import write_json_atomic
 from relnet.network import RelationalConfig, relational_netlist
 from relnet.placement import place
@@ -36,9 +37,7 @@ class OpenLoopSettings:
     def __post_init__(self):
         for name in ("hold_s", "tau_s", "decode_period_s", "encode_period_s", "dt_ms",
                      "rate_max_hz"):
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and np.isfinite(value) and value > 0):
-                raise UsageError(f"{name} = {value!r}: must be a finite number > 0")
+            require_positive(getattr(self, name), name)
         if self.rate_max_hz > 1000:
             raise UsageError(f"rate_max_hz = {self.rate_max_hz}: at most 1000 Hz")
         if self.chip_seed is None:

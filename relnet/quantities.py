@@ -82,3 +82,17 @@ def format_quantity(value, dimension):
 def _example(dimension):
     return {"amp": "7 pA", "farad": "2 pF", "volt": "25 mV", "second": "10 ms",
             "hertz": "250 Hz"}.get(dimension, "1")
+
+
+def require_positive(value, what):
+    """Return ``value`` as a float if it is a finite number > 0, else raise a UsageError
+    naming ``what`` (an option such as ``--kp``, or a setting)."""
+    if isinstance(value, bool):
+        raise UsageError(f"{what} {value!r}: must be a finite number > 0")
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise UsageError(f"{what} {value!r}: expected a number") from None
+    if not math.isfinite(number) or number <= 0:
+        raise UsageError(f"{what} {value!r}: must be a finite number > 0")
+    return number
