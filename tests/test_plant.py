@@ -75,19 +75,26 @@ def test_equation_plant_matches_pymunk_at_every_control_step():
     """The Brian2 rotor (for a compiled loop) and the pymunk one, fed the same commands
     (changing every 60 ms, into and out of both stops), agree within 1e-3 every 20 ms."""
     import numpy as np
-    from relnet.plant import EquationYaw
+    from brian2 import Hz, Network, StateMonitor, TimedArray, ms
+    from relnet.plant import make_plant_group
     rng = np.random.default_rng(5)
     commands = np.concatenate([rng.uniform(-150, 150, 40), [120] * 20, [-30] * 10,
                                [-150] * 30, [40] * 10])
-    ref, eq = PymunkYaw(start=0.6), EquationYaw(start=0.6)
-    worst, reached = 0.0, set()
+    group = make_plant_group(start=0.6, name="checked_plant")
+    group.namespace["command_table"] = TimedArray(np.radians(commands) * Hz, dt=60 * ms)
+    group.run_regularly("command = command_table(t)", dt=60 * ms, when="start", order=-1)
+    # sampled before the updates of its time step: the state after all earlier steps,
+    # which is what pymunk holds after advance() to that time
+    monitor = StateMonitor(group, "position", record=0, dt=20 * ms, when="start", order=-2)
+    Network(group, monitor).run(len(commands) * 60 * ms + 20 * ms)
+    ref = PymunkYaw(start=0.6)
+    expected = []
     for k in range(len(commands) * 3):
         if k % 3 == 0:
             ref.command(float(commands[k // 3]))
-            eq.command(float(commands[k // 3]))
         ref.advance(0.02)
-        eq.advance(0.02)
-        worst = max(worst, abs(ref.position() - eq.position()))
-        reached |= {round(ref.position(), 3)} & {0.0, 1.0}
-    assert worst <= 1e-3, worst
-    assert reached == {0.0, 1.0}           # both stops were exercised
+        expected.append(ref.position())
+    got = np.asarray(monitor.position[0])[1:len(expected) + 1]
+    assert len(got) == len(expected)
+    assert np.max(np.abs(got - np.asarray(expected))) <= 1e-3
+    assert np.isclose(min(expected), 0.0) and np.isclose(max(expected), 1.0)   # both stops
