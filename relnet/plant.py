@@ -185,35 +185,3 @@ def make_plant_group(start=0.5, params=None, name="plant"):
     group.theta = math.radians(p.angle(start))
     group.run_regularly(PLANT_STEP, dt=p.physics_dt_s * second, when="start")
     return group
-
-
-class EquationYaw(Plant):
-    """The rotor of :data:`PLANT_STEP`, behind the :class:`Plant` interface (runtime), to
-    validate it against :class:`PymunkYaw` with the same commands."""
-
-    def __init__(self, start=0.5, params=None):
-        from brian2 import Network
-        self.params = params or YawParameters()
-        self.group = make_plant_group(start, self.params, name="equation_plant")
-        self.network = Network(self.group)
-        self.t = 0.0
-
-    def position(self):
-        return float(self.group.position[0])
-
-    def command(self, velocity_deg_s):
-        from brian2 import Hz
-        if not math.isfinite(velocity_deg_s):
-            raise SimulationError(f"at t = {self.t:.3f} s the velocity command is "
-                                  f"{velocity_deg_s!r}: the controller's output is not finite")
-        self.group.command = math.radians(velocity_deg_s) * Hz
-
-    def advance(self, dt_s):
-        from brian2 import second
-        if dt_s > 0:
-            self.network.run(dt_s * second)
-        self.t += dt_s
-
-    def state(self):
-        return {"angle_deg": math.degrees(float(self.group.theta[0])),
-                "velocity_deg_s": math.degrees(float(self.group.omega_[0]))}
