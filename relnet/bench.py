@@ -84,12 +84,13 @@ def standalone_bare(duration_s, profile_name=BENCH_PROFILE):
     code = f"""
 import json, tempfile, time
 from brian2 import set_device, device, second
-set_device("cpp_standalone", directory=tempfile.mkdtemp(prefix="relnet_sa_"), build_on_run=False)
+project = tempfile.mkdtemp(prefix="relnet_sa_")
+set_device("cpp_standalone", directory=project, build_on_run=False)
 from relnet.bench import _bare_network
 built = _bare_network({profile_name!r})
 built.network.run({duration_s} * second)
 tick = time.perf_counter()
-device.build(run=True)
+device.build(directory=project, run=True)   # build() defaults to ./output otherwise
 total = time.perf_counter() - tick
 run = device._last_run_time
 print(json.dumps({{"rtf": run / {duration_s}, "compile_s": total - run}}))

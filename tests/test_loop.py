@@ -83,7 +83,8 @@ def test_standalone_device_is_refused_not_silently_skipped():
     import subprocess
     import sys
     code = ("from brian2 import set_device\n"
-            "set_device('cpp_standalone', build_on_run=False)\n"
+            "import tempfile\n"
+            "set_device('cpp_standalone', directory=tempfile.mkdtemp(), build_on_run=False)\n"
             "from relnet.errors import UsageError\n"
             "from relnet.loop import LoopSettings, Step, run_closed_loop\n"
             "from relnet.profiles import load_profile\n"

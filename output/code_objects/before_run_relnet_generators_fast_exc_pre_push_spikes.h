@@ -1,6 +1,0 @@
-#ifndef _INCLUDED_relnet_generators_fast_exc_pre_push_spikes_before
-#define _INCLUDED_relnet_generators_fast_exc_pre_push_spikes_before
-
-void _before_run_relnet_generators_fast_exc_pre_push_spikes();
-
-#endif

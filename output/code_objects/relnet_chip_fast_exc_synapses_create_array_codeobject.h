@@ -1,7 +1,0 @@
-#ifndef _INCLUDED_relnet_chip_fast_exc_synapses_create_array_codeobject
-#define _INCLUDED_relnet_chip_fast_exc_synapses_create_array_codeobject
-
-void _run_relnet_chip_fast_exc_synapses_create_array_codeobject();
-
-
-#endif

@@ -1,7 +1,0 @@
-#ifndef _INCLUDED_relnet_chip_group_variable_set_conditional_codeobject
-#define _INCLUDED_relnet_chip_group_variable_set_conditional_codeobject
-
-void _run_relnet_chip_group_variable_set_conditional_codeobject();
-
-
-#endif

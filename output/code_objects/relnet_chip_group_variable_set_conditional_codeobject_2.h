@@ -1,7 +1,0 @@
-#ifndef _INCLUDED_relnet_chip_group_variable_set_conditional_codeobject_2
-#define _INCLUDED_relnet_chip_group_variable_set_conditional_codeobject_2
-
-void _run_relnet_chip_group_variable_set_conditional_codeobject_2();
-
-
-#endif

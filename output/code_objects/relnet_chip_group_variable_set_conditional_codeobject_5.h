@@ -1,7 +1,0 @@
-#ifndef _INCLUDED_relnet_chip_group_variable_set_conditional_codeobject_5
-#define _INCLUDED_relnet_chip_group_variable_set_conditional_codeobject_5
-
-void _run_relnet_chip_group_variable_set_conditional_codeobject_5();
-
-
-#endif

@@ -1,7 +1,0 @@
-#ifndef _INCLUDED_relnet_chip_spike_resetter_codeobject
-#define _INCLUDED_relnet_chip_spike_resetter_codeobject
-
-void _run_relnet_chip_spike_resetter_codeobject();
-
-
-#endif

@@ -1,8 +1,0 @@
-#ifndef _INCLUDED_relnet_chip_sub_inh_pre_codeobject
-#define _INCLUDED_relnet_chip_sub_inh_pre_codeobject
-
-void _run_relnet_chip_sub_inh_pre_codeobject();
-
-void _debugmsg_relnet_chip_sub_inh_pre_codeobject();
-
-#endif

@@ -1,7 +1,0 @@
-#ifndef _INCLUDED_relnet_chip_sub_inh_pre_push_spikes
-#define _INCLUDED_relnet_chip_sub_inh_pre_push_spikes
-
-void _run_relnet_chip_sub_inh_pre_push_spikes();
-
-
-#endif

@@ -1,7 +1,0 @@
-#ifndef _INCLUDED_relnet_generators_spike_thresholder_codeobject
-#define _INCLUDED_relnet_generators_spike_thresholder_codeobject
-
-void _run_relnet_generators_spike_thresholder_codeobject();
-
-
-#endif
