@@ -349,9 +349,6 @@ def _cmd_openloop(args):
     else:
         if args.a is None or args.b is None:
             raise UsageError("give --a A --b B, --grid N or --random K")
-        for name, v in (("--a", args.a), ("--b", args.b)):
-            if not (0.0 <= v <= 1.0):
-                raise UsageError(f"{name} {v}: must be in [0, 1]")
         points = [(args.a, args.b)]
     if (args.a is not None or args.b is not None) and (args.grid or args.random):
         raise UsageError("--a/--b cannot be combined with --grid or --random")

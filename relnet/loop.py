@@ -26,18 +26,12 @@ from relnet import metrics
 from relnet.builder import DEFAULT_DT_MS
 from relnet.encoding import TraceDecoder
 from relnet.errors import SimulationError, UsageError
-from relnet.quantities import require_positive
+from relnet.quantities import require_positive, require_unit_interval
 from relnet.openloop import Encoder, prepare
 from relnet.plant import PymunkYaw
 
 #: deg/s of joint velocity per unit of Kp * c (calibrated once; see module docstring).
 SCALE_DEG_S = 2.3
-
-
-def _check_target(value, what):
-    if not (isinstance(value, (int, float)) and math.isfinite(value) and 0 <= value <= 1):
-        raise UsageError(f"{what} = {value!r}: a target must be in [0, 1]")
-    return float(value)
 
 
 @dataclass
@@ -50,8 +44,8 @@ class Step:
     kind: str = "step"
 
     def __post_init__(self):
-        _check_target(self.start, "--from")
-        _check_target(self.end, "--to")
+        require_unit_interval(self.start, "--from")
+        require_unit_interval(self.end, "--to")
         if self.start == self.end:
             raise UsageError(f"--from and --to are both {self.start}: no step")
 
@@ -69,7 +63,7 @@ class DiscretePursuit:
 
     def __post_init__(self):
         for k, v in enumerate(self.levels):
-            _check_target(v, f"level {k}")
+            require_unit_interval(v, f"level {k}")
         if len(self.switch_s) != len(self.levels) - 1 or list(self.switch_s) != sorted(self.switch_s):
             raise UsageError(f"switch times {self.switch_s}: need one increasing time per "
                              f"change of level")
@@ -95,8 +89,8 @@ class Sine:
     def __post_init__(self):
         if not (math.isfinite(self.period_s) and self.period_s > 0):
             raise UsageError(f"--period {self.period_s!r}: must be a finite number > 0")
-        _check_target(self.centre - self.amplitude, "sine minimum")
-        _check_target(self.centre + self.amplitude, "sine maximum")
+        require_unit_interval(self.centre - self.amplitude, "sine minimum")
+        require_unit_interval(self.centre + self.amplitude, "sine maximum")
 
     def __call__(self, t):
         return self.centre + self.amplitude * math.sin(2 * math.pi * t / self.period_s)
@@ -128,7 +122,7 @@ class LoopSettings:
                      "decode_period_s", "rate_max_hz"):
             require_positive(getattr(self, name), flags.get(name, name))
         if self.start is not None:
-            _check_target(self.start, "start")
+            require_unit_interval(self.start, "start")
 
 
 @dataclass

@@ -11,7 +11,7 @@ from tqdm import tqdm
 from relnet.builder import DEFAULT_DT_MS, build
 from relnet.encoding import TraceDecoder, gaussian_rates, neuron_value
 from relnet.errors import UsageError
-from relnet.quantities import require_positive
+from relnet.quantities import require_positive, require_unit_interval
 from relnet.netlist import write_json_atomic
 from relnet.network import RelationalConfig, relational_netlist
 from relnet.placement import place
@@ -133,9 +133,9 @@ def run_openloop(points, settings, profile, progress=True, built=None):
         within one C-neuron spacing of that settled value.
     """
     for a, b in points:
-        for v in (a, b):
-            if v is not None and not (0.0 <= v <= 1.0):
-                raise UsageError(f"input value {v!r} outside [0, 1]")
+        for name, v in (("a", a), ("b", b)):
+            if v is not None:
+                require_unit_interval(v, name)
     from relnet.loop import require_runtime
     require_runtime("the open-loop run")
     brian_seed(settings.seed)

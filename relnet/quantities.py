@@ -96,3 +96,12 @@ def require_positive(value, what):
     if not math.isfinite(number) or number <= 0:
         raise UsageError(f"{what} {value!r}: must be a finite number > 0")
     return number
+
+
+def require_unit_interval(value, what):
+    """Return ``value`` as a float if it is a number in [0, 1] (a normalised position or
+    target), else raise a UsageError naming ``what``."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) \
+            or not math.isfinite(value) or not 0.0 <= value <= 1.0:
+        raise UsageError(f"{what} = {value!r}: must be in [0, 1]")
+    return float(value)
