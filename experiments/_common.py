@@ -9,6 +9,8 @@ def parse(doc):
     parser.add_argument("--profile", default="dynapse1_mm10")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", default="results")
+    parser.add_argument("--engine", default="runtime", choices=("runtime", "standalone"),
+                        help="runtime (reference) or standalone (compiled loop)")
     parser.add_argument("--scheduler", metavar="ADDRESS",
                         help="dask.distributed scheduler to run the trials on")
     return parser.parse_args()

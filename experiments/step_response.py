@@ -7,6 +7,7 @@ tau = 0.75 s and for tau in {0.005, 0.75, 5} s at Kp = 150. Several trials per s
 (Poisson noise) on one or more chips (mismatch seeds). Resumable: finished trials are kept.
 
     python experiments/step_response.py [--trials 3] [--chips 1] [--profile dynapse1_mm10]
+        [--engine standalone]
 """
 from _common import executor, parse, print_table
 
@@ -16,5 +17,5 @@ if __name__ == "__main__":
     args = parse(__doc__)
     results = run_experiment("step", args.out, trials=args.trials, chips=args.chips,
                              profile=args.profile, workers=args.workers,
-                             executor=executor(args))
+                             executor=executor(args), engine=args.engine)
     print_table(summarise(results))

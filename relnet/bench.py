@@ -98,6 +98,43 @@ print(json.dumps({{"rtf": run / {duration_s}, "compile_s": total - run}}))
     return _subprocess(code)
 
 
+def standalone_closed_loop(duration_s, profile_name=BENCH_PROFILE):
+    """The whole loop as one compiled program (:mod:`relnet.standalone`), in a scratch
+    cache: the build (code generation and compilation), the RTF of a first trial, a
+    second trial in the same process with other Kp, tau and seeds (no recompilation),
+    and a new process building the same structure again (the compiler finds it done)."""
+    cache = tempfile.mkdtemp(prefix="relnet_sa_loop_")
+    code = f"""
+import json, os, time
+os.environ["RELNET_STANDALONE_DIR"] = {cache!r}
+from relnet.loop import LoopSettings, Step, run_closed_loop
+from relnet.profiles import load_profile
+profile = load_profile({profile_name!r})
+out = {{}}
+for name, kp, tau, seed in (("first", 100, 0.75, 1), ("second", 150, 0.3, 2)):
+    settings = LoopSettings(kp=kp, tau_s=tau, duration_s={duration_s}, profile={profile_name!r},
+                            seed=seed, chip_seed=seed, engine="standalone")
+    tick = time.perf_counter()
+    r = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings, profile, progress=False)
+    out[name] = {{"wall_s": time.perf_counter() - tick, "build_s": r.measures["build_s"],
+                  "loop_s": r.measures["program_loop_s"], "objects": r.series["built"].brian_objects()}}
+print(json.dumps(out))
+"""
+    first = _subprocess(code)
+    if "error" in first:
+        return first
+    again = _subprocess(code)
+    if "error" in again:
+        return again
+    return {"rtf": first["first"]["loop_s"] / duration_s,
+            "rtf_second": first["second"]["loop_s"] / duration_s,
+            "compile_s": first["first"]["build_s"],
+            "second_run_s": first["second"]["wall_s"],
+            "second_run_build_s": first["second"]["build_s"],
+            "new_process_build_s": again["first"]["build_s"],
+            "brian_objects": first["first"]["objects"]}
+
+
 def cold_start(profile_name=BENCH_PROFILE):
     """Seconds from nothing to a first 0.1 s run, with an empty Cython cache."""
     cache = tempfile.mkdtemp(prefix="relnet_cold_cache_")
@@ -150,8 +187,10 @@ def run_bench(duration_s=5.0, quick=False, progress=None):
     result["closed_loop_over_bare"] = result["rtf_closed_loop"] / result["rtf_bare"]
     if quick:
         result["rtf_standalone_bare"] = result["standalone_compile_s"] = None
+        result["rtf_standalone_closed_loop"] = None
         result["cold_start_s"] = result["parallel_efficiency"] = None
-        result["skipped"] = "standalone, parallel efficiency and cold start (quick mode)"
+        result["skipped"] = ("standalone builds, parallel efficiency and cold start "
+                             "(quick mode)")
         return result
     say("bare network in cpp_standalone (compiles)")
     sa = standalone_bare(duration_s)
@@ -159,6 +198,19 @@ def run_bench(duration_s=5.0, quick=False, progress=None):
     result["standalone_compile_s"] = sa.get("compile_s")
     if "error" in sa:
         result["standalone_error"] = sa["error"]
+    say("closed loop in cpp_standalone (compiles, then reruns with new Kp, tau, seeds)")
+    loop = standalone_closed_loop(duration_s)
+    if "error" in loop:
+        result["standalone_closed_loop_error"] = loop["error"]
+    else:
+        result["rtf_standalone_closed_loop"] = loop["rtf"]
+        result["standalone_closed_loop_compile_s"] = loop["compile_s"]
+        result["standalone_second_run_s"] = loop["second_run_s"]
+        result["standalone_new_process_build_s"] = loop["new_process_build_s"]
+        result["brian_objects_standalone_closed_loop"] = loop["brian_objects"]
+        if result.get("rtf_standalone_bare"):
+            result["standalone_closed_loop_over_bare"] = (loop["rtf"]
+                                                          / result["rtf_standalone_bare"])
     say("parallel efficiency (4 trials, 1 vs 2 processes)")
     eff, walls = parallel_efficiency(workers=min(2, os.cpu_count() or 1))
     result["parallel_efficiency"] = eff

@@ -37,7 +37,21 @@ class Built:
         return len(self.network.objects)
 
 
-def build(netlist, profile, seed=None, dt_ms=DEFAULT_DT_MS, name="relnet"):
+def core_parameters(netlist, profile):
+    """Return ``{name: array}`` of each chip neuron's parameters before mismatch: the
+    parameter set of its population's core."""
+    offsets = netlist.offsets()
+    values = {name: np.empty(netlist.neurons) for name in equations.all_parameters()}
+    for pop in netlist.populations:
+        if pop.kind == "input":
+            continue
+        sl = slice(offsets[pop.name], offsets[pop.name] + pop.size)
+        for key, value in netlist.parameter_values(pop.params, profile).items():
+            values[key][sl] = value
+    return values
+
+
+def build(netlist, profile, seed=None, dt_ms=DEFAULT_DT_MS, name="relnet", inputs=None):
     """Build the Brian2 network of ``netlist`` on ``profile``.
 
     Parameters
@@ -48,6 +62,9 @@ def build(netlist, profile, seed=None, dt_ms=DEFAULT_DT_MS, name="relnet"):
         Chip seed of the device mismatch (``None``: no mismatch, as on ``ideal``).
     dt_ms : float
         Time step in ms.
+    inputs : brian2 group, optional
+        The input generators, one row per input neuron (default: a PoissonGroup whose
+        rates the encoder sets; the compiled loop brings its own).
 
     Returns
     -------
@@ -60,16 +77,15 @@ def build(netlist, profile, seed=None, dt_ms=DEFAULT_DT_MS, name="relnet"):
     input_pops = [p for p in netlist.populations if p.kind == "input"]
     n_neurons, n_inputs = netlist.neurons, netlist.inputs
 
-    values = {name_: np.empty(n_neurons) for name_ in equations.all_parameters()}
-    neuron_slices = {}
-    for pop in chip_pops:
-        sl = slice(offsets[pop.name], offsets[pop.name] + pop.size)
-        neuron_slices[pop.name] = sl
-        for key, value in netlist.parameter_values(pop.params, profile).items():
-            values[key][sl] = value
-    neurons = make_neuron_group(n_neurons, profile, values, seed=seed, name=f"{name}_chip",
-                                dt=dt)
-    inputs = PoissonGroup(max(n_inputs, 1), rates=0 * Hz, name=f"{name}_generators", dt=dt)
+    neuron_slices = {p.name: slice(offsets[p.name], offsets[p.name] + p.size)
+                     for p in chip_pops}
+    neurons = make_neuron_group(n_neurons, profile, core_parameters(netlist, profile),
+                                seed=seed, name=f"{name}_chip", dt=dt)
+    if inputs is None:
+        inputs = PoissonGroup(max(n_inputs, 1), rates=0 * Hz, name=f"{name}_generators",
+                              dt=dt)
+    elif len(inputs) != max(n_inputs, 1):
+        raise ValueError(f"{len(inputs)} generators given for {n_inputs} inputs")
     input_slices = {p.name: slice(offsets[p.name], offsets[p.name] + p.size)
                     for p in input_pops}
     kinds = {p.name: p.kind for p in netlist.populations}

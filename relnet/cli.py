@@ -94,6 +94,10 @@ def build_parser():
         if kind == "sine":
             p.add_argument("--period", type=float, default=12.0, metavar="S",
                            help="period of the target in s (default 12)")
+        p.add_argument("--engine", default="runtime", metavar="ENGINE",
+                       help="runtime (default: Python loop with the pymunk plant, the "
+                       "reference) or standalone (the whole loop compiled by Brian2's "
+                       "cpp_standalone; compiles once, about 25 s, then runs ~4x faster)")
         _add_run_common(p)
         _add_network(p)
         p.set_defaults(handler=_cmd_closed_loop, kind=kind)
@@ -141,6 +145,17 @@ def _cmd_bench(args):
           f"({r['closed_loop_over_bare']:.2f}x bare)")
     print(f"  {'bare network, cpp_standalone':<44} RTF {fmt(r['rtf_standalone_bare'])} "
           f"(compile {fmt(r['standalone_compile_s'], ' s')})")
+    if r.get("rtf_standalone_closed_loop") is not None:
+        print(f"  {'closed loop, cpp_standalone (compiled loop)':<44} RTF "
+              f"{fmt(r['rtf_standalone_closed_loop'])} "
+              f"({r.get('standalone_closed_loop_over_bare', float('nan')):.2f}x standalone "
+              f"bare; compile {fmt(r['standalone_closed_loop_compile_s'], ' s')})")
+        print(f"  {'  second trial, new Kp, tau and seeds':<44} "
+              f"{fmt(r['standalone_second_run_s'], ' s')} wall, nothing recompiled")
+        print(f"  {'  a new process, same structure':<44} "
+              f"{fmt(r['standalone_new_process_build_s'], ' s')} to build (compiler no-op)")
+    elif r.get("standalone_closed_loop_error"):
+        print(f"  closed loop, cpp_standalone: failed: {r['standalone_closed_loop_error']}")
     print(f"  {'cold start, empty Cython cache':<44} {fmt(r['cold_start_s'], ' s')}")
     print(f"  {'parallel efficiency, 2 local processes':<44} {fmt(r['parallel_efficiency'])}")
     print(f"  Brian2 objects: {r['brian_objects']} (closed loop {r['brian_objects_closed_loop']})")
@@ -398,7 +413,7 @@ def _cmd_closed_loop(args):
                             profile=args.profile, mismatch=not args.no_mismatch,
                             seed=args.seed, chip_seed=args.chip_seed if args.chip_seed
                             is not None else args.seed, dt_ms=args.dt, n=cfg.n,
-                            without=cfg.without)
+                            without=cfg.without, engine=args.engine)
     profile = load_profile(args.profile)
     result = run_closed_loop(schedule, settings, profile, progress=not args.quiet)
     data = {"experiment": args.kind, **result.to_json()}
@@ -412,7 +427,7 @@ def _cmd_closed_loop(args):
     m = result.measures
     print(f"{args.kind} on {profile.name}: Kp {settings.kp:g}, trace tau {settings.tau_s:g} s, "
           f"scale {settings.scale_deg_s:g} deg/s, seed {settings.seed}, chip seed "
-          f"{settings.chip_seed}, {duration:g} s simulated")
+          f"{settings.chip_seed}, {duration:g} s simulated, {settings.engine} engine")
     rows = [("RMSE (target - encoder, 40 s after onset)", m["rmse"], ""),
             ("rise time to 90 %", m["rise_time_s"], "s"),
             ("overshoot (fraction of the step)", m["overshoot"], ""),
@@ -423,7 +438,11 @@ def _cmd_closed_loop(args):
             ("velocity commands at the 100 deg/s limit", m["saturated_fraction"], "")]
     for label, value, unit in rows:
         print(f"  {label:<44} {value:8.4f} {unit}")
-    print(f"  {result.wall_s:.1f} s wall ({result.wall_s / duration:.2f} s per simulated s)")
+    print(f"  {result.wall_s:.1f} s wall ({result.run_wall_s / duration:.2f} s per simulated s "
+          f"while running)")
+    if m.get("build_s"):
+        print(f"  of which {m['build_s']:.1f} s generating and compiling the program "
+              f"(reused by later runs)")
     if args.save:
         print(f"  saved to {args.save}")
     return 0

@@ -60,7 +60,9 @@ def save_trial_arrays(result, path, save_spikes=True):
     arrays = {k: s[k] for k in ("t", "target", "position", "t_dec", "c", "command")}
     if save_spikes:
         built = s["built"]
-        i, t = np.asarray(built.spikes.i_), np.asarray(built.spikes.t_)
+        # a compiled program's monitors are read once, into the series
+        i = s["spike_i"] if "spike_i" in s else np.asarray(built.spikes.i_)
+        t = s["spike_t"] if "spike_t" in s else np.asarray(built.spikes.t_)
         for name in ("A", "B", "C"):
             sl = built.neuron_slices[name]
             mine = (i >= sl.start) & (i < sl.stop)
@@ -71,9 +73,11 @@ def save_trial_arrays(result, path, save_spikes=True):
 
 
 def protocol(kind, trials=3, chips=1, profile="dynapse1", kp_values=None, tau_values=None,
-             duration_s=None):
+             duration_s=None, engine="runtime"):
     """The (key, settings, schedule) of every trial of an experiment, in the paper's
-    settings: the Kp sweep at tau 0.75 s and the tau sweep at Kp 150 (sine: Kp sweep)."""
+    settings: the Kp sweep at tau 0.75 s and the tau sweep at Kp 150 (sine: Kp sweep).
+    A standalone engine's trials carry ``_standalone`` in their key, so the two engines'
+    results sit side by side."""
     kp_values = KP_SWEEP if kp_values is None else kp_values
     tau_values = TAU_SWEEP if tau_values is None else tau_values
     combos = [(kp, TAU_FOR_KP) for kp in kp_values]
@@ -84,9 +88,12 @@ def protocol(kind, trials=3, chips=1, profile="dynapse1", kp_values=None, tau_va
         for kp, tau in combos:
             for seed in range(1, trials + 1):
                 key = f"{kind}_{profile}_kp{kp:g}_tau{tau:g}_chip{chip}_trial{seed}"
+                if engine != "runtime":
+                    key += f"_{engine}"
                 settings = {"kp": kp, "tau_s": tau,
                             "duration_s": duration_s or DURATIONS[kind],
-                            "profile": profile, "seed": 1000 * chip + seed, "chip_seed": chip}
+                            "profile": profile, "seed": 1000 * chip + seed, "chip_seed": chip,
+                            "engine": engine}
                 out.append((key, settings, {}))
     return out
 
@@ -106,15 +113,24 @@ def warm_cache():
 
 
 def run_experiment(kind, out_dir, trials=3, chips=1, profile="dynapse1", workers=1,
-                   executor=None, progress=True, **kw):
-    """Run (or resume) every trial of ``kind``; return ``{key: summary}``."""
+                   executor=None, progress=True, engine="runtime", **kw):
+    """Run (or resume) every trial of ``kind`` on ``engine``; return ``{key: summary}``.
+
+    Under the standalone engine each worker process compiles the loop once (into its own
+    cache slot, kept for later runs) and runs every further trial without recompiling.
+    """
     load_profile(profile)        # fail before starting a pool on a bad profile
+    LoopSettings(engine=engine)  # and on a bad engine
     directory = Path(out_dir) / kind
-    specs = protocol(kind, trials, chips, profile, **kw)
+    specs = protocol(kind, trials, chips, profile, engine=engine, **kw)
     tasks = [(key, trial, dict(kind=kind, settings=s, schedule=sch, directory=str(directory),
                                 key=key)) for key, s, sch in specs]
-    return run_trials(tasks, directory, workers=workers, desc=kind, progress=progress,
-                      executor=executor, before_pool=warm_cache)
+    # a compiled program needs a fresh process (Brian2 picks its device once per
+    # process) and no warm Cython cache
+    return run_trials(tasks, directory, workers=workers, desc=f"{kind} ({engine})",
+                      progress=progress, executor=executor,
+                      before_pool=warm_cache if engine == "runtime" else None,
+                      fresh_processes=engine != "runtime")
 
 
 ABLATION_VARIANTS = ("full", "twin", "hprime", "lateral_h", "lateral_c", "direction")

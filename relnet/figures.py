@@ -42,12 +42,15 @@ def _plt():
     return plt
 
 
-def load_trials(results_dir, kind, profile=None):
-    """Return ``{key: summary}`` of the finished trials of experiment ``kind``."""
+def load_trials(results_dir, kind, profile=None, engine="runtime"):
+    """Return ``{key: summary}`` of the finished trials of experiment ``kind`` run on
+    ``engine`` (the figures are the reference engine's unless asked otherwise)."""
     folder = Path(results_dir) / kind
     trials = {}
     for path in sorted(folder.glob("*.json")):
         data = json.loads(path.read_text(encoding="utf-8"))
+        if data["settings"].get("engine", "runtime") != engine:
+            continue
         if profile is None or data["settings"]["profile"] == profile:
             data["_path"] = str(path)
             trials[path.stem] = data

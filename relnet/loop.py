@@ -33,6 +33,11 @@ from relnet.plant import PymunkYaw
 #: deg/s of joint velocity per unit of Kp * c (calibrated once; see module docstring).
 SCALE_DEG_S = 2.3
 
+#: How a loop runs: ``runtime`` (network_operations with the pymunk plant, the
+#: reference) or ``standalone`` (plant, encoder and decoder as Brian2 code, compiled
+#: with the network into one program; see :mod:`relnet.standalone`).
+ENGINES = ("runtime", "standalone")
+
 
 @dataclass
 class Step:
@@ -115,8 +120,11 @@ class LoopSettings:
     n: int = 16
     without: tuple = ()
     rate_max_hz: float = 250.0
+    engine: str = "runtime"          # or "standalone": the loop as one compiled program
 
     def __post_init__(self):
+        if self.engine not in ENGINES:
+            raise UsageError(f"--engine {self.engine!r}: one of {', '.join(ENGINES)}")
         flags = {"kp": "--kp", "tau_s": "--tau", "duration_s": "--duration"}
         for name in ("kp", "tau_s", "duration_s", "scale_deg_s", "dt_ms", "encode_period_s",
                      "decode_period_s", "rate_max_hz"):
@@ -169,6 +177,9 @@ def run_closed_loop(schedule, settings, profile, plant=None, progress=True, buil
         A network from :func:`relnet.openloop.prepare`, used fresh (it must not have run
         yet).
 
+    With ``settings.engine == "standalone"`` the loop runs as a compiled program
+    (:func:`relnet.standalone.run_compiled`), which brings its own plant and network.
+
     Returns
     -------
     LoopResult
@@ -178,6 +189,12 @@ def run_closed_loop(schedule, settings, profile, plant=None, progress=True, buil
     SimulationError
         The plant state or the command became non-finite (says when).
     """
+    if settings.engine == "standalone":
+        if plant is not None or built is not None:
+            raise UsageError("the standalone engine compiles its own plant and network; "
+                             "a Python plant or a prebuilt network needs --engine runtime")
+        from relnet.standalone import run_compiled
+        return run_compiled(schedule, settings, profile, progress=progress)
     require_runtime("the closed loop")
     brian_seed(settings.seed)
     wall0 = time.perf_counter()

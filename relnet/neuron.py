@@ -54,6 +54,21 @@ def nominal_parameters(profile, n, overrides=None):
     return {name: np.full(n, float(values[name])) for name in equations.all_parameters()}
 
 
+def neuron_parameters(n, profile, parameters=None, seed=None):
+    """Return ``{name: array (n,)}`` of every per-neuron parameter (SI units): the
+    profile's values, replaced by ``parameters`` where given, then the chip's mismatch.
+
+    This is what :func:`make_neuron_group` sets; the compiled loop also passes it to an
+    already compiled program to change the chip without recompiling.
+    """
+    values = nominal_parameters(profile, n)
+    for key, value in (parameters or {}).items():
+        if key not in values:
+            raise UsageError(f"unknown neuron parameter {key!r}")
+        values[key] = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
+    return mismatch.apply(values, mismatch.draw_factors(profile, n, seed))
+
+
 def make_neuron_group(n, profile, parameters=None, seed=None, name="neurons",
                       model=None, dt=None):
     """Build a NeuronGroup of ``n`` DYNAP-SE neurons.
@@ -80,12 +95,7 @@ def make_neuron_group(n, profile, parameters=None, seed=None, name="neurons",
     -------
     brian2.NeuronGroup
     """
-    values = nominal_parameters(profile, n)
-    for key, value in (parameters or {}).items():
-        if key not in values:
-            raise UsageError(f"unknown neuron parameter {key!r}")
-        values[key] = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
-    values = mismatch.apply(values, mismatch.draw_factors(profile, n, seed))
+    values = neuron_parameters(n, profile, parameters, seed)
     eqs = (model or equations.NEURON_EQUATIONS) + "\n" + equations.parameter_declarations()
     group = NeuronGroup(n, eqs, threshold=equations.THRESHOLD, reset=equations.RESET,
                         refractory="t_refr", method=equations.METHOD,

@@ -5,6 +5,7 @@ Each trial is a ``(key, function, kwargs)``; its result (a JSON-able dict) is wr
 file exists, so an interrupted sweep resumes where it stopped.
 """
 import json
+import multiprocessing
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
@@ -27,7 +28,7 @@ def load_result(directory, key):
 
 
 def run_trials(trials, directory, workers=1, desc="trials", progress=True, executor=None,
-               before_pool=None):
+               before_pool=None, fresh_processes=False):
     """Run the trials not finished yet; return ``{key: result}`` for all of them.
 
     Parameters
@@ -44,6 +45,10 @@ def run_trials(trials, directory, workers=1, desc="trials", progress=True, execu
     before_pool : callable, optional
         Called once before a local pool starts, and only if there is work for it (e.g.
         to compile Brian2's code once instead of in every worker at the same time).
+    fresh_processes : bool
+        Start local workers as new interpreters ("spawn") rather than forks of this one,
+        and use them even for one worker: a trial that selects a Brian2 device (the
+        compiled loop) must not inherit this process's.
     """
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
@@ -52,14 +57,16 @@ def run_trials(trials, directory, workers=1, desc="trials", progress=True, execu
     bar = tqdm(total=len(trials), initial=len(trials) - len(todo), desc=desc, unit="trial",
                disable=not progress)
     try:
-        if workers <= 1 and executor is None:
+        if workers <= 1 and executor is None and not fresh_processes:
             for key, fn, kwargs in todo:
                 results[key] = _finish(directory, key, fn(**kwargs))
                 bar.update()
         elif todo:
             if executor is None and before_pool is not None:
                 before_pool()
-            pool = executor or ProcessPoolExecutor(max_workers=workers)
+            context = multiprocessing.get_context("spawn") if fresh_processes else None
+            pool = executor or ProcessPoolExecutor(max_workers=max(1, workers),
+                                                   mp_context=context)
             try:
                 futures = {pool.submit(fn, **kwargs): key for key, fn, kwargs in todo}
                 for future in as_completed(futures):

@@ -1,0 +1,92 @@
+"""The compiled closed loop (cpp_standalone) against the runtime reference."""
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from relnet.loop import LoopSettings, Step, run_closed_loop
+from relnet.profiles import load_profile
+
+JOB = Path(__file__).with_name("standalone_job.py")
+BASE = {"kp": 100.0, "tau_s": 0.75, "duration_s": 2.0, "profile": "dynapse1_mm10",
+        "seed": 3, "chip_seed": 2}
+
+
+def _standalone(runs, cache):
+    env = {**os.environ, "RELNET_STANDALONE_DIR": str(cache)}
+    out = subprocess.run([sys.executable, str(JOB), json.dumps({"runs": runs})], env=env,
+                         capture_output=True, text=True, timeout=900)
+    assert out.returncode == 0, out.stderr[-3000:]
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def _programs(cache):
+    return sorted(Path(cache).glob("*/slot*/main"))
+
+
+@pytest.fixture(scope="module")
+def compiled(tmp_path_factory):
+    """One process: a trial, the same trial again, and one with other Kp, tau and
+    seeds (each of the last two must not recompile)."""
+    cache = tmp_path_factory.mktemp("standalone")
+    other = {**BASE, "kp": 150.0, "tau_s": 0.3, "seed": 4, "chip_seed": 5}
+    return cache, _standalone([dict(BASE), dict(BASE), other], cache)
+
+
+def test_standalone_loop_follows_the_runtime_reference(compiled):
+    """Same settings and seeds: the compiled plant, encoder and decoder give the runtime
+    loop's trajectory and decoded error (the Poisson streams coincide; the compiled
+    decoder sees a step's own C spikes one read later), at every control step."""
+    _, runs = compiled
+    settings = LoopSettings(**BASE)
+    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), settings,
+                          load_profile(settings.profile), progress=False)
+    got = np.asarray(runs[0]["position"])
+    want = ref.series["position"]
+    assert got.shape == want.shape
+    assert np.max(np.abs(got - want)) <= 0.02
+    assert want[-1] - want[0] > 0.3          # the head did move: not a trivial match
+    c_got = np.array([np.nan if x is None else x for x in runs[0]["c"]])
+    ok = np.isfinite(c_got) & np.isfinite(ref.series["c"])
+    assert ok.sum() > 20
+    assert np.max(np.abs(c_got[ok] - ref.series["c"][ok])) <= 0.05
+    assert abs(runs[0]["measures"]["rise_time_s"] - ref.measures["rise_time_s"]) <= 0.1
+
+
+def test_same_seed_same_result_and_new_parameters_without_recompiling(compiled):
+    cache, (first, again, other) = compiled
+    assert first["measures"]["build_s"] > 0
+    assert again["measures"]["build_s"] == 0 and other["measures"]["build_s"] == 0
+    assert again["position"] == first["position"]
+    # other Kp, tau and seeds reach the program: the trial differs
+    assert np.max(np.abs(np.subtract(other["position"], first["position"]))) > 0.01
+    assert len(_programs(cache)) == 1
+
+
+def test_a_new_process_reuses_the_compiled_program(compiled):
+    """A later process regenerates the code but compiles nothing: the program is not
+    rewritten, and the trial is the same."""
+    cache, (first, _, _) = compiled
+    program = _programs(cache)[0]
+    before = program.stat().st_mtime_ns
+    (later,) = _standalone([dict(BASE)], cache)
+    assert program.stat().st_mtime_ns == before
+    assert later["position"] == first["position"]
+
+
+def test_standalone_refuses_a_python_plant():
+    from relnet.errors import UsageError
+    from relnet.plant import PymunkYaw
+    settings = LoopSettings(**{**BASE, "engine": "standalone"})
+    with pytest.raises(UsageError, match="standalone engine"):
+        run_closed_loop(Step(), settings, load_profile("ideal"), plant=PymunkYaw())
+
+
+def test_unknown_engine_is_a_usage_error():
+    from relnet.errors import UsageError
+    with pytest.raises(UsageError, match="--engine 'gpu'"):
+        LoopSettings(engine="gpu")
