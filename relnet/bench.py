@@ -80,20 +80,23 @@ def _subprocess(code):
 
 def standalone_bare(duration_s, profile_name=BENCH_PROFILE):
     """RTF of the same bare network in Brian2's cpp_standalone (the reference limit), and
-    its compile time; in a subprocess, since a device is chosen once per process."""
+    its compile time; in a subprocess, since a device is chosen once per process. Built
+    as the compiled loop is (:func:`relnet.standalone.compile_program`), so that the two
+    differ only by the plant, encoder and decoder."""
     code = f"""
 import json, tempfile, time
-from brian2 import set_device, device, second
+from brian2 import device, second
+from relnet.standalone import activate_device, compile_program
 project = tempfile.mkdtemp(prefix="relnet_sa_")
-set_device("cpp_standalone", directory=project, build_on_run=False)
+activate_device(project)
 from relnet.bench import _bare_network
 built = _bare_network({profile_name!r})
 built.network.run({duration_s} * second)
 tick = time.perf_counter()
-device.build(directory=project, run=True)   # build() defaults to ./output otherwise
-total = time.perf_counter() - tick
-run = device._last_run_time
-print(json.dumps({{"rtf": run / {duration_s}, "compile_s": total - run}}))
+compile_program(project, built.neurons.name)   # as the compiled loop is built
+compile_s = time.perf_counter() - tick
+device.run(directory=project, with_output=False)
+print(json.dumps({{"rtf": device._last_run_time / {duration_s}, "compile_s": compile_s}}))
 """
     return _subprocess(code)
 

@@ -160,9 +160,12 @@ _HELD_LOCKS = []
 _CURRENT = {}
 
 
-def _activate_device(directory):
+def activate_device(directory):
     """Select Brian2's cpp_standalone device for a new program in ``directory``."""
-    from brian2 import device, get_device, set_device
+    from brian2 import device, get_device, prefs, set_device
+    flags = prefs.codegen.cpp.extra_compile_args_gcc
+    if "-fopenmp-simd" not in flags:     # honours the "omp simd" of :func:`_vectorised`
+        prefs.codegen.cpp.extra_compile_args_gcc = list(flags) + ["-fopenmp-simd"]
     from brian2.devices.cpp_standalone.device import CPPStandaloneDevice
     if isinstance(get_device(), CPPStandaloneDevice):
         device.reinit()
@@ -191,17 +194,9 @@ class CompiledLoop:
         self.directory.mkdir(parents=True, exist_ok=True)
         self.runs = 0
         tick = time.perf_counter()
-        _activate_device(self.directory)
+        activate_device(self.directory)
         self._create(settings)
-        from brian2 import device
-        from brian2.codegen.cpp_prefs import get_compiler_and_args
-        main = self.directory / "main.cpp"
-        before = (main.read_text(), main.stat()) if main.exists() else None
-        device.build(directory=str(self.directory), compile=False, run=False,
-                     with_output=False)
-        _stable_main(main, before)
-        device.compile_source(str(self.directory), get_compiler_and_args()[0], debug=False,
-                              clean=False)
+        compile_program(self.directory, self.built.neurons.name)
         self.build_s = time.perf_counter() - tick
 
     def _create(self, settings):
@@ -336,12 +331,11 @@ _CLOCK_RESET = re.compile(r"^\s*_array_\w*clock_(timestep\[0\] = 0|t\[0\] = 0\.0
 _IDLE_CLOCK = re.compile(r"^\s*\w+\.add\(&\w+, NULL\);$")
 
 
-def _stable_main(path, before):
+def _sorted_sets(text):
     """Put the lines Brian2 writes in a Python set's order (clock resets, idle clocks)
     into sorted order, so that the same model gives the same ``main.cpp`` in every
-    process; if it is then unchanged, give it back its old time stamp, so that ``make``
-    finds nothing to recompile."""
-    lines = path.read_text().split("\n")
+    process."""
+    lines = text.split("\n")
     out, k = [], 0
     while k < len(lines):
         for pattern in (_CLOCK_RESET, _IDLE_CLOCK):
@@ -355,10 +349,54 @@ def _stable_main(path, before):
         else:
             out.append(lines[k])
             k += 1
-    text = "\n".join(out)
+    return "\n".join(out)
+
+
+_NEURON_LOOP = "    for(int _idx=0; _idx<_N; _idx++)\n"
+
+
+def _vectorised(text):
+    """Let gcc vectorise the chip's state update, most of the run time: Brian2 has no
+    switch for it. The loop is marked ``omp simd`` (it is one independent update per
+    neuron) and ``exp`` is declared to have SIMD versions (glibc's libmvec, within
+    4 ulp), which the membrane's feedback sigmoid needs. Measured: the update takes
+    0.65 s instead of 1.06 s per 5 simulated s on this machine's AVX2/AVX-512 Xeon."""
+    if text.count(_NEURON_LOOP) != 1 or "#include<cmath>\n" not in text:
+        return text          # not the template this was written for: leave it alone
+    text = text.replace("#include<cmath>\n", '#include<cmath>\n#pragma omp declare simd '
+                        'notinbranch\nextern "C" double exp(double) throw();\n', 1)
+    return text.replace(_NEURON_LOOP, "    #pragma omp simd\n" + _NEURON_LOOP, 1)
+
+
+def _edit_source(path, edit, before):
+    """Apply ``edit`` to the source ``path`` just written; if the result is what the
+    last build left there, restore that file's time stamp."""
+    if not path.exists():
+        return
+    text = edit(path.read_text())
     path.write_text(text)
     if before is not None and before[0] == text:
         os.utime(path, ns=(before[1].st_atime_ns, before[1].st_mtime_ns))
+
+
+def compile_program(directory, chip_name):
+    """Generate and compile the program of the current cpp_standalone device into
+    ``directory`` (from :func:`activate_device`), with the chip's state update
+    vectorised and ``main.cpp`` in a stable order; only what changed is recompiled."""
+    from brian2 import device
+    from brian2.codegen.cpp_prefs import get_compiler_and_args
+    directory = Path(directory)
+    # Brian2 rewrites its sources on every build; the two edited here get back their
+    # old time stamps if nothing else changed, so make finds nothing to do
+    edits = {directory / "main.cpp": _sorted_sets,
+             directory / "code_objects" / f"{chip_name}_stateupdater_codeobject.cpp":
+                 _vectorised}
+    before = {path: (path.read_text(), path.stat()) for path in edits if path.exists()}
+    device.build(directory=str(directory), compile=False, run=False, with_output=False)
+    for path, edit in edits.items():
+        _edit_source(path, edit, before.get(path))
+    device.compile_source(str(directory), get_compiler_and_args()[0], debug=False,
+                          clean=False)
 
 
 def _linked(group, size):
