@@ -2,9 +2,10 @@
 import argparse
 
 
-def parse(doc):
+def parse(doc, trials=3):
     parser = argparse.ArgumentParser(description=doc.strip().splitlines()[0])
-    parser.add_argument("--trials", type=int, default=3, help="Poisson-noise trials per setting")
+    parser.add_argument("--trials", type=int, default=trials,
+                        help="Poisson-noise trials per setting")
     parser.add_argument("--chips", type=int, default=1, help="mismatch seeds (chips)")
     parser.add_argument("--profile", default="dynapse1_mm10")
     parser.add_argument("--workers", type=int, default=2)

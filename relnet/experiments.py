@@ -185,3 +185,50 @@ def summarise(results):
             entry[f"{m}_n"] = int(ok.size)
         table.append(entry)
     return table
+
+
+#: The measures on which the two engines are compared.
+ENGINE_MEASURES = ("rise_time_s", "rmse", "overshoot", "steady_state_error", "decode_rmse")
+
+
+def compare_engines(runtime, standalone, measures=ENGINE_MEASURES):
+    """Compare the trials of the two engines (``{key: summary}`` each), measure by
+    measure: mean and std over trials, the paired difference where both engines ran
+    the same seed, and whether the means agree within the trial-to-trial spread
+    (``|mean_runtime - mean_standalone| <= max(std_runtime, std_standalone)``)."""
+    def by_seed(results):
+        return {(r["settings"]["seed"], r["settings"]["chip_seed"]): r for r in results.values()}
+
+    rt, sa = by_seed(runtime), by_seed(standalone)
+    both = sorted(set(rt) & set(sa))
+    rows = []
+    for m in measures:
+        a = np.asarray([r[m] for r in rt.values()], dtype=float)
+        b = np.asarray([r[m] for r in sa.values()], dtype=float)
+        a, b = a[np.isfinite(a)], b[np.isfinite(b)]
+        if a.size < 2 or b.size < 2:
+            rows.append({"measure": m, "runtime_n": int(a.size), "standalone_n": int(b.size),
+                         "agree": None})
+            continue
+        diff = np.asarray([sa[k][m] - rt[k][m] for k in both], dtype=float)
+        diff = diff[np.isfinite(diff)]
+        spread = max(a.std(ddof=1), b.std(ddof=1))
+        rows.append({"measure": m, "runtime_mean": float(a.mean()),
+                     "runtime_std": float(a.std(ddof=1)), "runtime_n": int(a.size),
+                     "standalone_mean": float(b.mean()),
+                     "standalone_std": float(b.std(ddof=1)), "standalone_n": int(b.size),
+                     "paired_max_abs_diff": float(np.abs(diff).max()) if diff.size else None,
+                     "welch_p": _welch_p(a, b),
+                     "agree": bool(abs(a.mean() - b.mean()) <= spread)})
+    return rows
+
+
+def _welch_p(a, b):
+    """Welch's t-test p-value; 1 for two identical samples (scipy warns there, and
+    the test is undefined for two constant ones)."""
+    from scipy.stats import ttest_ind
+    if a.size == b.size and np.array_equal(np.sort(a), np.sort(b)):
+        return 1.0
+    if a.std() == 0 and b.std() == 0:
+        return 0.0
+    return float(ttest_ind(a, b, equal_var=False).pvalue)

@@ -90,3 +90,20 @@ def test_unknown_engine_is_a_usage_error():
     from relnet.errors import UsageError
     with pytest.raises(UsageError, match="--engine 'gpu'"):
         LoopSettings(engine="gpu")
+
+
+def test_compare_engines_flags_means_apart_by_more_than_the_spread():
+    from relnet.experiments import compare_engines
+
+    def trials(values):
+        return {f"k{s}": {"settings": {"seed": s, "chip_seed": 1}, "rise_time_s": v,
+                          "rmse": 0.1, "overshoot": 0.0, "steady_state_error": 0.0,
+                          "decode_rmse": 0.1}
+                for s, v in enumerate(values)}
+
+    same = compare_engines(trials([1.0, 1.1, 0.9]), trials([1.05, 0.95, 1.0]))
+    rise = {r["measure"]: r for r in same}["rise_time_s"]
+    assert rise["agree"] and rise["paired_max_abs_diff"] == pytest.approx(0.15)
+    assert {r["measure"]: r for r in same}["rmse"]["welch_p"] == 1.0
+    apart = compare_engines(trials([1.0, 1.1, 0.9]), trials([1.5, 1.6, 1.4]))
+    assert not {r["measure"]: r for r in apart}["rise_time_s"]["agree"]

@@ -1,0 +1,40 @@
+"""The compiled loop against the runtime reference: the same step trials on both engines.
+
+The step from 0.3 to 0.85 at Kp = 100, tau = 0.75 s (paper Sec. III) with --trials
+Poisson seeds on one chip, once with the runtime loop (pymunk plant, network_operations)
+and once as one cpp_standalone program (relnet.standalone). For each measure: mean and
+std per engine, the largest paired difference (same seed on both), a Welch test, and
+whether the means agree within the trial-to-trial spread. Resumable, like every sweep.
+
+    python experiments/engine_validation.py [--trials 10] [--profile dynapse1_mm10]
+"""
+import json
+from pathlib import Path
+
+from _common import executor, parse
+
+from relnet.experiments import compare_engines, run_experiment
+from relnet.netlist import write_json_atomic
+
+if __name__ == "__main__":
+    args = parse(__doc__, trials=10)
+    results = {engine: run_experiment("step", args.out, trials=args.trials, chips=args.chips,
+                                      profile=args.profile, workers=args.workers,
+                                      executor=executor(args), engine=engine,
+                                      kp_values=(100.0,), tau_values=())
+               for engine in ("runtime", "standalone")}
+    rows = compare_engines(results["runtime"], results["standalone"])
+    write_json_atomic(Path(args.out) / "engine_validation.json",
+                      {"profile": args.profile, "trials": args.trials, "chips": args.chips,
+                       "kp": 100.0, "tau_s": 0.75, "rows": rows})
+    print(f"| measure | runtime ({rows[0]['runtime_n']} trials) | standalone "
+          f"({rows[0]['standalone_n']} trials) | max paired diff | Welch p | within spread |")
+    print("|---|---|---|---|---|---|")
+    for r in rows:
+        if r["agree"] is None:
+            print(f"| {r['measure']} | too few finite values | | | | |")
+            continue
+        print(f"| {r['measure']} | {r['runtime_mean']:.4f} ± {r['runtime_std']:.4f} | "
+              f"{r['standalone_mean']:.4f} ± {r['standalone_std']:.4f} | "
+              f"{r['paired_max_abs_diff']:.4f} | {r['welch_p']:.2f} | "
+              f"{'yes' if r['agree'] else 'NO'} |")
