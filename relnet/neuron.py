@@ -103,18 +103,39 @@ def make_neuron_group(n, profile, parameters=None, seed=None, name="neurons",
     for key, value in values.items():
         unit = amp if key in equations.PARAMETERS["currents"] else farad
         setattr(group, key, value * unit)
-    update_derived(group)
+    for key, value in derived_values(values, profile).items():
+        setattr(group, key + "_", value)      # SI values, the units are the model's
     i0 = profile.constants["I0"] * amp
     for var in equations.state_variables():
         setattr(group, var, i0)
     return group
 
 
-def update_derived(group):
-    """(Re)compute each neuron's time constants from its currents and capacitances, by
-    :data:`relnet.equations.DERIVED`. Call it after changing a bias of a built group."""
-    for name, expression in equations.DERIVED.items():
-        setattr(group, name, expression)
+def derived_values(values, profile):
+    """Return ``{name: array}`` (SI) of :data:`relnet.equations.DERIVED` computed from the
+    per-neuron parameters ``values`` (SI arrays, as from :func:`neuron_parameters`).
+
+    Computed with numpy rather than as Brian2 string assignments, which would each be
+    a code object to compile (about 3 s apiece on a cold cache) and, in a compiled
+    program, a step of its own.
+    """
+    c = profile.constants
+    names = {**{k: np.asarray(v, dtype=float) for k, v in values.items()},
+             "Ut": c["Ut"], "kappa": c["kappa"], "I0": c["I0"],
+             "exp": np.exp, "log": np.log, "sqrt": np.sqrt}
+    return {name: np.asarray(eval(compile(expression, f"DERIVED[{name!r}]", "eval"),
+                                  {"__builtins__": {}}, names), dtype=float)
+            for name, expression in equations.DERIVED.items()}
+
+
+def update_derived(group, profile):
+    """(Re)compute each neuron's derived constants (rates, gain, refractory period) from
+    its currents and capacitances, by :data:`relnet.equations.DERIVED`. Call it after
+    changing a bias of a built group."""
+    values = {name: np.asarray(getattr(group, name + "_"))
+              for name in equations.all_parameters()}
+    for key, value in derived_values(values, profile).items():
+        setattr(group, key + "_", value)
 
 
 def make_synapses(source, target, synapse_type, pre, post, multiplicity, name=None,

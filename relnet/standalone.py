@@ -23,7 +23,8 @@ the runtime decoder sees; they count at the next read.)
 The program is compiled once per *structure* (network size, ablation, dt, duration,
 periods, profile); Kp, tau, the scale, both seeds (Poisson noise and chip mismatch), the
 starting position and the target schedule are run-time arguments of the program
-(Brian2's ``run_args``), so a trial that changes only those does not recompile. Each
+(Brian2's ``run_args``; the chip as its parameter arrays and the constants derived
+from them), so a trial that changes only those does not recompile. Each
 process compiles into its own slot of the cache directory (:func:`cache_dir`), so
 parallel workers never write into a program another one is running.
 """
@@ -40,15 +41,15 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from brian2 import (Hz, NeuronGroup, StateMonitor, Synapses, TimedArray, amp, farad, ms,
-                    second)
+from brian2 import (Hz, NeuronGroup, StateMonitor, Synapses, TimedArray, amp, farad,
+                    get_unit, ms, second)
 
 from relnet import equations
 from relnet.builder import build, core_parameters
 from relnet.encoding import SIGMA
 from relnet.errors import SimulationError, UsageError
 from relnet.network import RelationalConfig, relational_netlist
-from relnet.neuron import neuron_parameters, update_derived
+from relnet.neuron import derived_values, neuron_parameters
 from relnet.placement import place
 from relnet.plant import PLANT_MODEL, PLANT_STEP, YawParameters, plant_namespace
 
@@ -251,14 +252,12 @@ class CompiledLoop:
         self.built, self.controller, self.generators = built, controller, generators
 
         from brian2 import device
-        # values given on the command line replace the build's from here on; the chip's
-        # time constants are then derived again from its (new) currents
+        # values given on the command line replace the build's from here on
         device.apply_run_args()
         seed_name = device.get_array_name(controller.variables["noise_seed"])
         device.insert_code("main", f"for (int _i = 0; _i < {_threads()}; _i++) "
                                    f"brian::_random_generators[_i].seed("
                                    f"(unsigned long) brian::{seed_name}[0] + _i);")
-        update_derived(built.neurons)
         # every constant comes from a group's namespace, none from this function's locals
         built.network.run(s.duration_s * second, namespace={})
 
@@ -277,6 +276,9 @@ class CompiledLoop:
         args = {getattr(neurons, key): value * (amp if key in equations.PARAMETERS["currents"]
                                                  else farad)
                 for key, value in values.items()}
+        for key, value in derived_values(values, self.profile).items():
+            view = getattr(neurons, key)
+            args[view] = value * get_unit(view.dim)
         times = np.arange(len(self.target_schedule.values)) * s.encode_period_s
         start = settings.start if settings.start is not None else schedule(0.0)
         yaw = YawParameters()
