@@ -161,6 +161,23 @@ def make_synapses(source, target, synapse_type, pre, post, multiplicity, name=No
     syn = Synapses(source, target, model=equations.SYNAPSE_EQUATIONS,
                    on_pre=equations.ON_PRE.format(type=synapse_type), name=name,
                    delay=delay)
-    syn.connect(i=np.asarray(pre, dtype=int), j=np.asarray(post, dtype=int))
+    _connect_once(syn, np.asarray(pre, dtype=int), np.asarray(post, dtype=int))
     syn.multiplicity = np.asarray(multiplicity, dtype=float)
     return syn
+
+
+def _connect_once(syn, pre, post):
+    """``syn.connect(i=pre, j=post)``; in runtime mode with numpy code, since it runs
+    once: compiling it in Cython took 6 s per Synapses object on a cold cache (a third
+    of the cold start), longer than numpy takes to make the few thousand synapses."""
+    from brian2 import get_device
+    from brian2.codegen.runtime.numpy_rt import NumpyCodeObject
+    from brian2.devices.device import RuntimeDevice
+    if not isinstance(get_device(), RuntimeDevice):
+        syn.connect(i=pre, j=post)
+        return
+    previous, syn.codeobj_class = syn.codeobj_class, NumpyCodeObject
+    try:
+        syn.connect(i=pre, j=post)
+    finally:
+        syn.codeobj_class = previous
