@@ -1,6 +1,7 @@
 """Make one figure (or all) of the paper from stored results.
 
     python figures/make_figure.py NAME [--results results] [--out figures] [--profile P]
+                                     [--engine runtime|standalone]
 
 NAME is one of: connectivity, tuning_curves, raster_dtp, raster_sine, step_kp, step_tau,
 dtp_kp, sine_trajectories, rmse_vs_kp, rmse_vs_tau, rise_time_tables, ablation, all.
@@ -16,17 +17,17 @@ from relnet.errors import RelnetError
 MAKERS = {
     "connectivity": lambda a: figures.fig_connectivity(a.out),
     "tuning_curves": lambda a: figures.fig_tuning(a.out),
-    "raster_dtp": lambda a: figures.fig_raster_dtp(a.results, a.out, a.profile),
-    "raster_sine": lambda a: figures.fig_raster_sine(a.results, a.out, a.profile),
-    "step_kp": lambda a: figures.fig_step_kp(a.results, a.out, a.profile),
-    "step_tau": lambda a: figures.fig_step_tau(a.results, a.out, a.profile),
-    "dtp_kp": lambda a: figures.fig_dtp_kp(a.results, a.out, a.profile),
-    "sine_trajectories": lambda a: figures.fig_sine(a.results, a.out, a.profile),
-    "rmse_vs_kp": lambda a: figures.fig_rmse_kp(a.results, a.out, a.profile),
-    "rmse_vs_tau": lambda a: figures.fig_rmse_tau(a.results, a.out, a.profile),
-    "rise_time_tables": lambda a: figures.rise_time_tables(a.results, a.out, a.profile),
+    "raster_dtp": lambda a: figures.fig_raster_dtp(a.results, a.out, a.profile, a.engine),
+    "raster_sine": lambda a: figures.fig_raster_sine(a.results, a.out, a.profile, a.engine),
+    "step_kp": lambda a: figures.fig_step_kp(a.results, a.out, a.profile, a.engine),
+    "step_tau": lambda a: figures.fig_step_tau(a.results, a.out, a.profile, a.engine),
+    "dtp_kp": lambda a: figures.fig_dtp_kp(a.results, a.out, a.profile, a.engine),
+    "sine_trajectories": lambda a: figures.fig_sine(a.results, a.out, a.profile, a.engine),
+    "rmse_vs_kp": lambda a: figures.fig_rmse_kp(a.results, a.out, a.profile, a.engine),
+    "rmse_vs_tau": lambda a: figures.fig_rmse_tau(a.results, a.out, a.profile, a.engine),
+    "rise_time_tables": lambda a: figures.rise_time_tables(a.results, a.out, a.profile, a.engine),
     "ablation": lambda a: figures.fig_ablation(a.results, a.out),
-    "all": lambda a: figures.make_all(a.results, a.out, a.profile),
+    "all": lambda a: figures.make_all(a.results, a.out, a.profile, a.engine),
 }
 
 
@@ -38,6 +39,8 @@ def main(name=None):
     parser.add_argument("--results", default="results")
     parser.add_argument("--out", default="figures")
     parser.add_argument("--profile", default="dynapse1_mm10")
+    parser.add_argument("--engine", default="runtime", choices=("runtime", "standalone"),
+                        help="whose closed-loop trials to draw (default runtime)")
     args = parser.parse_args()
     if name is not None:
         args.name = name

@@ -114,6 +114,10 @@ def build_parser():
     p.add_argument("--profile", default="dynapse1_mm10", metavar="NAME|FILE",
                    help="chip of the closed-loop experiments (default dynapse1_mm10)")
     p.add_argument("--figures-only", action="store_true", help="simulate nothing, redraw")
+    p.add_argument("--engine", default="runtime", metavar="ENGINE",
+                   help="closed loop on runtime (default, the reference) or standalone "
+                   "(compiled, ~8x faster; the open-loop ablation stays on runtime); the "
+                   "figures show that engine's trials")
     p.add_argument("--scheduler", metavar="ADDRESS", help="run the trials on a "
                    "dask.distributed cluster (e.g. tcp://10.0.0.5:8786) instead of local "
                    "processes; needs pip install 'relnet[cluster]'")
@@ -178,7 +182,9 @@ def _cmd_reproduce(args):
     from relnet import experiments, figures
     from relnet.profiles import load_profile
 
+    from relnet.loop import LoopSettings
     load_profile(args.profile)
+    LoopSettings(engine=args.engine)        # a bad --engine fails before any work
     workers = _workers(args.workers)
     trials = 1 if args.quick else 3
     t0 = time.perf_counter()
@@ -190,11 +196,11 @@ def _cmd_reproduce(args):
         for kind in ("step", "dtp", "sine"):
             experiments.run_experiment(kind, args.results, trials=trials, chips=1,
                                        profile=args.profile, workers=workers,
-                                       executor=executor)
+                                       executor=executor, engine=args.engine)
         experiments.run_ablation(args.results, seeds=1 if args.quick else 3,
                                  points=8 if args.quick else 16, workers=workers,
                                  executor=executor)
-    made = figures.make_all(args.results, args.figures, args.profile)
+    made = figures.make_all(args.results, args.figures, args.profile, args.engine)
     print(f"made {len(made)} figures and tables in {args.figures}/ from {args.results}/ "
           f"in {time.perf_counter() - t0:.0f} s:")
     for path in made:

@@ -57,17 +57,18 @@ def load_trials(results_dir, kind, profile=None, engine="runtime"):
     return trials
 
 
-def require(trials, kind, combos, results_dir, profile):
+def require(trials, kind, combos, results_dir, profile, engine="runtime"):
     """Raise MissingResults unless every (Kp, tau) in ``combos`` has a finished trial."""
     have = {(t["settings"]["kp"], t["settings"]["tau_s"]) for t in trials.values()}
     missing = [c for c in combos if c not in have]
     if missing:
         script = {"step": "step_response", "dtp": "discrete_pursuit", "sine": "sine_pursuit"}[kind]
+        flag = "" if engine == "runtime" else f" --engine {engine}"
         raise MissingResults(
             f"{kind}: no finished trial in {Path(results_dir) / kind} for "
             + ", ".join(f"Kp={kp:g} tau={tau:g}" for kp, tau in missing)
-            + f" on {profile}; make them with `relnet reproduce` or `python experiments/"
-              f"{script}.py --out {results_dir} --profile {profile}`")
+            + f" on {profile} ({engine} engine); make them with `relnet reproduce{flag}` or "
+              f"`python experiments/{script}.py --out {results_dir} --profile {profile}{flag}`")
 
 
 def _save(fig, out_dir, name, sources, extra=None):
@@ -176,25 +177,25 @@ def _raster(trial, out_dir, name, title):
     return _save(fig, out_dir, name, [trial["_path"]])
 
 
-def fig_raster_dtp(results_dir, out_dir, profile):
-    trials = load_trials(results_dir, "dtp", profile)
-    require(trials, "dtp", [(KP_FOR_TAU, TAU_FOR_KP)], results_dir, profile)
+def fig_raster_dtp(results_dir, out_dir, profile, engine="runtime"):
+    trials = load_trials(results_dir, "dtp", profile, engine)
+    require(trials, "dtp", [(KP_FOR_TAU, TAU_FOR_KP)], results_dir, profile, engine)
     return _raster(_pick(trials, KP_FOR_TAU, TAU_FOR_KP), out_dir, "raster_dtp",
                    f"Discrete target pursuit, Kp = {KP_FOR_TAU:g}, tau = {TAU_FOR_KP} s ({profile})")
 
 
-def fig_raster_sine(results_dir, out_dir, profile):
-    trials = load_trials(results_dir, "sine", profile)
-    require(trials, "sine", [(100.0, TAU_FOR_KP)], results_dir, profile)
+def fig_raster_sine(results_dir, out_dir, profile, engine="runtime"):
+    trials = load_trials(results_dir, "sine", profile, engine)
+    require(trials, "sine", [(100.0, TAU_FOR_KP)], results_dir, profile, engine)
     return _raster(_pick(trials, 100.0, TAU_FOR_KP), out_dir, "raster_sine",
                    f"Sinusoidal pursuit (12 s), Kp = 100, tau = {TAU_FOR_KP} s ({profile})")
 
 
 def _trajectories(results_dir, out_dir, profile, kind, combos, colours, label, name, title,
-                  band=False):
+                  band=False, engine="runtime"):
     plt = _plt()
-    trials = load_trials(results_dir, kind, profile)
-    require(trials, kind, combos, results_dir, profile)
+    trials = load_trials(results_dir, kind, profile, engine)
+    require(trials, kind, combos, results_dir, profile, engine)
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.4), constrained_layout=True)
     sources = []
     for (kp, tau) in combos:
@@ -215,39 +216,39 @@ def _trajectories(results_dir, out_dir, profile, kind, combos, colours, label, n
     return _save(fig, out_dir, name, sources)
 
 
-def fig_step_kp(results_dir, out_dir, profile):
+def fig_step_kp(results_dir, out_dir, profile, engine="runtime"):
     return _trajectories(results_dir, out_dir, profile, "step",
                          [(kp, TAU_FOR_KP) for kp in KP_SWEEP], KP_COLOURS, "Kp", "step_kp",
-                         f"Step response, tau = {TAU_FOR_KP} s ({profile})", band=True)
+                         f"Step response, tau = {TAU_FOR_KP} s ({profile})", band=True, engine=engine)
 
 
-def fig_step_tau(results_dir, out_dir, profile):
+def fig_step_tau(results_dir, out_dir, profile, engine="runtime"):
     return _trajectories(results_dir, out_dir, profile, "step",
                          [(KP_FOR_TAU, tau) for tau in TAU_SWEEP], TAU_COLOURS, "tau",
-                         "step_tau", f"Step response, Kp = {KP_FOR_TAU:g} ({profile})", band=True)
+                         "step_tau", f"Step response, Kp = {KP_FOR_TAU:g} ({profile})", band=True, engine=engine)
 
 
-def fig_dtp_kp(results_dir, out_dir, profile):
+def fig_dtp_kp(results_dir, out_dir, profile, engine="runtime"):
     return _trajectories(results_dir, out_dir, profile, "dtp",
                          [(kp, TAU_FOR_KP) for kp in KP_SWEEP], KP_COLOURS, "Kp", "dtp_kp",
-                         f"Discrete target pursuit, tau = {TAU_FOR_KP} s ({profile})")
+                         f"Discrete target pursuit, tau = {TAU_FOR_KP} s ({profile})", engine=engine)
 
 
-def fig_sine(results_dir, out_dir, profile):
+def fig_sine(results_dir, out_dir, profile, engine="runtime"):
     return _trajectories(results_dir, out_dir, profile, "sine",
                          [(kp, TAU_FOR_KP) for kp in KP_SWEEP], KP_COLOURS, "Kp",
-                         "sine_trajectories", f"Sinusoidal pursuit, tau = {TAU_FOR_KP} s ({profile})")
+                         "sine_trajectories", f"Sinusoidal pursuit, tau = {TAU_FOR_KP} s ({profile})", engine=engine)
 
 
-def _rmse_vs(results_dir, out_dir, profile, which):
+def _rmse_vs(results_dir, out_dir, profile, which, engine="runtime"):
     plt = _plt()
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.2), constrained_layout=True)
     sources = []
     for kind, marker in (("step", "o"), ("dtp", "s")):
-        trials = load_trials(results_dir, kind, profile)
+        trials = load_trials(results_dir, kind, profile, engine)
         combos = ([(kp, TAU_FOR_KP) for kp in KP_SWEEP] if which == "kp"
                   else [(KP_FOR_TAU, tau) for tau in TAU_SWEEP])
-        require(trials, kind, combos, results_dir, profile)
+        require(trials, kind, combos, results_dir, profile, engine)
         sources += [t["_path"] for t in trials.values()]
         table = {(r["kp"], r["tau_s"]): r for r in summarise(trials)}
         xs = list(range(len(combos)))
@@ -267,21 +268,21 @@ def _rmse_vs(results_dir, out_dir, profile, which):
     return _save(fig, out_dir, f"rmse_vs_{which}", sources)
 
 
-def fig_rmse_kp(results_dir, out_dir, profile):
-    return _rmse_vs(results_dir, out_dir, profile, "kp")
+def fig_rmse_kp(results_dir, out_dir, profile, engine="runtime"):
+    return _rmse_vs(results_dir, out_dir, profile, "kp", engine)
 
 
-def fig_rmse_tau(results_dir, out_dir, profile):
-    return _rmse_vs(results_dir, out_dir, profile, "tau")
+def fig_rmse_tau(results_dir, out_dir, profile, engine="runtime"):
+    return _rmse_vs(results_dir, out_dir, profile, "tau", engine)
 
 
-def rise_time_tables(results_dir, out_dir, profile):
+def rise_time_tables(results_dir, out_dir, profile, engine="runtime"):
     """Tables I and II (rise time vs Kp and vs tau), ours beside the paper's, as
     Markdown and CSV."""
-    trials = load_trials(results_dir, "step", profile)
+    trials = load_trials(results_dir, "step", profile, engine)
     kp_combos = [(kp, TAU_FOR_KP) for kp in KP_SWEEP]
     tau_combos = [(KP_FOR_TAU, tau) for tau in TAU_SWEEP]
-    require(trials, "step", kp_combos + tau_combos, results_dir, profile)
+    require(trials, "step", kp_combos + tau_combos, results_dir, profile, engine)
     table = {(r["kp"], r["tau_s"]): r for r in summarise(trials)}
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -355,12 +356,13 @@ def fig_ablation(results_dir, out_dir):
     return _save(fig, out_dir, "ablation", [str(p) for p in sorted(folder.glob("*.json"))])
 
 
-def make_all(results_dir, out_dir, profile):
-    """Every figure and table; returns the paths written."""
+def make_all(results_dir, out_dir, profile, engine="runtime"):
+    """Every figure and table, the closed-loop ones from the trials of ``engine``;
+    returns the paths written."""
     made = [fig_connectivity(out_dir), fig_tuning(out_dir)]
     for fn in (fig_raster_dtp, fig_raster_sine, fig_step_kp, fig_step_tau, fig_dtp_kp,
                fig_sine, fig_rmse_kp, fig_rmse_tau):
-        made.append(fn(results_dir, out_dir, profile))
-    made += rise_time_tables(results_dir, out_dir, profile)
+        made.append(fn(results_dir, out_dir, profile, engine))
+    made += rise_time_tables(results_dir, out_dir, profile, engine)
     made.append(fig_ablation(results_dir, out_dir))
     return made

@@ -83,3 +83,13 @@ def test_cli_reproduce_figures_only_without_results(tmp_path, capsys):
     assert code == 1
     err = capsys.readouterr().err
     assert "relnet reproduce" in err and err.count("\n") == 1
+
+
+def test_figures_keep_the_engines_apart(tiny_results, tmp_path):
+    """Only runtime trials exist: the standalone engine's figures find none, and say how
+    to make them."""
+    assert len(figures.load_trials(tiny_results, "step", "ideal")) == 5
+    assert figures.load_trials(tiny_results, "step", "ideal", engine="standalone") == {}
+    with pytest.raises(figures.MissingResults) as err:
+        figures.fig_step_kp(tiny_results, tmp_path, "ideal", engine="standalone")
+    assert "--engine standalone" in str(err.value)

@@ -107,3 +107,19 @@ def test_compare_engines_flags_means_apart_by_more_than_the_spread():
     assert {r["measure"]: r for r in same}["rmse"]["welch_p"] == 1.0
     apart = compare_engines(trials([1.0, 1.1, 0.9]), trials([1.5, 1.6, 1.4]))
     assert not {r["measure"]: r for r in apart}["rise_time_s"]["agree"]
+
+
+def test_a_standalone_sweep_stores_its_trials_beside_the_runtime_ones(tmp_path, monkeypatch):
+    """run_experiment on the standalone engine: a fresh worker process compiles the loop,
+    the trial is stored under its own key with its engine, spikes and trajectories."""
+    from relnet import experiments, figures
+    monkeypatch.setenv("RELNET_STANDALONE_DIR", str(tmp_path / "cache"))
+    results = experiments.run_experiment("step", tmp_path, trials=1, profile="ideal",
+                                         progress=False, duration_s=1.0, kp_values=(100.0,),
+                                         tau_values=(), engine="standalone")
+    (key, summary), = results.items()
+    assert key.endswith("_standalone") and summary["settings"]["engine"] == "standalone"
+    arrays = np.load(tmp_path / "step" / f"{key}.npz")
+    assert len(arrays["position"]) == 50 and len(arrays["spikes_C_t"]) > 0
+    assert list(figures.load_trials(tmp_path, "step", "ideal", engine="standalone")) == [key]
+    assert figures.load_trials(tmp_path, "step", "ideal") == {}
