@@ -142,8 +142,9 @@ def cache_dir():
 
 
 def _claim_slot(folder):
-    """Lock the first free slot of ``folder`` for the life of this process; return its
-    path (a program is compiled and run in one slot by one process at a time)."""
+    """Lock the first free slot of ``folder``; return its path and the open lock file,
+    which holds the slot until it is closed or this process ends (a program is compiled
+    and run in one slot by one process at a time)."""
     folder.mkdir(parents=True, exist_ok=True)
     for k in range(64):
         handle = open(folder / f"slot{k}.lock", "w")
@@ -152,12 +153,10 @@ def _claim_slot(folder):
         except OSError:
             handle.close()
             continue
-        _HELD_LOCKS.append(handle)
-        return folder / f"slot{k}"
+        return folder / f"slot{k}", handle
     raise SimulationError(f"all 64 slots of {folder} are in use by other processes")
 
 
-_HELD_LOCKS = []
 _CURRENT = {}
 
 
@@ -190,8 +189,11 @@ class CompiledLoop:
     def __init__(self, settings, profile, directory=None):
         self.structure = Structure.of(settings)
         self.profile = profile
-        self.directory = Path(directory) if directory else _claim_slot(
-            cache_dir() / self.structure.key())
+        self.lock = None
+        if directory:
+            self.directory = Path(directory)
+        else:
+            self.directory, self.lock = _claim_slot(cache_dir() / self.structure.key())
         self.directory.mkdir(parents=True, exist_ok=True)
         self.runs = 0
         tick = time.perf_counter()
@@ -421,6 +423,8 @@ def compiled_loop(settings, profile, progress=False):
             print(f"building the compiled loop for {structure.duration_s:g} s on "
                   f"{structure.profile} (the first build compiles, about 25 s)",
                   file=sys.stderr, flush=True)
+        if loop is not None and loop.lock is not None:
+            loop.lock.close()            # another structure: free the old slot
         loop = CompiledLoop(settings, profile)
         _CURRENT["loop"] = loop
     return loop
