@@ -27,7 +27,7 @@ from relnet.builder import DEFAULT_DT_MS
 from relnet.encoding import TraceDecoder
 from relnet.errors import SimulationError, UsageError
 from relnet.quantities import require_positive, require_unit_interval
-from relnet.openloop import Encoder, prepare
+from relnet.openloop import Encoder, prepare, progress_report
 from relnet.plant import PymunkYaw
 
 #: deg/s of joint velocity per unit of Kp * c (calibrated once; see module docstring).
@@ -237,24 +237,20 @@ def run_closed_loop(schedule, settings, profile, plant=None, progress=True, buil
            NetworkOperation(act, dt=settings.decode_period_s * 1000 * ms, when="end",
                             name="loop_act")]
     built.network.add(*ops)
-    chunk = 1.0
     total = settings.duration_s
     bar = tqdm(total=total, desc=f"{schedule.kind} Kp={settings.kp:g} tau={settings.tau_s:g}",
                unit="sim s", disable=not progress, leave=False,
                bar_format="{l_bar}{bar}| {n:.0f}/{total:.0f} sim s [{elapsed}<{remaining}]")
-    run_wall = 0.0
+    tick = time.perf_counter()
     try:
-        done = 0.0
-        while done < total - 1e-9:
-            step = min(chunk, total - done)
-            tick = time.perf_counter()
-            built.network.run(step * second)
-            run_wall += time.perf_counter() - tick
-            done += step
-            bar.update(step)
+        # one run, with a progress callback: running in one-second chunks for the bar
+        # paid Network.run's before_run (code objects, spike queues) every second
+        built.network.run(total * second, report=progress_report(bar, total) if progress else None,
+                          report_period=1 * second)
     finally:
         bar.close()
         built.network.remove(*ops)
+    run_wall = time.perf_counter() - tick
     wall = time.perf_counter() - wall0
     series = {k: np.asarray(v, dtype=float) for k, v in rec.items()}
     series["built"] = built

@@ -103,6 +103,15 @@ def random_points(k, seed):
     return [(float(a), float(b)) for a, b in rng.uniform(0, 1, size=(k, 2))]
 
 
+def progress_report(bar, total):
+    """A ``Network.run`` report callback that moves the tqdm ``bar`` to ``total`` (in
+    the bar's units) as the run completes; one long run with this is cheaper than many
+    short ones, each of which pays ``Network.run``'s preparation."""
+    def report(elapsed, completed, start, duration):
+        bar.update(completed * total - bar.n)
+    return report
+
+
 def prepare(settings, profile):
     """Build the network for ``settings`` (placing it first on a real chip's profile)."""
     netlist = relational_netlist(RelationalConfig(n=settings.n, without=tuple(settings.without)))
@@ -150,17 +159,28 @@ def run_openloop(points, settings, profile, progress=True, built=None):
         decoded_t.append(t)
         decoded_c.append(decoder.read(t))
 
-    ops = [NetworkOperation(encoder.apply, dt=settings.encode_period_s * 1000 * ms,
+    start = float(built.network.t / second)
+    held = [-1]                    # index of the pair the generators encode
+
+    def encode():
+        # the pair held now: the run is one Network.run, each pair held for hold_s
+        k = int((float(built.network.t / second) - start) / settings.hold_s + 1e-9)
+        if k != held[0] and k < len(points):
+            held[0] = k
+            encoder.set(*points[k])
+        encoder.apply()
+
+    ops = [NetworkOperation(encode, dt=settings.encode_period_s * 1000 * ms,
                             when="start", name="encoder"),
            NetworkOperation(decode, dt=settings.decode_period_s * 1000 * ms, when="end",
                             name="decoder")]
     built.network.add(*ops)
-    start = float(built.network.t / second)
-    bar = tqdm(points, desc="open loop", unit="point", disable=not progress, leave=False)
+    bar = tqdm(total=len(points), desc="open loop", unit="point", disable=not progress,
+               leave=False, bar_format="{l_bar}{bar}| {n:.0f}/{total} points [{elapsed}<{remaining}]")
     try:
-        for a, b in bar:
-            encoder.set(a, b)
-            built.network.run(settings.hold_s * second)
+        built.network.run(len(points) * settings.hold_s * second,
+                          report=progress_report(bar, len(points)) if progress else None,
+                          report_period=1 * second)
     finally:
         bar.close()
         built.network.remove(*ops)
