@@ -46,9 +46,6 @@ class _Board:
             for core in range(int(per_chip)):
                 yield chip, core
 
-    def tag(self, chip, core, slot):
-        return int(tag_of(self.topo, chip, core, slot))
-
     # -- the rows a population adds once placed -----------------------------------------
     def rows_for(self, name, chip, core, slot):
         """Return (target core, tag, source id) rows and (source id, chip) destinations
@@ -67,11 +64,13 @@ class _Board:
             s_chip, s_core, s_slot = (a[pre] for a in trial[proj.pre])
             t_chip, t_core, _ = (a[post] for a in trial[proj.post])
             is_input = self.pops[proj.pre].kind == "input"
-            for sc, so, ss, tc, tk, p in zip(s_chip, s_core, s_slot, t_chip, t_core, pre):
-                source = (proj.pre, int(p))
-                rows.append(((int(tc), int(tk)), self.tag(int(sc), int(so), int(ss)), source))
+            # tags for the whole projection at once: this runs for every trial position
+            tags = tag_of(self.topo, s_chip, s_core, s_slot).tolist()
+            for tc, tk, tag, p in zip(t_chip.tolist(), t_core.tolist(), tags, pre.tolist()):
+                source = (proj.pre, p)
+                rows.append(((tc, tk), tag, source))
                 if not is_input:
-                    dests.append((source, int(tc)))
+                    dests.append((source, tc))
         return rows, dests
 
     def conflicts(self, rows, dests):
