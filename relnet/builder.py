@@ -13,8 +13,8 @@ from brian2 import Hz, Network, PoissonGroup, SpikeMonitor, ms
 from relnet import equations
 from relnet.neuron import make_neuron_group, make_synapses
 
-#: Time step of every simulation unless a caller asks otherwise (see the convergence test).
-DEFAULT_DT_MS = 0.1
+#: Re-exported: the time step lives beside the integration method it goes with.
+DEFAULT_DT_MS = equations.DEFAULT_DT_MS
 
 
 @dataclass
@@ -104,7 +104,7 @@ def build(netlist, profile, seed=None, dt_ms=DEFAULT_DT_MS, name="relnet", input
         mult = np.concatenate([p[2] for p in parts])
         synapses.append(make_synapses(inputs if source == "generators" else neurons, neurons,
                                       syn_type, pre, post, mult,
-                                      name=f"{name}_{source}_{syn_type}"))
+                                      name=f"{name}_{source}_{syn_type}", dt=dt))
     spikes = SpikeMonitor(neurons, name=f"{name}_spikes")
     network = Network(neurons, inputs, spikes, *synapses, name=f"{name}_network")
     views = {p.name: neurons[neuron_slices[p.name]] for p in chip_pops}

@@ -10,7 +10,7 @@ import numpy as np
 from brian2 import (Network, SpikeGeneratorGroup, SpikeMonitor,
                     StateMonitor, amp, ms, second)
 
-from relnet.equations import SYNAPSE_TYPES
+from relnet.equations import DEFAULT_DT_MS, SYNAPSE_TYPES
 from relnet.errors import UsageError
 from relnet.neuron import make_neuron_group, make_synapses
 
@@ -46,7 +46,7 @@ def expected_tau(values, constants, kind):
     return values[cap] * constants["Ut"] / (constants["kappa"] * values[itau])
 
 
-def fi_curve(profile, overrides=None, dt_ms=0.1, currents=None, duration_s=1.0,
+def fi_curve(profile, overrides=None, dt_ms=DEFAULT_DT_MS, currents=None, duration_s=1.0,
              settle_s=0.2, inhibition=None, seed=None):
     """Measure the f-I curve of DC injection.
 
@@ -88,14 +88,14 @@ def fi_curve(profile, overrides=None, dt_ms=0.1, currents=None, duration_s=1.0,
                                      dt=dt, name="inhibitory_train")
         syn = make_synapses(source, group, syn_type, np.zeros(len(currents), dtype=int),
                             np.arange(len(currents)), np.full(len(currents), mult),
-                            name="inhibition")
+                            name="inhibition", dt=dt)
         net.add(source, syn)
     net.run((settle_s + duration_s) * second)
     counted = spikes.i[spikes.t >= settle_s * second]
     return np.bincount(counted, minlength=len(currents)) / duration_s
 
 
-def characterise(profile, overrides=None, dt_ms=0.1, currents=None, duration_s=1.0):
+def characterise(profile, overrides=None, dt_ms=DEFAULT_DT_MS, currents=None, duration_s=1.0):
     """Run every measurement of ``relnet neuron`` in one network (one compile).
 
     Neurons of one group play different roles: ``len(currents)`` neurons give the f-I
@@ -123,7 +123,7 @@ def characterise(profile, overrides=None, dt_ms=0.1, currents=None, duration_s=1
     group.Idc = idc * amp
     source = SpikeGeneratorGroup(1, [0], [spike_at_s] * second, dt=dt, name="one_spike")
     synapses = [make_synapses(source, group, syn_type, [0], [i_syn[k]], [1],
-                              name=f"kernel_{syn_type}")
+                              name=f"kernel_{syn_type}", dt=dt)
                 for k, syn_type in enumerate(SYNAPSE_TYPES)]
     spikes = SpikeMonitor(group)
     kernel_vars = [f"I_{t}" for t in SYNAPSE_TYPES]

@@ -8,6 +8,7 @@ import argparse
 import json
 import sys
 
+from relnet.equations import DEFAULT_DT_MS
 from relnet.errors import RelnetError, UsageError
 from relnet.quantities import require_positive as positive_float
 
@@ -42,8 +43,8 @@ def build_parser():
     p.add_argument("--set", action="append", default=[], metavar="PARAM=VALUE",
                    help="override a bias or capacitance, e.g. --set Itau_mem=10pA "
                    "(repeatable)")
-    p.add_argument("--dt", type=float, default=0.1, metavar="MS",
-                   help="time step in ms (default 0.1)")
+    p.add_argument("--dt", type=float, default=DEFAULT_DT_MS, metavar="MS",
+                   help=f"time step in ms (default {DEFAULT_DT_MS:g})")
     p.add_argument("--plot", metavar="FILE", help="write a figure (PNG or PDF)")
     _add_json(p)
     p.set_defaults(handler=_cmd_neuron)
@@ -222,7 +223,8 @@ def _add_run_common(p):
     p.add_argument("--seed", type=int, default=1, help="seed of the Poisson noise (and of "
                    "the chip's mismatch unless --chip-seed is given)")
     p.add_argument("--chip-seed", type=int, default=None, help="seed of the device mismatch")
-    p.add_argument("--dt", type=float, default=0.1, metavar="MS", help="time step in ms")
+    p.add_argument("--dt", type=float, default=DEFAULT_DT_MS, metavar="MS",
+                   help=f"time step in ms (default {DEFAULT_DT_MS:g})")
     p.add_argument("--save", metavar="DIR", help="write spikes, decoded values and "
                    "parameters (JSON + npz) into DIR")
     p.add_argument("--quiet", action="store_true", help="no progress bar")

@@ -131,8 +131,16 @@ ON_PRE = "I_{type}_post += multiplicity * Iw_{type}_post"
 SYNAPSE_EQUATIONS = "multiplicity : 1 (constant)"
 
 #: Integration method: Euler is stable here as long as dt is well below the shortest
-#: time constant (the convergence test checks dt = 0.1 ms against 0.05 ms).
+#: time constant (10 ms for the fast excitatory synapse, 14 ms for the membrane).
 METHOD = "euler"
+
+#: Time step of every simulation unless a caller asks otherwise: the largest the
+#: neuron tests justify. Against dt = 0.025 ms the f-I curve is within 1.5 % at
+#: 0.05 ms, 2.1 % at 0.1 ms and 4.1 % at 0.2 ms, but at 0.2 ms a saturated neuron fires
+#: at 556 Hz, above the chip's 1/t_refr = 504 Hz (Brian2 rounds the 1.98 ms refractory
+#: period down to 9 steps, and the upswing fits in the step after it).
+#: experiments/dt_convergence.py compares the network at another dt.
+DEFAULT_DT_MS = 0.1
 
 
 def parameter_declarations():

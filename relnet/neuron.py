@@ -139,7 +139,7 @@ def update_derived(group, profile):
 
 
 def make_synapses(source, target, synapse_type, pre, post, multiplicity, name=None,
-                  delay=None):
+                  delay=None, dt=None):
     """Connect ``source[pre[k]] -> target[post[k]]`` with the given synapse type.
 
     One Synapses object per type (and source group) keeps the network cheap: the
@@ -154,13 +154,16 @@ def make_synapses(source, target, synapse_type, pre, post, multiplicity, name=No
         Indices of the connected pairs.
     multiplicity : array of int
         CAM entries per pair: the weight is ``multiplicity * Iw_<type>`` of the target.
+    dt : Quantity, optional
+        Time step (default: Brian2's default clock); give the groups' own, or Brian2
+        warns that the pathway runs on another clock than the Synapses object.
     """
     if synapse_type not in equations.SYNAPSE_TYPES:
         raise UsageError(f"unknown synapse type {synapse_type!r}; known: "
                          f"{', '.join(equations.SYNAPSE_TYPES)}")
     syn = Synapses(source, target, model=equations.SYNAPSE_EQUATIONS,
                    on_pre=equations.ON_PRE.format(type=synapse_type), name=name,
-                   delay=delay)
+                   delay=delay, dt=dt)
     _connect_once(syn, np.asarray(pre, dtype=int), np.asarray(post, dtype=int))
     syn.multiplicity = np.asarray(multiplicity, dtype=float)
     return syn

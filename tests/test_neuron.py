@@ -94,7 +94,8 @@ def test_adaptation_lengthens_interspike_intervals(dynapse1):
     assert plain[-1] == pytest.approx(plain[1], rel=0.1)
 
 
-def test_fi_converges_between_dt_0p1_and_0p05_ms(dynapse1, control):
+def test_fi_at_the_default_dt_converges_against_0p05_ms(dynapse1, control):
+    # control runs at DEFAULT_DT_MS (0.1 ms)
     fine = fi_curve(dynapse1, currents=CURRENTS, dt_ms=0.05)
     firing = fine > 0
     assert firing.sum() > 10
