@@ -73,11 +73,12 @@ def save_trial_arrays(result, path, save_spikes=True):
 
 
 def protocol(kind, trials=3, chips=1, profile="dynapse1", kp_values=None, tau_values=None,
-             duration_s=None, engine="runtime"):
+             duration_s=None, engine="runtime", dt_ms=None):
     """The (key, settings, schedule) of every trial of an experiment, in the paper's
     settings: the Kp sweep at tau 0.75 s and the tau sweep at Kp 150 (sine: Kp sweep).
     A standalone engine's trials carry ``_standalone`` in their key, so the two engines'
-    results sit side by side."""
+    results sit side by side. ``dt_ms`` (default: the library's) is recorded in the
+    settings, not in the key: trials at another dt belong in another directory."""
     kp_values = KP_SWEEP if kp_values is None else kp_values
     tau_values = TAU_SWEEP if tau_values is None else tau_values
     combos = [(kp, TAU_FOR_KP) for kp in kp_values]
@@ -94,6 +95,8 @@ def protocol(kind, trials=3, chips=1, profile="dynapse1", kp_values=None, tau_va
                             "duration_s": duration_s or DURATIONS[kind],
                             "profile": profile, "seed": 1000 * chip + seed, "chip_seed": chip,
                             "engine": engine}
+                if dt_ms is not None:
+                    settings["dt_ms"] = float(dt_ms)
                 out.append((key, settings, {}))
     return out
 
@@ -136,14 +139,15 @@ def run_experiment(kind, out_dir, trials=3, chips=1, profile="dynapse1", workers
 ABLATION_VARIANTS = ("full", "twin", "hprime", "lateral_h", "lateral_c", "direction")
 
 
-def ablation_trial(profile, without, seed, points, hold_s=1.0):
-    """Open-loop decode error of ``points`` random pairs on chip ``seed`` (module-level
-    so that a pool can run it)."""
-    from relnet.openloop import OpenLoopSettings, random_points, run_openloop
+def ablation_trial(profile, without, seed, points, hold_s=1.0, grid=None, dt_ms=None):
+    """Open-loop decode error of ``points`` random pairs (or of the ``grid x grid``
+    neuron-centred pairs) on chip ``seed`` (module-level so that a pool can run it)."""
+    from relnet.openloop import OpenLoopSettings, grid_points, random_points, run_openloop
     settings = OpenLoopSettings(profile=profile, seed=seed, hold_s=hold_s,
-                                without=tuple(without))
-    result = run_openloop(random_points(points, 1000 + seed), settings,
-                          load_profile(profile), progress=False)
+                                without=tuple(without),
+                                **({} if dt_ms is None else {"dt_ms": float(dt_ms)}))
+    pairs = grid_points(grid) if grid else random_points(points, 1000 + seed)
+    result = run_openloop(pairs, settings, load_profile(profile), progress=False)
     return {"profile": profile, "without": list(without), "seed": seed,
             "rmse": result.rmse, "max_abs_err": result.max_abs_err,
             "latency_s": result.latency_s, "points": result.points,
@@ -191,36 +195,63 @@ def summarise(results):
 ENGINE_MEASURES = ("rise_time_s", "rmse", "overshoot", "steady_state_error", "decode_rmse")
 
 
-def compare_engines(runtime, standalone, measures=ENGINE_MEASURES):
-    """Compare the trials of the two engines (``{key: summary}`` each), measure by
-    measure: mean and std over trials, the paired difference where both engines ran
-    the same seed, and whether the means agree within the trial-to-trial spread
-    (``|mean_runtime - mean_standalone| <= max(std_runtime, std_standalone)``)."""
+def compare_samples(first, second, labels=("runtime", "standalone"),
+                    measures=ENGINE_MEASURES):
+    """Compare two sets of trials (``{key: summary}`` each) measure by measure: mean and
+    std over trials, the paired difference where both ran the same seeds, a Welch test,
+    and whether the means agree within the trial-to-trial spread
+    (``|mean_first - mean_second| <= max(std_first, std_second)``). Row keys are named
+    by ``labels`` (``runtime_mean``, ``standalone_std``, ...)."""
     def by_seed(results):
         return {(r["settings"]["seed"], r["settings"]["chip_seed"]): r for r in results.values()}
 
-    rt, sa = by_seed(runtime), by_seed(standalone)
-    both = sorted(set(rt) & set(sa))
+    one, two = labels
+    fa, sb = by_seed(first), by_seed(second)
+    both = sorted(set(fa) & set(sb))
     rows = []
     for m in measures:
-        a = np.asarray([r[m] for r in rt.values()], dtype=float)
-        b = np.asarray([r[m] for r in sa.values()], dtype=float)
+        a = np.asarray([r[m] for r in fa.values()], dtype=float)
+        b = np.asarray([r[m] for r in sb.values()], dtype=float)
         a, b = a[np.isfinite(a)], b[np.isfinite(b)]
         if a.size < 2 or b.size < 2:
-            rows.append({"measure": m, "runtime_n": int(a.size), "standalone_n": int(b.size),
+            rows.append({"measure": m, f"{one}_n": int(a.size), f"{two}_n": int(b.size),
                          "agree": None})
             continue
-        diff = np.asarray([sa[k][m] - rt[k][m] for k in both], dtype=float)
+        diff = np.asarray([sb[k][m] - fa[k][m] for k in both], dtype=float)
         diff = diff[np.isfinite(diff)]
         spread = max(a.std(ddof=1), b.std(ddof=1))
-        rows.append({"measure": m, "runtime_mean": float(a.mean()),
-                     "runtime_std": float(a.std(ddof=1)), "runtime_n": int(a.size),
-                     "standalone_mean": float(b.mean()),
-                     "standalone_std": float(b.std(ddof=1)), "standalone_n": int(b.size),
+        rows.append({"measure": m, f"{one}_mean": float(a.mean()),
+                     f"{one}_std": float(a.std(ddof=1)), f"{one}_n": int(a.size),
+                     f"{two}_mean": float(b.mean()),
+                     f"{two}_std": float(b.std(ddof=1)), f"{two}_n": int(b.size),
                      "paired_max_abs_diff": float(np.abs(diff).max()) if diff.size else None,
                      "welch_p": _welch_p(a, b),
                      "agree": bool(abs(a.mean() - b.mean()) <= spread)})
     return rows
+
+
+def compare_engines(runtime, standalone, measures=ENGINE_MEASURES):
+    """:func:`compare_samples` of the runtime and the standalone engine's trials."""
+    return compare_samples(runtime, standalone, ("runtime", "standalone"), measures)
+
+
+def print_comparison(rows, labels):
+    """Print :func:`compare_samples` rows as a Markdown table."""
+    one, two = labels
+    n1 = rows[0].get(f"{one}_n", 0)
+    n2 = rows[0].get(f"{two}_n", 0)
+    print(f"| measure | {one} ({n1} trials) | {two} ({n2} trials) | max paired diff | "
+          f"Welch p | within spread |")
+    print("|---|---|---|---|---|---|")
+    for r in rows:
+        if r["agree"] is None:
+            print(f"| {r['measure']} | too few finite values | | | | |")
+            continue
+        paired = r["paired_max_abs_diff"]
+        print(f"| {r['measure']} | {r[one + '_mean']:.4f} ± {r[one + '_std']:.4f} | "
+              f"{r[two + '_mean']:.4f} ± {r[two + '_std']:.4f} | "
+              f"{'-' if paired is None else f'{paired:.4f}'} | {r['welch_p']:.2f} | "
+              f"{'yes' if r['agree'] else 'NO'} |")
 
 
 def _welch_p(a, b):

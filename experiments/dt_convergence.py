@@ -1,0 +1,70 @@
+"""The time step: the network at the default dt (0.1 ms) against another (0.05 ms).
+
+The f-I curve converges at 0.1 ms (tests/test_neuron.py); this checks the network.
+Closed loop: the step 0.3 -> 0.85 at Kp = 100, tau = 0.75 s with --trials Poisson seeds
+on one chip at each dt; per measure mean and std, the largest paired difference (same
+seeds), a Welch test and whether the means agree within the trial-to-trial spread.
+Open loop: the 8 x 8 grid's decode RMSE on --chips chips (default 3) at each dt.
+The default-dt step trials are those under results/step (shared with the other
+scripts); the others go to results/dt_convergence/. Resumable, like every sweep.
+
+    python experiments/dt_convergence.py [--other-dt 0.05] [--trials 10] [--chips 3]
+"""
+from pathlib import Path
+
+import numpy as np
+from _common import executor, parse, run
+
+from relnet.builder import DEFAULT_DT_MS
+from relnet.experiments import ablation_trial, compare_samples, print_comparison, run_experiment
+from relnet.netlist import write_json_atomic
+from relnet.quantities import require_positive
+from relnet.sweep import run_trials
+
+
+def _options(parser):
+    parser.add_argument("--other-dt", type=float, default=0.05, metavar="MS",
+                        help="the time step compared with the default (ms)")
+
+
+def main():
+    args = parse(__doc__, trials=10, chips=3, extra=_options)
+    other = require_positive(args.other_dt, "--other-dt")
+    out, pool = Path(args.out), dict(workers=args.workers, executor=executor(args))
+    steps = (DEFAULT_DT_MS, other)
+    labels = tuple(f"dt {dt:g} ms" for dt in steps)
+    where = {DEFAULT_DT_MS: out, other: out / "dt_convergence" / f"dt{other:g}"}
+    step = {dt: run_experiment("step", where[dt], trials=args.trials, profile=args.profile,
+                               engine=args.engine, kp_values=(100.0,), tau_values=(),
+                               dt_ms=None if dt == DEFAULT_DT_MS else dt, **pool)
+            for dt in steps}
+    rows = compare_samples(step[DEFAULT_DT_MS], step[other], labels)
+
+    def key(dt, seed):
+        return f"{args.profile}_dt{dt:g}_seed{seed}_grid8"
+
+    chips = range(1, args.chips + 1)
+    tasks = [(key(dt, seed), ablation_trial,
+              dict(profile=args.profile, without=[], seed=seed, points=0, grid=8, dt_ms=dt))
+             for dt in steps for seed in chips]
+    grid = run_trials(tasks, out / "dt_convergence" / "openloop", desc="open-loop grid", **pool)
+    openloop = {}
+    for dt, label in zip(steps, labels):
+        rmse = [grid[key(dt, seed)]["rmse"] for seed in chips]
+        openloop[label] = {"rmse_per_chip": rmse, "mean": float(np.mean(rmse)),
+                           "std": float(np.std(rmse, ddof=1)) if len(rmse) > 1 else 0.0}
+    write_json_atomic(out / f"dt_convergence_{other:g}.json",
+                      {"profile": args.profile, "trials": args.trials, "engine": args.engine,
+                       "kp": 100.0, "tau_s": 0.75, "dt_ms": list(steps), "rows": rows,
+                       "openloop_grid8": openloop})
+    print_comparison(rows, labels)
+    print()
+    print("| open loop, 8x8 grid | RMSE per chip | mean ± std |")
+    print("|---|---|---|")
+    for label, r in openloop.items():
+        print(f"| {label} | {', '.join(f'{v:.3f}' for v in r['rmse_per_chip'])} | "
+              f"{r['mean']:.3f} ± {r['std']:.3f} |")
+
+
+if __name__ == "__main__":
+    run(main)
