@@ -1,12 +1,33 @@
 """Shared command line of the experiment scripts (trials, chips, profile, workers)."""
 import argparse
+import sys
+from pathlib import Path
+
+from relnet.errors import RelnetError
 
 
-def parse(doc, trials=3):
+def run(main):
+    """Run a script's ``main()`` as the ``relnet`` command runs its handlers: a user's
+    mistake (a bad profile, a value out of range) is one line and exit 2, not a
+    traceback; an interrupt keeps every finished trial."""
+    name = Path(sys.argv[0]).name
+    try:
+        main()
+    except RelnetError as err:
+        print(f"{name}: error: {err}", file=sys.stderr)
+        sys.exit(err.exit_code)
+    except KeyboardInterrupt:
+        print(f"{name}: interrupted; finished trials are kept (rerun to resume)",
+              file=sys.stderr)
+        sys.exit(130)
+
+
+def parse(doc, trials=3, chips=1, extra=None):
+    """The scripts' shared options; ``extra(parser)`` adds a script's own."""
     parser = argparse.ArgumentParser(description=doc.strip().splitlines()[0])
     parser.add_argument("--trials", type=int, default=trials,
                         help="Poisson-noise trials per setting")
-    parser.add_argument("--chips", type=int, default=1, help="mismatch seeds (chips)")
+    parser.add_argument("--chips", type=int, default=chips, help="mismatch seeds (chips)")
     parser.add_argument("--profile", default="dynapse1_mm10")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", default="results")
@@ -14,6 +35,8 @@ def parse(doc, trials=3):
                         help="runtime (reference) or standalone (compiled loop)")
     parser.add_argument("--scheduler", metavar="ADDRESS",
                         help="dask.distributed scheduler to run the trials on")
+    if extra is not None:
+        extra(parser)
     return parser.parse_args()
 
 

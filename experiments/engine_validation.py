@@ -8,15 +8,14 @@ whether the means agree within the trial-to-trial spread. Resumable, like every 
 
     python experiments/engine_validation.py [--trials 10] [--profile dynapse1_mm10]
 """
-import json
 from pathlib import Path
 
-from _common import executor, parse
+from _common import executor, parse, run
 
-from relnet.experiments import compare_engines, run_experiment
+from relnet.experiments import compare_engines, print_comparison, run_experiment
 from relnet.netlist import write_json_atomic
 
-if __name__ == "__main__":
+def main():
     args = parse(__doc__, trials=10)
     results = {engine: run_experiment("step", args.out, trials=args.trials, chips=args.chips,
                                       profile=args.profile, workers=args.workers,
@@ -27,14 +26,8 @@ if __name__ == "__main__":
     write_json_atomic(Path(args.out) / "engine_validation.json",
                       {"profile": args.profile, "trials": args.trials, "chips": args.chips,
                        "kp": 100.0, "tau_s": 0.75, "rows": rows})
-    print(f"| measure | runtime ({rows[0]['runtime_n']} trials) | standalone "
-          f"({rows[0]['standalone_n']} trials) | max paired diff | Welch p | within spread |")
-    print("|---|---|---|---|---|---|")
-    for r in rows:
-        if r["agree"] is None:
-            print(f"| {r['measure']} | too few finite values | | | | |")
-            continue
-        print(f"| {r['measure']} | {r['runtime_mean']:.4f} ± {r['runtime_std']:.4f} | "
-              f"{r['standalone_mean']:.4f} ± {r['standalone_std']:.4f} | "
-              f"{r['paired_max_abs_diff']:.4f} | {r['welch_p']:.2f} | "
-              f"{'yes' if r['agree'] else 'NO'} |")
+    print_comparison(rows, ("runtime", "standalone"))
+
+
+if __name__ == "__main__":
+    run(main)

@@ -13,10 +13,13 @@ rerun skips finished runs. Prints the table as Markdown.
 """
 import argparse
 
+from _common import run
+
 from relnet.experiments import run_ablation
 from relnet.figures import fig_ablation
 
-if __name__ == "__main__":
+
+def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=16)
     parser.add_argument("--seeds", type=int, default=3)
@@ -27,3 +30,7 @@ if __name__ == "__main__":
     run_ablation(args.out, seeds=args.seeds, points=args.points, workers=args.workers)
     fig_ablation(args.out, args.figures)
     print(open(f"{args.figures}/ablation.md").read())
+
+
+if __name__ == "__main__":
+    run(main)

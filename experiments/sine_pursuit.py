@@ -7,13 +7,17 @@ Kp in {50, 100, 150} at tau = 0.75 s. Resumable: finished trials are kept.
     python experiments/sine_pursuit.py [--trials 3] [--chips 1] [--profile dynapse1_mm10]
         [--engine standalone]
 """
-from _common import executor, parse, print_table
+from _common import executor, parse, print_table, run
 
 from relnet.experiments import run_experiment, summarise
 
-if __name__ == "__main__":
+def main():
     args = parse(__doc__)
     results = run_experiment("sine", args.out, trials=args.trials, chips=args.chips,
                              profile=args.profile, workers=args.workers,
                              executor=executor(args), engine=args.engine)
     print_table(summarise(results))
+
+
+if __name__ == "__main__":
+    run(main)

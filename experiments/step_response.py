@@ -9,13 +9,17 @@ tau = 0.75 s and for tau in {0.005, 0.75, 5} s at Kp = 150. Several trials per s
     python experiments/step_response.py [--trials 3] [--chips 1] [--profile dynapse1_mm10]
         [--engine standalone]
 """
-from _common import executor, parse, print_table
+from _common import executor, parse, print_table, run
 
 from relnet.experiments import run_experiment, summarise
 
-if __name__ == "__main__":
+def main():
     args = parse(__doc__)
     results = run_experiment("step", args.out, trials=args.trials, chips=args.chips,
                              profile=args.profile, workers=args.workers,
                              executor=executor(args), engine=args.engine)
     print_table(summarise(results))
+
+
+if __name__ == "__main__":
+    run(main)

@@ -1,5 +1,6 @@
 """The closed loop: the head reaches the target; checked on trajectories and spikes."""
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -65,6 +66,19 @@ def test_bad_input_is_one_line_and_exit_2(capsys, args):
     assert main(["run", *args, "--quiet"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "error" in err
+
+
+@pytest.mark.parametrize("script", ["step_response.py", "discrete_pursuit.py",
+                                    "sine_pursuit.py", "engine_validation.py",
+                                    "dt_convergence.py"])
+def test_experiment_scripts_report_bad_input_in_one_line_with_exit_2(tmp_path, script):
+    import subprocess
+    import sys
+    path = Path(__file__).resolve().parents[1] / "experiments" / script
+    out = subprocess.run([sys.executable, str(path), "--profile", "nochip", "--out",
+                          str(tmp_path)], capture_output=True, text=True)
+    assert out.returncode == 2
+    assert out.stderr.count("\n") == 1 and "nochip" in out.stderr, out.stderr
 
 
 def test_cli_step_json(capsys, tmp_path):
