@@ -8,7 +8,7 @@ Each neuron takes the parameter set of its population's core, then its own misma
 from dataclasses import dataclass, field
 
 import numpy as np
-from brian2 import Hz, Network, PoissonGroup, SpikeMonitor, ms
+from brian2 import Clock, Hz, Network, PoissonGroup, SpikeMonitor, ms
 
 from relnet import equations
 from relnet.neuron import make_neuron_group, make_synapses
@@ -71,7 +71,9 @@ def build(netlist, profile, seed=None, dt_ms=DEFAULT_DT_MS, name="relnet", input
     Built
         With a SpikeMonitor on every chip neuron (the decoder reads C from it).
     """
-    dt = dt_ms * ms
+    # one clock for the chip, its generators and its synapses: each extra clock costs
+    # the scheduler a little at every step
+    clock = Clock(dt=dt_ms * ms, name=f"{name}_clock")
     offsets = netlist.offsets()
     chip_pops = [p for p in netlist.populations if p.kind != "input"]
     input_pops = [p for p in netlist.populations if p.kind == "input"]
@@ -80,10 +82,10 @@ def build(netlist, profile, seed=None, dt_ms=DEFAULT_DT_MS, name="relnet", input
     neuron_slices = {p.name: slice(offsets[p.name], offsets[p.name] + p.size)
                      for p in chip_pops}
     neurons = make_neuron_group(n_neurons, profile, core_parameters(netlist, profile),
-                                seed=seed, name=f"{name}_chip", dt=dt)
+                                seed=seed, name=f"{name}_chip", clock=clock)
     if inputs is None:
         inputs = PoissonGroup(max(n_inputs, 1), rates=0 * Hz, name=f"{name}_generators",
-                              dt=dt)
+                              clock=clock)
     elif len(inputs) != max(n_inputs, 1):
         raise ValueError(f"{len(inputs)} generators given for {n_inputs} inputs")
     input_slices = {p.name: slice(offsets[p.name], offsets[p.name] + p.size)
@@ -104,7 +106,7 @@ def build(netlist, profile, seed=None, dt_ms=DEFAULT_DT_MS, name="relnet", input
         mult = np.concatenate([p[2] for p in parts])
         synapses.append(make_synapses(inputs if source == "generators" else neurons, neurons,
                                       syn_type, pre, post, mult,
-                                      name=f"{name}_{source}_{syn_type}", dt=dt))
+                                      name=f"{name}_{source}_{syn_type}", clock=clock))
     spikes = SpikeMonitor(neurons, name=f"{name}_spikes")
     network = Network(neurons, inputs, spikes, *synapses, name=f"{name}_network")
     views = {p.name: neurons[neuron_slices[p.name]] for p in chip_pops}

@@ -70,7 +70,7 @@ def neuron_parameters(n, profile, parameters=None, seed=None):
 
 
 def make_neuron_group(n, profile, parameters=None, seed=None, name="neurons",
-                      model=None, dt=None):
+                      model=None, dt=None, clock=None):
     """Build a NeuronGroup of ``n`` DYNAP-SE neurons.
 
     Parameters
@@ -90,6 +90,8 @@ def make_neuron_group(n, profile, parameters=None, seed=None, name="neurons",
         Replacement for :data:`relnet.equations.NEURON_EQUATIONS` (a user's edit).
     dt : brian2 Quantity, optional
         Time step of the group's clock.
+    clock : brian2.Clock, optional
+        A clock shared with other objects, instead of ``dt``.
 
     Returns
     -------
@@ -99,7 +101,7 @@ def make_neuron_group(n, profile, parameters=None, seed=None, name="neurons",
     eqs = (model or equations.NEURON_EQUATIONS) + "\n" + equations.parameter_declarations()
     group = NeuronGroup(n, eqs, threshold=equations.THRESHOLD, reset=equations.RESET,
                         refractory="t_refr", method=equations.METHOD,
-                        namespace=namespace(profile), name=name, dt=dt)
+                        namespace=namespace(profile), name=name, dt=dt, clock=clock)
     for key, value in values.items():
         unit = amp if key in equations.PARAMETERS["currents"] else farad
         setattr(group, key, value * unit)
@@ -139,7 +141,7 @@ def update_derived(group, profile):
 
 
 def make_synapses(source, target, synapse_type, pre, post, multiplicity, name=None,
-                  delay=None, dt=None):
+                  delay=None, dt=None, clock=None):
     """Connect ``source[pre[k]] -> target[post[k]]`` with the given synapse type.
 
     One Synapses object per type (and source group) keeps the network cheap: the
@@ -157,13 +159,16 @@ def make_synapses(source, target, synapse_type, pre, post, multiplicity, name=No
     dt : Quantity, optional
         Time step (default: Brian2's default clock); give the groups' own, or Brian2
         warns that the pathway runs on another clock than the Synapses object.
+    clock : brian2.Clock, optional
+        A clock to share with the groups instead of ``dt`` (fewer clocks, less
+        scheduling at every step).
     """
     if synapse_type not in equations.SYNAPSE_TYPES:
         raise UsageError(f"unknown synapse type {synapse_type!r}; known: "
                          f"{', '.join(equations.SYNAPSE_TYPES)}")
     syn = Synapses(source, target, model=equations.SYNAPSE_EQUATIONS,
                    on_pre=equations.ON_PRE.format(type=synapse_type), name=name,
-                   delay=delay, dt=dt)
+                   delay=delay, dt=dt, clock=clock)
     _connect_once(syn, np.asarray(pre, dtype=int), np.asarray(post, dtype=int))
     syn.multiplicity = np.asarray(multiplicity, dtype=float)
     return syn
