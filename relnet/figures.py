@@ -77,7 +77,9 @@ def _save(fig, out_dir, name, sources, extra=None):
     meta = {"Title": name, "Creator": "relnet.figures",
             "Source": ";".join(Path(s).name for s in sources)[:2000]}
     fig.savefig(out / f"{name}.png", dpi=200, metadata=meta)
-    fig.savefig(out / f"{name}.pdf")
+    # no creation date: a figure redrawn from the same results is the same file
+    fig.savefig(out / f"{name}.pdf", metadata={"Title": name, "Creator": "relnet.figures",
+                                               "CreationDate": None})
     digest = hashlib.sha256("".join(sorted(map(str, sources))).encode()).hexdigest()[:12]
     write_json_atomic(out / f"{name}.sources.json",
                       {"figure": name, "results": sorted(map(str, sources)),
