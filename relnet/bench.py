@@ -47,25 +47,26 @@ def _bare_network(profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS):
     return built
 
 
-def rtf_bare(duration_s, profile_name=BENCH_PROFILE):
+def rtf_bare(duration_s, profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS):
     """RTF of the network alone (Cython runtime), after a warm-up run that compiles."""
     from brian2 import second
-    built = _bare_network(profile_name)
+    built = _bare_network(profile_name, dt_ms)
     built.network.run(0.05 * second)
     tick = time.perf_counter()
     built.network.run(duration_s * second)
     return (time.perf_counter() - tick) / duration_s, built.brian_objects()
 
 
-def rtf_closed_loop(duration_s, profile_name=BENCH_PROFILE):
+def rtf_closed_loop(duration_s, profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS):
     """RTF of the whole loop with the pymunk plant (runtime, network_operations)."""
     from relnet.loop import LoopSettings, Step, run_closed_loop
     from relnet.profiles import load_profile
     profile = load_profile(profile_name)
     # a first short loop loads the compiled code, which the measured one then reuses
-    warm = LoopSettings(kp=100, tau_s=0.75, duration_s=0.1, profile=profile_name)
+    warm = LoopSettings(kp=100, tau_s=0.75, duration_s=0.1, profile=profile_name, dt_ms=dt_ms)
     run_closed_loop(Step(0.3, 0.85, onset_s=0.05), warm, profile, progress=False)
-    settings = LoopSettings(kp=100, tau_s=0.75, duration_s=duration_s, profile=profile_name)
+    settings = LoopSettings(kp=100, tau_s=0.75, duration_s=duration_s, profile=profile_name,
+                            dt_ms=dt_ms)
     result = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings, profile, progress=False)
     return result.run_wall_s / duration_s, result.series["built"].brian_objects() + 2
 
@@ -78,7 +79,7 @@ def _subprocess(code):
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
-def standalone_bare(duration_s, profile_name=BENCH_PROFILE):
+def standalone_bare(duration_s, profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS):
     """RTF of the same bare network in Brian2's cpp_standalone (the reference limit), and
     its compile time; in a subprocess, since a device is chosen once per process. Built
     as the compiled loop is (:func:`relnet.standalone.compile_program`), so that the two
@@ -90,7 +91,7 @@ from relnet.standalone import activate_device, compile_program
 project = tempfile.mkdtemp(prefix="relnet_sa_")
 activate_device(project)
 from relnet.bench import _bare_network
-built = _bare_network({profile_name!r})
+built = _bare_network({profile_name!r}, {dt_ms!r})
 built.network.run({duration_s} * second)
 tick = time.perf_counter()
 compile_program(project, built.neurons.name)   # as the compiled loop is built
@@ -101,7 +102,7 @@ print(json.dumps({{"rtf": device._last_run_time / {duration_s}, "compile_s": com
     return _subprocess(code)
 
 
-def standalone_closed_loop(duration_s, profile_name=BENCH_PROFILE):
+def standalone_closed_loop(duration_s, profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS):
     """The whole loop as one compiled program (:mod:`relnet.standalone`), in a scratch
     cache: the build (code generation and compilation), the RTF of a first trial, a
     second trial in the same process with other Kp, tau and seeds (no recompilation),
@@ -116,7 +117,7 @@ profile = load_profile({profile_name!r})
 out = {{}}
 for name, kp, tau, seed in (("first", 100, 0.75, 1), ("second", 150, 0.3, 2)):
     settings = LoopSettings(kp=kp, tau_s=tau, duration_s={duration_s}, profile={profile_name!r},
-                            seed=seed, chip_seed=seed, engine="standalone")
+                            seed=seed, chip_seed=seed, engine="standalone", dt_ms={dt_ms!r})
     tick = time.perf_counter()
     r = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings, profile, progress=False)
     out[name] = {{"wall_s": time.perf_counter() - tick, "build_s": r.measures["build_s"],
@@ -138,7 +139,7 @@ print(json.dumps(out))
             "brian_objects": first["first"]["objects"]}
 
 
-def cold_start(profile_name=BENCH_PROFILE):
+def cold_start(profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS):
     """Seconds from nothing to a first 0.1 s run, with an empty Cython cache."""
     cache = tempfile.mkdtemp(prefix="relnet_cold_cache_")
     code = f"""
@@ -147,27 +148,28 @@ tick = time.perf_counter()
 from brian2 import prefs, second
 prefs.codegen.runtime.cython.cache_dir = {cache!r}
 from relnet.bench import _bare_network
-built = _bare_network({profile_name!r})
+built = _bare_network({profile_name!r}, {dt_ms!r})
 built.network.run(0.1 * second)
 print(json.dumps({{"cold_start_s": time.perf_counter() - tick}}))
 """
     return _subprocess(code)
 
 
-def _bench_trial(seed, duration_s):
+def _bench_trial(seed, duration_s, dt_ms=DEFAULT_DT_MS):
     from relnet.loop import LoopSettings, Step, run_closed_loop
     from relnet.profiles import load_profile
-    settings = LoopSettings(kp=100, duration_s=duration_s, profile=BENCH_PROFILE, seed=seed)
+    settings = LoopSettings(kp=100, duration_s=duration_s, profile=BENCH_PROFILE, seed=seed,
+                            dt_ms=dt_ms)
     result = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings,
                              load_profile(BENCH_PROFILE), progress=False)
     return {"rmse": result.measures["rmse"]}
 
 
-def parallel_efficiency(workers=2, trials=4, duration_s=3.0):
+def parallel_efficiency(workers=2, trials=4, duration_s=3.0, dt_ms=DEFAULT_DT_MS):
     """Speed-up of ``trials`` independent trials on ``workers`` local processes over one
     process, divided by ``workers`` (1.0 = perfect)."""
     from relnet.sweep import run_trials
-    tasks = [(f"t{k}", _bench_trial, {"seed": k, "duration_s": duration_s})
+    tasks = [(f"t{k}", _bench_trial, {"seed": k, "duration_s": duration_s, "dt_ms": dt_ms})
              for k in range(trials)]
     walls = {}
     for n in (1, workers):
@@ -178,15 +180,17 @@ def parallel_efficiency(workers=2, trials=4, duration_s=3.0):
     return walls[1] / (workers * walls[workers]), walls
 
 
-def run_bench(duration_s=5.0, quick=False, progress=None):
-    """Measure everything ``relnet bench`` reports; return one dict."""
+def run_bench(duration_s=5.0, quick=False, progress=None, dt_ms=DEFAULT_DT_MS):
+    """Measure everything ``relnet bench`` reports at time step ``dt_ms``; return one
+    dict."""
     say = progress or (lambda text: None)
-    result = {"profile": BENCH_PROFILE, "duration_s": duration_s, "dt_s": DEFAULT_DT_MS * 1e-3,
+    result = {"profile": BENCH_PROFILE, "duration_s": duration_s, "dt_s": dt_ms * 1e-3,
               "cpu": cpu_name(), "quick": quick}
     say("bare network (runtime, Cython)")
-    result["rtf_bare"], result["brian_objects"] = rtf_bare(duration_s)
+    result["rtf_bare"], result["brian_objects"] = rtf_bare(duration_s, dt_ms=dt_ms)
     say("closed loop with the pymunk plant")
-    result["rtf_closed_loop"], result["brian_objects_closed_loop"] = rtf_closed_loop(duration_s)
+    result["rtf_closed_loop"], result["brian_objects_closed_loop"] = rtf_closed_loop(
+        duration_s, dt_ms=dt_ms)
     result["closed_loop_over_bare"] = result["rtf_closed_loop"] / result["rtf_bare"]
     if quick:
         result["rtf_standalone_bare"] = result["standalone_compile_s"] = None
@@ -196,13 +200,13 @@ def run_bench(duration_s=5.0, quick=False, progress=None):
                              "(quick mode)")
         return result
     say("bare network in cpp_standalone (compiles)")
-    sa = standalone_bare(duration_s)
+    sa = standalone_bare(duration_s, dt_ms=dt_ms)
     result["rtf_standalone_bare"] = sa.get("rtf")
     result["standalone_compile_s"] = sa.get("compile_s")
     if "error" in sa:
         result["standalone_error"] = sa["error"]
     say("closed loop in cpp_standalone (compiles, then reruns with new Kp, tau, seeds)")
-    loop = standalone_closed_loop(duration_s)
+    loop = standalone_closed_loop(duration_s, dt_ms=dt_ms)
     if "error" in loop:
         result["standalone_closed_loop_error"] = loop["error"]
     else:
@@ -215,11 +219,11 @@ def run_bench(duration_s=5.0, quick=False, progress=None):
             result["standalone_closed_loop_over_bare"] = (loop["rtf"]
                                                           / result["rtf_standalone_bare"])
     say("parallel efficiency (4 trials, 1 vs 2 processes)")
-    eff, walls = parallel_efficiency(workers=min(2, os.cpu_count() or 1))
+    eff, walls = parallel_efficiency(workers=min(2, os.cpu_count() or 1), dt_ms=dt_ms)
     result["parallel_efficiency"] = eff
     result["parallel_walls_s"] = {str(k): v for k, v in walls.items()}
     say("cold start with an empty Cython cache")
-    cold = cold_start()
+    cold = cold_start(dt_ms=dt_ms)
     result["cold_start_s"] = cold.get("cold_start_s")
     if "error" in cold:
         result["cold_start_error"] = cold["error"]

@@ -129,16 +129,27 @@ def build_parser():
                    help="simulated seconds per measurement (default 5)")
     p.add_argument("--quick", action="store_true",
                    help="1 s runs, no standalone build and no cold start (for CI)")
+    p.add_argument("--dt", type=float, default=DEFAULT_DT_MS, metavar="MS",
+                   help=f"time step in ms (default {DEFAULT_DT_MS:g})")
     _add_json(p)
     p.set_defaults(handler=_cmd_bench)
     return parser
+
+
+def _time_step(value):
+    """``--dt`` in ms: a finite number in (0, 1]."""
+    dt = positive_float(value, "--dt")
+    if dt > 1.0:
+        raise UsageError(f"--dt {value}: at most 1 ms (the synaptic and membrane time "
+                         f"constants are a few ms)")
+    return dt
 
 
 def _cmd_bench(args):
     from relnet.bench import run_bench
     duration = 1.0 if args.quick else positive_float(args.duration, "--duration")
     say = None if args.json else (lambda text: print(f"  measuring: {text} ...", flush=True))
-    r = run_bench(duration, quick=args.quick, progress=say)
+    r = run_bench(duration, quick=args.quick, progress=say, dt_ms=_time_step(args.dt))
     if args.json:
         print(json.dumps(r))
         return 0
@@ -261,10 +272,7 @@ def _cmd_neuron(args):
     from relnet.neuron import parse_overrides
     from relnet.profiles import load_profile
 
-    dt = positive_float(args.dt, "--dt")
-    if dt > 1.0:
-        raise UsageError(f"--dt {args.dt}: at most 1 ms (the synaptic and membrane time "
-                         f"constants are a few ms)")
+    dt = _time_step(args.dt)
     profile = load_profile(args.profile)
     overrides = parse_overrides(args.set, profile)
     result = characterise(profile, overrides, dt_ms=dt)
@@ -379,7 +387,7 @@ def _cmd_openloop(args):
     settings = openloop.OpenLoopSettings(
         profile=args.profile, mismatch=not args.no_mismatch, seed=args.seed,
         chip_seed=args.chip_seed, hold_s=positive_float(args.hold, "--hold"),
-        tau_s=positive_float(args.tau, "--tau"), dt_ms=positive_float(args.dt, "--dt"),
+        tau_s=positive_float(args.tau, "--tau"), dt_ms=_time_step(args.dt),
         n=cfg.n, without=cfg.without)
     result = openloop.run_openloop(points, settings, profile, progress=not args.quiet)
     if args.save:
@@ -420,7 +428,7 @@ def _cmd_closed_loop(args):
     settings = LoopSettings(kp=args.kp, tau_s=args.tau, duration_s=duration,
                             profile=args.profile, mismatch=not args.no_mismatch,
                             seed=args.seed, chip_seed=args.chip_seed if args.chip_seed
-                            is not None else args.seed, dt_ms=args.dt, n=cfg.n,
+                            is not None else args.seed, dt_ms=_time_step(args.dt), n=cfg.n,
                             without=cfg.without, engine=args.engine)
     profile = load_profile(args.profile)
     result = run_closed_loop(schedule, settings, profile, progress=not args.quiet)

@@ -10,3 +10,20 @@ def test_standalone_bench_builds_outside_the_working_folder(tmp_path, monkeypatc
     assert "error" not in result, result
     assert result["rtf"] > 0 and result["compile_s"] > 0
     assert os.listdir(tmp_path) == []       # Brian2 would default to ./output
+
+
+def test_bench_runs_the_network_at_the_dt_asked(monkeypatch):
+    from brian2 import ms
+
+    from relnet import bench
+    seen = {}
+    real = bench._bare_network
+
+    def spy(profile_name=bench.BENCH_PROFILE, dt_ms=bench.DEFAULT_DT_MS):
+        built = real(profile_name, dt_ms)
+        seen["dt"] = float(built.neurons.clock.dt / ms)
+        return built
+
+    monkeypatch.setattr(bench, "_bare_network", spy)
+    rtf, objects = bench.rtf_bare(0.02, dt_ms=0.2)
+    assert seen["dt"] == 0.2 and rtf > 0 and objects == 7
