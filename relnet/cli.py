@@ -98,7 +98,7 @@ def build_parser():
         p.add_argument("--engine", default="runtime", metavar="ENGINE",
                        help="runtime (default: Python loop with the pymunk plant, the "
                        "reference) or standalone (the whole loop compiled by Brian2's "
-                       "cpp_standalone; compiles once, about 25 s, then runs ~4x faster)")
+                       "cpp_standalone; compiles once, about 20 s, then runs ~7x faster)")
         _add_run_common(p)
         _add_network(p)
         p.set_defaults(handler=_cmd_closed_loop, kind=kind)
@@ -117,7 +117,7 @@ def build_parser():
     p.add_argument("--figures-only", action="store_true", help="simulate nothing, redraw")
     p.add_argument("--engine", default="runtime", metavar="ENGINE",
                    help="closed loop on runtime (default, the reference) or standalone "
-                   "(compiled, ~8x faster; the open-loop ablation stays on runtime); the "
+                   "(compiled, ~7x faster; the open-loop ablation stays on runtime); the "
                    "figures show that engine's trials")
     p.add_argument("--scheduler", metavar="ADDRESS", help="run the trials on a "
                    "dask.distributed cluster (e.g. tcp://10.0.0.5:8786) instead of local "

@@ -421,7 +421,7 @@ def compiled_loop(settings, profile, progress=False):
     if loop is None or loop.structure != structure or loop.profile.name != profile.name:
         if progress:
             print(f"building the compiled loop for {structure.duration_s:g} s on "
-                  f"{structure.profile} (the first build compiles, about 25 s)",
+                  f"{structure.profile} (the first build compiles, about 20 s)",
                   file=sys.stderr, flush=True)
         if loop is not None and loop.lock is not None:
             loop.lock.close()            # another structure: free the old slot
