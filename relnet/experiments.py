@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from relnet.builder import DEFAULT_DT_MS
 from relnet.errors import UsageError
 from relnet.loop import DiscretePursuit, LoopSettings, Sine, Step, run_closed_loop
 from relnet.openloop import save_npz_atomic
@@ -145,7 +146,7 @@ def ablation_trial(profile, without, seed, points, hold_s=1.0, grid=None, dt_ms=
     from relnet.openloop import OpenLoopSettings, grid_points, random_points, run_openloop
     settings = OpenLoopSettings(profile=profile, seed=seed, hold_s=hold_s,
                                 without=tuple(without),
-                                **({} if dt_ms is None else {"dt_ms": float(dt_ms)}))
+                                dt_ms=DEFAULT_DT_MS if dt_ms is None else float(dt_ms))
     pairs = grid_points(grid) if grid else random_points(points, 1000 + seed)
     result = run_openloop(pairs, settings, load_profile(profile), progress=False)
     return {"profile": profile, "without": list(without), "seed": seed,

@@ -245,8 +245,8 @@ def run_closed_loop(schedule, settings, profile, plant=None, progress=True, buil
     try:
         # one run, with a progress callback: running in one-second chunks for the bar
         # paid Network.run's before_run (code objects, spike queues) every second
-        built.network.run(total * second, report=progress_report(bar, total) if progress else None,
-                          report_period=1 * second)
+        built.network.run(total * second, report_period=1 * second,
+                          report=progress_report(bar, total) if progress else None)
     finally:
         bar.close()
         built.network.remove(*ops)

@@ -176,7 +176,8 @@ def run_openloop(points, settings, profile, progress=True, built=None):
                             name="decoder")]
     built.network.add(*ops)
     bar = tqdm(total=len(points), desc="open loop", unit="point", disable=not progress,
-               leave=False, bar_format="{l_bar}{bar}| {n:.0f}/{total} points [{elapsed}<{remaining}]")
+               leave=False,
+               bar_format="{l_bar}{bar}| {n:.0f}/{total} points [{elapsed}<{remaining}]")
     try:
         built.network.run(len(points) * settings.hold_s * second,
                           report=progress_report(bar, len(points)) if progress else None,
