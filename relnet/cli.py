@@ -99,6 +99,10 @@ def build_parser():
                        help="runtime (default: Python loop with the pymunk plant, the "
                        "reference) or standalone (the whole loop compiled by Brian2's "
                        "cpp_standalone; compiles once, about 20 s, then runs ~7x faster)")
+        p.add_argument("--trace-rule", default="exponential", metavar="RULE",
+                       help="how C's traces decay: exponential (default) or paper (Eq. 2 "
+                       "read literally: each read decays a trace by the time since its "
+                       "neuron's last spike; runtime engine only)")
         _add_run_common(p)
         _add_network(p)
         p.set_defaults(handler=_cmd_closed_loop, kind=kind)
@@ -429,7 +433,8 @@ def _cmd_closed_loop(args):
                             profile=args.profile, mismatch=not args.no_mismatch,
                             seed=args.seed, chip_seed=args.chip_seed if args.chip_seed
                             is not None else args.seed, dt_ms=_time_step(args.dt), n=cfg.n,
-                            without=cfg.without, engine=args.engine)
+                            without=cfg.without, engine=args.engine,
+                            trace_rule=args.trace_rule)
     profile = load_profile(args.profile)
     result = run_closed_loop(schedule, settings, profile, progress=not args.quiet)
     data = {"experiment": args.kind, **result.to_json()}

@@ -25,6 +25,12 @@ def gaussian_rates(value, n, rate_max=RATE_MAX_HZ, sigma=SIGMA):
     return rate_max * np.exp(-((i - mu) ** 2) / (2 * sigma ** 2))
 
 
+def check_trace_rule(rule):
+    """Raise a UsageError unless ``rule`` is one of :data:`TRACE_RULES`."""
+    if rule not in TRACE_RULES:
+        raise UsageError(f"--trace-rule {rule!r}: one of {', '.join(TRACE_RULES)}")
+
+
 def centre_of_mass(traces):
     """Decoded error ``c = 2 x_c - 1`` from the traces of the 2n-1 C neurons (Eq. 3).
 
@@ -44,11 +50,22 @@ def neuron_value(k, n):
     return 2.0 * k / (2 * n - 2) - 1.0
 
 
+#: How a trace decays between reads (``TraceDecoder(rule=...)``):
+#: ``exponential`` jumps by 1 at each spike and decays with tau (DESIGN.md; default);
+#: ``paper`` is the paper's Eq. 2 read literally: at each read E += new spikes, then
+#: E *= exp(-(t - t_s)/tau) with t_s the neuron's last spike, so a neuron that has
+#: stopped firing fades faster and faster while one that fires keeps its trace.
+TRACE_RULES = ("exponential", "paper")
+
+
 class TraceDecoder:
     """Per-C-neuron traces (Eq. 2), updated from new C spikes at each read.
 
+    With ``rule="exponential"``:
     ``E_k <- E_k * exp(-dt/tau) + sum over new spikes of exp(-(t - t_s)/tau)``, i.e. the
     trace that jumps by 1 at each spike and decays with ``tau``, read at time ``t``.
+    With ``rule="paper"``: ``E_k <- (E_k + new spikes) * exp(-(t - t_last,k)/tau)``
+    at each read, ``t_last,k`` being neuron k's last spike (:data:`TRACE_RULES`).
 
     Parameters
     ----------
@@ -58,14 +75,18 @@ class TraceDecoder:
         Indices of C in the chip group.
     tau_s : float
         Trace time constant (paper: 0.005, 0.75 or 5 s).
+    rule : str
+        One of :data:`TRACE_RULES`.
     """
 
-    def __init__(self, spikes, c_slice, tau_s):
+    def __init__(self, spikes, c_slice, tau_s, rule="exponential"):
         if not (tau_s > 0 and np.isfinite(tau_s)):
             raise UsageError(f"trace tau {tau_s!r} s: must be a finite number > 0")
-        self.spikes, self.tau = spikes, float(tau_s)
+        check_trace_rule(rule)
+        self.spikes, self.tau, self.rule = spikes, float(tau_s), rule
         self.first, self.size = c_slice.start, c_slice.stop - c_slice.start
         self.traces = np.zeros(self.size)
+        self.last_spike = np.full(self.size, -np.inf)
         self.read_upto = 0
         self.last_t = 0.0
 
@@ -76,13 +97,19 @@ class TraceDecoder:
         idx = np.asarray(i_all[self.read_upto:n_new]) - self.first
         ts = np.asarray(self.spikes.t_[self.read_upto:n_new])
         self.read_upto = n_new
-        self.traces *= np.exp(-(t - self.last_t) / self.tau)
         mine = (idx >= 0) & (idx < self.size)
-        np.add.at(self.traces, idx[mine], np.exp(-(t - ts[mine]) / self.tau))
+        if self.rule == "paper":
+            np.add.at(self.traces, idx[mine], 1.0)
+            np.maximum.at(self.last_spike, idx[mine], ts[mine])
+            self.traces *= np.exp(-(t - self.last_spike) / self.tau)
+        else:
+            self.traces *= np.exp(-(t - self.last_t) / self.tau)
+            np.add.at(self.traces, idx[mine], np.exp(-(t - ts[mine]) / self.tau))
         self.last_t = t
         return centre_of_mass(self.traces)
 
     def reset(self):
         """Forget all traces (e.g. between independent trials)."""
         self.traces[:] = 0.0
+        self.last_spike[:] = -np.inf
         self.read_upto = len(self.spikes.i_)

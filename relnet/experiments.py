@@ -74,12 +74,12 @@ def save_trial_arrays(result, path, save_spikes=True):
 
 
 def protocol(kind, trials=3, chips=1, profile="dynapse1", kp_values=None, tau_values=None,
-             duration_s=None, engine="runtime", dt_ms=None):
+             duration_s=None, engine="runtime", dt_ms=None, trace_rule=None):
     """The (key, settings, schedule) of every trial of an experiment, in the paper's
     settings: the Kp sweep at tau 0.75 s and the tau sweep at Kp 150 (sine: Kp sweep).
     A standalone engine's trials carry ``_standalone`` in their key, so the two engines'
-    results sit side by side. ``dt_ms`` (default: the library's) is recorded in the
-    settings, not in the key: trials at another dt belong in another directory."""
+    results sit side by side. ``dt_ms`` and ``trace_rule`` (default: the library's) are
+    recorded in the settings, not in the key: such trials belong in another directory."""
     kp_values = KP_SWEEP if kp_values is None else kp_values
     tau_values = TAU_SWEEP if tau_values is None else tau_values
     combos = [(kp, TAU_FOR_KP) for kp in kp_values]
@@ -98,6 +98,8 @@ def protocol(kind, trials=3, chips=1, profile="dynapse1", kp_values=None, tau_va
                             "engine": engine}
                 if dt_ms is not None:
                     settings["dt_ms"] = float(dt_ms)
+                if trace_rule is not None:
+                    settings["trace_rule"] = trace_rule
                 out.append((key, settings, {}))
     return out
 

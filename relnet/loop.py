@@ -24,7 +24,7 @@ from tqdm import tqdm
 
 from relnet import metrics
 from relnet.builder import DEFAULT_DT_MS
-from relnet.encoding import TraceDecoder
+from relnet.encoding import TraceDecoder, check_trace_rule
 from relnet.errors import SimulationError, UsageError
 from relnet.quantities import require_positive, require_unit_interval
 from relnet.openloop import Encoder, prepare, progress_report
@@ -121,10 +121,15 @@ class LoopSettings:
     without: tuple = ()
     rate_max_hz: float = 250.0
     engine: str = "runtime"          # or "standalone": the loop as one compiled program
+    trace_rule: str = "exponential"  # or "paper": Eq. 2 read literally (encoding.TRACE_RULES)
 
     def __post_init__(self):
         if self.engine not in ENGINES:
             raise UsageError(f"--engine {self.engine!r}: one of {', '.join(ENGINES)}")
+        check_trace_rule(self.trace_rule)
+        if self.trace_rule != "exponential" and self.engine != "runtime":
+            raise UsageError(f"--trace-rule {self.trace_rule} runs on --engine runtime only: "
+                             f"the compiled loop's traces are exponential")
         flags = {"kp": "--kp", "tau_s": "--tau", "duration_s": "--duration"}
         for name in ("kp", "tau_s", "duration_s", "scale_deg_s", "dt_ms", "encode_period_s",
                      "decode_period_s", "rate_max_hz"):
@@ -202,7 +207,8 @@ def run_closed_loop(schedule, settings, profile, plant=None, progress=True, buil
     start = settings.start if settings.start is not None else schedule(0.0)
     plant = plant or PymunkYaw(start=start)
     encoder = Encoder(built, settings.n, settings.rate_max_hz)
-    decoder = TraceDecoder(built.spikes, built.neuron_slices["C"], settings.tau_s)
+    decoder = TraceDecoder(built.spikes, built.neuron_slices["C"], settings.tau_s,
+                           rule=settings.trace_rule)
     rec = {"t": [], "target": [], "position": [], "t_dec": [], "c": [], "command": []}
     clock = {"plant_t": 0.0}
 

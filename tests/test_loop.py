@@ -62,7 +62,9 @@ def test_a_non_finite_plant_stops_the_run_saying_when(ideal):
                                   ["step", "--tau", "-1"], ["step", "--to", "1.2"],
                                   ["step", "--from", "-0.1"], ["dtp", "--duration", "0"],
                                   ["sine", "--period", "0"], ["step", "--profile", "nochip"],
-                                  ["step", "--dt", "3"], ["step", "--dt", "0"]])
+                                  ["step", "--dt", "3"], ["step", "--dt", "0"],
+                                  ["step", "--trace-rule", "literal"],
+                                  ["step", "--trace-rule", "paper", "--engine", "standalone"]])
 def test_bad_input_is_one_line_and_exit_2(capsys, args):
     assert main(["run", *args, "--quiet"]) == 2
     err = capsys.readouterr().err
@@ -71,7 +73,7 @@ def test_bad_input_is_one_line_and_exit_2(capsys, args):
 
 @pytest.mark.parametrize("script", ["step_response.py", "discrete_pursuit.py",
                                     "sine_pursuit.py", "engine_validation.py",
-                                    "dt_convergence.py"])
+                                    "dt_convergence.py", "trace_rule.py"])
 def test_experiment_scripts_report_bad_input_in_one_line_with_exit_2(tmp_path, script):
     import subprocess
     import sys

@@ -124,6 +124,28 @@ def test_trace_decoder_is_eq2_from_spikes_only():
     assert dec.traces.sum() == pytest.approx((expected15 + np.exp(-0.01 / 0.5)) * np.exp(-0.12))
 
 
+def test_paper_trace_rule_decays_by_the_time_since_each_neurons_last_spike():
+    """Eq. 2 read literally: E += spikes, then E *= exp(-(t - t_last)/tau) at every read,
+    so a neuron that stopped firing fades faster than the exponential trace lets it."""
+    mon = _FakeMonitor()
+    paper = TraceDecoder(mon, slice(100, 131), tau_s=0.1, rule="paper")
+    plain = TraceDecoder(mon, slice(100, 131), tau_s=0.1)
+    mon.i_ = np.array([115, 115, 120])
+    mon.t_ = np.array([0.01, 0.02, 0.05])
+    paper.read(0.06)
+    plain.read(0.06)
+    assert np.isclose(paper.traces[15], 2 * np.exp(-0.4))       # last spike at 0.02
+    assert np.isclose(paper.traces[20], np.exp(-0.1))
+    paper.read(0.12)
+    plain.read(0.12)
+    assert np.isclose(paper.traces[15], 2 * np.exp(-0.4) * np.exp(-1.0))
+    assert np.isclose(paper.traces[20], np.exp(-0.1) * np.exp(-0.7))
+    assert np.isclose(plain.traces[15], np.exp(-1.1) + np.exp(-1.0))
+    assert paper.traces[15] < plain.traces[15]
+    with pytest.raises(UsageError, match="trace-rule"):
+        TraceDecoder(mon, slice(100, 131), tau_s=0.1, rule="literal")
+
+
 @pytest.fixture(scope="module")
 def ideal_run(ideal):
     settings = OpenLoopSettings(profile="ideal", seed=3, hold_s=1.0)

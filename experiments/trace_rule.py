@@ -1,0 +1,57 @@
+"""The paper's Eq. 2 read two ways: the step response under each rule of C's traces.
+
+Eq. 2 says E = E + 1 at each spike and E = E * exp(-(t - t_s)/tau), "t_s the time of
+last spike", updated every 60 ms. DESIGN.md reads it as the usual exponential trace (the
+default). Read literally, each 60 ms update decays a trace by the time since its
+neuron's last spike, so a neuron that has stopped firing fades ever faster. This runs
+the step protocol (Kp sweep at tau 0.75 s, tau sweep at Kp 150) with the literal rule
+(--trace-rule paper, runtime engine) and prints both beside the paper's rise times and
+RMSE. The default-rule trials are those under results/step (shared with
+step_response.py); the literal ones go to results/trace_rule_paper/. Resumable.
+
+    python experiments/trace_rule.py [--trials 3] [--profile dynapse1_mm10]
+"""
+from pathlib import Path
+
+from _common import executor, parse, run
+
+from relnet.experiments import PAPER, run_experiment, summarise
+from relnet.netlist import write_json_atomic
+
+
+def main():
+    args = parse(__doc__)
+    out = Path(args.out)
+    common = dict(trials=args.trials, chips=args.chips, profile=args.profile,
+                  workers=args.workers, executor=executor(args))
+    tables = {rule: {(r["kp"], r["tau_s"]): r for r in summarise(
+        run_experiment("step", where, trace_rule=None if rule == "exponential" else rule,
+                       **common))}
+        for rule, where in (("exponential", out), ("paper", out / "trace_rule_paper"))}
+    label = {"exponential": "exponential", "paper": "literal"}
+    rows = []
+    for key in sorted(tables["exponential"]):
+        kp, tau = key
+        by_kp = tau == 0.75
+        rows.append({"kp": kp, "tau_s": tau,
+                     "published_rise_time_s": (PAPER["rise_kp"] if by_kp
+                                               else PAPER["rise_tau"]).get(kp if by_kp else tau),
+                     "published_rmse": (PAPER["step_rmse_kp"] if by_kp
+                                        else PAPER["step_rmse_tau"]).get(kp if by_kp else tau),
+                     **{f"{label[rule]}_{m}": tables[rule][key][m] for rule in tables
+                        for m in ("rise_time_s", "rise_time_s_std", "rmse", "overshoot",
+                                  "steady_state_error", "trials")}})
+    write_json_atomic(out / "trace_rule.json", {"profile": args.profile, "rows": rows})
+    print("| Kp | τ (s) | rise, exponential (s) | rise, literal Eq. 2 (s) | paper (s) | "
+          "RMSE, exponential | RMSE, literal | paper | overshoot, exp. / literal |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print(f"| {r['kp']:g} | {r['tau_s']:g} | {r['exponential_rise_time_s']:.2f} ± "
+              f"{r['exponential_rise_time_s_std']:.2f} | {r['literal_rise_time_s']:.2f} ± "
+              f"{r['literal_rise_time_s_std']:.2f} | {r['published_rise_time_s']} | "
+              f"{r['exponential_rmse']:.4f} | {r['literal_rmse']:.4f} | "
+              f"{r['published_rmse']} | {r['exponential_overshoot']:.3f} / "
+              f"{r['literal_overshoot']:.3f} |")
+
+if __name__ == "__main__":
+    run(main)
