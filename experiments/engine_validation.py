@@ -15,6 +15,7 @@ from _common import executor, parse, run
 from relnet.experiments import compare_engines, print_comparison, run_experiment
 from relnet.netlist import write_json_atomic
 
+
 def main():
     args = parse(__doc__, trials=10)
     results = {engine: run_experiment("step", args.out, trials=args.trials, chips=args.chips,

@@ -13,6 +13,7 @@ from _common import executor, parse, print_table, run
 
 from relnet.experiments import run_experiment, summarise
 
+
 def main():
     args = parse(__doc__)
     results = run_experiment("step", args.out, trials=args.trials, chips=args.chips,

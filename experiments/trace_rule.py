@@ -32,12 +32,10 @@ def main():
     rows = []
     for key in sorted(tables["exponential"]):
         kp, tau = key
-        by_kp = tau == 0.75
+        which, value = ("kp", kp) if tau == 0.75 else ("tau", tau)   # the paper's two tables
         rows.append({"kp": kp, "tau_s": tau,
-                     "published_rise_time_s": (PAPER["rise_kp"] if by_kp
-                                               else PAPER["rise_tau"]).get(kp if by_kp else tau),
-                     "published_rmse": (PAPER["step_rmse_kp"] if by_kp
-                                        else PAPER["step_rmse_tau"]).get(kp if by_kp else tau),
+                     "published_rise_time_s": PAPER[f"rise_{which}"].get(value),
+                     "published_rmse": PAPER[f"step_rmse_{which}"].get(value),
                      **{f"{label[rule]}_{m}": tables[rule][key][m] for rule in tables
                         for m in ("rise_time_s", "rise_time_s_std", "rmse", "overshoot",
                                   "steady_state_error", "trials")}})
@@ -52,6 +50,7 @@ def main():
               f"{r['exponential_rmse']:.4f} | {r['literal_rmse']:.4f} | "
               f"{r['published_rmse']} | {r['exponential_overshoot']:.3f} / "
               f"{r['literal_overshoot']:.3f} |")
+
 
 if __name__ == "__main__":
     run(main)
