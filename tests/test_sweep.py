@@ -65,12 +65,19 @@ def test_dask_local_cluster_gives_the_local_results(tmp_path):
 def test_a_trial_at_another_dt_runs_at_it(tmp_path):
     """dt_convergence's trials: the protocol records the dt, the trial runs at it, and the
     open-loop trial holds every grid point."""
-    from relnet.experiments import ablation_trial, protocol, trial
+    from brian2 import ms
+
+    from relnet.experiments import ablation_trial, make_schedule, protocol
+    from relnet.loop import LoopSettings, run_closed_loop
+    from relnet.profiles import load_profile
     key, settings, schedule = protocol("step", trials=1, profile="ideal", kp_values=(100.0,),
                                        tau_values=(), duration_s=0.3, dt_ms=0.2)[0]
     assert settings["dt_ms"] == 0.2
-    result = trial("step", settings, schedule, str(tmp_path), key, save_spikes=False)
-    assert result["settings"]["dt_ms"] == 0.2
+    # as experiments.trial runs it; the network's own clock says the step it ran at
+    result = run_closed_loop(make_schedule("step", **schedule), LoopSettings(**settings),
+                             load_profile("ideal"), progress=False)
+    assert result.series["built"].neurons.clock.dt == 0.2 * ms
+    assert float(result.series["built"].network.t / ms) == pytest.approx(300.0)
     assert "dt_ms" not in protocol("step", trials=1, profile="ideal")[0][1]
     grid = ablation_trial("ideal", [], seed=1, points=0, hold_s=0.2, grid=2, dt_ms=0.2)
     assert [p[:2] for p in grid["points"]] == [[0.0, 0.0], [0.0, 1.0], [1.0, 0.0], [1.0, 1.0]]
