@@ -2,15 +2,18 @@
 
 Cost in Brian2 is per object and time step, not per neuron, so the whole chip is one
 NeuronGroup (populations are subgroups, i.e. views), all input generators one
-PoissonGroup, and there is one Synapses object per (source group, synapse type).
+PoissonGroup, and there is one Synapses object per source group, carrying all the
+synapse types from it.
 Each neuron takes the parameter set of its population's core, then its own mismatch.
 """
 from dataclasses import dataclass, field
 
 import numpy as np
-from brian2 import Clock, Hz, Network, PoissonGroup, SpikeMonitor, ms
+from brian2 import Clock, Hz, Network, NetworkOperation, PoissonGroup, SpikeMonitor, ms
 
 from relnet import equations
+from relnet.codegen import code_object_class
+from relnet.errors import UsageError
 from relnet.neuron import make_neuron_group, make_synapses
 
 #: Re-exported: the time step lives beside the integration method it goes with.
@@ -35,6 +38,33 @@ class Built:
         """Number of Brian2 objects that cost time every step (groups, synapses,
         monitors, network operations), i.e. what the network schedules."""
         return len(self.network.objects)
+
+    def every(self, period_s, function, when, name):
+        """A ``NetworkOperation`` calling ``function()`` every ``period_s`` seconds of
+        simulated time, on the network's own clock.
+
+        On its own clock (``NetworkOperation(dt=...)``) it would cost more than it does:
+        with several clocks Brian2 works out in Python, at every step, which clocks are
+        due (about 6 us a step, a tenth of the closed loop's time). Here it is called at
+        every step and returns at once unless its step count is due.
+
+        Raises
+        ------
+        UsageError
+            ``period_s`` is not a whole number of time steps.
+        """
+        clock = self.neurons.clock
+        dt = float(clock.dt_)
+        steps = int(round(period_s / dt))
+        if steps < 1 or abs(steps * dt - period_s) > 1e-6 * dt:
+            raise UsageError(f"{name} period {period_s!r} s: must be a whole number of "
+                             f"time steps ({dt * 1000:g} ms)")
+        timestep = clock.variables["timestep"].get_value()
+
+        def due():
+            if timestep[0] % steps == 0:
+                function()
+        return NetworkOperation(due, clock=clock, when=when, name=name)
 
 
 def core_parameters(netlist, profile):
@@ -85,29 +115,29 @@ def build(netlist, profile, seed=None, dt_ms=DEFAULT_DT_MS, name="relnet", input
                                 seed=seed, name=f"{name}_chip", clock=clock)
     if inputs is None:
         inputs = PoissonGroup(max(n_inputs, 1), rates=0 * Hz, name=f"{name}_generators",
-                              clock=clock)
+                              clock=clock, codeobj_class=code_object_class())
     elif len(inputs) != max(n_inputs, 1):
         raise ValueError(f"{len(inputs)} generators given for {n_inputs} inputs")
     input_slices = {p.name: slice(offsets[p.name], offsets[p.name] + p.size)
                     for p in input_pops}
     kinds = {p.name: p.kind for p in netlist.populations}
 
+    # one Synapses object per source group, carrying all its synapse types: an object
+    # costs time at every step, a spike through it very little
     grouped = {}
     for proj in netlist.projections:
-        from_inputs = kinds[proj.pre] == "input"
-        key = ("generators" if from_inputs else "chip", proj.synapse)
+        source = "generators" if kinds[proj.pre] == "input" else "chip"
         pre = proj.pre_idx + offsets[proj.pre]
         post = proj.post_idx + offsets[proj.post]
-        grouped.setdefault(key, []).append((pre, post, proj.multiplicity))
+        grouped.setdefault(source, []).append(
+            (pre, post, proj.multiplicity, np.full(len(pre), proj.synapse, dtype=object)))
     synapses = []
-    for (source, syn_type), parts in sorted(grouped.items()):
-        pre = np.concatenate([p[0] for p in parts])
-        post = np.concatenate([p[1] for p in parts])
-        mult = np.concatenate([p[2] for p in parts])
+    for source, parts in sorted(grouped.items()):
+        pre, post, mult, types = (np.concatenate([p[k] for p in parts]) for k in range(4))
         synapses.append(make_synapses(inputs if source == "generators" else neurons, neurons,
-                                      syn_type, pre, post, mult,
-                                      name=f"{name}_{source}_{syn_type}", clock=clock))
-    spikes = SpikeMonitor(neurons, name=f"{name}_spikes")
+                                      types, pre, post, mult,
+                                      name=f"{name}_{source}_synapses", clock=clock))
+    spikes = SpikeMonitor(neurons, name=f"{name}_spikes", codeobj_class=code_object_class())
     network = Network(neurons, inputs, spikes, *synapses, name=f"{name}_network")
     views = {p.name: neurons[neuron_slices[p.name]] for p in chip_pops}
     return Built(network=network, neurons=neurons, inputs=inputs, spikes=spikes,

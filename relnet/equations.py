@@ -123,12 +123,23 @@ Imem = Ireset
 Iahp += Iw_ahp
 """
 
-#: What a synapse of type ``{type}`` does on a presynaptic spike. ``multiplicity`` is
+#: What a connection of type ``{type}`` does on a presynaptic spike: it adds
+#: ``multiplicity * Iw_{type}`` to its target's current of that type. ``multiplicity`` is
 #: the number of CAM entries the connection uses (the chip's weights are 1 bit).
 ON_PRE = "I_{type}_post += multiplicity * Iw_{type}_post"
 
-#: Synapse model: the connection has only its multiplicity; the current lives in the neuron.
-SYNAPSE_EQUATIONS = "multiplicity : 1 (constant)"
+#: The same, in a Synapses object that carries several types: each connection adds to
+#: the current of its own type only. The builder makes one such object per source group
+#: rather than one per type, because each Synapses object costs Brian2 about 5 us at
+#: every step whether or not a spike arrives (``relnet bench``), and a spike costs far less.
+ON_PRE_OF_TYPE = "I_{type}_post += int(syn_type == {index}) * multiplicity * Iw_{type}_post"
+
+#: Synapse model: the connection has only its multiplicity and its type; the current
+#: lives in the neuron.
+SYNAPSE_EQUATIONS = """
+multiplicity : 1 (constant)
+syn_type : integer (constant)   # index of the connection's type in SYNAPSE_TYPES
+"""
 
 #: Integration method: Euler is stable here as long as dt is well below the shortest
 #: time constant (10 ms for the fast excitatory synapse, 14 ms for the membrane).

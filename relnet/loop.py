@@ -18,7 +18,7 @@ import time
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
-from brian2 import NetworkOperation, ms, second
+from brian2 import second
 from brian2 import seed as brian_seed
 from tqdm import tqdm
 
@@ -238,10 +238,8 @@ def run_closed_loop(schedule, settings, profile, plant=None, progress=True, buil
         rec["c"].append(c)
         rec["command"].append(command)
 
-    ops = [NetworkOperation(sense, dt=settings.encode_period_s * 1000 * ms, when="start",
-                            name="loop_sense"),
-           NetworkOperation(act, dt=settings.decode_period_s * 1000 * ms, when="end",
-                            name="loop_act")]
+    ops = [built.every(settings.encode_period_s, sense, when="start", name="loop_sense"),
+           built.every(settings.decode_period_s, act, when="end", name="loop_act")]
     built.network.add(*ops)
     total = settings.duration_s
     bar = tqdm(total=total, desc=f"{schedule.kind} Kp={settings.kp:g} tau={settings.tau_s:g}",

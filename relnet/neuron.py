@@ -3,6 +3,7 @@ import numpy as np
 from brian2 import NeuronGroup, Synapses, amp, farad, volt
 
 from relnet import equations, mismatch
+from relnet.codegen import code_object_class
 from relnet.errors import ProfileError, UsageError
 from relnet.profiles import check_current
 from relnet.quantities import parse_quantity
@@ -101,7 +102,8 @@ def make_neuron_group(n, profile, parameters=None, seed=None, name="neurons",
     eqs = (model or equations.NEURON_EQUATIONS) + "\n" + equations.parameter_declarations()
     group = NeuronGroup(n, eqs, threshold=equations.THRESHOLD, reset=equations.RESET,
                         refractory="t_refr", method=equations.METHOD,
-                        namespace=namespace(profile), name=name, dt=dt, clock=clock)
+                        namespace=namespace(profile), name=name, dt=dt, clock=clock,
+                        codeobj_class=code_object_class())
     for key, value in values.items():
         unit = amp if key in equations.PARAMETERS["currents"] else farad
         setattr(group, key, value * unit)
@@ -142,16 +144,17 @@ def update_derived(group, profile):
 
 def make_synapses(source, target, synapse_type, pre, post, multiplicity, name=None,
                   delay=None, dt=None, clock=None):
-    """Connect ``source[pre[k]] -> target[post[k]]`` with the given synapse type.
+    """Connect ``source[pre[k]] -> target[post[k]]`` with the given synapse type(s).
 
-    One Synapses object per type (and source group) keeps the network cheap: the
-    synaptic current lives in the target neuron, the synapse only adds to it.
+    The synaptic current lives in the target neuron; a synapse only adds to it. One
+    Synapses object can carry every type from one source (``synapse_type`` given per
+    pair), which keeps the network cheap: each object costs time at every step.
 
     Parameters
     ----------
     source, target : brian2 groups
-    synapse_type : str
-        One of :data:`relnet.equations.SYNAPSE_TYPES`.
+    synapse_type : str or sequence of str
+        One of :data:`relnet.equations.SYNAPSE_TYPES`, for all pairs or for each.
     pre, post : array of int
         Indices of the connected pairs.
     multiplicity : array of int
@@ -163,14 +166,26 @@ def make_synapses(source, target, synapse_type, pre, post, multiplicity, name=No
         A clock to share with the groups instead of ``dt`` (fewer clocks, less
         scheduling at every step).
     """
-    if synapse_type not in equations.SYNAPSE_TYPES:
-        raise UsageError(f"unknown synapse type {synapse_type!r}; known: "
+    pre, post = np.asarray(pre, dtype=int), np.asarray(post, dtype=int)
+    types = np.broadcast_to(np.asarray(synapse_type, dtype=object), pre.shape)
+    unknown = sorted(set(types) - set(equations.SYNAPSE_TYPES))
+    if unknown:
+        raise UsageError(f"unknown synapse type {unknown[0]!r}; known: "
                          f"{', '.join(equations.SYNAPSE_TYPES)}")
-    syn = Synapses(source, target, model=equations.SYNAPSE_EQUATIONS,
-                   on_pre=equations.ON_PRE.format(type=synapse_type), name=name,
-                   delay=delay, dt=dt, clock=clock)
-    _connect_once(syn, np.asarray(pre, dtype=int), np.asarray(post, dtype=int))
+    present = [t for t in equations.SYNAPSE_TYPES if t in set(types)]
+    if not present:                # no pairs: an empty object of the one type asked for
+        present = [synapse_type] if isinstance(synapse_type, str) else [equations.SYNAPSE_TYPES[0]]
+    if len(present) == 1:
+        on_pre = equations.ON_PRE.format(type=present[0])
+    else:
+        on_pre = "\n".join(equations.ON_PRE_OF_TYPE.format(
+            type=t, index=equations.SYNAPSE_TYPES.index(t)) for t in present)
+    syn = Synapses(source, target, model=equations.SYNAPSE_EQUATIONS, on_pre=on_pre,
+                   name=name, delay=delay, dt=dt, clock=clock,
+                   codeobj_class=code_object_class())
+    _connect_once(syn, pre, post)
     syn.multiplicity = np.asarray(multiplicity, dtype=float)
+    syn.syn_type = np.asarray([equations.SYNAPSE_TYPES.index(t) for t in types], dtype=int)
     return syn
 
 

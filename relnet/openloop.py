@@ -4,7 +4,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
-from brian2 import NetworkOperation, ms, second
+from brian2 import second
 from brian2 import seed as brian_seed
 from tqdm import tqdm
 
@@ -170,10 +170,8 @@ def run_openloop(points, settings, profile, progress=True, built=None):
             encoder.set(*points[k])
         encoder.apply()
 
-    ops = [NetworkOperation(encode, dt=settings.encode_period_s * 1000 * ms,
-                            when="start", name="encoder"),
-           NetworkOperation(decode, dt=settings.decode_period_s * 1000 * ms, when="end",
-                            name="decoder")]
+    ops = [built.every(settings.encode_period_s, encode, when="start", name="encoder"),
+           built.every(settings.decode_period_s, decode, when="end", name="decoder")]
     built.network.add(*ops)
     bar = tqdm(total=len(points), desc="open loop", unit="point", disable=not progress,
                leave=False,

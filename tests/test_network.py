@@ -73,8 +73,8 @@ def test_build_is_a_handful_of_brian_objects(dynapse1):
     built = build(net, dynapse1, seed=4)
     kinds = [type(o) for o in built.network.objects]
     assert kinds.count(NeuronGroup) == 1 and kinds.count(PoissonGroup) == 1
-    assert kinds.count(Synapses) <= 5
-    assert built.brian_objects() <= 8
+    assert kinds.count(Synapses) == 2              # one per source: chip, generators
+    assert built.brian_objects() == 5
     # each core's parameter set reaches its neurons (with mismatch around it)
     h = np.asarray(built.views["H"].Iw_fast_exc / amp)
     c = np.asarray(built.views["C"].Iw_fast_exc / amp)
