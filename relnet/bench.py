@@ -47,28 +47,37 @@ def _bare_network(profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS):
     return built
 
 
-def rtf_bare(duration_s, profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS):
-    """RTF of the network alone (Cython runtime), after a warm-up run that compiles."""
+def rtf_bare(duration_s, profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS, repeats=1):
+    """RTF of the network alone (Cython runtime), after a warm-up run that compiles:
+    the median of ``repeats`` runs, and each run's."""
     from brian2 import second
     built = _bare_network(profile_name, dt_ms)
     built.network.run(0.05 * second)
-    tick = time.perf_counter()
-    built.network.run(duration_s * second)
-    return (time.perf_counter() - tick) / duration_s, built.brian_objects()
+    runs = []
+    for _ in range(repeats):
+        tick = time.perf_counter()
+        built.network.run(duration_s * second)
+        runs.append((time.perf_counter() - tick) / duration_s)
+    return float(np.median(runs)), built.brian_objects(), runs
 
 
-def rtf_closed_loop(duration_s, profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS):
-    """RTF of the whole loop with the pymunk plant (runtime, network_operations)."""
+def rtf_closed_loop(duration_s, profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS, repeats=1):
+    """RTF of the whole loop with the pymunk plant (runtime, network_operations): the
+    median of ``repeats`` trials (each with its own seed), and each trial's."""
     from relnet.loop import LoopSettings, Step, run_closed_loop
     from relnet.profiles import load_profile
     profile = load_profile(profile_name)
     # a first short loop loads the compiled code, which the measured one then reuses
     warm = LoopSettings(kp=100, tau_s=0.75, duration_s=0.1, profile=profile_name, dt_ms=dt_ms)
     run_closed_loop(Step(0.3, 0.85, onset_s=0.05), warm, profile, progress=False)
-    settings = LoopSettings(kp=100, tau_s=0.75, duration_s=duration_s, profile=profile_name,
-                            dt_ms=dt_ms)
-    result = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings, profile, progress=False)
-    return result.run_wall_s / duration_s, result.series["built"].brian_objects() + 2
+    runs = []
+    for seed in range(1, repeats + 1):
+        settings = LoopSettings(kp=100, tau_s=0.75, duration_s=duration_s,
+                                profile=profile_name, dt_ms=dt_ms, seed=seed)
+        result = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings, profile,
+                                 progress=False)
+        runs.append(result.run_wall_s / duration_s)
+    return float(np.median(runs)), result.series["built"].brian_objects() + 2, runs
 
 
 def _subprocess(code):
@@ -180,17 +189,20 @@ def parallel_efficiency(workers=2, trials=4, duration_s=3.0, dt_ms=DEFAULT_DT_MS
     return walls[1] / (workers * walls[workers]), walls
 
 
-def run_bench(duration_s=5.0, quick=False, progress=None, dt_ms=DEFAULT_DT_MS):
+def run_bench(duration_s=5.0, quick=False, progress=None, dt_ms=DEFAULT_DT_MS, repeats=3):
     """Measure everything ``relnet bench`` reports at time step ``dt_ms``; return one
-    dict."""
+    dict. The runtime RTFs are medians of ``repeats`` runs: on a shared virtual machine
+    one run can be 20 % off the next."""
     say = progress or (lambda text: None)
     result = {"profile": BENCH_PROFILE, "duration_s": duration_s, "dt_s": dt_ms * 1e-3,
-              "cpu": cpu_name(), "quick": quick}
-    say("bare network (runtime, Cython)")
-    result["rtf_bare"], result["brian_objects"] = rtf_bare(duration_s, dt_ms=dt_ms)
-    say("closed loop with the pymunk plant")
-    result["rtf_closed_loop"], result["brian_objects_closed_loop"] = rtf_closed_loop(
-        duration_s, dt_ms=dt_ms)
+              "cpu": cpu_name(), "quick": quick, "repeats": repeats}
+    say(f"bare network (runtime, Cython), {repeats} runs")
+    result["rtf_bare"], result["brian_objects"], result["rtf_bare_runs"] = rtf_bare(
+        duration_s, dt_ms=dt_ms, repeats=repeats)
+    say(f"closed loop with the pymunk plant, {repeats} runs")
+    (result["rtf_closed_loop"], result["brian_objects_closed_loop"],
+     result["rtf_closed_loop_runs"]) = rtf_closed_loop(duration_s, dt_ms=dt_ms,
+                                                        repeats=repeats)
     result["closed_loop_over_bare"] = result["rtf_closed_loop"] / result["rtf_bare"]
     if quick:
         result["rtf_standalone_bare"] = result["standalone_compile_s"] = None

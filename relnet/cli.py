@@ -135,6 +135,8 @@ def build_parser():
                    help="1 s runs, no standalone build and no cold start (for CI)")
     p.add_argument("--dt", type=float, default=DEFAULT_DT_MS, metavar="MS",
                    help=f"time step in ms (default {DEFAULT_DT_MS:g})")
+    p.add_argument("--repeat", type=int, default=3, metavar="K",
+                   help="runs per runtime RTF, of which the median is reported (default 3)")
     _add_json(p)
     p.set_defaults(handler=_cmd_bench)
     return parser
@@ -153,16 +155,21 @@ def _cmd_bench(args):
     from relnet.bench import run_bench
     duration = 1.0 if args.quick else positive_float(args.duration, "--duration")
     say = None if args.json else (lambda text: print(f"  measuring: {text} ...", flush=True))
-    r = run_bench(duration, quick=args.quick, progress=say, dt_ms=_time_step(args.dt))
+    if args.repeat < 1:
+        raise UsageError(f"--repeat {args.repeat}: must be at least 1")
+    r = run_bench(duration, quick=args.quick, progress=say, dt_ms=_time_step(args.dt),
+                  repeats=args.repeat)
     if args.json:
         print(json.dumps(r))
         return 0
     fmt = lambda v, unit="": "n/a" if v is None else f"{v:.3f}{unit}"
     print(f"relnet bench on {r['cpu']}, profile {r['profile']}, dt {r['dt_s'] * 1e3:g} ms, "
           f"{r['duration_s']:g} s simulated per run")
-    print(f"  {'bare network, runtime (Cython)':<44} RTF {fmt(r['rtf_bare'])}")
+    spread = lambda runs: f"runs {', '.join(f'{v:.3f}' for v in runs)}"
+    print(f"  {'bare network, runtime (Cython)':<44} RTF {fmt(r['rtf_bare'])} "
+          f"(median; {spread(r['rtf_bare_runs'])})")
     print(f"  {'closed loop with pymunk, runtime':<44} RTF {fmt(r['rtf_closed_loop'])} "
-          f"({r['closed_loop_over_bare']:.2f}x bare)")
+          f"({r['closed_loop_over_bare']:.2f}x bare; {spread(r['rtf_closed_loop_runs'])})")
     print(f"  {'bare network, cpp_standalone':<44} RTF {fmt(r['rtf_standalone_bare'])} "
           f"(compile {fmt(r['standalone_compile_s'], ' s')})")
     if r.get("rtf_standalone_closed_loop") is not None:

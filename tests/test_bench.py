@@ -25,5 +25,6 @@ def test_bench_runs_the_network_at_the_dt_asked(monkeypatch):
         return built
 
     monkeypatch.setattr(bench, "_bare_network", spy)
-    rtf, objects = bench.rtf_bare(0.02, dt_ms=0.2)
-    assert seen["dt"] == 0.2 and rtf > 0 and objects == 7
+    rtf, objects, runs = bench.rtf_bare(0.02, dt_ms=0.2, repeats=3)
+    assert seen["dt"] == 0.2 and rtf > 0 and objects == 5
+    assert len(runs) == 3 and rtf == sorted(runs)[1]
