@@ -41,14 +41,29 @@ def test_fast_cython_gives_brians_spikes(dynapse1, monkeypatch):
     assert np.allclose(fast[3], brian[3], rtol=1e-12, atol=0)
 
 
-def test_fast_directives_leave_floor_division_to_python():
+def test_fast_code_leave_floor_division_to_python():
     header = "#cython: language_level=3\n#cython: cdivision=False\n"
-    plain = codegen.fast_directives(header + "x = a / b\n")
+    plain = codegen.fast_code(header + "x = a / b\n")
     assert codegen.C_DIVISION in plain and codegen.NO_EXCEPTIONS in plain
-    floor = codegen.fast_directives(header + "k = i // 2\n")
+    floor = codegen.fast_code(header + "k = i // 2\n")
     assert codegen.PYTHON_DIVISION in floor and codegen.NO_EXCEPTIONS in floor
     # code without Brian2's directive lines is not touched
-    assert codegen.fast_directives("x = a / b\n") == "x = a / b\n"
+    assert codegen.fast_code("x = a / b\n") == "x = a / b\n"
+
+
+def test_fast_code_drops_only_the_namespace_loads_nothing_reads():
+    code = ("#cython: language_level=3\n#cython: cdivision=False\n"
+            "    _var_v = _namespace[\"_var_v\"]\n"
+            "    cdef _numpy.ndarray[double, ndim=1, mode='c'] _buf__array_v = "
+            "_namespace['_array_v']\n"
+            "    cdef double * _array_v = <double *> _buf__array_v.data\n"
+            "    cdef size_t _num_array_v = len(_namespace['_array_v'])\n"
+            "    cdef size_t _num_array_w = len(_namespace['_array_w'])\n"
+            "    for _idx in range(_num_array_w):\n")
+    fast = codegen.fast_code(code)
+    assert "_var_v" not in fast and "_num_array_v" not in fast     # never read
+    assert "_num_array_w = len(_namespace['_array_w'])" in fast     # read by the loop
+    assert "cdef _numpy.ndarray _buf__array_v = _namespace['_array_v']" in fast
 
 
 def test_fast_cython_divides_by_zero_as_c_does():
