@@ -72,6 +72,14 @@ class FastCythonCodeObject(CythonCodeObject):
             code._templates[block] = text
         super().__init__(owner, code, *args, **kwds)
 
+    def __call__(self, **kwds):
+        # Brian2 calls this for every code object at every step; with no arguments and
+        # no array that changes size behind the code's back, its namespace update and
+        # the two calls down to run_block are no-ops worth skipping
+        if kwds or self.nonconstant_values:
+            return super().__call__(**kwds)
+        return self.run_block("run")
+
 
 def code_object_class():
     """The code object class for a group built now: :class:`FastCythonCodeObject` where
