@@ -68,6 +68,7 @@ class FastCythonCodeObject(CythonCodeObject):
     def __init__(self, owner, code, *args, **kwds):
         for block in code:
             text = fast_code(code[block])
+            # Brian2 compiles the attribute; its Mapping view reads _templates
             setattr(code, block, text)
             code._templates[block] = text
         super().__init__(owner, code, *args, **kwds)
