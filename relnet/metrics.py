@@ -51,3 +51,18 @@ def steady_state_error(t, target, position, last_s=5.0):
     t, target, position = map(np.asarray, (t, target, position))
     tail = t >= t[-1] - last_s
     return float(np.mean(np.abs(target[tail] - position[tail])))
+
+
+def zero_crossing(x, y):
+    """Where ``y``, sampled at increasing ``x``, changes sign from positive to negative,
+    linearly interpolated; the crossing nearest the middle of ``x`` if there are several,
+    nan if there is none. (The decoded error falls as the encoder passes the target: its
+    zero is where a P controller on that decoder comes to rest.)"""
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    ok = np.isfinite(y)
+    x, y = x[ok], y[ok]
+    k = np.flatnonzero((y[:-1] > 0) & (y[1:] <= 0))
+    if k.size == 0:
+        return float("nan")
+    crossings = x[k] + y[k] * (x[k + 1] - x[k]) / (y[k] - y[k + 1])
+    return float(crossings[np.argmin(np.abs(crossings - (x[0] + x[-1]) / 2))])

@@ -113,3 +113,14 @@ def test_standalone_device_is_refused_not_silently_skipped():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout
     assert "refused:" in out and "network_operation" in out
+
+
+def test_zero_crossing_finds_where_the_decoded_error_changes_sign():
+    from relnet.metrics import zero_crossing
+    b = np.array([0.7, 0.8, 0.9, 1.0])
+    assert zero_crossing(b, [0.2, 0.1, -0.1, -0.2]) == pytest.approx(0.85)
+    # a silent hold (nan) is skipped; the crossing is interpolated across it
+    assert zero_crossing(b, [0.3, np.nan, -0.1, -0.2]) == pytest.approx(0.7 + 0.2 * 0.75)
+    # the crossing nearest the middle of the sweep, of several
+    assert zero_crossing(np.arange(5.0), [1, -1, 1, -1, -2]) == pytest.approx(2.5)
+    assert np.isnan(zero_crossing(b, [0.1, 0.05, 0.02, 0.01]))     # never crosses

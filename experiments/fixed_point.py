@@ -1,0 +1,41 @@
+"""Where the P controller comes to rest, predicted from the open loop, on several chips.
+
+The steady-state error of the step response differs from chip to chip (dynapse1_mm10,
+Kp 100: 0.011 to 0.088). This asks whether the network's decoded error is to blame:
+with a held at the target (0.85) and b swept across it, the decoded c crosses zero at
+some b0, and a P controller on that chip should come to rest there. Each chip's b0 is
+printed beside where the closed loop (step 0.3 -> 0.85, Kp 100, tau 0.75 s, same chip)
+actually rests. Results per chip under results/fixed_point/ (resumable).
+
+    python experiments/fixed_point.py [--chips 5] [--profile dynapse1_mm10]
+"""
+from pathlib import Path
+
+from _common import executor, parse, run
+
+from relnet.experiments import fixed_point_trial, warm_cache
+from relnet.netlist import write_json_atomic
+from relnet.profiles import load_profile
+from relnet.sweep import run_trials
+
+
+def main():
+    args = parse(__doc__, chips=5)
+    load_profile(args.profile)                     # a bad name fails here, in one line
+    trials = [(f"{args.profile}_chip{chip}", fixed_point_trial,
+               dict(profile=args.profile, chip_seed=chip)) for chip in range(1, args.chips + 1)]
+    results = run_trials(trials, Path(args.out) / "fixed_point", workers=args.workers,
+                         desc="fixed point", executor=executor(args), before_pool=warm_cache)
+    rows = [results[key] for key, _, _ in trials]
+    write_json_atomic(Path(args.out) / "fixed_point.json", {"profile": args.profile,
+                                                            "rows": rows})
+    print("| chip | open loop: c = 0 at b | predicted offset | closed loop rests at | "
+          "steady-state error |")
+    print("|---|---|---|---|---|")
+    for r in rows:
+        print(f"| {r['chip_seed']} | {r['rest_open_loop']:.3f} | {r['predicted_offset']:+.3f} | "
+              f"{r['rest_closed_loop']:.3f} | {r['closed_loop_steady_state_error']:.3f} |")
+
+
+if __name__ == "__main__":
+    run(main)
