@@ -13,8 +13,8 @@ from brian2 import Clock, Hz, Network, NetworkOperation, PoissonGroup, SpikeMoni
 
 from relnet import equations
 from relnet.codegen import code_object_class
-from relnet.errors import UsageError
 from relnet.neuron import make_neuron_group, make_synapses
+from relnet.quantities import require_whole_steps
 
 #: Re-exported: the time step lives beside the integration method it goes with.
 DEFAULT_DT_MS = equations.DEFAULT_DT_MS
@@ -54,11 +54,7 @@ class Built:
             ``period_s`` is not a whole number of time steps.
         """
         clock = self.neurons.clock
-        dt = float(clock.dt_)
-        steps = int(round(period_s / dt))
-        if steps < 1 or abs(steps * dt - period_s) > 1e-6 * dt:
-            raise UsageError(f"{name} period {period_s!r} s: must be a whole number of "
-                             f"time steps ({dt * 1000:g} ms)")
+        steps = require_whole_steps(period_s, float(clock.dt_) * 1e3, f"{name} period")
         timestep = clock.variables["timestep"].get_value()
 
         def due():

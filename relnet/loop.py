@@ -26,7 +26,7 @@ from relnet import metrics
 from relnet.builder import DEFAULT_DT_MS
 from relnet.encoding import TraceDecoder, check_trace_rule
 from relnet.errors import SimulationError, UsageError
-from relnet.quantities import require_positive, require_unit_interval
+from relnet.quantities import require_positive, require_unit_interval, require_whole_steps
 from relnet.openloop import Encoder, prepare, progress_report
 from relnet.plant import PymunkYaw
 
@@ -136,6 +136,9 @@ class LoopSettings:
             require_positive(getattr(self, name), flags.get(name, name))
         if self.start is not None:
             require_unit_interval(self.start, "start")
+        # the encoder and decoder run every so many steps of the network's clock
+        for name in ("encode_period_s", "decode_period_s"):
+            require_whole_steps(getattr(self, name), self.dt_ms, name)
 
 
 @dataclass

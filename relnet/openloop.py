@@ -11,7 +11,7 @@ from tqdm import tqdm
 from relnet.builder import DEFAULT_DT_MS, build
 from relnet.encoding import TraceDecoder, gaussian_rates, neuron_value
 from relnet.errors import UsageError
-from relnet.quantities import require_positive, require_unit_interval
+from relnet.quantities import require_positive, require_unit_interval, require_whole_steps
 from relnet.netlist import write_json_atomic
 from relnet.network import RelationalConfig, relational_netlist
 from relnet.placement import place
@@ -42,6 +42,9 @@ class OpenLoopSettings:
             raise UsageError(f"rate_max_hz = {self.rate_max_hz}: at most 1000 Hz")
         if self.chip_seed is None:
             self.chip_seed = self.seed
+        # the encoder and decoder run every so many steps of the network's clock
+        for name in ("encode_period_s", "decode_period_s"):
+            require_whole_steps(getattr(self, name), self.dt_ms, name)
 
 
 class Encoder:

@@ -105,3 +105,15 @@ def require_unit_interval(value, what):
             or not math.isfinite(value) or not 0.0 <= value <= 1.0:
         raise UsageError(f"{what} = {value!r}: must be in [0, 1]")
     return float(value)
+
+
+def require_whole_steps(period_s, dt_ms, what):
+    """Return how many time steps of ``dt_ms`` make ``period_s``, or raise a UsageError
+    naming ``what`` if that is not a whole number (the encoder and decoder run on the
+    network's own clock, every so many steps)."""
+    dt = float(dt_ms) * 1e-3
+    steps = int(round(float(period_s) / dt))
+    if steps < 1 or abs(steps * dt - float(period_s)) > 1e-6 * dt:
+        raise UsageError(f"{what} {period_s!r} s is not a whole number of time steps of "
+                         f"{float(dt_ms):g} ms: choose a --dt that divides it")
+    return steps

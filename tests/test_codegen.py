@@ -112,3 +112,13 @@ def test_every_runs_on_the_networks_clock_at_its_period(dynapse1):
     assert np.allclose(seen, [0.0, 0.02, 0.04, 0.06, 0.08])
     with pytest.raises(UsageError, match="0.00015"):
         built.every(0.00015, lambda: None, when="start", name="bad_period")
+
+
+@pytest.mark.parametrize("settings", ["loop", "openloop"])
+def test_a_dt_that_does_not_divide_the_periods_is_refused_before_building(settings):
+    from relnet.loop import LoopSettings
+    from relnet.openloop import OpenLoopSettings
+    make = LoopSettings if settings == "loop" else OpenLoopSettings
+    with pytest.raises(UsageError, match="encode_period_s 0.02 s .* 0.3 ms"):
+        make(dt_ms=0.3)
+    assert make(dt_ms=0.025).dt_ms == 0.025
