@@ -5,11 +5,11 @@ last spike", updated every 60 ms. DESIGN.md reads it as the usual exponential tr
 default). Read literally, each 60 ms update decays a trace by the time since its
 neuron's last spike, so a neuron that has stopped firing fades ever faster. This runs
 the step protocol (Kp sweep at tau 0.75 s, tau sweep at Kp 150) with the literal rule
-(--trace-rule paper, runtime engine) and prints both beside the paper's rise times and
-RMSE. The default-rule trials are those under results/step (shared with
-step_response.py); the literal ones go to results/trace_rule_paper/. Resumable.
+(--trace-rule paper) and prints both beside the paper's rise times and RMSE. The
+default-rule trials are those under results/step (shared with step_response.py); the
+literal ones go to results/trace_rule_paper/. Resumable; either engine.
 
-    python experiments/trace_rule.py [--trials 3] [--profile dynapse1_mm10]
+    python experiments/trace_rule.py [--trials 3] [--profile dynapse1_mm10] [--engine standalone]
 """
 from pathlib import Path
 
@@ -23,7 +23,7 @@ def main():
     args = parse(__doc__)
     out = Path(args.out)
     common = dict(trials=args.trials, chips=args.chips, profile=args.profile,
-                  workers=args.workers, executor=executor(args))
+                  workers=args.workers, executor=executor(args), engine=args.engine)
     tables = {rule: {(r["kp"], r["tau_s"]): r for r in summarise(
         run_experiment("step", where, trace_rule=None if rule == "exponential" else rule,
                        **common))}

@@ -102,7 +102,7 @@ def build_parser():
         p.add_argument("--trace-rule", default="exponential", metavar="RULE",
                        help="how C's traces decay: exponential (default) or paper (Eq. 2 "
                        "read literally: each read decays a trace by the time since its "
-                       "neuron's last spike; runtime engine only)")
+                       "neuron's last spike)")
         _add_run_common(p)
         _add_network(p)
         p.set_defaults(handler=_cmd_closed_loop, kind=kind)

@@ -127,9 +127,6 @@ class LoopSettings:
         if self.engine not in ENGINES:
             raise UsageError(f"--engine {self.engine!r}: one of {', '.join(ENGINES)}")
         check_trace_rule(self.trace_rule)
-        if self.trace_rule != "exponential" and self.engine != "runtime":
-            raise UsageError(f"--trace-rule {self.trace_rule} runs on --engine runtime only: "
-                             f"the compiled loop's traces are exponential")
         flags = {"kp": "--kp", "tau_s": "--tau", "duration_s": "--duration"}
         for name in ("kp", "tau_s", "duration_s", "scale_deg_s", "dt_ms", "encode_period_s",
                      "decode_period_s", "rate_max_hz"):

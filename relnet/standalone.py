@@ -89,6 +89,27 @@ E = E * exp(-(t - tE) / tau_trace_post) + 1
 tE = t
 """
 
+#: Eq. 2 read literally (``--trace-rule paper``; :data:`relnet.encoding.TRACE_RULES`): a
+#: spike only counts and marks the time; at each read (:data:`PAPER_TRACE_READ`, every
+#: 60 ms, before the sums) the trace takes in the new spikes and decays by the time since
+#: the neuron's last spike, and the sums read it as it was left.
+PAPER_TRACE_MODEL = """
+k_c : 1 (constant)
+E : 1
+tE : second
+n_new : 1
+num_post = k_c * E : 1 (summed)
+den_post = E : 1 (summed)
+"""
+PAPER_TRACE_ON_PRE = """
+n_new += 1
+tE = t
+"""
+PAPER_TRACE_READ = """
+E = (E + n_new) * exp(-(t - tE) / tau_trace_post)
+n_new = 0
+"""
+
 #: The controller: the plant's state plus the decoder's sums and the P command.
 CONTROLLER_MODEL = PLANT_MODEL + """
 num : 1
@@ -119,13 +140,15 @@ class Structure:
     encode_period_s: float
     decode_period_s: float
     profile: str
+    trace_rule: str = "exponential"
 
     @classmethod
     def of(cls, settings):
         return cls(n=settings.n, without=tuple(sorted(settings.without)),
                    dt_ms=float(settings.dt_ms), duration_s=float(settings.duration_s),
                    encode_period_s=float(settings.encode_period_s),
-                   decode_period_s=float(settings.decode_period_s), profile=settings.profile)
+                   decode_period_s=float(settings.decode_period_s), profile=settings.profile,
+                   trace_rule=settings.trace_rule)
 
     def key(self):
         text = json.dumps(self.__dict__, sort_keys=True, default=list)
@@ -234,10 +257,17 @@ class CompiledLoop:
 
         built = build(netlist, self.profile, seed=None, dt_ms=s.dt_ms, inputs=generators)
         c_view = built.views["C"]
-        traces = Synapses(c_view, controller, model=TRACE_MODEL, on_pre=TRACE_ON_PRE,
+        literal = s.trace_rule == "paper"
+        traces = Synapses(c_view, controller,
+                          model=PAPER_TRACE_MODEL if literal else TRACE_MODEL,
+                          on_pre=PAPER_TRACE_ON_PRE if literal else TRACE_ON_PRE,
                           dt=dt, name="traces")
         traces.connect(j="0")
         traces.k_c = "i"
+        if literal:
+            # before Brian2 sums the traces into the controller (groups slot, order -1)
+            traces.run_regularly(PAPER_TRACE_READ, dt=s.decode_period_s * second,
+                                 when="groups", order=-2, name="trace_read")
         controller.run_regularly(DECODE, dt=s.decode_period_s * second, when="end",
                                  order=0, name="decoder")
         controller.run_regularly(PLANT_STEP, dt=yaw.physics_dt_s * second, when="end",

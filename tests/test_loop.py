@@ -63,8 +63,7 @@ def test_a_non_finite_plant_stops_the_run_saying_when(ideal):
                                   ["step", "--from", "-0.1"], ["dtp", "--duration", "0"],
                                   ["sine", "--period", "0"], ["step", "--profile", "nochip"],
                                   ["step", "--dt", "3"], ["step", "--dt", "0"],
-                                  ["step", "--trace-rule", "literal"],
-                                  ["step", "--trace-rule", "paper", "--engine", "standalone"]])
+                                  ["step", "--trace-rule", "literal"]])
 def test_bad_input_is_one_line_and_exit_2(capsys, args):
     assert main(["run", *args, "--quiet"]) == 2
     err = capsys.readouterr().err

@@ -57,6 +57,21 @@ def test_standalone_loop_follows_the_runtime_reference(compiled):
     assert abs(runs[0]["measures"]["rise_time_s"] - ref.measures["rise_time_s"]) <= 0.1
 
 
+def test_the_literal_trace_rule_compiles_and_follows_its_runtime_reference(compiled,
+                                                                          tmp_path):
+    """--trace-rule paper in the compiled loop: the runtime loop's literal Eq. 2, not the
+    exponential trace the compiled loop uses by default."""
+    literal = {**BASE, "trace_rule": "paper"}
+    run = _standalone([dict(literal)], tmp_path)[0]
+    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings(**literal),
+                          load_profile(BASE["profile"]), progress=False)
+    got = np.asarray(run["position"])
+    assert np.max(np.abs(got - ref.series["position"])) <= 0.02
+    exponential = np.asarray(compiled[1][0]["position"])
+    assert np.max(np.abs(got - exponential)) > 0.02          # the rule made a difference
+    assert abs(run["measures"]["rise_time_s"] - ref.measures["rise_time_s"]) <= 0.1
+
+
 def test_same_seed_same_result_and_new_parameters_without_recompiling(compiled):
     cache, (first, again, other) = compiled
     assert first["measures"]["build_s"] > 0
