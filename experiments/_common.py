@@ -22,17 +22,21 @@ def run(main):
         sys.exit(130)
 
 
-def parse(doc, trials=3, chips=1, extra=None):
-    """The scripts' shared options; ``extra(parser)`` adds a script's own."""
+def parse(doc, trials=3, chips=1, extra=None, engine=True):
+    """The scripts' shared options; ``extra(parser)`` adds a script's own. A script
+    without Poisson-noise trials passes ``trials=None``, one that runs the runtime engine
+    only ``engine=False``: it then has no option it would ignore."""
     parser = argparse.ArgumentParser(description=doc.strip().splitlines()[0])
-    parser.add_argument("--trials", type=int, default=trials,
-                        help="Poisson-noise trials per setting")
+    if trials is not None:
+        parser.add_argument("--trials", type=int, default=trials,
+                            help="Poisson-noise trials per setting")
     parser.add_argument("--chips", type=int, default=chips, help="mismatch seeds (chips)")
     parser.add_argument("--profile", default="dynapse1_mm10")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", default="results")
-    parser.add_argument("--engine", default="runtime", choices=("runtime", "standalone"),
-                        help="runtime (reference) or standalone (compiled loop)")
+    if engine:
+        parser.add_argument("--engine", default="runtime", choices=("runtime", "standalone"),
+                            help="runtime (reference) or standalone (compiled loop)")
     parser.add_argument("--scheduler", metavar="ADDRESS",
                         help="dask.distributed scheduler to run the trials on")
     if extra is not None:

@@ -20,7 +20,8 @@ from relnet.sweep import run_trials
 
 
 def main():
-    args = parse(__doc__, chips=5)
+    # one Poisson seed per chip, and the open-loop sweep needs the runtime engine
+    args = parse(__doc__, trials=None, chips=5, engine=False)
     load_profile(args.profile)                     # a bad name fails here, in one line
     trials = [(f"{args.profile}_chip{chip}", fixed_point_trial,
                dict(profile=args.profile, chip_seed=chip)) for chip in range(1, args.chips + 1)]

@@ -168,13 +168,13 @@ def make_synapses(source, target, synapse_type, pre, post, multiplicity, name=No
     """
     pre, post = np.asarray(pre, dtype=int), np.asarray(post, dtype=int)
     types = np.broadcast_to(np.asarray(synapse_type, dtype=object), pre.shape)
-    unknown = sorted(set(types) - set(equations.SYNAPSE_TYPES))
+    kinds = set(types) if types.size else {str(synapse_type) if isinstance(synapse_type, str)
+                                           else equations.SYNAPSE_TYPES[0]}
+    unknown = sorted(kinds - set(equations.SYNAPSE_TYPES))
     if unknown:
         raise UsageError(f"unknown synapse type {unknown[0]!r}; known: "
                          f"{', '.join(equations.SYNAPSE_TYPES)}")
-    present = [t for t in equations.SYNAPSE_TYPES if t in set(types)]
-    if not present:                # no pairs: an empty object of the one type asked for
-        present = [synapse_type] if isinstance(synapse_type, str) else [equations.SYNAPSE_TYPES[0]]
+    present = [t for t in equations.SYNAPSE_TYPES if t in kinds]
     if len(present) == 1:
         on_pre = equations.ON_PRE.format(type=present[0])
     else:
