@@ -5,9 +5,10 @@ Kp 100: 0.011 to 0.088). This asks whether the network's decoded error is to bla
 with a held at the target (0.85) and b swept across it, the decoded c crosses zero at
 some b0, and a P controller on that chip should come to rest there. Each chip's b0 is
 printed beside where the closed loop (step 0.3 -> 0.85, Kp 100, tau 0.75 s, same chip)
-actually rests. Results per chip under results/fixed_point/ (resumable).
+actually rests. With --calibrate each chip is calibrated first (relnet.calibration),
+for both runs. Results per chip under results/fixed_point/ (resumable).
 
-    python experiments/fixed_point.py [--chips 5] [--profile dynapse1_mm10]
+    python experiments/fixed_point.py [--chips 5] [--profile dynapse1_mm10] [--calibrate]
 """
 from pathlib import Path
 
@@ -21,21 +22,25 @@ from relnet.sweep import run_trials
 
 def main():
     # one Poisson seed per chip, and the open-loop sweep needs the runtime engine
-    args = parse(__doc__, trials=None, chips=5, engine=False)
+    args = parse(__doc__, trials=None, chips=5, engine=False, extra=lambda p: p.add_argument(
+        "--calibrate", action="store_true", help="calibrate each chip first"))
     load_profile(args.profile)                     # a bad name fails here, in one line
-    trials = [(f"{args.profile}_chip{chip}", fixed_point_trial,
-               dict(profile=args.profile, chip_seed=chip)) for chip in range(1, args.chips + 1)]
+    tag = "_calibrated" if args.calibrate else ""
+    trials = [(f"{args.profile}_chip{chip}{tag}", fixed_point_trial,
+               dict(profile=args.profile, chip_seed=chip, calibrate=args.calibrate))
+              for chip in range(1, args.chips + 1)]
     results = run_trials(trials, Path(args.out) / "fixed_point", workers=args.workers,
                          desc="fixed point", executor=executor(args), before_pool=warm_cache)
     rows = [results[key] for key, _, _ in trials]
-    write_json_atomic(Path(args.out) / "fixed_point.json", {"profile": args.profile,
-                                                            "rows": rows})
+    write_json_atomic(Path(args.out) / f"fixed_point{tag}.json",
+                      {"profile": args.profile, "calibrate": args.calibrate, "rows": rows})
     print("| chip | open loop: c = 0 at b | predicted offset | closed loop rests at | "
-          "steady-state error |")
-    print("|---|---|---|---|---|")
+          "steady-state error | settled in the ±5 % band at (s) |")
+    print("|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['chip_seed']} | {r['rest_open_loop']:.3f} | {r['predicted_offset']:+.3f} | "
-              f"{r['rest_closed_loop']:.3f} | {r['closed_loop_steady_state_error']:.3f} |")
+              f"{r['rest_closed_loop']:.3f} | {r['closed_loop_steady_state_error']:.3f} | "
+              f"{r.get('settling_time_s', float('nan')):.2f} |")
 
 
 if __name__ == "__main__":

@@ -33,6 +33,8 @@ class Built:
     views: dict = field(default_factory=dict)        # population -> Brian2 subgroup
     input_slices: dict = field(default_factory=dict)  # input population -> slice
     neuron_slices: dict = field(default_factory=dict)  # chip population -> slice
+    #: index in ``netlist.projections`` -> (Synapses object, slice of its synapses)
+    projection_synapses: dict = field(default_factory=dict)
 
     def brian_objects(self):
         """Number of Brian2 objects that cost time every step (groups, synapses,
@@ -120,22 +122,27 @@ def build(netlist, profile, seed=None, dt_ms=DEFAULT_DT_MS, name="relnet", input
 
     # one Synapses object per source group, carrying all its synapse types: an object
     # costs time at every step, a spike through it very little
-    grouped = {}
-    for proj in netlist.projections:
+    grouped, where = {}, {}
+    for k, proj in enumerate(netlist.projections):
         source = "generators" if kinds[proj.pre] == "input" else "chip"
         pre = proj.pre_idx + offsets[proj.pre]
         post = proj.post_idx + offsets[proj.post]
-        grouped.setdefault(source, []).append(
-            (pre, post, proj.multiplicity, np.full(len(pre), proj.synapse, dtype=object)))
-    synapses = []
+        parts = grouped.setdefault(source, [])
+        first = sum(len(p[0]) for p in parts)
+        where[k] = (source, slice(first, first + len(pre)))
+        parts.append((pre, post, proj.multiplicity,
+                      np.full(len(pre), proj.synapse, dtype=object)))
+    synapses, by_source = [], {}
     for source, parts in sorted(grouped.items()):
         pre, post, mult, types = (np.concatenate([p[k] for p in parts]) for k in range(4))
         synapses.append(make_synapses(inputs if source == "generators" else neurons, neurons,
                                       types, pre, post, mult,
                                       name=f"{name}_{source}_synapses", clock=clock))
+        by_source[source] = synapses[-1]
     spikes = SpikeMonitor(neurons, name=f"{name}_spikes", codeobj_class=code_object_class())
     network = Network(neurons, inputs, spikes, *synapses, name=f"{name}_network")
     views = {p.name: neurons[neuron_slices[p.name]] for p in chip_pops}
     return Built(network=network, neurons=neurons, inputs=inputs, spikes=spikes,
                  netlist=netlist, profile=profile, views=views, input_slices=input_slices,
-                 neuron_slices=neuron_slices)
+                 neuron_slices=neuron_slices,
+                 projection_synapses={k: (by_source[src], sl) for k, (src, sl) in where.items()})

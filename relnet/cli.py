@@ -128,6 +128,25 @@ def build_parser():
                    "processes; needs pip install 'relnet[cluster]'")
     p.set_defaults(handler=_cmd_reproduce)
 
+    p = sub.add_parser("calibrate", help="calibrate a chip from spikes: trim each hidden "
+                       "neuron's A and B weights (CAM multiplicities)")
+    _add_profile(p)
+    p.add_argument("--chip-seed", type=int, default=1, help="seed of the device mismatch "
+                   "(default 1)")
+    p.add_argument("--no-mismatch", action="store_true", help="calibrate the nominal chip")
+    p.add_argument("--duration", type=float, default=2.0, metavar="S",
+                   help="counting window per weight setting (default 2)")
+    p.add_argument("--input-layer", action="store_true",
+                   help="also trim each A and B neuron's weight from its generator")
+    p.add_argument("--dt", type=float, default=DEFAULT_DT_MS, metavar="MS",
+                   help=f"time step in ms (default {DEFAULT_DT_MS:g})")
+    p.add_argument("--save", metavar="FILE", help="write FILE.npz (every choice and rate) "
+                   "and FILE.json (the summary)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    _add_network(p)
+    _add_json(p)
+    p.set_defaults(handler=_cmd_calibrate)
+
     p = sub.add_parser("bench", help="measure simulation speed (wall s per simulated s)")
     p.add_argument("--duration", type=float, default=5.0, metavar="S",
                    help="simulated seconds per measurement (default 5)")
@@ -250,6 +269,9 @@ def _add_run_common(p):
     p.add_argument("--save", metavar="DIR", help="write spikes, decoded values and "
                    "parameters (JSON + npz) into DIR")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--calibrate", action="store_true", help="calibrate the chip first: "
+                   "trim each hidden neuron's input weights from its spikes (relnet "
+                   "calibrate; runtime engine)")
     _add_json(p)
 
 
@@ -399,7 +421,7 @@ def _cmd_openloop(args):
         profile=args.profile, mismatch=not args.no_mismatch, seed=args.seed,
         chip_seed=args.chip_seed, hold_s=positive_float(args.hold, "--hold"),
         tau_s=positive_float(args.tau, "--tau"), dt_ms=_time_step(args.dt),
-        n=cfg.n, without=cfg.without)
+        n=cfg.n, without=cfg.without, calibrate=args.calibrate)
     result = openloop.run_openloop(points, settings, profile, progress=not args.quiet)
     if args.save:
         openloop.save(result, args.save)
@@ -409,7 +431,8 @@ def _cmd_openloop(args):
     print(f"open loop on {profile.name} (mismatch {'off' if args.no_mismatch else 'on'}, "
           f"seed {settings.seed}, chip seed {settings.chip_seed}), hold {settings.hold_s} s, "
           f"trace tau {settings.tau_s} s" + (f", without {', '.join(cfg.without)}"
-                                             if cfg.without else ""))
+                                             if cfg.without else "")
+          + (", calibrated" if settings.calibrate else ""))
     print(f"\n  {'a':>6} {'b':>6} {'a-b':>7} {'decoded':>8} {'error':>7}")
     for a, b, c in result.points:
         print(f"  {a:6.3f} {b:6.3f} {a - b:7.3f} {c:8.3f} {c - (a - b):7.3f}")
@@ -441,7 +464,7 @@ def _cmd_closed_loop(args):
                             seed=args.seed, chip_seed=args.chip_seed if args.chip_seed
                             is not None else args.seed, dt_ms=_time_step(args.dt), n=cfg.n,
                             without=cfg.without, engine=args.engine,
-                            trace_rule=args.trace_rule)
+                            trace_rule=args.trace_rule, calibrate=args.calibrate)
     profile = load_profile(args.profile)
     result = run_closed_loop(schedule, settings, profile, progress=not args.quiet)
     data = {"experiment": args.kind, **result.to_json()}
@@ -455,7 +478,8 @@ def _cmd_closed_loop(args):
     m = result.measures
     print(f"{args.kind} on {profile.name}: Kp {settings.kp:g}, trace tau {settings.tau_s:g} s, "
           f"scale {settings.scale_deg_s:g} deg/s, seed {settings.seed}, chip seed "
-          f"{settings.chip_seed}, {duration:g} s simulated, {settings.engine} engine")
+          f"{settings.chip_seed}, {duration:g} s simulated, {settings.engine} engine"
+          + (", calibrated" if settings.calibrate else ""))
     rows = [("RMSE (target - encoder, 40 s after onset)", m["rmse"], ""),
             ("rise time to 90 %", m["rise_time_s"], "s"),
             ("overshoot (fraction of the step)", m["overshoot"], ""),
@@ -473,6 +497,39 @@ def _cmd_closed_loop(args):
               f"(reused by later runs)")
     if args.save:
         print(f"  saved to {args.save}")
+    return 0
+
+
+def _cmd_calibrate(args):
+    from relnet.calibration import CalibrationSettings, calibrate
+    from relnet.network import relational_netlist
+    from relnet.placement import place
+    from relnet.profiles import load_profile
+
+    profile = load_profile(args.profile)
+    cfg = CalibrationSettings(duration_s=positive_float(args.duration, "--duration"),
+                              input_layer=args.input_layer)
+    net = relational_netlist(network_config(args))
+    net.placement = place(net, profile)
+    seed = None if (args.no_mismatch or not profile.has_mismatch) else args.chip_seed
+    result = calibrate(net, profile, seed, cfg, dt_ms=_time_step(args.dt),
+                       progress=not args.quiet)
+    if args.save:
+        result.save(args.save)
+    if args.json:
+        print(json.dumps(result.to_json()))
+        return 0
+    print(f"calibration of {net.name} on {profile.name}, chip seed {seed}: target "
+          f"{result.target_hz:.1f} Hz with both inputs (the median at the nominal weights)")
+    print(f"\n  {'population':<10} {'neurons':>7} {'off':>4} {'rate before (Hz)':>17} "
+          f"{'spread after':>12}  multiplicities used")
+    for pop, row in result.summary().items():
+        used = ", ".join(f"{k}: {v}" for k, v in row["multiplicities"].items())
+        print(f"  {pop:<10} {row['neurons']:>7} {row['off']:>4} "
+              f"{row['nominal_hz_mean']:8.1f} ± {row['nominal_hz_std']:<6.1f} "
+              f"{row['calibrated_hz_std']:>10.1f}  {used}")
+    if args.save:
+        print(f"\n  saved to {args.save}.npz and .json")
     return 0
 
 

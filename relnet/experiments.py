@@ -158,7 +158,7 @@ def ablation_trial(profile, without, seed, points, hold_s=1.0, grid=None, dt_ms=
 
 
 def fixed_point_trial(profile, chip_seed, target=0.85, half_width=0.15, points=11,
-                      hold_s=2.0, seed=7, kp=100.0, tau_s=0.75, dt_ms=None):
+                      hold_s=2.0, seed=7, kp=100.0, tau_s=0.75, dt_ms=None, calibrate=False):
     """Where the controller should come to rest on chip ``chip_seed``, from the open loop,
     and where it does, from the closed loop (module-level so that a pool can run it).
 
@@ -166,6 +166,7 @@ def fixed_point_trial(profile, chip_seed, target=0.85, half_width=0.15, points=1
     (mean of each hold's second half, decoder as in the loop: tau ``tau_s``) crosses zero
     at b0, so a P controller on this chip comes to rest at b0, ``b0 - target`` away.
     Closed loop: the step 0.3 -> ``target`` at Kp ``kp``, its final position.
+    ``calibrate``: both on the chip calibrated first (one calibration, reused).
     """
     from relnet.metrics import zero_crossing
     from relnet.openloop import OpenLoopSettings, run_openloop
@@ -175,20 +176,24 @@ def fixed_point_trial(profile, chip_seed, target=0.85, half_width=0.15, points=1
     b = b[(b >= 0) & (b <= 1)]
     swept = run_openloop([(target, float(v)) for v in b],
                          OpenLoopSettings(profile=profile, chip_seed=chip_seed, seed=seed,
-                                          hold_s=hold_s, tau_s=tau_s, dt_ms=dt),
+                                          hold_s=hold_s, tau_s=tau_s, dt_ms=dt,
+                                          calibrate=calibrate),
                          chip, progress=False)
     c = [row[2] for row in swept.points]
     rest = zero_crossing(b, c)
     loop = run_closed_loop(Step(0.3, target, onset_s=1.0),
                            LoopSettings(kp=kp, tau_s=tau_s, profile=profile, seed=seed,
-                                        chip_seed=chip_seed, dt_ms=dt), chip, progress=False)
+                                        chip_seed=chip_seed, dt_ms=dt, calibrate=calibrate),
+                           chip, progress=False)
     tail = loop.series["t"] >= loop.series["t"][-1] - 5.0
     return {"profile": profile, "chip_seed": chip_seed, "target": target, "b": b.tolist(),
             "c_decoded": c, "rest_open_loop": rest,
             "predicted_offset": rest - target if math.isfinite(rest) else float("nan"),
             "rest_closed_loop": float(np.mean(loop.series["position"][tail])),
             "closed_loop_steady_state_error": loop.measures["steady_state_error"],
-            "kp": kp, "tau_s": tau_s, "seed": seed, "hold_s": hold_s, "dt_ms": dt}
+            "kp": kp, "tau_s": tau_s, "seed": seed, "hold_s": hold_s, "dt_ms": dt,
+            "calibrate": calibrate,
+            "settling_time_s": loop.measures["settling_time_s"]}
 
 
 def run_ablation(out_dir, profiles=("dynapse1", "dynapse1_mm10", "ideal"), seeds=3, points=16,

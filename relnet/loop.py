@@ -122,10 +122,14 @@ class LoopSettings:
     rate_max_hz: float = 250.0
     engine: str = "runtime"          # or "standalone": the loop as one compiled program
     trace_rule: str = "exponential"  # or "paper": Eq. 2 read literally (encoding.TRACE_RULES)
+    calibrate: bool = False          # trim the hidden layer's weights first (relnet.calibration)
 
     def __post_init__(self):
         if self.engine not in ENGINES:
             raise UsageError(f"--engine {self.engine!r}: one of {', '.join(ENGINES)}")
+        if self.calibrate and self.engine != "runtime":
+            raise UsageError("--calibrate needs --engine runtime: the calibration runs "
+                             "Brian2's runtime device before the loop is built")
         check_trace_rule(self.trace_rule)
         flags = {"kp": "--kp", "tau_s": "--tau", "duration_s": "--duration"}
         for name in ("kp", "tau_s", "duration_s", "scale_deg_s", "dt_ms", "encode_period_s",
@@ -201,9 +205,10 @@ def run_closed_loop(schedule, settings, profile, plant=None, progress=True, buil
         from relnet.standalone import run_compiled
         return run_compiled(schedule, settings, profile, progress=progress)
     require_runtime("the closed loop")
-    brian_seed(settings.seed)
     wall0 = time.perf_counter()
-    built = built or prepare(settings, profile)
+    built = built or prepare(settings, profile, progress=progress)
+    # after the build: a calibration there draws Poisson spikes of its own
+    brian_seed(settings.seed)
     start = settings.start if settings.start is not None else schedule(0.0)
     plant = plant or PymunkYaw(start=start)
     encoder = Encoder(built, settings.n, settings.rate_max_hz)

@@ -33,6 +33,7 @@ class OpenLoopSettings:
     n: int = 16
     without: tuple = ()
     rate_max_hz: float = 250.0
+    calibrate: bool = False        # trim the hidden layer's weights first (relnet.calibration)
 
     def __post_init__(self):
         for name in ("hold_s", "tau_s", "decode_period_s", "encode_period_s", "dt_ms",
@@ -115,11 +116,19 @@ def progress_report(bar, total):
     return report
 
 
-def prepare(settings, profile):
-    """Build the network for ``settings`` (placing it first on a real chip's profile)."""
+def prepare(settings, profile, progress=False):
+    """Build the network for ``settings`` (placing it first on a real chip's profile;
+    with ``settings.calibrate``, calibrating that chip's hidden layer first).
+
+    Brian2's random state is left as the calibration left it: seed it after this.
+    """
     netlist = relational_netlist(RelationalConfig(n=settings.n, without=tuple(settings.without)))
     netlist.placement = place(netlist, profile)
     mismatch_seed = settings.chip_seed if (settings.mismatch and profile.has_mismatch) else None
+    if getattr(settings, "calibrate", False):
+        from relnet.calibration import calibrated
+        netlist = calibrated(netlist, profile, mismatch_seed, dt_ms=settings.dt_ms,
+                             progress=progress)
     return build(netlist, profile, seed=mismatch_seed, dt_ms=settings.dt_ms)
 
 
@@ -150,9 +159,10 @@ def run_openloop(points, settings, profile, progress=True, built=None):
                 require_unit_interval(v, name)
     from relnet.loop import require_runtime
     require_runtime("the open-loop run")
-    brian_seed(settings.seed)
     t_build = time.perf_counter()
-    built = built or prepare(settings, profile)
+    built = built or prepare(settings, profile, progress=progress)
+    # after the build: a calibration there draws Poisson spikes of its own
+    brian_seed(settings.seed)
     encoder = Encoder(built, settings.n, settings.rate_max_hz)
     decoder = TraceDecoder(built.spikes, built.neuron_slices["C"], settings.tau_s)
     decoded_t, decoded_c = [], []

@@ -1,0 +1,126 @@
+"""Calibration of a mismatched chip from spikes (relnet.calibration)."""
+import numpy as np
+import pytest
+from brian2 import second
+from brian2 import seed as brian_seed
+
+from relnet import calibration
+from relnet.builder import build
+from relnet.checker import check
+from relnet.cli import main
+from relnet.errors import UsageError
+from relnet.network import RelationalConfig, relational_netlist
+from relnet.openloop import OpenLoopSettings, run_openloop
+from relnet.placement import place
+
+N = 6                # a small network: 36 hidden neurons per copy
+CHIP = 1
+SETTINGS = calibration.CalibrationSettings(duration_s=0.5)
+
+
+def placed(profile, n=N):
+    net = relational_netlist(RelationalConfig(n=n))
+    net.placement = place(net, profile)
+    return net
+
+
+@pytest.fixture(scope="module")
+def calibrated_chip(dynapse1):
+    net = placed(dynapse1)
+    return net, calibration.calibrate(net, dynapse1, CHIP, SETTINGS, progress=False)
+
+
+def hidden_rates(net, profile, drive, duration_s=2.0, seed=7):
+    """Rates of H and H2 (concatenated) with only A->H, B->H connected (as the net's
+    multiplicities say) and the generators of ``drive`` at 250 Hz; measured here, apart
+    from the calibration's own bookkeeping."""
+    built = build(net, profile, seed=CHIP)
+    for k, proj in enumerate(net.projections):
+        syn, sl = built.projection_synapses[k]
+        if syn.source is built.neurons and not (proj.pre in ("A", "B")
+                                                and proj.post in ("H", "H2")):
+            values = np.asarray(syn.multiplicity_)
+            values[sl] = 0
+            syn.multiplicity_ = values
+    rates = np.zeros(len(built.inputs))
+    for x in drive:
+        rates[built.input_slices[f"{x}_in"]] = 250.0
+    built.inputs.rates_ = rates
+    brian_seed(seed)
+    built.network.run(duration_s * second)
+    counts = np.bincount(np.asarray(built.spikes.i_), minlength=net.neurons) / duration_s
+    return np.concatenate([counts[built.neuron_slices[h]] for h in ("H", "H2")])
+
+
+def test_projection_synapses_point_at_each_projections_pairs(ideal):
+    net = placed(ideal, n=4)
+    built = build(net, ideal)
+    offsets = net.offsets()
+    assert len(built.projection_synapses) == len(net.projections)
+    for k, proj in enumerate(net.projections):
+        syn, sl = built.projection_synapses[k]
+        np.testing.assert_array_equal(np.asarray(syn.i[sl]), proj.pre_idx + offsets[proj.pre])
+        np.testing.assert_array_equal(np.asarray(syn.j[sl]), proj.post_idx + offsets[proj.post])
+        np.testing.assert_array_equal(np.asarray(syn.multiplicity[sl]), proj.multiplicity)
+
+
+def test_calibration_silences_hidden_neurons_that_fire_on_one_input(dynapse1, calibrated_chip):
+    net, cal = calibrated_chip
+    fixed = cal.apply(net)
+    off = np.concatenate([cal.hidden[h]["off"] for h in ("H", "H2")])
+    before = {d: hidden_rates(net, dynapse1, d) for d in ("A", "B", "AB")}
+    after = {d: hidden_rates(fixed, dynapse1, d) for d in ("A", "B", "AB")}
+    # more than a stray spike or two in 2 s (the calibration counted 0.5 s windows and
+    # other Poisson draws; a diagonal's last neuron also stays on even if it fails)
+    one_input = lambda r: int(np.sum((r["A"] > 2) | (r["B"] > 2)))
+    assert one_input(before) >= 10
+    assert one_input(after) <= one_input(before) // 4
+    # the neurons left on answer both inputs, closer to one rate than before
+    on = ~off
+    assert np.all(after["AB"][on] > 0) or np.mean(after["AB"][on] > 0) > 0.9
+    assert np.std(after["AB"][on]) < 0.6 * np.std(before["AB"])
+    assert np.all(after["AB"][off] == 0)
+
+
+def test_calibrated_netlist_fits_the_chip_and_keeps_every_c_input(dynapse1, calibrated_chip):
+    net, cal = calibrated_chip
+    fixed = cal.apply(net)
+    assert check(fixed, fixed.placement, dynapse1).ok
+    fed = np.zeros(2 * N - 1)
+    for proj in fixed.projections:
+        if proj.post == "C" and proj.pre in ("H", "H2"):
+            np.add.at(fed, proj.post_idx, proj.multiplicity > 0)
+    assert np.all(fed > 0)
+    # the weights were trimmed, not all left nominal
+    m_a = np.concatenate([cal.hidden[h]["m_a"] for h in ("H", "H2")])
+    assert len(np.unique(m_a)) >= 3
+
+
+def test_calibration_is_repeatable_and_round_trips(tmp_path, dynapse1, calibrated_chip):
+    net, cal = calibrated_chip
+    again = calibration.calibrate(net, dynapse1, CHIP, SETTINGS, progress=False)
+    for h in ("H", "H2"):
+        for key in ("m_a", "m_b", "off"):
+            np.testing.assert_array_equal(again.hidden[h][key], cal.hidden[h][key])
+    cal.save(tmp_path / "chip1")
+    loaded = calibration.Calibration.load(tmp_path / "chip1")
+    assert loaded.to_json() == cal.to_json()
+    assert (tmp_path / "chip1.json").exists()
+    with pytest.raises(UsageError, match="relational_n8"):
+        cal.apply(relational_netlist(RelationalConfig(n=8)))
+
+
+def test_openloop_with_calibrate_records_it_and_is_seeded(dynapse1):
+    settings = OpenLoopSettings(n=N, hold_s=0.3, calibrate=True, seed=3, chip_seed=CHIP)
+    points = [(0.8, 0.2), (0.2, 0.6)]
+    first = run_openloop(points, settings, dynapse1, progress=False)
+    second = run_openloop(points, settings, dynapse1, progress=False)   # reuses it
+    assert first.settings["calibrate"] is True
+    assert first.points == second.points
+
+
+def test_cli_refuses_bad_calibration_input(capsys):
+    assert main(["calibrate", "--duration", "0"]) == 2
+    assert "--duration" in capsys.readouterr().err
+    assert main(["run", "step", "--calibrate", "--engine", "standalone"]) == 2
+    assert "--engine runtime" in capsys.readouterr().err
