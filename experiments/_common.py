@@ -22,10 +22,11 @@ def run(main):
         sys.exit(130)
 
 
-def parse(doc, trials=3, chips=1, extra=None, engine=True):
+def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False):
     """The scripts' shared options; ``extra(parser)`` adds a script's own. A script
     without Poisson-noise trials passes ``trials=None``, one that runs the runtime engine
-    only ``engine=False``: it then has no option it would ignore."""
+    only ``engine=False``, one that can calibrate its chips ``calibrate=True``: it then
+    has no option it would ignore."""
     parser = argparse.ArgumentParser(description=doc.strip().splitlines()[0])
     if trials is not None:
         parser.add_argument("--trials", type=int, default=trials,
@@ -37,6 +38,11 @@ def parse(doc, trials=3, chips=1, extra=None, engine=True):
     if engine:
         parser.add_argument("--engine", default="runtime", choices=("runtime", "standalone"),
                             help="runtime (reference) or standalone (compiled loop)")
+
+    if calibrate:
+        parser.add_argument("--calibrate", action="store_true",
+                            help="calibrate each chip first (relnet calibrate; runtime "
+                            "engine)")
     parser.add_argument("--scheduler", metavar="ADDRESS",
                         help="dask.distributed scheduler to run the trials on")
     if extra is not None:

@@ -22,8 +22,7 @@ from relnet.sweep import run_trials
 
 def main():
     # one Poisson seed per chip, and the open-loop sweep needs the runtime engine
-    args = parse(__doc__, trials=None, chips=5, engine=False, extra=lambda p: p.add_argument(
-        "--calibrate", action="store_true", help="calibrate each chip first"))
+    args = parse(__doc__, trials=None, chips=5, engine=False, calibrate=True)
     load_profile(args.profile)                     # a bad name fails here, in one line
     tag = "_calibrated" if args.calibrate else ""
     trials = [(f"{args.profile}_chip{chip}{tag}", fixed_point_trial,

@@ -7,7 +7,7 @@ tau = 0.75 s and for tau in {0.005, 0.75, 5} s at Kp = 150. Several trials per s
 (Poisson noise) on one or more chips (mismatch seeds). Resumable: finished trials are kept.
 
     python experiments/step_response.py [--trials 3] [--chips 1] [--profile dynapse1_mm10]
-        [--engine standalone]
+        [--engine standalone | --calibrate]
 """
 from _common import executor, parse, print_table, run
 
@@ -15,10 +15,11 @@ from relnet.experiments import run_experiment, summarise
 
 
 def main():
-    args = parse(__doc__)
+    args = parse(__doc__, calibrate=True)
     results = run_experiment("step", args.out, trials=args.trials, chips=args.chips,
                              profile=args.profile, workers=args.workers,
-                             executor=executor(args), engine=args.engine)
+                             executor=executor(args), engine=args.engine,
+                             calibrate=args.calibrate)
     print_table(summarise(results))
 
 

@@ -22,6 +22,9 @@ circuit parameter:
    A k-diagonal is never left without a neuron: if all of its neurons in every copy
    fail, the least bad one is kept.
 
+4. Then, with both inputs on, give each inhibitory twin H' the weight from its H neuron
+   (1-8 entries) at which it fires closest to the twins' median at the nominal weight.
+
 With ``input_layer``, each A and B neuron's weight from its generator is trimmed first,
 so that all answer the encoder's peak alike (off by default: it did not help).
 
@@ -57,6 +60,9 @@ class CalibrationSettings:
     #: also trim each A and B neuron's generator weight first (off: on 3 chips it did
     #: not lower the decode error, see README)
     input_layer: bool = False
+    #: then trim each H' neuron's weight from its H neuron (1-8 CAM entries, nominal 4)
+    #: so that every twin answers its calibrated hidden neuron alike
+    twins: bool = True
 
     def __post_init__(self):
         for name in ("duration_s", "rate_hz"):
@@ -93,7 +99,7 @@ class Calibration:
         if netlist.name != self.netlist:
             raise UsageError(f"calibration of {self.netlist!r} applied to {netlist.name!r}")
         out = deepcopy(netlist)
-        for x, proj in _input_projections(out).items():
+        for x, proj in _driver_projections(out).items():
             if x in self.inputs:
                 proj.multiplicity = self.inputs[x]["m_in"][proj.post_idx].astype(float)
         for pop, roles in _hidden_projections(out).items():
@@ -185,6 +191,16 @@ def _input_projections(netlist):
             if p.pre == f"{p.post}_in" and p.post in ("A", "B")}
 
 
+def _twin_projections(netlist):
+    """``{"Hp": H->Hp, ...}``: each inhibitory twin's weight from its hidden neuron."""
+    return {p.post: p for p in netlist.projections if p.post == f"{p.pre}p"}
+
+
+def _driver_projections(netlist):
+    """The one-to-one projections whose weights a calibration may trim, by target."""
+    return {**_input_projections(netlist), **_twin_projections(netlist)}
+
+
 def _hidden_projections(netlist):
     """``{hidden population: {"a": A->h, "b": B->h, "out": [h->C, ...]}}``: the
     populations fed by both A and B."""
@@ -245,7 +261,11 @@ def calibrate(netlist, profile, chip_seed, settings=None, dt_ms=None, progress=T
     inputs = _input_projections(netlist) if cfg.input_layer else {}
     tried_in = {x: range(max(1, int(np.max(p.multiplicity)) // 2),
                          2 * int(np.max(p.multiplicity)) + 1) for x, p in inputs.items()}
-    bar = tqdm(total=sum(len(t) + 1 for t in tried_in.values()) + 2 * top + top * top,
+    twins = _twin_projections(netlist) if cfg.twins else {}
+    tried_twin = {x: range(max(1, int(np.max(p.multiplicity)) // 2),
+                           2 * int(np.max(p.multiplicity)) + 1) for x, p in twins.items()}
+    bar = tqdm(total=sum(len(t) + 1 for t in tried_in.values()) + 2 * top + top * top
+               + (len(next(iter(tried_twin.values()))) if twins else 0),
                desc="calibration",
                unit="config", disable=not progress, leave=False)
 
@@ -331,6 +351,30 @@ def calibrate(netlist, profile, chip_seed, settings=None, dt_ms=None, progress=T
         score_of[pop] = (soft, soft_a, soft_b, soft_got)
 
     _keep_every_diagonal(netlist, roles, hidden, measured, score_of)
+
+    # 3. the twins: each H' neuron's weight from its (now calibrated) H neuron
+    if twins:
+        weights = []
+        for pop, r in roles.items():
+            on = ~hidden[pop]["off"]
+            weights += [(r["a"], np.where(on, hidden[pop]["m_a"], 0)[r["a"].post_idx]),
+                        (r["b"], np.where(on, hidden[pop]["m_b"], 0)[r["b"].post_idx])]
+        tried = next(iter(tried_twin.values()))
+        rates = {x: [] for x in twins}
+        for m in tried:
+            counted = count(weights + [(proj, m) for proj in twins.values()], "AB")
+            for x in twins:
+                rates[x].append(counted[built.neuron_slices[x]])
+        for x, proj in twins.items():
+            r = np.array(rates[x])
+            nominal_m = int(np.max(proj.multiplicity))
+            live = ~hidden[proj.pre]["off"][proj.pre_idx]
+            at_nominal = r[list(tried).index(nominal_m)]
+            want = float(np.median(at_nominal[live]))
+            pick = np.where(live, np.argmin(np.abs(r - want), axis=0),
+                            list(tried).index(nominal_m))
+            layer[x] = {"m_in": np.array(tried)[pick], "nominal_hz": at_nominal,
+                        "calibrated_hz": r[pick, np.arange(r.shape[1])]}
     for x, chosen in layer.items():
         measured[x] = {"nominal_hz": chosen["nominal_hz"],
                        "calibrated_hz": chosen["calibrated_hz"]}

@@ -74,12 +74,14 @@ def save_trial_arrays(result, path, save_spikes=True):
 
 
 def protocol(kind, trials=3, chips=1, profile="dynapse1", kp_values=None, tau_values=None,
-             duration_s=None, engine="runtime", dt_ms=None, trace_rule=None):
+             duration_s=None, engine="runtime", dt_ms=None, trace_rule=None,
+             calibrate=False):
     """The (key, settings, schedule) of every trial of an experiment, in the paper's
     settings: the Kp sweep at tau 0.75 s and the tau sweep at Kp 150 (sine: Kp sweep).
     A standalone engine's trials carry ``_standalone`` in their key, so the two engines'
-    results sit side by side. ``dt_ms`` and ``trace_rule`` (default: the library's) are
-    recorded in the settings, not in the key: such trials belong in another directory."""
+    results sit side by side, and so do calibrated chips' (``_calibrated``). ``dt_ms`` and
+    ``trace_rule`` (default: the library's) are recorded in the settings, not in the
+    key: such trials belong in another directory."""
     kp_values = KP_SWEEP if kp_values is None else kp_values
     tau_values = TAU_SWEEP if tau_values is None else tau_values
     combos = [(kp, TAU_FOR_KP) for kp in kp_values]
@@ -92,10 +94,12 @@ def protocol(kind, trials=3, chips=1, profile="dynapse1", kp_values=None, tau_va
                 key = f"{kind}_{profile}_kp{kp:g}_tau{tau:g}_chip{chip}_trial{seed}"
                 if engine != "runtime":
                     key += f"_{engine}"
+                if calibrate:
+                    key += "_calibrated"
                 settings = {"kp": kp, "tau_s": tau,
                             "duration_s": duration_s or DURATIONS[kind],
                             "profile": profile, "seed": 1000 * chip + seed, "chip_seed": chip,
-                            "engine": engine}
+                            "engine": engine, "calibrate": bool(calibrate)}
                 if dt_ms is not None:
                     settings["dt_ms"] = float(dt_ms)
                 if trace_rule is not None:
@@ -126,7 +130,8 @@ def run_experiment(kind, out_dir, trials=3, chips=1, profile="dynapse1", workers
     cache slot, kept for later runs) and runs every further trial without recompiling.
     """
     load_profile(profile)        # fail before starting a pool on a bad profile
-    LoopSettings(engine=engine)  # and on a bad engine
+    # and on a bad engine, or calibration asked of the compiled one
+    LoopSettings(engine=engine, calibrate=kw.get("calibrate", False))
     directory = Path(out_dir) / kind
     specs = protocol(kind, trials, chips, profile, engine=engine, **kw)
     tasks = [(key, trial, dict(kind=kind, settings=s, schedule=sch, directory=str(directory),

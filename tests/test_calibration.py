@@ -91,9 +91,12 @@ def test_calibrated_netlist_fits_the_chip_and_keeps_every_c_input(dynapse1, cali
         if proj.post == "C" and proj.pre in ("H", "H2"):
             np.add.at(fed, proj.post_idx, proj.multiplicity > 0)
     assert np.all(fed > 0)
-    # the weights were trimmed, not all left nominal
+    # the weights were trimmed, not all left nominal: into H and into its twins H'
     m_a = np.concatenate([cal.hidden[h]["m_a"] for h in ("H", "H2")])
     assert len(np.unique(m_a)) >= 3
+    twin = next(p for p in fixed.projections if p.pre == "H" and p.post == "Hp")
+    np.testing.assert_array_equal(twin.multiplicity, cal.inputs["Hp"]["m_in"][twin.post_idx])
+    assert len(np.unique(twin.multiplicity)) >= 3
 
 
 def test_calibration_is_repeatable_and_round_trips(tmp_path, dynapse1, calibrated_chip):
@@ -102,6 +105,7 @@ def test_calibration_is_repeatable_and_round_trips(tmp_path, dynapse1, calibrate
     for h in ("H", "H2"):
         for key in ("m_a", "m_b", "off"):
             np.testing.assert_array_equal(again.hidden[h][key], cal.hidden[h][key])
+        np.testing.assert_array_equal(again.inputs[h + "p"]["m_in"], cal.inputs[h + "p"]["m_in"])
     cal.save(tmp_path / "chip1")
     loaded = calibration.Calibration.load(tmp_path / "chip1")
     assert loaded.to_json() == cal.to_json()
@@ -124,3 +128,13 @@ def test_cli_refuses_bad_calibration_input(capsys):
     assert "--duration" in capsys.readouterr().err
     assert main(["run", "step", "--calibrate", "--engine", "standalone"]) == 2
     assert "--engine runtime" in capsys.readouterr().err
+
+
+def test_calibrated_trials_sit_beside_the_others():
+    from relnet.experiments import protocol
+    from relnet.loop import LoopSettings
+    plain = protocol("step", trials=1)
+    calibrated = protocol("step", trials=1, calibrate=True)
+    assert [k + "_calibrated" for k, _, _ in plain] == [k for k, _, _ in calibrated]
+    assert all(LoopSettings(**s).calibrate for _, s, _ in calibrated)
+    assert not any(LoopSettings(**s).calibrate for _, s, _ in plain)
