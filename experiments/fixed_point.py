@@ -23,7 +23,7 @@ from relnet.sweep import run_trials
 def main():
     # one Poisson seed per chip, and the open-loop sweep needs the runtime engine
     args = parse(__doc__, trials=None, chips=5, engine=False, calibrate=True)
-    load_profile(args.profile)                     # a bad name fails here, in one line
+    profile = load_profile(args.profile)           # a bad name fails here, in one line
     tag = "_calibrated" if args.calibrate else ""
     trials = [(f"{args.profile}_chip{chip}{tag}", fixed_point_trial,
                dict(profile=args.profile, chip_seed=chip, calibrate=args.calibrate))
@@ -31,7 +31,7 @@ def main():
     results = run_trials(trials, Path(args.out) / "fixed_point", workers=args.workers,
                          desc="fixed point", executor=executor(args), before_pool=warm_cache)
     rows = [results[key] for key, _, _ in trials]
-    write_json_atomic(Path(args.out) / f"fixed_point{tag}.json",
+    write_json_atomic(Path(args.out) / f"fixed_point_{profile.name}{tag}.json",
                       {"profile": args.profile, "calibrate": args.calibrate, "rows": rows})
     print("| chip | open loop: c = 0 at b | predicted offset | closed loop rests at | "
           "steady-state error | settled in the ±5 % band at (s) |")

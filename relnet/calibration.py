@@ -23,7 +23,8 @@ circuit parameter:
    fail, the least bad one is kept.
 
 4. Then, with both inputs on, give each inhibitory twin H' the weight from its H neuron
-   (1-8 entries) at which it fires closest to the twins' median at the nominal weight.
+   (half to twice the nominal entries) at which it fires closest to the twins' median
+   at the nominal weight.
 
 With ``input_layer``, each A and B neuron's weight from its generator is trimmed first,
 so that all answer the encoder's peak alike (off by default: it did not help).
@@ -60,7 +61,7 @@ class CalibrationSettings:
     #: also trim each A and B neuron's generator weight first (off: on 3 chips it did
     #: not lower the decode error, see README)
     input_layer: bool = False
-    #: then trim each H' neuron's weight from its H neuron (1-8 CAM entries, nominal 4)
+    #: then trim each H' neuron's weight from its H neuron (half to twice the nominal 4)
     #: so that every twin answers its calibrated hidden neuron alike
     twins: bool = True
 

@@ -43,8 +43,7 @@ def build_parser():
     p.add_argument("--set", action="append", default=[], metavar="PARAM=VALUE",
                    help="override a bias or capacitance, e.g. --set Itau_mem=10pA "
                    "(repeatable)")
-    p.add_argument("--dt", type=float, default=DEFAULT_DT_MS, metavar="MS",
-                   help=f"time step in ms (default {DEFAULT_DT_MS:g})")
+    _add_dt(p)
     p.add_argument("--plot", metavar="FILE", help="write a figure (PNG or PDF)")
     _add_json(p)
     p.set_defaults(handler=_cmd_neuron)
@@ -138,8 +137,7 @@ def build_parser():
                    help="counting window per weight setting (default 2)")
     p.add_argument("--input-layer", action="store_true",
                    help="also trim each A and B neuron's weight from its generator")
-    p.add_argument("--dt", type=float, default=DEFAULT_DT_MS, metavar="MS",
-                   help=f"time step in ms (default {DEFAULT_DT_MS:g})")
+    _add_dt(p)
     p.add_argument("--save", metavar="FILE", help="write FILE.npz (every choice and rate) "
                    "and FILE.json (the summary)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -152,8 +150,7 @@ def build_parser():
                    help="simulated seconds per measurement (default 5)")
     p.add_argument("--quick", action="store_true",
                    help="1 s runs, no standalone build and no cold start (for CI)")
-    p.add_argument("--dt", type=float, default=DEFAULT_DT_MS, metavar="MS",
-                   help=f"time step in ms (default {DEFAULT_DT_MS:g})")
+    _add_dt(p)
     p.add_argument("--repeat", type=int, default=3, metavar="K",
                    help="runs per runtime RTF, of which the median is reported (default 3)")
     _add_json(p)
@@ -264,8 +261,7 @@ def _add_run_common(p):
     p.add_argument("--seed", type=int, default=1, help="seed of the Poisson noise (and of "
                    "the chip's mismatch unless --chip-seed is given)")
     p.add_argument("--chip-seed", type=int, default=None, help="seed of the device mismatch")
-    p.add_argument("--dt", type=float, default=DEFAULT_DT_MS, metavar="MS",
-                   help=f"time step in ms (default {DEFAULT_DT_MS:g})")
+    _add_dt(p)
     p.add_argument("--save", metavar="DIR", help="write spikes, decoded values and "
                    "parameters (JSON + npz) into DIR")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -294,6 +290,11 @@ def _add_profile(p):
     p.add_argument("--profile", default="dynapse1", metavar="NAME|FILE",
                    help="hardware profile: a shipped name (dynapse1, dynapse2, ideal) or "
                    "a .toml file (default dynapse1)")
+
+
+def _add_dt(p):
+    p.add_argument("--dt", type=float, default=DEFAULT_DT_MS, metavar="MS",
+                   help=f"time step in ms (default {DEFAULT_DT_MS:g})")
 
 
 def _add_json(p):
