@@ -138,3 +138,22 @@ def test_calibrated_trials_sit_beside_the_others():
     assert [k + "_calibrated" for k, _, _ in plain] == [k for k, _, _ in calibrated]
     assert all(LoopSettings(**s).calibrate for _, s, _ in calibrated)
     assert not any(LoopSettings(**s).calibrate for _, s, _ in plain)
+
+
+def test_calibrated_chip_holds_the_step_in_the_5_percent_band():
+    """dynapse1_mm10 chip 1, the chip of the README's tables: uncalibrated, its network's
+    zero of a - b lies 0.1 above the target and the head rests there; calibrated, the
+    Kp 100 step 0.3 -> 0.85 comes into the +-5 % band and stays (from the trajectory)."""
+    from relnet.loop import LoopSettings, Step, run_closed_loop
+    from relnet.profiles import load_profile
+    chip = load_profile("dynapse1_mm10")
+    end, band = 0.85, 0.05 * 0.85
+    tails = {}
+    for calibrate in (False, True):
+        settings = LoopSettings(kp=100, tau_s=0.75, duration_s=16.0, profile=chip.name,
+                                seed=1001, chip_seed=1, calibrate=calibrate)
+        result = run_closed_loop(Step(0.3, end, onset_s=1.0), settings, chip, progress=False)
+        t, position = result.series["t"], result.series["position"]
+        tails[calibrate] = np.abs(position[t >= 11.0] - end)
+    assert np.mean(tails[False]) > band            # the bias the calibration removes
+    assert np.max(tails[True]) <= band
