@@ -79,7 +79,8 @@ class CalibrationSettings:
 
 @dataclass
 class Calibration:
-    """Per hidden population: the chosen multiplicities and which neurons are off."""
+    """A chip's calibration: the chosen multiplicities, which hidden neurons are off, and
+    the rates they were chosen from."""
 
     profile: str
     chip_seed: int
@@ -88,14 +89,16 @@ class Calibration:
     target_hz: float
     #: hidden population -> {"m_a", "m_b": int arrays (n*n,), "off": bool array}
     hidden: dict
-    #: input population (A, B) -> {"m_in": int array (n,)}: weights from the generators
+    #: population fed one-to-one (the twins Hp, H2p; A, B with ``input_layer``) ->
+    #: {"m_in": int array}: the weight from its driver (its H neuron, its generator)
     inputs: dict = field(default_factory=dict)
     #: population -> {"nominal_hz", "calibrated_hz": rates with both inputs (n*n,)}
     rates: dict = field(default_factory=dict, repr=False)
 
     def apply(self, netlist):
-        """Return a copy of ``netlist`` with the calibrated A -> H, B -> H multiplicities
-        and the H -> C entries of switched-off neurons removed (multiplicity 0)."""
+        """Return a copy of ``netlist`` with the calibrated multiplicities (A -> H,
+        B -> H, H -> H', and generator -> A, B if trimmed) and the H -> C entries of
+        switched-off neurons removed (multiplicity 0)."""
         from copy import deepcopy
         if netlist.name != self.netlist:
             raise UsageError(f"calibration of {self.netlist!r} applied to {netlist.name!r}")
@@ -118,28 +121,30 @@ class Calibration:
     def summary(self):
         """``{population: {...}}``: neurons off, multiplicities used, rate spread."""
         out = {}
-        for pop, chosen in self.inputs.items():
-            rates = self.rates.get(pop, {})
-            used = np.unique(chosen["m_in"], return_counts=True)
-            out[pop] = {"neurons": int(len(chosen["m_in"])), "off": 0,
-                        "multiplicities": {str(m): int(c) for m, c in zip(*used)},
-                        "nominal_hz_mean": _f(np.mean(rates["nominal_hz"])) if rates else None,
-                        "nominal_hz_std": _f(np.std(rates["nominal_hz"])) if rates else None,
-                        "calibrated_hz_std": (_f(np.std(rates["calibrated_hz"]))
-                                              if rates else None)}
         for pop, chosen in self.hidden.items():
             on = ~chosen["off"]
             pairs = {}
             for ma, mb in zip(chosen["m_a"][on].tolist(), chosen["m_b"][on].tolist()):
                 pairs[f"{ma}+{mb}"] = pairs.get(f"{ma}+{mb}", 0) + 1
-            rates = self.rates.get(pop, {})
             out[pop] = {"neurons": int(len(on)), "off": int((~on).sum()),
                         "multiplicities": dict(sorted(pairs.items())),
-                        "nominal_hz_mean": _f(np.mean(rates["nominal_hz"])) if rates else None,
-                        "nominal_hz_std": _f(np.std(rates["nominal_hz"])) if rates else None,
-                        "calibrated_hz_std": (_f(np.std(rates["calibrated_hz"][on]))
-                                              if rates else None)}
+                        **self._spread(pop, on)}
+        for pop, chosen in self.inputs.items():
+            used = np.unique(chosen["m_in"], return_counts=True)
+            # a twin whose hidden neuron is off is silent either way: not in the spread
+            driven = self.rates[pop]["nominal_hz"] > 0 if pop in self.rates else None
+            out[pop] = {"neurons": int(len(chosen["m_in"])), "off": 0,
+                        "multiplicities": {str(m): int(c) for m, c in zip(*used)},
+                        **self._spread(pop, driven)}
         return out
+
+    def _spread(self, pop, on):
+        rates = self.rates.get(pop)
+        if not rates:
+            return {"nominal_hz_mean": None, "nominal_hz_std": None, "calibrated_hz_std": None}
+        return {"nominal_hz_mean": _f(np.mean(rates["nominal_hz"])),
+                "nominal_hz_std": _f(np.std(rates["nominal_hz"])),
+                "calibrated_hz_std": _f(np.std(rates["calibrated_hz"][on]))}
 
     def to_json(self):
         return {"profile": self.profile, "chip_seed": self.chip_seed,
