@@ -187,6 +187,12 @@ class Calibration:
             "profile", "chip_seed", "netlist", "settings", "target_hz")})
 
 
+def _half_to_twice(proj):
+    """The multiplicities tried for a one-to-one projection: half to twice its nominal."""
+    nominal = int(np.max(proj.multiplicity))
+    return range(max(1, nominal // 2), 2 * nominal + 1)
+
+
 def _f(x):
     return float(np.round(float(x), 3))
 
@@ -265,15 +271,12 @@ def calibrate(netlist, profile, chip_seed, settings=None, dt_ms=None, progress=T
     brian_seed(cfg.seed)
     top = cfg.max_per_input
     inputs = _input_projections(netlist) if cfg.input_layer else {}
-    tried_in = {x: range(max(1, int(np.max(p.multiplicity)) // 2),
-                         2 * int(np.max(p.multiplicity)) + 1) for x, p in inputs.items()}
+    tried_in = {x: _half_to_twice(p) for x, p in inputs.items()}
     twins = _twin_projections(netlist) if cfg.twins else {}
-    tried_twin = {x: range(max(1, int(np.max(p.multiplicity)) // 2),
-                           2 * int(np.max(p.multiplicity)) + 1) for x, p in twins.items()}
+    tried_twin = _half_to_twice(next(iter(twins.values()))) if twins else range(0)
     bar = tqdm(total=sum(len(t) + 1 for t in tried_in.values()) + 2 * top + top * top
-               + (len(next(iter(tried_twin.values()))) if twins else 0),
-               desc="calibration",
-               unit="config", disable=not progress, leave=False)
+               + len(tried_twin), desc="calibration", unit="config",
+               disable=not progress, leave=False)
 
     def count(weights, drive):
         """Spike rate of every chip neuron with ``weights`` ([(projection, m)]) set and
@@ -365,7 +368,7 @@ def calibrate(netlist, profile, chip_seed, settings=None, dt_ms=None, progress=T
             on = ~hidden[pop]["off"]
             weights += [(r["a"], np.where(on, hidden[pop]["m_a"], 0)[r["a"].post_idx]),
                         (r["b"], np.where(on, hidden[pop]["m_b"], 0)[r["b"].post_idx])]
-        tried = next(iter(tried_twin.values()))
+        tried = list(tried_twin)
         rates = {x: [] for x in twins}
         for m in tried:
             counted = count(weights + [(proj, m) for proj in twins.values()], "AB")
