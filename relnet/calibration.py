@@ -274,18 +274,22 @@ def calibrate(netlist, profile, chip_seed, settings=None, dt_ms=None, progress=T
     tried_in = {x: _half_to_twice(p) for x, p in inputs.items()}
     twins = _twin_projections(netlist) if cfg.twins else {}
     tried_twin = _half_to_twice(next(iter(twins.values()))) if twins else range(0)
-    bar = tqdm(total=sum(len(t) + 1 for t in tried_in.values()) + 2 * top + top * top
+    bar = tqdm(total=sum(len(t) for t in tried_in.values()) + 2 * top + top * top
                + len(tried_twin), desc="calibration", unit="config",
                disable=not progress, leave=False)
 
-    def count(weights, drive):
-        """Spike rate of every chip neuron with ``weights`` ([(projection, m)]) set and
-        the generators of ``drive`` ("A", "B" or "AB") at ``rate_hz``."""
+    def set_weights(weights):
+        """Give each projection of ``weights`` ([(projection, m)]) multiplicity m."""
         for proj, m in weights:
             syn, sl = built.projection_synapses[index[id(proj)]]
             values = np.asarray(syn.multiplicity_)
             values[sl] = m
             syn.multiplicity_ = values
+
+    def count(weights, drive):
+        """Spike rate of every chip neuron with ``weights`` ([(projection, m)]) set and
+        the generators of ``drive`` ("A", "B" or "AB") at ``rate_hz``."""
+        set_weights(weights)
         drive_hz = np.zeros(len(built.inputs))
         for x in drive:
             drive_hz[built.input_slices[f"{x}_in"]] = cfg.rate_hz
@@ -310,7 +314,7 @@ def calibrate(netlist, profile, chip_seed, settings=None, dt_ms=None, progress=T
         chosen = np.array(tried)[np.argmin(miss, axis=0)]
         layer[x] = {"m_in": chosen, "nominal_hz": rates[list(tried).index(nominal_m)],
                     "calibrated_hz": rates[np.argmin(miss, axis=0), np.arange(len(chosen))]}
-        count([(proj, chosen)], "")           # keep the chosen weights from here on
+        set_weights([(proj, chosen)])         # kept from here on
 
     # 2. the hidden layer, driven through the calibrated A and B
     nominal = {pop: (int(np.max(r["a"].multiplicity)), int(np.max(r["b"].multiplicity)))

@@ -77,7 +77,7 @@ def test_calibration_silences_hidden_neurons_that_fire_on_one_input(dynapse1, ca
     assert one_input(after) <= one_input(before) // 4
     # the neurons left on answer both inputs, closer to one rate than before
     on = ~off
-    assert np.all(after["AB"][on] > 0) or np.mean(after["AB"][on] > 0) > 0.9
+    assert np.mean(after["AB"][on] > 0) > 0.9
     assert np.std(after["AB"][on]) < 0.6 * np.std(before["AB"])
     assert np.all(after["AB"][off] == 0)
 
