@@ -42,7 +42,7 @@ def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False):
     if calibrate:
         parser.add_argument("--calibrate", action="store_true",
                             help="calibrate each chip first (relnet calibrate; runtime "
-                            "engine)")
+                            "engine), kept in OUT/calibrations/ and reused")
     parser.add_argument("--scheduler", metavar="ADDRESS",
                         help="dask.distributed scheduler to run the trials on")
     if extra is not None:

@@ -6,7 +6,8 @@ with a held at the target (0.85) and b swept across it, the decoded c crosses ze
 some b0, and a P controller on that chip should come to rest there. Each chip's b0 is
 printed beside where the closed loop (step 0.3 -> 0.85, Kp 100, tau 0.75 s, same chip)
 actually rests. With --calibrate each chip is calibrated first (relnet.calibration),
-for both runs. Results per chip under results/fixed_point/ (resumable).
+for both runs, and its calibration kept in results/calibrations/ (which the other
+experiments' --calibrate reuse). Results per chip under results/fixed_point/ (resumable).
 
     python experiments/fixed_point.py [--chips 5] [--profile dynapse1_mm10] [--calibrate]
 """
@@ -14,7 +15,7 @@ from pathlib import Path
 
 from _common import executor, parse, run
 
-from relnet.experiments import fixed_point_trial, warm_cache
+from relnet.experiments import calibration_file, fixed_point_trial, warm_cache
 from relnet.netlist import write_json_atomic
 from relnet.profiles import load_profile
 from relnet.sweep import run_trials
@@ -26,7 +27,9 @@ def main():
     profile = load_profile(args.profile)           # a bad name fails here, in one line
     tag = "_calibrated" if args.calibrate else ""
     trials = [(f"{args.profile}_chip{chip}{tag}", fixed_point_trial,
-               dict(profile=args.profile, chip_seed=chip, calibrate=args.calibrate))
+               dict(profile=args.profile, chip_seed=chip, calibrate=args.calibrate,
+                    calibration=str(calibration_file(args.out, args.profile, chip))
+                    if args.calibrate else None))
               for chip in range(1, args.chips + 1)]
     results = run_trials(trials, Path(args.out) / "fixed_point", workers=args.workers,
                          desc="fixed point", executor=executor(args), before_pool=warm_cache)

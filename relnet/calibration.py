@@ -94,6 +94,8 @@ class Calibration:
     inputs: dict = field(default_factory=dict)
     #: population -> {"nominal_hz", "calibrated_hz": rates with both inputs (n*n,)}
     rates: dict = field(default_factory=dict, repr=False)
+    #: time step of the calibration runs (ms); a record, not a condition of use
+    dt_ms: float = None
 
     def apply(self, netlist):
         """Return a copy of ``netlist`` with the calibrated multiplicities (A -> H,
@@ -117,6 +119,19 @@ class Calibration:
         out.meta = {**out.meta, "calibration": {"profile": self.profile,
                                                 "chip_seed": self.chip_seed}}
         return out
+
+    def require_chip(self, profile, chip_seed, netlist, where="calibration"):
+        """Raise :class:`UsageError` unless this calibration belongs to the chip
+        ``(profile, chip_seed)`` and to ``netlist``'s structure; ``where`` names it."""
+        for key, mine, theirs in (("profile", self.profile, profile),
+                                  ("chip_seed", self.chip_seed, chip_seed),
+                                  ("netlist", self.netlist, netlist)):
+            if mine != theirs:
+                raise UsageError(
+                    f"{where}: {key} is {mine!r}, this run's is {theirs!r}; a calibration "
+                    f"belongs to one chip and one network (make this one's with relnet "
+                    f"calibrate --save FILE and the run's --profile, --chip-seed, --n, "
+                    f"--without)")
 
     def summary(self):
         """``{population: {...}}``: neurons off, multiplicities used, rate spread."""
@@ -149,14 +164,16 @@ class Calibration:
     def to_json(self):
         return {"profile": self.profile, "chip_seed": self.chip_seed,
                 "netlist": self.netlist, "settings": self.settings,
-                "target_hz": self.target_hz, "populations": self.summary()}
+                "target_hz": self.target_hz, "dt_ms": self.dt_ms,
+                "populations": self.summary()}
 
     def save(self, path):
         """Write ``path`` (npz: every array) and ``path`` with ``.json`` (the summary),
         each atomically."""
         from relnet.netlist import write_json_atomic
         from relnet.openloop import save_npz_atomic
-        path = Path(path)
+        path = self.file(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
         arrays = {f"{pop}.{key}": value for pop, chosen in {**self.inputs,
                                                              **self.hidden}.items()
                   for key, value in chosen.items()}
@@ -166,25 +183,35 @@ class Calibration:
         save_npz_atomic(path.with_suffix(".npz"), meta=np.asarray(meta), **arrays)
         write_json_atomic(path.with_suffix(".json"), self.to_json())
 
+    @staticmethod
+    def file(path):
+        """The npz file of the calibration ``path`` (given with or without ``.npz``)."""
+        path = Path(path)
+        return path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
+
     @classmethod
     def load(cls, path):
         """Read a calibration written by :meth:`save`."""
-        path = Path(path).with_suffix(".npz")
+        path = cls.file(path)
         try:
-            data = np.load(path)
-        except (OSError, ValueError) as err:
+            with np.load(path) as data:
+                arrays = {key: data[key] for key in data.files}
+            meta = json.loads(str(arrays.pop("meta")))
+            fields = {k: meta[k] for k in ("profile", "chip_seed", "netlist", "settings",
+                                           "target_hz")}
+        except FileNotFoundError:
+            raise UsageError(f"{path}: no such calibration (make one with relnet calibrate "
+                             f"--save {path.with_suffix('')})") from None
+        except (OSError, ValueError, KeyError) as err:
             raise UsageError(f"{path}: not a calibration file ({err})") from None
-        meta = json.loads(str(data["meta"]))
         hidden, inputs, rates = {}, {}, {}
-        for key in data.files:
-            if key == "meta":
-                continue
-            pop, name = key.split(".", 1)
+        for key, value in arrays.items():
+            pop, _, name = key.partition(".")
             target = (hidden if name in ("m_a", "m_b", "off") else
                       inputs if name == "m_in" else rates)
-            target.setdefault(pop, {})[name] = data[key]
-        return cls(rates=rates, hidden=hidden, inputs=inputs, **{k: meta[k] for k in (
-            "profile", "chip_seed", "netlist", "settings", "target_hz")})
+            target.setdefault(pop, {})[name] = value
+        return cls(rates=rates, hidden=hidden, inputs=inputs, dt_ms=meta.get("dt_ms"),
+                   **fields)
 
 
 def _half_to_twice(proj):
@@ -393,7 +420,8 @@ def calibrate(netlist, profile, chip_seed, settings=None, dt_ms=None, progress=T
                        "calibrated_hz": chosen["calibrated_hz"]}
     return Calibration(profile=profile.name, chip_seed=chip_seed, netlist=netlist.name,
                        settings=asdict(cfg), target_hz=target, hidden=hidden, rates=measured,
-                       inputs={x: {"m_in": c["m_in"]} for x, c in layer.items()})
+                       inputs={x: {"m_in": c["m_in"]} for x, c in layer.items()},
+                       dt_ms=float(dt_ms or DEFAULT_DT_MS))
 
 
 def _keep_every_diagonal(netlist, roles, hidden, measured, score_of):
@@ -419,12 +447,26 @@ def _keep_every_diagonal(netlist, roles, hidden, measured, score_of):
 _DONE = {}
 
 
-def calibrated(netlist, profile, chip_seed, dt_ms=None, progress=False):
-    """Return ``netlist`` calibrated for the chip ``(profile, chip_seed)``; the
-    calibration is measured the first time in this process and reused after.
+def calibrated(netlist, profile, chip_seed, dt_ms=None, progress=False, path=None,
+               measure=True):
+    """Return ``netlist`` calibrated for the chip ``(profile, chip_seed)``.
+
+    Parameters
+    ----------
+    netlist, profile, chip_seed, dt_ms, progress
+        As for :func:`calibrate`.
+    path : str or Path, optional
+        A calibration file (:meth:`Calibration.save`). If it exists it is used, after
+        checking that it belongs to this chip and network; if not, the calibration is
+        measured and written there (with ``measure``) or refused (without).
+    measure : bool
+        Measure the calibration where no file holds it: the first time in this process
+        (reused after), and written to ``path`` if given. Off, ``path`` must exist.
 
     Raises
     ------
+    UsageError
+        ``path`` is missing (and ``measure`` is off), unreadable, or another chip's.
     PlacementError
         The calibrated netlist does not fit the chip (it cannot, by construction: each
         neuron's weights are chosen within its CAM budget; this guards that).
@@ -432,9 +474,18 @@ def calibrated(netlist, profile, chip_seed, dt_ms=None, progress=False):
     from relnet.checker import check
     from relnet.errors import PlacementError
     key = (profile.name, chip_seed, netlist.name, dt_ms)
-    if key not in _DONE:
-        _DONE[key] = calibrate(netlist, profile, chip_seed, dt_ms=dt_ms, progress=progress)
-    out = _DONE[key].apply(netlist)
+    if path is not None and (Calibration.file(path).exists() or not measure):
+        chosen = Calibration.load(path)
+        chosen.require_chip(profile.name, chip_seed, netlist.name,
+                            where=str(Calibration.file(path)))
+    else:
+        if key not in _DONE:
+            _DONE[key] = calibrate(netlist, profile, chip_seed, dt_ms=dt_ms,
+                                   progress=progress)
+        chosen = _DONE[key]
+        if path is not None:
+            chosen.save(path)
+    out = chosen.apply(netlist)
     if netlist.placement:
         report = check(out, out.placement, profile)
         if not report.ok:

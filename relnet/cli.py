@@ -268,6 +268,9 @@ def _add_run_common(p):
     p.add_argument("--calibrate", action="store_true", help="calibrate the chip first: "
                    "trim each hidden neuron's input weights from its spikes (relnet "
                    "calibrate; runtime engine)")
+    p.add_argument("--calibration", metavar="FILE", help="run on the chip as calibrated in "
+                   "FILE (relnet calibrate --save FILE); with --calibrate, measure and write "
+                   "FILE unless it exists")
     _add_json(p)
 
 
@@ -422,7 +425,8 @@ def _cmd_openloop(args):
         profile=args.profile, mismatch=not args.no_mismatch, seed=args.seed,
         chip_seed=args.chip_seed, hold_s=positive_float(args.hold, "--hold"),
         tau_s=positive_float(args.tau, "--tau"), dt_ms=_time_step(args.dt),
-        n=cfg.n, without=cfg.without, calibrate=args.calibrate)
+        n=cfg.n, without=cfg.without, calibrate=args.calibrate,
+        calibration=args.calibration)
     result = openloop.run_openloop(points, settings, profile, progress=not args.quiet)
     if args.save:
         openloop.save(result, args.save)
@@ -433,7 +437,7 @@ def _cmd_openloop(args):
           f"seed {settings.seed}, chip seed {settings.chip_seed}), hold {settings.hold_s} s, "
           f"trace tau {settings.tau_s} s" + (f", without {', '.join(cfg.without)}"
                                              if cfg.without else "")
-          + (", calibrated" if settings.calibrate else ""))
+          + _calibrated(settings))
     print(f"\n  {'a':>6} {'b':>6} {'a-b':>7} {'decoded':>8} {'error':>7}")
     for a, b, c in result.points:
         print(f"  {a:6.3f} {b:6.3f} {a - b:7.3f} {c:8.3f} {c - (a - b):7.3f}")
@@ -465,7 +469,8 @@ def _cmd_closed_loop(args):
                             seed=args.seed, chip_seed=args.chip_seed if args.chip_seed
                             is not None else args.seed, dt_ms=_time_step(args.dt), n=cfg.n,
                             without=cfg.without, engine=args.engine,
-                            trace_rule=args.trace_rule, calibrate=args.calibrate)
+                            trace_rule=args.trace_rule, calibrate=args.calibrate,
+                            calibration=args.calibration)
     profile = load_profile(args.profile)
     result = run_closed_loop(schedule, settings, profile, progress=not args.quiet)
     data = {"experiment": args.kind, **result.to_json()}
@@ -480,7 +485,7 @@ def _cmd_closed_loop(args):
     print(f"{args.kind} on {profile.name}: Kp {settings.kp:g}, trace tau {settings.tau_s:g} s, "
           f"scale {settings.scale_deg_s:g} deg/s, seed {settings.seed}, chip seed "
           f"{settings.chip_seed}, {duration:g} s simulated, {settings.engine} engine"
-          + (", calibrated" if settings.calibrate else ""))
+          + _calibrated(settings))
     rows = [("RMSE (target - encoder, 40 s after onset)", m["rmse"], ""),
             ("rise time to 90 %", m["rise_time_s"], "s"),
             ("overshoot (fraction of the step)", m["overshoot"], ""),
@@ -499,6 +504,13 @@ def _cmd_closed_loop(args):
     if args.save:
         print(f"  saved to {args.save}")
     return 0
+
+
+def _calibrated(settings):
+    """The run header's note on the chip's calibration."""
+    if settings.calibration:
+        return f", calibrated ({settings.calibration})"
+    return ", calibrated" if settings.calibrate else ""
 
 
 def _cmd_calibrate(args):

@@ -75,13 +75,14 @@ def save_trial_arrays(result, path, save_spikes=True):
 
 def protocol(kind, trials=3, chips=1, profile="dynapse1", kp_values=None, tau_values=None,
              duration_s=None, engine="runtime", dt_ms=None, trace_rule=None,
-             calibrate=False):
+             calibrate=False, out_dir=None):
     """The (key, settings, schedule) of every trial of an experiment, in the paper's
     settings: the Kp sweep at tau 0.75 s and the tau sweep at Kp 150 (sine: Kp sweep).
     A standalone engine's trials carry ``_standalone`` in their key, so the two engines'
     results sit side by side, and so do calibrated chips' (``_calibrated``). ``dt_ms`` and
     ``trace_rule`` (default: the library's) are recorded in the settings, not in the
-    key: such trials belong in another directory."""
+    key: such trials belong in another directory. Calibrated trials under ``out_dir``
+    keep their chip's calibration in :func:`calibration_file`."""
     kp_values = KP_SWEEP if kp_values is None else kp_values
     tau_values = TAU_SWEEP if tau_values is None else tau_values
     combos = [(kp, TAU_FOR_KP) for kp in kp_values]
@@ -104,6 +105,9 @@ def protocol(kind, trials=3, chips=1, profile="dynapse1", kp_values=None, tau_va
                     settings["dt_ms"] = float(dt_ms)
                 if trace_rule is not None:
                     settings["trace_rule"] = trace_rule
+                if calibrate and out_dir is not None:
+                    settings["calibration"] = str(calibration_file(out_dir, profile, chip,
+                                                                   dt_ms))
                 out.append((key, settings, {}))
     return out
 
@@ -122,6 +126,14 @@ def warm_cache():
     _WARM.append(True)
 
 
+def calibration_file(out_dir, profile, chip_seed, dt_ms=None):
+    """Where the experiments under ``out_dir`` keep chip ``chip_seed``'s calibration:
+    measured by the first trial that needs it, then read by every other (and by a
+    rerun), so that a figure's chip can be traced to the weights it ran with."""
+    dt = "" if dt_ms is None or float(dt_ms) == DEFAULT_DT_MS else f"_dt{float(dt_ms):g}"
+    return Path(out_dir) / "calibrations" / f"{profile}_chip{chip_seed}{dt}"
+
+
 def run_experiment(kind, out_dir, trials=3, chips=1, profile="dynapse1", workers=1,
                    executor=None, progress=True, engine="runtime", **kw):
     """Run (or resume) every trial of ``kind`` on ``engine``; return ``{key: summary}``.
@@ -133,7 +145,7 @@ def run_experiment(kind, out_dir, trials=3, chips=1, profile="dynapse1", workers
     # and on a bad engine, or calibration asked of the compiled one
     LoopSettings(engine=engine, calibrate=kw.get("calibrate", False))
     directory = Path(out_dir) / kind
-    specs = protocol(kind, trials, chips, profile, engine=engine, **kw)
+    specs = protocol(kind, trials, chips, profile, engine=engine, out_dir=out_dir, **kw)
     tasks = [(key, trial, dict(kind=kind, settings=s, schedule=sch, directory=str(directory),
                                 key=key)) for key, s, sch in specs]
     # a compiled program needs a fresh process (Brian2 picks its device once per
@@ -163,7 +175,8 @@ def ablation_trial(profile, without, seed, points, hold_s=1.0, grid=None, dt_ms=
 
 
 def fixed_point_trial(profile, chip_seed, target=0.85, half_width=0.15, points=11,
-                      hold_s=2.0, seed=7, kp=100.0, tau_s=0.75, dt_ms=None, calibrate=False):
+                      hold_s=2.0, seed=7, kp=100.0, tau_s=0.75, dt_ms=None, calibrate=False,
+                      calibration=None):
     """Where the controller should come to rest on chip ``chip_seed``, from the open loop,
     and where it does, from the closed loop (module-level so that a pool can run it).
 
@@ -171,7 +184,8 @@ def fixed_point_trial(profile, chip_seed, target=0.85, half_width=0.15, points=1
     (mean of each hold's second half, decoder as in the loop: tau ``tau_s``) crosses zero
     at b0, so a P controller on this chip comes to rest at b0, ``b0 - target`` away.
     Closed loop: the step 0.3 -> ``target`` at Kp ``kp``, its final position.
-    ``calibrate``: both on the chip calibrated first (one calibration, reused).
+    ``calibrate``: both on the chip calibrated first (one calibration, reused; kept in
+    the file ``calibration`` if given, or read from it if it is there).
     """
     from relnet.metrics import zero_crossing
     from relnet.openloop import OpenLoopSettings, run_openloop
@@ -182,13 +196,14 @@ def fixed_point_trial(profile, chip_seed, target=0.85, half_width=0.15, points=1
     swept = run_openloop([(target, float(v)) for v in b],
                          OpenLoopSettings(profile=profile, chip_seed=chip_seed, seed=seed,
                                           hold_s=hold_s, tau_s=tau_s, dt_ms=dt,
-                                          calibrate=calibrate),
+                                          calibrate=calibrate, calibration=calibration),
                          chip, progress=False)
     c = [row[2] for row in swept.points]
     rest = zero_crossing(b, c)
     loop = run_closed_loop(Step(0.3, target, onset_s=1.0),
                            LoopSettings(kp=kp, tau_s=tau_s, profile=profile, seed=seed,
-                                        chip_seed=chip_seed, dt_ms=dt, calibrate=calibrate),
+                                        chip_seed=chip_seed, dt_ms=dt, calibrate=calibrate,
+                                        calibration=calibration),
                            chip, progress=False)
     tail = loop.series["t"] >= loop.series["t"][-1] - 5.0
     return {"profile": profile, "chip_seed": chip_seed, "target": target, "b": b.tolist(),
@@ -197,7 +212,7 @@ def fixed_point_trial(profile, chip_seed, target=0.85, half_width=0.15, points=1
             "rest_closed_loop": float(np.mean(loop.series["position"][tail])),
             "closed_loop_steady_state_error": loop.measures["steady_state_error"],
             "kp": kp, "tau_s": tau_s, "seed": seed, "hold_s": hold_s, "dt_ms": dt,
-            "calibrate": calibrate,
+            "calibrate": calibrate, "calibration": calibration,
             "settling_time_s": loop.measures["settling_time_s"]}
 
 

@@ -123,6 +123,7 @@ class LoopSettings:
     engine: str = "runtime"          # or "standalone": the loop as one compiled program
     trace_rule: str = "exponential"  # or "paper": Eq. 2 read literally (encoding.TRACE_RULES)
     calibrate: bool = False          # trim the hidden layer's weights first (relnet.calibration)
+    calibration: str = None          # a calibration file (as in OpenLoopSettings)
 
     def __post_init__(self):
         if self.engine not in ENGINES:
@@ -130,6 +131,9 @@ class LoopSettings:
         if self.calibrate and self.engine != "runtime":
             raise UsageError("--calibrate needs --engine runtime: the calibration runs "
                              "Brian2's runtime device before the loop is built")
+        if self.calibration and self.engine != "runtime":
+            raise UsageError("--calibration needs --engine runtime: the compiled loop "
+                             "is built with the nominal weights")
         check_trace_rule(self.trace_rule)
         flags = {"kp": "--kp", "tau_s": "--tau", "duration_s": "--duration"}
         for name in ("kp", "tau_s", "duration_s", "scale_deg_s", "dt_ms", "encode_period_s",

@@ -34,6 +34,9 @@ class OpenLoopSettings:
     without: tuple = ()
     rate_max_hz: float = 250.0
     calibrate: bool = False        # trim the hidden layer's weights first (relnet.calibration)
+    #: a calibration file to use (``relnet calibrate --save``); with ``calibrate``, where
+    #: the measured calibration is kept and, if there already, read back
+    calibration: str = None
 
     def __post_init__(self):
         for name in ("hold_s", "tau_s", "decode_period_s", "encode_period_s", "dt_ms",
@@ -118,17 +121,19 @@ def progress_report(bar, total):
 
 def prepare(settings, profile, progress=False):
     """Build the network for ``settings`` (placing it first on a real chip's profile;
-    with ``settings.calibrate``, calibrating that chip's hidden layer first).
+    with ``settings.calibrate``, calibrating that chip's hidden layer first; with
+    ``settings.calibration``, using that file's calibration).
 
     Brian2's random state is left as the calibration left it: seed it after this.
     """
     netlist = relational_netlist(RelationalConfig(n=settings.n, without=tuple(settings.without)))
     netlist.placement = place(netlist, profile)
     mismatch_seed = settings.chip_seed if (settings.mismatch and profile.has_mismatch) else None
-    if settings.calibrate:
+    if settings.calibrate or settings.calibration:
         from relnet.calibration import calibrated
         netlist = calibrated(netlist, profile, mismatch_seed, dt_ms=settings.dt_ms,
-                             progress=progress)
+                             progress=progress, path=settings.calibration,
+                             measure=settings.calibrate)
     return build(netlist, profile, seed=mismatch_seed, dt_ms=settings.dt_ms)
 
 

@@ -123,7 +123,45 @@ def test_openloop_with_calibrate_records_it_and_is_seeded(dynapse1):
     assert first.points == second.points
 
 
-def test_cli_refuses_bad_calibration_input(capsys):
+def test_a_kept_calibration_file_is_read_back_not_measured_again(tmp_path, dynapse1,
+                                                                 monkeypatch):
+    kept = tmp_path / "calibrations" / "chip1"
+    points = [(0.8, 0.2), (0.2, 0.6)]
+    measured = run_openloop(points, OpenLoopSettings(n=N, hold_s=0.3, calibrate=True,
+                                                     calibration=str(kept), seed=3,
+                                                     chip_seed=CHIP),
+                            dynapse1, progress=False)
+    assert (tmp_path / "calibrations" / "chip1.npz").exists()
+
+    def no_measuring(*args, **kwargs):
+        raise AssertionError("the calibration was measured again")
+    monkeypatch.setattr(calibration, "calibrate", no_measuring)
+    monkeypatch.setattr(calibration, "_DONE", {})
+    for calibrate in (True, False):          # kept and reused, or only read
+        read = run_openloop(points, OpenLoopSettings(n=N, hold_s=0.3, calibrate=calibrate,
+                                                     calibration=str(kept), seed=3,
+                                                     chip_seed=CHIP),
+                            dynapse1, progress=False)
+        assert read.points == measured.points
+        assert read.settings["calibration"] == str(kept)
+    other_chip = OpenLoopSettings(n=N, hold_s=0.3, calibration=str(kept), chip_seed=CHIP + 1)
+    with pytest.raises(UsageError, match="chip_seed is 1, this run's is 2"):
+        run_openloop(points, other_chip, dynapse1, progress=False)
+    no_file = OpenLoopSettings(n=N, hold_s=0.3, calibration=str(tmp_path / "none"))
+    with pytest.raises(UsageError, match="no such calibration"):
+        run_openloop(points, no_file, dynapse1, progress=False)
+
+
+def test_cli_refuses_bad_calibration_input(capsys, tmp_path):
+    assert main(["run", "openloop", "--a", "0.5", "--b", "0.5", "--calibration",
+                 str(tmp_path / "missing")]) == 2
+    assert "missing.npz: no such calibration" in capsys.readouterr().err
+    (tmp_path / "junk.npz").write_text("not numpy")
+    assert main(["run", "openloop", "--a", "0.5", "--b", "0.5", "--calibration",
+                 str(tmp_path / "junk.npz")]) == 2
+    assert "junk.npz: not a calibration file" in capsys.readouterr().err
+    assert main(["run", "dtp", "--calibration", "x", "--engine", "standalone"]) == 2
+    assert "--engine runtime" in capsys.readouterr().err
     assert main(["calibrate", "--duration", "0"]) == 2
     assert "--duration" in capsys.readouterr().err
     assert main(["run", "step", "--calibrate", "--engine", "standalone"]) == 2
@@ -138,6 +176,16 @@ def test_calibrated_trials_sit_beside_the_others():
     assert [k + "_calibrated" for k, _, _ in plain] == [k for k, _, _ in calibrated]
     assert all(LoopSettings(**s).calibrate for _, s, _ in calibrated)
     assert not any(LoopSettings(**s).calibrate for _, s, _ in plain)
+    # under an output directory each chip's trials share one calibration file
+    kept = protocol("step", trials=2, chips=2, calibrate=True, out_dir="out")
+    files = {}
+    for _, s, _ in kept:
+        files.setdefault(s["chip_seed"], set()).add(s["calibration"])
+    assert files[1] == {"out/calibrations/dynapse1_chip1"}
+    assert files[2] == {"out/calibrations/dynapse1_chip2"}
+    assert protocol("step", trials=1, calibrate=True, out_dir="out", dt_ms=0.05)[0][1][
+        "calibration"] == "out/calibrations/dynapse1_chip1_dt0.05"
+    assert all(LoopSettings(**s).calibration for _, s, _ in kept)
 
 
 def test_calibrated_chip_holds_the_step_in_the_5_percent_band():
