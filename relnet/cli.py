@@ -28,6 +28,12 @@ def main(argv=None):
     except KeyboardInterrupt:
         print(f"relnet {args.command}: interrupted; finished results are kept", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        # the reader (head, less) stopped reading: the command did nothing wrong; what
+        # is still buffered for stdout goes nowhere instead of failing again at exit
+        import os
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
 
 
 def build_parser():
@@ -269,8 +275,8 @@ def _add_run_common(p):
                    "trim each hidden neuron's input weights from its spikes (relnet "
                    "calibrate; runtime engine)")
     p.add_argument("--calibration", metavar="FILE", help="run on the chip as calibrated in "
-                   "FILE (relnet calibrate --save FILE); with --calibrate, measure and write "
-                   "FILE unless it exists")
+                   "FILE (relnet calibrate --save FILE; either engine); with --calibrate "
+                   "on the runtime engine, measure and write FILE unless it exists")
     _add_json(p)
 
 

@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from relnet.builder import DEFAULT_DT_MS
+from relnet.calibration import Calibration
 from relnet.errors import UsageError
 from relnet.loop import DiscretePursuit, LoopSettings, Sine, Step, run_closed_loop
 from relnet.openloop import save_npz_atomic
@@ -141,11 +142,24 @@ def run_experiment(kind, out_dir, trials=3, chips=1, profile="dynapse1", workers
     Under the standalone engine each worker process compiles the loop once (into its own
     cache slot, kept for later runs) and runs every further trial without recompiling.
     """
-    load_profile(profile)        # fail before starting a pool on a bad profile
-    # and on a bad engine, or calibration asked of the compiled one
-    LoopSettings(engine=engine, calibrate=kw.get("calibrate", False))
+    chip = load_profile(profile)        # fail before starting a pool on a bad profile
+    LoopSettings(engine=engine)         # and on a bad engine
     directory = Path(out_dir) / kind
     specs = protocol(kind, trials, chips, profile, engine=engine, out_dir=out_dir, **kw)
+    if engine != "runtime" and kw.get("calibrate"):
+        # the compiled trials read their chip's calibration: measure the missing ones
+        # here, on the runtime device, before any program starts
+        from relnet.calibration import calibrated
+        from relnet.network import RelationalConfig, relational_netlist
+        from relnet.placement import place
+        netlist = relational_netlist(RelationalConfig())     # the protocol's network
+        netlist.placement = place(netlist, chip)
+        for path, seed, dt in sorted({(s["calibration"], s["chip_seed"], s.get("dt_ms"))
+                                      for _, s, _ in specs}):
+            if not Calibration.file(path).exists():
+                calibrated(netlist, chip, seed if chip.has_mismatch else None,
+                           dt_ms=DEFAULT_DT_MS if dt is None else dt, progress=progress,
+                           path=path)
     tasks = [(key, trial, dict(kind=kind, settings=s, schedule=sch, directory=str(directory),
                                 key=key)) for key, s, sch in specs]
     # a compiled program needs a fresh process (Brian2 picks its device once per

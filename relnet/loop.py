@@ -128,12 +128,11 @@ class LoopSettings:
     def __post_init__(self):
         if self.engine not in ENGINES:
             raise UsageError(f"--engine {self.engine!r}: one of {', '.join(ENGINES)}")
-        if self.calibrate and self.engine != "runtime":
+        if self.calibrate and self.engine != "runtime" and not self.calibration:
             raise UsageError("--calibrate needs --engine runtime: the calibration runs "
-                             "Brian2's runtime device before the loop is built")
-        if self.calibration and self.engine != "runtime":
-            raise UsageError("--calibration needs --engine runtime: the compiled loop "
-                             "is built with the nominal weights")
+                             "Brian2's runtime device; for the compiled loop calibrate "
+                             "first (relnet calibrate --save FILE) and give --calibration "
+                             "FILE")
         check_trace_rule(self.trace_rule)
         flags = {"kp": "--kp", "tau_s": "--tau", "duration_s": "--duration"}
         for name in ("kp", "tau_s", "duration_s", "scale_deg_s", "dt_ms", "encode_period_s",

@@ -324,7 +324,25 @@ class CompiledLoop:
             ctl.noise_seed: int(settings.seed),
             self.generators.rate_max: settings.rate_max_hz * Hz,
         })
+        if settings.calibration:
+            args.update(self.calibrated_weights(settings.calibration, mismatch_seed))
         return args
+
+    def calibrated_weights(self, path, chip_seed):
+        """Run arguments that give every synapse the CAM count the calibration file
+        ``path`` sets for the chip ``chip_seed`` (a calibration changes weights only, so
+        the program is the nominal network's)."""
+        from relnet.calibration import calibrated
+        netlist = calibrated(self.netlist, self.profile, chip_seed, path=path, measure=False)
+        where = self.built.projection_synapses
+        sizes = {}
+        for syn, sl in where.values():
+            sizes[syn] = max(sizes.get(syn, 0), sl.stop)
+        counts = {syn: np.zeros(size) for syn, size in sizes.items()}
+        for k, proj in enumerate(netlist.projections):
+            syn, sl = where[k]
+            counts[syn][sl] = proj.multiplicity
+        return {syn.multiplicity: values for syn, values in counts.items()}
 
     def run(self, schedule, settings):
         """Run one trial; return the runtime loop's series (``t``, ``target``,
@@ -472,6 +490,14 @@ def run_compiled(schedule, settings, profile, progress=True):
     """
     from relnet.loop import LoopResult, _json, measure
     wall0 = time.perf_counter()
+    if settings.calibration:
+        # a wrong or missing file fails here, not after minutes of compiling
+        from relnet.calibration import Calibration
+        chip = settings.chip_seed if (settings.mismatch and profile.has_mismatch) else None
+        Calibration.load(settings.calibration).require_chip(
+            profile.name, chip, relational_netlist(RelationalConfig(
+                n=settings.n, without=tuple(settings.without))).name,
+            where=str(Calibration.file(settings.calibration)))
     fresh = _CURRENT.get("loop")
     loop = compiled_loop(settings, profile, progress=progress)
     build_s = loop.build_s if loop is not fresh else 0.0

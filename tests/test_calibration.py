@@ -160,8 +160,10 @@ def test_cli_refuses_bad_calibration_input(capsys, tmp_path):
     assert main(["run", "openloop", "--a", "0.5", "--b", "0.5", "--calibration",
                  str(tmp_path / "junk.npz")]) == 2
     assert "junk.npz: not a calibration file" in capsys.readouterr().err
-    assert main(["run", "dtp", "--calibration", "x", "--engine", "standalone"]) == 2
-    assert "--engine runtime" in capsys.readouterr().err
+    # the compiled loop reads a calibration file: a missing one fails before compiling
+    assert main(["run", "dtp", "--calibration", str(tmp_path / "x"), "--engine",
+                 "standalone"]) == 2
+    assert "x.npz: no such calibration" in capsys.readouterr().err
     assert main(["calibrate", "--duration", "0"]) == 2
     assert "--duration" in capsys.readouterr().err
     assert main(["run", "step", "--calibrate", "--engine", "standalone"]) == 2
@@ -205,3 +207,18 @@ def test_calibrated_chip_holds_the_step_in_the_5_percent_band():
         tails[calibrate] = np.abs(position[t >= 11.0] - end)
     assert np.mean(tails[False]) > band            # the bias the calibration removes
     assert np.max(tails[True]) <= band
+
+
+def test_output_into_a_reader_that_has_gone_is_not_an_error():
+    """``relnet calibrate | head -1``: once head has gone, the table's lines have
+    nowhere to go; that is no traceback and no failure."""
+    import subprocess
+    import sys
+    command = ("import sys; from relnet.cli import main; "
+               "sys.exit(main(['calibrate', '--n', '4', '--duration', '0.2', '--quiet']))")
+    proc = subprocess.Popen([sys.executable, "-c", command], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE)
+    proc.stdout.close()                       # the reader is gone before any output
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=300) == 0, err[-2000:]
+    assert "Traceback" not in err and "Broken pipe" not in err

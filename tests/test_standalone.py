@@ -93,6 +93,32 @@ def test_a_new_process_reuses_the_compiled_program(compiled):
     assert later["position"] == first["position"]
 
 
+def test_a_calibrated_chip_runs_compiled_as_on_the_runtime_engine(compiled, tmp_path):
+    """A calibration changes weights only: the compiled program of the nominal network
+    takes them as run arguments, and follows the runtime loop on the calibrated chip."""
+    from relnet import calibration
+    from relnet.network import RelationalConfig, relational_netlist
+    from relnet.placement import place
+    profile = load_profile(BASE["profile"])
+    net = relational_netlist(RelationalConfig())
+    net.placement = place(net, profile)
+    calibration.calibrate(net, profile, BASE["chip_seed"],
+                          calibration.CalibrationSettings(duration_s=0.5),
+                          progress=False).save(tmp_path / "chip")
+    settings = {**BASE, "calibration": str(tmp_path / "chip")}
+    cache, (nominal, _, _) = compiled
+    program = _programs(cache)[0]
+    before = program.stat().st_mtime_ns
+    (run,) = _standalone([dict(settings)], cache)
+    assert program.stat().st_mtime_ns == before          # not recompiled
+    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings(**settings), profile,
+                          progress=False)
+    got = np.asarray(run["position"])
+    assert np.max(np.abs(got - ref.series["position"])) <= 0.02
+    # the weights reached the program: the nominal chip's trial differs (by 0.09)
+    assert np.max(np.abs(got - np.asarray(nominal["position"]))) > 0.03
+
+
 def test_standalone_refuses_a_python_plant():
     from relnet.errors import UsageError
     from relnet.plant import PymunkYaw
@@ -138,3 +164,14 @@ def test_a_standalone_sweep_stores_its_trials_beside_the_runtime_ones(tmp_path, 
     assert len(arrays["position"]) == 50 and len(arrays["spikes_C_t"]) > 0
     assert list(figures.load_trials(tmp_path, "step", "ideal", engine="standalone")) == [key]
     assert figures.load_trials(tmp_path, "step", "ideal") == {}
+    # calibrated: the chip is measured once in this (runtime) process, before the
+    # compiled trial, which reads it from the file its settings name
+    calibrated = experiments.run_experiment("step", tmp_path, trials=1, profile="ideal",
+                                            progress=False, duration_s=1.0,
+                                            kp_values=(100.0,), tau_values=(),
+                                            engine="standalone", calibrate=True)
+    (key, summary), = calibrated.items()
+    assert key.endswith("_standalone_calibrated")
+    kept = tmp_path / "calibrations" / "ideal_chip1"
+    assert summary["settings"]["calibration"] == str(kept)
+    assert (tmp_path / "calibrations" / "ideal_chip1.npz").exists()
