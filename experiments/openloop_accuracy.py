@@ -7,9 +7,10 @@ redundant H/H' pair, the direction neurons) helps, but shows no ablation. This s
 measures the decode error of c = a - b for the full network and with each counter-measure
 removed, on dynapse1 (20 % mismatch), dynapse1_mm10 (10 %) and the ideal chip, over
 several chips (mismatch seeds). One JSON per run under results/openloop_accuracy/; a
-rerun skips finished runs. Prints the table as Markdown.
+rerun skips finished runs. Prints the table as Markdown. With --calibrate, the same on
+chips calibrated first (relnet.calibration), each variant calibrated as built.
 
-    python experiments/openloop_accuracy.py [--points 16] [--seeds 3] [--workers 2]
+    python experiments/openloop_accuracy.py [--points 16] [--seeds 3] [--workers 2] [--calibrate]
 """
 import argparse
 
@@ -26,10 +27,15 @@ def main():
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", default="results")
     parser.add_argument("--figures", default="figures")
+    parser.add_argument("--calibrate", action="store_true",
+                        help="calibrate each variant on each chip first (relnet calibrate), "
+                        "kept in OUT/calibrations/; the table goes to ablation_calibrated.md")
     args = parser.parse_args()
-    run_ablation(args.out, seeds=args.seeds, points=args.points, workers=args.workers)
-    fig_ablation(args.out, args.figures)
-    print(open(f"{args.figures}/ablation.md").read())
+    run_ablation(args.out, seeds=args.seeds, points=args.points, workers=args.workers,
+                 calibrate=args.calibrate)
+    fig_ablation(args.out, args.figures, calibrated=args.calibrate)
+    name = "ablation_calibrated" if args.calibrate else "ablation"
+    print(open(f"{args.figures}/{name}.md").read())
 
 
 if __name__ == "__main__":

@@ -4,7 +4,8 @@
                                      [--engine runtime|standalone]
 
 NAME is one of: connectivity, tuning_curves, raster_dtp, raster_sine, step_kp, step_tau,
-dtp_kp, sine_trajectories, rmse_vs_kp, rmse_vs_tau, rise_time_tables, ablation, all.
+dtp_kp, sine_trajectories, rmse_vs_kp, rmse_vs_tau, rise_time_tables, ablation,
+ablation_calibrated, all.
 Each figure is written as PNG and PDF with a sidecar NAME.sources.json listing the result
 files it was made from. A missing result is named, with the command that makes it.
 """
@@ -27,6 +28,7 @@ MAKERS = {
     "rmse_vs_tau": lambda a: figures.fig_rmse_tau(a.results, a.out, a.profile, a.engine),
     "rise_time_tables": lambda a: figures.rise_time_tables(a.results, a.out, a.profile, a.engine),
     "ablation": lambda a: figures.fig_ablation(a.results, a.out),
+    "ablation_calibrated": lambda a: figures.fig_ablation(a.results, a.out, calibrated=True),
     "all": lambda a: figures.make_all(a.results, a.out, a.profile, a.engine),
 }
 

@@ -127,12 +127,14 @@ def warm_cache():
     _WARM.append(True)
 
 
-def calibration_file(out_dir, profile, chip_seed, dt_ms=None):
-    """Where the experiments under ``out_dir`` keep chip ``chip_seed``'s calibration:
-    measured by the first trial that needs it, then read by every other (and by a
-    rerun), so that a figure's chip can be traced to the weights it ran with."""
+def calibration_file(out_dir, profile, chip_seed, dt_ms=None, without=()):
+    """Where the experiments under ``out_dir`` keep chip ``chip_seed``'s calibration
+    (of the network without the counter-measures ``without``): measured by the first
+    trial that needs it, then read by every other (and by a rerun), so that a figure's
+    chip can be traced to the weights it ran with."""
     dt = "" if dt_ms is None or float(dt_ms) == DEFAULT_DT_MS else f"_dt{float(dt_ms):g}"
-    return Path(out_dir) / "calibrations" / f"{profile}_chip{chip_seed}{dt}"
+    ablated = "".join(f"_without_{x}" for x in sorted(without))
+    return Path(out_dir) / "calibrations" / f"{profile}_chip{chip_seed}{ablated}{dt}"
 
 
 def run_experiment(kind, out_dir, trials=3, chips=1, profile="dynapse1", workers=1,
@@ -173,19 +175,22 @@ def run_experiment(kind, out_dir, trials=3, chips=1, profile="dynapse1", workers
 ABLATION_VARIANTS = ("full", "twin", "hprime", "lateral_h", "lateral_c", "direction")
 
 
-def ablation_trial(profile, without, seed, points, hold_s=1.0, grid=None, dt_ms=None):
+def ablation_trial(profile, without, seed, points, hold_s=1.0, grid=None, dt_ms=None,
+                   calibration=None):
     """Open-loop decode error of ``points`` random pairs (or of the ``grid x grid``
-    neuron-centred pairs) on chip ``seed`` (module-level so that a pool can run it)."""
+    neuron-centred pairs) on chip ``seed`` (module-level so that a pool can run it);
+    with ``calibration`` (a file, measured there if missing), on the calibrated chip."""
     from relnet.openloop import OpenLoopSettings, grid_points, random_points, run_openloop
     settings = OpenLoopSettings(profile=profile, seed=seed, hold_s=hold_s,
                                 without=tuple(without),
-                                dt_ms=DEFAULT_DT_MS if dt_ms is None else float(dt_ms))
+                                dt_ms=DEFAULT_DT_MS if dt_ms is None else float(dt_ms),
+                                calibrate=calibration is not None, calibration=calibration)
     pairs = grid_points(grid) if grid else random_points(points, 1000 + seed)
     result = run_openloop(pairs, settings, load_profile(profile), progress=False)
     return {"profile": profile, "without": list(without), "seed": seed,
             "rmse": result.rmse, "max_abs_err": result.max_abs_err,
             "latency_s": result.latency_s, "points": result.points,
-            "settings": result.settings}
+            "calibrate": settings.calibrate, "settings": result.settings}
 
 
 def fixed_point_trial(profile, chip_seed, target=0.85, half_width=0.15, points=11,
@@ -231,8 +236,10 @@ def fixed_point_trial(profile, chip_seed, target=0.85, half_width=0.15, points=1
 
 
 def run_ablation(out_dir, profiles=("dynapse1", "dynapse1_mm10", "ideal"), seeds=3, points=16,
-                 workers=1, executor=None, progress=True):
-    """Run (or resume) the counter-measure ablation; return ``{key: result}``."""
+                 workers=1, executor=None, progress=True, calibrate=False):
+    """Run (or resume) the counter-measure ablation; return ``{key: result}``. With
+    ``calibrate``, each variant on each chip is calibrated first (its calibration kept in
+    :func:`calibration_file`), and the trials carry ``_calibrated`` in their key."""
     trials = []
     for profile in profiles:
         load_profile(profile)
@@ -241,8 +248,13 @@ def run_ablation(out_dir, profiles=("dynapse1", "dynapse1_mm10", "ideal"), seeds
             # the ideal chip has no mismatch: one chip says all
             for seed in range(1, (1 if profile == "ideal" else seeds) + 1):
                 key = f"{profile}_{variant}_seed{seed}_p{points}"
+                kept = None
+                if calibrate:
+                    key += "_calibrated"
+                    kept = str(calibration_file(out_dir, profile, seed, without=without))
                 trials.append((key, ablation_trial, dict(profile=profile, without=without,
-                                                         seed=seed, points=points)))
+                                                         seed=seed, points=points,
+                                                         calibration=kept)))
     return run_trials(trials, Path(out_dir) / "openloop_accuracy", workers=workers,
                       desc="ablation", progress=progress, executor=executor,
                       before_pool=warm_cache)

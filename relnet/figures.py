@@ -318,15 +318,20 @@ def rise_time_tables(results_dir, out_dir, profile, engine="runtime"):
     return written
 
 
-def fig_ablation(results_dir, out_dir):
-    """Open-loop decode RMSE of the full network and without each counter-measure."""
+def fig_ablation(results_dir, out_dir, calibrated=False):
+    """Open-loop decode RMSE of the full network and without each counter-measure (on
+    calibrated chips: ``ablation_calibrated``)."""
     plt = _plt()
     folder = Path(results_dir) / "openloop_accuracy"
-    rows = [json.loads(p.read_text()) for p in sorted(folder.glob("*.json"))]
+    files = [p for p in sorted(folder.glob("*.json"))
+             if p.stem.endswith("_calibrated") == calibrated]
+    rows = [json.loads(p.read_text()) for p in files]
+    name = "ablation_calibrated" if calibrated else "ablation"
     if not rows:
-        raise MissingResults(f"no ablation results in {folder}; make them with `relnet "
-                             f"reproduce` or `python experiments/openloop_accuracy.py "
-                             f"--out {folder}`")
+        raise MissingResults(f"no {name.replace('_', ' ')} results in {folder}; make them "
+                             f"with " + ("" if calibrated else "`relnet reproduce` or ")
+                             + f"`python experiments/openloop_accuracy.py --out "
+                             f"{results_dir}" + (" --calibrate`" if calibrated else "`"))
     variants = ["full", "twin", "hprime", "lateral_h", "lateral_c", "direction"]
     profiles = sorted({r["profile"] for r in rows})
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.3), constrained_layout=True)
@@ -346,7 +351,8 @@ def fig_ablation(results_dir, out_dir):
                label=profile)
     ax.set_xticks(np.arange(len(variants)) + width * (len(profiles) - 1) / 2,
                   ["full"] + [f"-{v}" for v in variants[1:]], rotation=30)
-    ax.set(ylabel="decode RMSE of c = a - b", title="Ablation of the counter-measures")
+    ax.set(ylabel="decode RMSE of c = a - b", title="Ablation of the counter-measures"
+           + (" (calibrated chips)" if calibrated else ""))
     ax.set_ylim(0, ax.get_ylim()[1] * 1.25)
     ax.legend(frameon=False, ncol=len(profiles), loc="upper center", fontsize=6)
     for v in variants:
@@ -354,8 +360,8 @@ def fig_ablation(results_dir, out_dir):
                      + " | ".join(cells[v]) + " |")
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "ablation.md").write_text("\n".join(lines) + "\n")
-    return _save(fig, out_dir, "ablation", [str(p) for p in sorted(folder.glob("*.json"))])
+    (out / f"{name}.md").write_text("\n".join(lines) + "\n")
+    return _save(fig, out_dir, name, [str(p) for p in files])
 
 
 def make_all(results_dir, out_dir, profile, engine="runtime"):
@@ -367,4 +373,8 @@ def make_all(results_dir, out_dir, profile, engine="runtime"):
         made.append(fn(results_dir, out_dir, profile, engine))
     made += rise_time_tables(results_dir, out_dir, profile, engine)
     made.append(fig_ablation(results_dir, out_dir))
+    try:
+        made.append(fig_ablation(results_dir, out_dir, calibrated=True))
+    except MissingResults:
+        pass        # optional: python experiments/openloop_accuracy.py --calibrate
     return made

@@ -62,6 +62,27 @@ def test_rerun_simulates_nothing(tiny_results, monkeypatch):
                              progress=False)
 
 
+def test_a_calibrated_ablation_keeps_a_calibration_per_variant_and_its_own_table(
+        tmp_path, monkeypatch):
+    import functools
+    from relnet import calibration
+    # short counting windows: the pipeline, not the calibration's quality, is tested
+    monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
+        calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05))
+    results = experiments.run_ablation(tmp_path, profiles=("ideal",), seeds=1, points=2,
+                                       progress=False, calibrate=True)
+    assert len(results) == 6
+    assert all(k.endswith("_calibrated") and r["calibrate"] for k, r in results.items())
+    kept = sorted(p.name for p in (tmp_path / "calibrations").glob("*.npz"))
+    assert kept == sorted(["ideal_chip1.npz"] + [f"ideal_chip1_without_{v}.npz" for v in
+                                                 experiments.ABLATION_VARIANTS[1:]])
+    out = tmp_path / "figures"
+    figures.fig_ablation(tmp_path, out, calibrated=True)
+    assert "without hprime" in (out / "ablation_calibrated.md").read_text()
+    with pytest.raises(figures.MissingResults, match="openloop_accuracy.py"):
+        figures.fig_ablation(tmp_path, out)          # no uncalibrated rows here
+
+
 def test_missing_results_say_what_and_how(tmp_path, tiny_results):
     with pytest.raises(figures.MissingResults) as err:
         figures.fig_step_kp(tmp_path, tmp_path, "ideal")
