@@ -129,9 +129,9 @@ def warm_cache():
 
 def calibration_file(out_dir, profile, chip_seed, dt_ms=None, without=()):
     """Where the experiments under ``out_dir`` keep chip ``chip_seed``'s calibration
-    (of the network without the counter-measures ``without``): measured by the first
-    trial that needs it, then read by every other (and by a rerun), so that a figure's
-    chip can be traced to the weights it ran with."""
+    (of the network without the counter-measures ``without``): measured once, then read
+    by every trial (and by a rerun), so that a figure's chip can be traced to the
+    weights it ran with."""
     dt = "" if dt_ms is None or float(dt_ms) == DEFAULT_DT_MS else f"_dt{float(dt_ms):g}"
     ablated = "".join(f"_without_{x}" for x in sorted(without))
     return Path(out_dir) / "calibrations" / f"{profile}_chip{chip_seed}{ablated}{dt}"
@@ -148,9 +148,10 @@ def run_experiment(kind, out_dir, trials=3, chips=1, profile="dynapse1", workers
     LoopSettings(engine=engine)         # and on a bad engine
     directory = Path(out_dir) / kind
     specs = protocol(kind, trials, chips, profile, engine=engine, out_dir=out_dir, **kw)
-    if engine != "runtime" and kw.get("calibrate"):
-        # the compiled trials read their chip's calibration: measure the missing ones
-        # here, on the runtime device, before any program starts
+    if kw.get("calibrate"):
+        # every trial reads its chip's calibration: measure the missing ones here, once
+        # per chip (not once per worker), on the runtime device (the compiled trials
+        # cannot), before any trial starts
         from relnet.calibration import calibrated
         from relnet.network import RelationalConfig, relational_netlist
         from relnet.placement import place
