@@ -275,8 +275,8 @@ def _add_run_common(p):
                    "trim each hidden neuron's input weights from its spikes (relnet "
                    "calibrate; runtime engine)")
     p.add_argument("--calibration", metavar="FILE", help="run on the chip as calibrated in "
-                   "FILE (relnet calibrate --save FILE; either engine); with --calibrate "
-                   "on the runtime engine, measure and write FILE unless it exists")
+                   "FILE (made by relnet calibrate --save FILE); with --calibrate, measure "
+                   "and write FILE unless it exists")
     _add_json(p)
 
 
