@@ -520,7 +520,7 @@ def _calibrated(settings):
 
 
 def _cmd_calibrate(args):
-    from relnet.calibration import CalibrationSettings, calibrate
+    from relnet.calibration import Calibration, CalibrationSettings, calibrate
     from relnet.network import relational_netlist
     from relnet.placement import place
     from relnet.profiles import load_profile
@@ -530,7 +530,7 @@ def _cmd_calibrate(args):
                               input_layer=args.input_layer)
     net = relational_netlist(network_config(args))
     net.placement = place(net, profile)
-    seed = None if (args.no_mismatch or not profile.has_mismatch) else args.chip_seed
+    seed = profile.mismatch_seed(args.chip_seed, not args.no_mismatch)
     result = calibrate(net, profile, seed, cfg, dt_ms=_time_step(args.dt),
                        progress=not args.quiet)
     if args.save:
@@ -548,7 +548,8 @@ def _cmd_calibrate(args):
               f"{row['nominal_hz_mean']:8.1f} ± {row['nominal_hz_std']:<6.1f} "
               f"{row['calibrated_hz_std']:>10.1f}  {used}")
     if args.save:
-        print(f"\n  saved to {args.save}.npz and .json")
+        saved = Calibration.file(args.save)
+        print(f"\n  saved to {saved} and {saved.with_suffix('.json')}")
     return 0
 
 

@@ -160,7 +160,7 @@ def run_experiment(kind, out_dir, trials=3, chips=1, profile="dynapse1", workers
         for path, seed, dt in sorted({(s["calibration"], s["chip_seed"], s.get("dt_ms"))
                                       for _, s, _ in specs}):
             if not Calibration.file(path).exists():
-                calibrated(netlist, chip, seed if chip.has_mismatch else None,
+                calibrated(netlist, chip, chip.mismatch_seed(seed),
                            dt_ms=DEFAULT_DT_MS if dt is None else dt, progress=progress,
                            path=path)
     tasks = [(key, trial, dict(kind=kind, settings=s, schedule=sch, directory=str(directory),

@@ -128,7 +128,7 @@ def prepare(settings, profile, progress=False):
     """
     netlist = relational_netlist(RelationalConfig(n=settings.n, without=tuple(settings.without)))
     netlist.placement = place(netlist, profile)
-    mismatch_seed = settings.chip_seed if (settings.mismatch and profile.has_mismatch) else None
+    mismatch_seed = profile.mismatch_seed(settings.chip_seed, settings.mismatch)
     if settings.calibrate or settings.calibration:
         from relnet.calibration import calibrated
         netlist = calibrated(netlist, profile, mismatch_seed, dt_ms=settings.dt_ms,

@@ -80,6 +80,11 @@ class Profile:
         """True if any mismatch family has a non-zero sigma/mu."""
         return any(self.mismatch[k] > 0 for k in ("currents", "capacitances"))
 
+    def mismatch_seed(self, chip_seed, mismatch=True):
+        """The seed that draws chip ``chip_seed``'s mismatch on this profile: ``None``
+        (no mismatch) when ``mismatch`` is off or the profile has none."""
+        return chip_seed if (mismatch and self.has_mismatch) else None
+
     def bias_current(self, coarse, fine):
         """Return the current of a coarse/fine bias setting, in ampere."""
         if not self.coarse_max:

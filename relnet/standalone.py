@@ -299,8 +299,7 @@ class CompiledLoop:
         if Structure.of(settings) != s:
             raise UsageError(f"settings {Structure.of(settings)} do not match the compiled "
                              f"program's {s}")
-        mismatch_seed = (settings.chip_seed if (settings.mismatch and self.profile.has_mismatch)
-                         else None)
+        mismatch_seed = self.profile.mismatch_seed(settings.chip_seed, settings.mismatch)
         values = neuron_parameters(self.built.netlist.neurons, self.profile,
                                    core_parameters(self.built.netlist, self.profile),
                                    seed=mismatch_seed)
@@ -493,9 +492,9 @@ def run_compiled(schedule, settings, profile, progress=True):
     if settings.calibration:
         # a wrong or missing file fails here, not after minutes of compiling
         from relnet.calibration import Calibration
-        chip = settings.chip_seed if (settings.mismatch and profile.has_mismatch) else None
         Calibration.load(settings.calibration).require_chip(
-            profile.name, chip, relational_netlist(RelationalConfig(
+            profile.name, profile.mismatch_seed(settings.chip_seed, settings.mismatch),
+            relational_netlist(RelationalConfig(
                 n=settings.n, without=tuple(settings.without))).name,
             where=str(Calibration.file(settings.calibration)))
     fresh = _CURRENT.get("loop")
