@@ -3,6 +3,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from relnet.chip.profiles import DEFAULT_PROFILE
 from relnet.errors import RelnetError
 
 
@@ -32,7 +33,8 @@ def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False):
         parser.add_argument("--trials", type=int, default=trials,
                             help="Poisson-noise trials per setting")
     parser.add_argument("--chips", type=int, default=chips, help="mismatch seeds (chips)")
-    parser.add_argument("--profile", default="dynapse1_mm10")
+    parser.add_argument("--profile", default=DEFAULT_PROFILE,
+                        help=f"chip: a shipped profile or a .toml file (default {DEFAULT_PROFILE})")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", default="results")
     if engine:
@@ -54,7 +56,7 @@ def executor(args):
     """The dask executor of --scheduler, or None for a local process pool."""
     if not args.scheduler:
         return None
-    from relnet.sweep import cluster_executor
+    from relnet.study.sweep import cluster_executor
     return cluster_executor(args.scheduler)
 
 

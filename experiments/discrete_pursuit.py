@@ -9,9 +9,9 @@ tau = 0.75 s and for tau in {0.005, 0.75, 5} s at Kp = 150. Several trials per s
     python experiments/discrete_pursuit.py [--trials 3] [--chips 1] [--profile dynapse1_mm10]
         [--engine standalone] [--calibrate]
 """
-from _common import executor, parse, print_table, run
+from relnet.study.experiments import run_experiment, summarise
 
-from relnet.experiments import run_experiment, summarise
+from _common import executor, parse, print_table, run
 
 
 def main():

@@ -13,13 +13,16 @@ scripts); the others go to results/dt_convergence/. Resumable, like every sweep.
 from pathlib import Path
 
 import numpy as np
-from _common import executor, parse, run
 
-from relnet.builder import DEFAULT_DT_MS
-from relnet.experiments import ablation_trial, compare_samples, print_comparison, run_experiment
-from relnet.netlist import write_json_atomic
-from relnet.quantities import require_positive
-from relnet.sweep import run_trials
+from relnet.chip.quantities import require_positive
+from relnet.network.builder import DEFAULT_DT_MS
+from relnet.storage import write_json_atomic
+from relnet.study.compare import compare_samples, print_comparison
+from relnet.study.experiments import run_experiment
+from relnet.study.openloop_studies import ablation_trial
+from relnet.study.sweep import run_trials
+
+from _common import executor, parse, run
 
 
 def _options(parser):

@@ -2,7 +2,7 @@
 
 The step from 0.3 to 0.85 at Kp = 100, tau = 0.75 s (paper Sec. III) with --trials
 Poisson seeds on one chip, once with the runtime loop (pymunk plant, network_operations)
-and once as one cpp_standalone program (relnet.standalone). For each measure: mean and
+and once as one cpp_standalone program (relnet.control.compiled). For each measure: mean and
 std per engine, the largest paired difference (same seed on both), a Welch test, and
 whether the means agree within the trial-to-trial spread. Resumable, like every sweep.
 
@@ -10,10 +10,11 @@ whether the means agree within the trial-to-trial spread. Resumable, like every 
 """
 from pathlib import Path
 
-from _common import executor, parse, run
+from relnet.storage import write_json_atomic
+from relnet.study.compare import compare_engines, print_comparison
+from relnet.study.experiments import run_experiment
 
-from relnet.experiments import compare_engines, print_comparison, run_experiment
-from relnet.netlist import write_json_atomic
+from _common import executor, parse, run
 
 
 def main():

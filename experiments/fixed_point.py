@@ -5,7 +5,7 @@ Kp 100: 0.011 to 0.088). This asks whether the network's decoded error is to bla
 with a held at the target (0.85) and b swept across it, the decoded c crosses zero at
 some b0, and a P controller on that chip should come to rest there. Each chip's b0 is
 printed beside where the closed loop (step 0.3 -> 0.85, Kp 100, tau 0.75 s, same chip)
-actually rests. With --calibrate each chip is calibrated first (relnet.calibration),
+actually rests. With --calibrate each chip is calibrated first (relnet.network.calibration),
 for both runs, and its calibration kept in results/calibrations/ (which the other
 experiments' --calibrate reuse). Results per chip under results/fixed_point/ (resumable).
 
@@ -13,12 +13,13 @@ experiments' --calibrate reuse). Results per chip under results/fixed_point/ (re
 """
 from pathlib import Path
 
-from _common import executor, parse, run
+from relnet.chip.profiles import load_profile
+from relnet.storage import write_json_atomic
+from relnet.study.experiments import calibration_file, warm_cache
+from relnet.study.openloop_studies import fixed_point_trial
+from relnet.study.sweep import run_trials
 
-from relnet.experiments import calibration_file, fixed_point_trial, warm_cache
-from relnet.netlist import write_json_atomic
-from relnet.profiles import load_profile
-from relnet.sweep import run_trials
+from _common import executor, parse, run
 
 
 def main():

@@ -8,16 +8,16 @@ measures the decode error of c = a - b for the full network and with each counte
 removed, on dynapse1 (20 % mismatch), dynapse1_mm10 (10 %) and the ideal chip, over
 several chips (mismatch seeds). One JSON per run under results/openloop_accuracy/; a
 rerun skips finished runs. Prints the table as Markdown. With --calibrate, the same on
-chips calibrated first (relnet.calibration), each variant calibrated as built.
+chips calibrated first (relnet.network.calibration), each variant calibrated as built.
 
     python experiments/openloop_accuracy.py [--points 16] [--seeds 3] [--workers 2] [--calibrate]
 """
 import argparse
 
-from _common import run
+from relnet.study.figures import fig_ablation
+from relnet.study.openloop_studies import run_ablation
 
-from relnet.experiments import run_ablation
-from relnet.figures import fig_ablation
+from _common import run
 
 
 def main():

@@ -7,9 +7,9 @@ Kp in {50, 100, 150} at tau = 0.75 s. Resumable: finished trials are kept.
     python experiments/sine_pursuit.py [--trials 3] [--chips 1] [--profile dynapse1_mm10]
         [--engine standalone] [--calibrate]
 """
-from _common import executor, parse, print_table, run
+from relnet.study.experiments import run_experiment, summarise
 
-from relnet.experiments import run_experiment, summarise
+from _common import executor, parse, print_table, run
 
 
 def main():

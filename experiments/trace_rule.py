@@ -13,10 +13,10 @@ literal ones go to results/trace_rule_paper/. Resumable; either engine.
 """
 from pathlib import Path
 
-from _common import executor, parse, run
+from relnet.storage import write_json_atomic
+from relnet.study.experiments import PAPER, run_experiment, summarise
 
-from relnet.experiments import PAPER, run_experiment, summarise
-from relnet.netlist import write_json_atomic
+from _common import executor, parse, run
 
 
 def main():

@@ -12,8 +12,9 @@ files it was made from. A missing result is named, with the command that makes i
 import argparse
 import sys
 
-from relnet import figures
+from relnet.chip.profiles import DEFAULT_PROFILE
 from relnet.errors import RelnetError
+from relnet.study import figures
 
 MAKERS = {
     "connectivity": lambda a: figures.fig_connectivity(a.out),
@@ -40,7 +41,7 @@ def main(name=None):
         parser.add_argument("name", choices=sorted(MAKERS))
     parser.add_argument("--results", default="results")
     parser.add_argument("--out", default="figures")
-    parser.add_argument("--profile", default="dynapse1_mm10")
+    parser.add_argument("--profile", default=DEFAULT_PROFILE)
     parser.add_argument("--engine", default="runtime", choices=("runtime", "standalone"),
                         help="whose closed-loop trials to draw (default runtime)")
     args = parser.parse_args()

@@ -2,7 +2,7 @@
 keep the number of distinct simulations small so the suite stays quick."""
 import pytest
 
-from relnet.profiles import load_profile
+from relnet.chip.profiles import load_profile
 
 
 @pytest.fixture(scope="session")

@@ -1,0 +1,61 @@
+"""``relnet check`` (does a netlist fit the chip) and ``relnet export-netlist``."""
+from relnet.chip.profiles import load_profile
+from relnet.cli.options import add_json, add_network, add_profile, network_config, print_json
+from relnet.errors import PlacementError
+from relnet.netlist import netlist as nl
+from relnet.netlist.checker import Report, check
+from relnet.netlist.placement import place
+from relnet.network.chip_settings import placed_netlist
+from relnet.network.relational import relational_netlist
+
+
+def add_parsers(sub):
+    p = sub.add_parser("check", help="check that a netlist fits the chip; list every "
+                       "violation")
+    p.add_argument("--netlist", metavar="FILE", help="netlist JSON (default: the "
+                   "relational network); placed by relnet unless it holds a placement")
+    add_profile(p)
+    add_json(p)
+    p.set_defaults(handler=run_check)
+
+    p = sub.add_parser("export-netlist", help="write the relational network's netlist "
+                       "with its placement")
+    p.add_argument("--out", required=True, metavar="FILE")
+    add_profile(p)
+    add_network(p)
+    p.set_defaults(handler=run_export)
+
+
+def run_check(args):
+    profile = load_profile(args.profile)
+    net = nl.load(args.netlist) if args.netlist else relational_netlist()
+    placement = net.placement
+    try:
+        if not placement:
+            placement = place(net, profile)
+        report = check(net, placement, profile)
+    except PlacementError as err:
+        report = _unplaceable_report(net, profile, err)
+        placement = {}
+    data = report.to_json()
+    data["netlist"] = args.netlist or net.name
+    if args.json:
+        print_json(data)
+    else:
+        print(report.table(net, placement, data["netlist"]))
+    return 0 if report.ok else 1
+
+
+def _unplaceable_report(net, profile, err):
+    return Report(profile=profile.name, neurons=net.neurons, inputs=net.inputs, cores_used=0,
+                  chips_used=0, max_fan_in=0, max_fan_out=0, neurons_per_core={},
+                  violations=list(err.violations))
+
+
+def run_export(args):
+    profile = load_profile(args.profile)
+    net = placed_netlist(profile, network_config(args))
+    nl.save(net, args.out)
+    print(f"wrote {args.out}: {net.neurons} neurons, {len(net.projections)} projections, "
+          f"placed on {profile.name}")
+    return 0

@@ -1,0 +1,46 @@
+"""One closed-loop trial, on the engine its settings name."""
+from relnet.control.compiled.runner import run_compiled
+from relnet.control.runtime_loop import run_runtime
+from relnet.errors import UsageError
+
+
+def run_closed_loop(schedule, settings, profile=None, plant=None, progress=True, built=None):
+    """Run one closed-loop trial.
+
+    Parameters
+    ----------
+    schedule : Step, DiscretePursuit or Sine
+        The target a(t) (:mod:`relnet.control.schedules`).
+    settings : LoopSettings
+    profile : Profile, optional
+        The chip (default: ``settings.profile``, loaded).
+    plant : Plant, optional
+        Default: a :class:`~relnet.control.plant.PymunkYaw` starting at ``settings.start``
+        (or at the first target). Runtime engine only.
+    progress : bool
+        Show a progress bar.
+    built : Built, optional
+        A network from :func:`relnet.network.chip_settings.prepare`, used fresh (it must
+        not have run yet). Runtime engine only.
+
+    With ``settings.engine == "standalone"`` the loop runs as a compiled program
+    (:func:`relnet.control.compiled.runner.run_compiled`), which brings its own plant and
+    network; the process's Brian2 device is the runtime one again afterwards.
+
+    Returns
+    -------
+    LoopResult
+
+    Raises
+    ------
+    SimulationError
+        The plant state or the command became non-finite (says when).
+    """
+    profile = profile or settings.chip()
+    if settings.engine == "standalone":
+        if plant is not None or built is not None:
+            raise UsageError("the standalone engine compiles its own plant and network; "
+                             "a Python plant or a prebuilt network needs --engine runtime")
+        return run_compiled(schedule, settings, profile, progress=progress)
+    return run_runtime(schedule, settings, profile, plant=plant, progress=progress,
+                       built=built)

@@ -1,0 +1,135 @@
+"""The cache of compiled loop programs: one folder per program structure, one slot per
+process, at most :data:`MAX_PROGRAMS` structures kept.
+
+A program depends on its :class:`Structure` only (network size, ablation, dt, duration,
+periods, the profile's and the neuron model's contents, the trace rule); every other setting is a run-time
+argument. Each process compiles into its own slot of a structure's folder, under a lock
+held while it uses the slot, so parallel workers never write into a program another one
+is running. ``relnet cache`` lists and clears the cache.
+"""
+import fcntl
+import hashlib
+import json
+import os
+import shutil
+from dataclasses import dataclass
+from pathlib import Path
+
+from relnet.errors import SimulationError, UsageError
+
+#: Environment variable naming the folder of compiled programs (default: the user cache).
+CACHE_ENV = "RELNET_STANDALONE_DIR"
+#: Structures kept; the least recently used beyond this are removed when one is added.
+MAX_PROGRAMS = 8
+#: Slots per structure: processes that may run the same program at once.
+SLOTS = 64
+
+
+@dataclass(frozen=True)
+class Structure:
+    """What the compiled program depends on; everything else is a run-time argument."""
+
+    n: int
+    without: tuple
+    dt_ms: float
+    duration_s: float
+    encode_period_s: float
+    decode_period_s: float
+    profile: str
+    trace_rule: str = "exponential"
+    #: the profile's and the neuron model's content digests: an edited profile or
+    #: model file is another program
+    profile_digest: str = ""
+    model_digest: str = ""
+
+    @classmethod
+    def of(cls, settings, profile):
+        return cls(n=settings.n, without=tuple(sorted(settings.without)),
+                   dt_ms=float(settings.dt_ms), duration_s=float(settings.duration_s),
+                   encode_period_s=float(settings.encode_period_s),
+                   decode_period_s=float(settings.decode_period_s), profile=profile.name,
+                   trace_rule=settings.trace_rule, profile_digest=profile.digest,
+                   model_digest=settings.neuron_model().digest)
+
+    def key(self):
+        text = json.dumps(self.__dict__, sort_keys=True, default=list)
+        return hashlib.sha1(text.encode()).hexdigest()[:12]
+
+
+def cache_dir():
+    """Folder of the compiled programs: ``$RELNET_STANDALONE_DIR``, or
+    ``$XDG_CACHE_HOME/relnet/standalone`` (``~/.cache/relnet/standalone``)."""
+    if os.environ.get(CACHE_ENV):
+        return Path(os.environ[CACHE_ENV])
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "relnet" / "standalone"
+
+
+def claim_slot(structure, root=None):
+    """Lock the first free slot of ``structure``'s folder; return its path and the open
+    lock file, which holds the slot until it is closed or this process ends. Marks the
+    structure as just used and removes the least recently used beyond
+    :data:`MAX_PROGRAMS`."""
+    root = Path(root or cache_dir())
+    folder = root / structure.key()
+    folder.mkdir(parents=True, exist_ok=True)
+    # written at every use: its time stamp is when the program was last used
+    (folder / "structure.json").write_text(json.dumps(structure.__dict__, default=list))
+    prune(root, keep=MAX_PROGRAMS)
+    for k in range(SLOTS):
+        handle = open(folder / f"slot{k}.lock", "w")
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            handle.close()
+            continue
+        return folder / f"slot{k}", handle
+    raise SimulationError(f"all {SLOTS} slots of {folder} are in use by other processes")
+
+
+def _in_use(folder):
+    """True if a process holds a slot lock of ``folder``."""
+    for lock in folder.glob("slot*.lock"):
+        with open(lock, "w") as handle:
+            try:
+                fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError:
+                return True
+            fcntl.flock(handle, fcntl.LOCK_UN)
+    return False
+
+
+def programs(root=None):
+    """The cached programs, most recently used first: ``[{"key", "path", "bytes",
+    "last_used", "in_use", "structure"}]``."""
+    root = Path(root or cache_dir())
+    if not root.is_dir():
+        return []
+    rows = []
+    for folder in root.iterdir():
+        if not folder.is_dir():
+            continue
+        meta = folder / "structure.json"
+        try:
+            structure = json.loads(meta.read_text()) if meta.exists() else None
+        except (OSError, ValueError):
+            structure = None
+        size = sum(f.stat().st_size for f in folder.rglob("*") if f.is_file())
+        used = (meta if meta.exists() else folder).stat().st_mtime
+        rows.append({"key": folder.name, "path": str(folder), "bytes": size,
+                     "last_used": used, "in_use": _in_use(folder),
+                     "structure": structure})
+    return sorted(rows, key=lambda r: -r["last_used"])
+
+
+def prune(root=None, keep=MAX_PROGRAMS):
+    """Remove the least recently used programs beyond ``keep`` (never one in use);
+    return the removed folders' keys."""
+    if not isinstance(keep, int) or keep < 0:
+        raise UsageError(f"keep {keep!r}: a whole number >= 0")
+    removed = []
+    for row in programs(root)[keep:]:
+        if not row["in_use"]:
+            shutil.rmtree(row["path"], ignore_errors=True)
+            removed.append(row["key"])
+    return removed

@@ -1,0 +1,255 @@
+"""A compiled closed loop: built once per :class:`~relnet.control.compiled.cache.Structure`,
+run many times with new run-time arguments.
+
+Kp, tau, the scale, both seeds (Poisson noise and chip mismatch), the starting position,
+the target schedule and a calibration's CAM counts are run-time arguments of the program
+(Brian2's ``run_args``; the chip as its parameter arrays and the constants derived from
+them), so a trial that changes only those does not recompile.
+"""
+import math
+import os
+import re
+import shutil
+import time
+from pathlib import Path
+
+import numpy as np
+from brian2 import Hz, amp, farad, get_unit, prefs, second
+from brian2.codegen.cpp_prefs import get_compiler_and_args
+
+from relnet.chip import equations
+from relnet.chip.device import standalone_device
+from relnet.chip.groups import derived_values, neuron_parameters
+from relnet.control.compiled.cache import Structure, claim_slot
+from relnet.control.compiled.models import (make_controller, make_generators, make_monitors,
+                                            make_target_schedule, make_traces)
+from relnet.control.plant import YawParameters
+from relnet.errors import SimulationError, UsageError
+from relnet.network.builder import build, core_parameters
+from relnet.network.calibration import calibrated
+from relnet.network.chip_settings import placed_netlist
+from relnet.network.relational import RelationalConfig
+
+
+class CompiledLoop:
+    """The closed loop of one :class:`Structure`: :meth:`compile` builds it once (in a
+    slot of the program cache unless given a ``directory``), :meth:`run` runs a trial.
+
+    Parameters
+    ----------
+    settings : relnet.control.settings.LoopSettings
+        Its structural fields fix the program; the others are arguments of :meth:`run`.
+    profile : Profile
+    directory : path, optional
+        Where to compile (default: a slot of :func:`relnet.control.compiled.cache.cache_dir`).
+    """
+
+    def __init__(self, settings, profile, directory=None):
+        self.structure = Structure.of(settings, profile)
+        self.profile, self.model = profile, settings.neuron_model()
+        self.directory, self.lock = Path(directory) if directory else None, None
+        self.runs, self.build_s = 0, 0.0
+        self.device = None
+
+    def compile(self):
+        """Generate and compile the program; the process's Brian2 device is the caller's
+        again afterwards."""
+        tick = time.perf_counter()
+        if self.directory is None:
+            self.directory, self.lock = claim_slot(self.structure)
+        self.directory.mkdir(parents=True, exist_ok=True)
+        with standalone_device(self.directory) as device:
+            self.device = device
+            self._create()
+            compile_program(device, self.directory, self.built.neurons.name)
+        self.build_s = time.perf_counter() - tick
+        return self
+
+    def close(self):
+        """Free this program's cache slot."""
+        if self.lock is not None:
+            self.lock.close()
+            self.lock = None
+
+    def _create(self):
+        s, yaw = self.structure, YawParameters()
+        self.netlist = placed_netlist(self.profile, _config(s))
+        self.controller = make_controller(s, yaw)
+        self.target_schedule = make_target_schedule(s)
+        self.generators = make_generators(s, self.netlist, self.controller,
+                                          self.target_schedule, yaw)
+        self.built = build(self.netlist, self.profile, seed=None, dt_ms=s.dt_ms,
+                           inputs=self.generators, model=self.model)
+        traces = make_traces(s, self.built.views["C"], self.controller)
+        self.sensed, self.acted = make_monitors(s, self.controller)
+        self.built.network.add(self.controller, traces, self.sensed, self.acted)
+        # values given on the command line replace the build's from here on
+        self.device.apply_run_args()
+        seed_name = self.device.get_array_name(self.controller.variables["noise_seed"])
+        self.device.insert_code("main", f"for (int _i = 0; _i < {_threads()}; _i++) "
+                                        f"brian::_random_generators[_i].seed("
+                                        f"(unsigned long) brian::{seed_name}[0] + _i);")
+        # every constant comes from a group's namespace, none from this function's locals
+        self.built.network.run(s.duration_s * second, namespace={})
+
+    def run_args(self, schedule, settings):
+        """The program's arguments for one trial (see :meth:`run`)."""
+        s = self.structure
+        if Structure.of(settings, self.profile) != s:
+            raise UsageError(f"settings {Structure.of(settings, self.profile)} do not "
+                             f"match the compiled program's {s}")
+        mismatch_seed = self.profile.mismatch_seed(settings.chip_seed, settings.mismatch)
+        values = neuron_parameters(self.built.netlist.neurons, self.profile,
+                                   core_parameters(self.built.netlist, self.profile),
+                                   seed=mismatch_seed)
+        neurons = self.built.neurons
+        args = {getattr(neurons, key): value * (amp if key in equations.PARAMETERS["currents"]
+                                                 else farad)
+                for key, value in values.items()}
+        for key, value in derived_values(values, self.profile, self.model).items():
+            view = getattr(neurons, key)
+            args[view] = value * get_unit(view.dim)
+        times = np.arange(len(self.target_schedule.values)) * s.encode_period_s
+        start = settings.start if settings.start is not None else schedule(0.0)
+        yaw = YawParameters()
+        ctl = self.controller
+        args.update({
+            self.target_schedule: np.array([schedule(t) for t in times], dtype=float),
+            ctl.theta: math.radians(yaw.angle(start)),
+            ctl.kp: float(settings.kp),
+            ctl.scale: math.radians(settings.scale_deg_s) * Hz,
+            ctl.tau_trace: settings.tau_s * second,
+            ctl.noise_seed: int(settings.seed),
+            self.generators.rate_max: settings.rate_max_hz * Hz,
+        })
+        if settings.calibration:
+            args.update(self.calibrated_weights(settings.calibration, mismatch_seed))
+        return args
+
+    def calibrated_weights(self, path, chip_seed):
+        """Run arguments that give every synapse the CAM count the calibration file
+        ``path`` sets for the chip ``chip_seed`` (a calibration changes weights only, so
+        the program is the nominal network's)."""
+        netlist = calibrated(self.netlist, self.profile, chip_seed, path=path, measure=False,
+                             model=self.model)
+        where = self.built.projection_synapses
+        sizes = {}
+        for syn, sl in where.values():
+            sizes[syn] = max(sizes.get(syn, 0), sl.stop)
+        counts = {syn: np.zeros(size) for syn, size in sizes.items()}
+        for k, proj in enumerate(netlist.projections):
+            syn, sl = where[k]
+            counts[syn][sl] = proj.multiplicity
+        return {syn.multiplicity: values for syn, values in counts.items()}
+
+    def run(self, schedule, settings):
+        """Run one trial; return the runtime loop's series (``t``, ``target``,
+        ``position``, ``t_dec``, ``c``, ``command``) and the run's wall time."""
+        args = self.run_args(schedule, settings)
+        results = f"results_{os.getpid()}_{self.runs}"
+        self.runs += 1
+        tick = time.perf_counter()
+        self.device.run(directory=str(self.directory), results_directory=results,
+                   with_output=False, run_args=args)
+        #: seconds the program spent in its simulation loop (the rest of ``wall`` is
+        #: starting it, loading its arrays and reading its results)
+        self.last_loop_s = self.device._last_run_time
+        wall = time.perf_counter() - tick
+        yaw = YawParameters()
+        t = np.asarray(self.sensed.t_)
+        theta = np.asarray(self.sensed.theta[0])
+        position = yaw.normalise(np.degrees(theta))
+        t_dec = np.asarray(self.acted.t_)
+        silent = np.asarray(self.acted.silent[0]) > 0.5
+        c = np.where(silent, np.nan, np.asarray(self.acted.c[0]))
+        command = np.degrees(np.asarray(self.acted.command_[0]))
+        target = np.asarray(args[self.target_schedule])
+        series = {"t": t, "target": target[:len(t)],
+                  "position": position, "t_dec": t_dec, "c": c, "command": command,
+                  "spike_i": np.asarray(self.built.spikes.i_),
+                  "spike_t": np.asarray(self.built.spikes.t_)}
+        shutil.rmtree(self.directory / results, ignore_errors=True)
+        bad = ~np.isfinite(position)
+        if bad.any():
+            raise SimulationError(f"at t = {t[bad][0]:.3f} s the compiled plant's angle is "
+                                  f"not finite: the loop diverged")
+        return series, wall
+
+
+_CLOCK_RESET = re.compile(r"^\s*_array_\w*clock_(timestep\[0\] = 0|t\[0\] = 0\.0);$")
+_IDLE_CLOCK = re.compile(r"^\s*\w+\.add\(&\w+, NULL\);$")
+
+
+def _sorted_sets(text):
+    """Put the lines Brian2 writes in a Python set's order (clock resets, idle clocks)
+    into sorted order, so that the same model gives the same ``main.cpp`` in every
+    process."""
+    lines = text.split("\n")
+    out, k = [], 0
+    while k < len(lines):
+        for pattern in (_CLOCK_RESET, _IDLE_CLOCK):
+            end = k
+            while end < len(lines) and pattern.match(lines[end]):
+                end += 1
+            if end > k:
+                out.extend(sorted(lines[k:end]))
+                k = end
+                break
+        else:
+            out.append(lines[k])
+            k += 1
+    return "\n".join(out)
+
+
+_NEURON_LOOP = "    for(int _idx=0; _idx<_N; _idx++)\n"
+
+
+def vectorised(text):
+    """Let gcc vectorise the chip's state update, most of the run time: Brian2 has no
+    switch for it. The loop is marked ``omp simd`` (it is one independent update per
+    neuron) and ``exp`` is declared to have SIMD versions (glibc's libmvec, within
+    4 ulp), which the membrane's feedback sigmoid needs. Measured: the update takes
+    0.65 s instead of 1.06 s per 5 simulated s on this machine's AVX2/AVX-512 Xeon."""
+    if text.count(_NEURON_LOOP) != 1 or "#include<cmath>\n" not in text:
+        return text          # not the template this was written for: leave it alone
+    text = text.replace("#include<cmath>\n", '#include<cmath>\n#pragma omp declare simd '
+                        'notinbranch\nextern "C" double exp(double) throw();\n', 1)
+    return text.replace(_NEURON_LOOP, "    #pragma omp simd\n" + _NEURON_LOOP, 1)
+
+
+def _edit_source(path, edit, before):
+    """Apply ``edit`` to the source ``path`` just written; if the result is what the
+    last build left there, restore that file's time stamp."""
+    if not path.exists():
+        return
+    text = edit(path.read_text())
+    path.write_text(text)
+    if before is not None and before[0] == text:
+        os.utime(path, ns=(before[1].st_atime_ns, before[1].st_mtime_ns))
+
+
+def compile_program(device, directory, chip_name):
+    """Generate and compile the program of the current cpp_standalone device into
+    ``directory`` (inside :func:`relnet.chip.device.standalone_device`), with the
+    chip's state update vectorised and ``main.cpp`` in a stable order; only what
+    changed is recompiled."""
+    directory = Path(directory)
+    # Brian2 rewrites its sources on every build; the two edited here get back their
+    # old time stamps if nothing else changed, so make finds nothing to do
+    edits = {directory / "main.cpp": _sorted_sets,
+             directory / "code_objects" / f"{chip_name}_stateupdater_codeobject.cpp":
+                 vectorised}
+    before = {path: (path.read_text(), path.stat()) for path in edits if path.exists()}
+    device.build(directory=str(directory), compile=False, run=False, with_output=False)
+    for path, edit in edits.items():
+        _edit_source(path, edit, before.get(path))
+    device.compile_source(str(directory), get_compiler_and_args()[0], debug=False,
+                          clean=False)
+
+
+def _config(structure):
+    return RelationalConfig(n=structure.n, without=structure.without)
+
+
+def _threads():
+    return max(1, prefs.devices.cpp_standalone.openmp_threads)

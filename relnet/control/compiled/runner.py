@@ -1,0 +1,67 @@
+"""Running closed-loop trials as compiled programs: this process's program, reused for
+every trial of its structure."""
+import sys
+import time
+
+import numpy as np
+
+from relnet.control.compiled.cache import Structure
+from relnet.control.compiled.program import CompiledLoop
+from relnet.control.measures import measure
+from relnet.control.plant import YawParameters
+from relnet.control.results import LoopResult, fields_json
+from relnet.network.calibration import Calibration
+
+#: This process's compiled loop (Brian2 has one cpp_standalone device per process).
+_CURRENT = {}
+
+
+def compiled_loop(settings, profile, progress=False):
+    """This process's compiled program for ``settings``' structure (building it if this
+    is the first trial of that structure here; the compiler only redoes what changed)."""
+    structure = Structure.of(settings, profile)
+    loop = _CURRENT.get("loop")
+    if loop is None or loop.structure != structure:
+        if progress:
+            print(f"building the compiled loop for {structure.duration_s:g} s on "
+                  f"{structure.profile} (the first build compiles, about 20 s)",
+                  file=sys.stderr, flush=True)
+        if loop is not None:
+            loop.close()            # another structure: free the old slot
+        loop = CompiledLoop(settings, profile).compile()
+        _CURRENT["loop"] = loop
+    return loop
+
+
+def run_compiled(schedule, settings, profile, progress=True):
+    """Run one closed-loop trial as a compiled program; the standalone twin of
+    :func:`relnet.control.runtime_loop.run_runtime`, with the same measures.
+
+    Returns
+    -------
+    relnet.control.results.LoopResult
+        ``series["built"]`` is the program's network; ``build_s`` in the measures is the
+        time spent generating and compiling it in this call (0 when it was reused).
+    """
+    wall0 = time.perf_counter()
+    if settings.calibration:
+        # a wrong or missing file fails here, not after minutes of compiling
+        Calibration.load(settings.calibration).require_chip(
+            profile.name, settings.mismatch_seed(profile),
+            settings.network().netlist_name(),
+            where=str(Calibration.file(settings.calibration)), digest=profile.digest,
+            model_digest=settings.neuron_model().digest)
+    fresh = _CURRENT.get("loop")
+    loop = compiled_loop(settings, profile, progress=progress)
+    build_s = loop.build_s if loop is not fresh else 0.0
+    series, run_wall = loop.run(schedule, settings)
+    series["built"] = loop.built
+    measures = measure(schedule, series)
+    cap = YawParameters().velocity_limit_deg_s
+    measures["saturated_fraction"] = float(np.mean(np.abs(series["command"]) > cap))
+    measures["build_s"] = build_s
+    measures["program_loop_s"] = loop.last_loop_s
+    return LoopResult(settings=settings.to_json(), schedule=fields_json(schedule),
+                      measures=measures, series=series,
+                      wall_s=time.perf_counter() - wall0, run_wall_s=run_wall)
+

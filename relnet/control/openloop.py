@@ -1,0 +1,199 @@
+"""Open loop: hold a and b fixed, let the network settle, decode c from C's spikes."""
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from brian2 import second
+from brian2 import seed as brian_seed
+from tqdm import tqdm
+
+from relnet.chip.device import require_runtime
+from relnet.chip.quantities import require_unit_interval
+from relnet.control.progress import progress_report
+from relnet.control.results import calibration_note
+from relnet.errors import UsageError
+from relnet.network.chip_settings import prepare
+from relnet.network.encoding import Encoder, TraceDecoder, neuron_value
+from relnet.storage import save_npz_atomic, write_json_atomic
+
+
+@dataclass
+class OpenLoopResult:
+    """Decoded values per held input pair, and the time series behind them."""
+
+    settings: dict
+    points: list                   # [[a, b, c_decoded], ...]
+    rmse: float
+    max_abs_err: float
+    latency_s: float
+    wall_s: float
+    sim_s: float
+    brian_objects: int
+    series: dict = field(default_factory=dict, repr=False)
+
+    def to_json(self):
+        return {"rmse": self.rmse, "max_abs_err": self.max_abs_err,
+                "latency_s": self.latency_s, "points": self.points,
+                "wall_s": self.wall_s, "sim_s": self.sim_s,
+                "wall_per_sim_s": self.wall_s / self.sim_s if self.sim_s else None,
+                "brian_objects": self.brian_objects, "settings": self.settings}
+
+    def table(self, profile_name):
+        """The readable report of ``relnet run openloop``."""
+        s = self.settings
+        lines = [f"open loop on {profile_name} (mismatch {'on' if s['mismatch'] else 'off'}, "
+                 f"seed {s['seed']}, chip seed {s['chip_seed']}), hold {s['hold_s']} s, "
+                 f"trace tau {s['tau_s']} s"
+                 + (f", without {', '.join(s['without'])}" if s["without"] else "")
+                 + calibration_note(s),
+                 "", f"  {'a':>6} {'b':>6} {'a-b':>7} {'decoded':>8} {'error':>7}"]
+        lines += [f"  {a:6.3f} {b:6.3f} {a - b:7.3f} {c:8.3f} {c - (a - b):7.3f}"
+                  for a, b, c in self.points]
+        lines += ["", f"  RMSE {self.rmse:.4f}, max |error| {self.max_abs_err:.4f}, median "
+                      f"latency {self.latency_s:.3f} s",
+                  f"  {self.brian_objects} Brian2 objects; {self.wall_s:.1f} s wall for "
+                  f"{self.sim_s:.1f} s simulated ({self.wall_s / self.sim_s:.2f} s per s)"]
+        return "\n".join(lines)
+
+
+def grid_points(k, n=16):
+    """``k x k`` neuron-centred pairs: values on input neurons ``round(i*(n-1)/(k-1))``."""
+    if not isinstance(k, int) or k < 2:
+        raise UsageError(f"--grid {k!r}: must be a whole number >= 2")
+    values = np.round(np.linspace(0, n - 1, k)) / (n - 1)
+    return [(float(a), float(b)) for a in values for b in values]
+
+
+def random_points(k, seed):
+    """``k`` pairs drawn uniformly in [0, 1]^2 with a seeded generator."""
+    if not isinstance(k, int) or k < 1:
+        raise UsageError(f"--random {k!r}: must be a whole number >= 1")
+    rng = np.random.default_rng(seed)
+    return [(float(a), float(b)) for a, b in rng.uniform(0, 1, size=(k, 2))]
+
+
+def run_openloop(points, settings, profile=None, progress=True, built=None):
+    """Hold each (a, b) of ``points`` for ``hold_s`` and decode C.
+
+    Parameters
+    ----------
+    points : list of (a, b)
+        Values in [0, 1]; ``(None, None)`` holds every generator silent.
+    settings : OpenLoopSettings
+    profile : Profile, optional
+        The chip (default: ``settings.profile``, loaded).
+    progress : bool
+        Show a progress bar.
+    built : Built, optional
+        A network from :func:`relnet.network.chip_settings.prepare` to reuse (it is run
+        on from where it is).
+
+    Returns
+    -------
+    OpenLoopResult
+        ``c_decoded`` of a point is the mean decoded value over the second half of its
+        hold; ``latency_s`` the median time after a change until the decoded value stays
+        within one C-neuron spacing of that settled value.
+    """
+    for a, b in points:
+        for name, v in (("a", a), ("b", b)):
+            if v is not None:
+                require_unit_interval(v, name)
+    require_runtime("the open-loop run")
+    profile = profile or settings.chip()
+    t_build = time.perf_counter()
+    built = built or prepare(settings, profile, progress=progress)
+    # after the build: a calibration there draws Poisson spikes of its own
+    brian_seed(settings.seed)
+    start = float(built.network.t / second)
+    t, c, objects = _hold_and_decode(built, points, settings, progress)
+    rows, latencies = _settled(t, c, points, start, settings)
+    errors = np.asarray([r[2] - (r[0] - r[1]) for r in rows if r[0] is not None])
+    finite = errors[np.isfinite(errors)] if errors.size else errors
+    rmse = float(np.sqrt(np.mean(errors ** 2))) if errors.size else float("nan")
+    lat = np.asarray(latencies, dtype=float)
+    return OpenLoopResult(
+        settings=settings.to_json(), points=rows, rmse=rmse,
+        max_abs_err=float(np.max(np.abs(finite))) if finite.size else float("nan"),
+        latency_s=float(np.nanmedian(lat)) if np.any(np.isfinite(lat)) else float("nan"),
+        wall_s=time.perf_counter() - t_build, sim_s=len(points) * settings.hold_s,
+        brian_objects=objects, series={"t_s": t, "c_decoded": c, "built": built})
+
+
+def _hold_and_decode(built, points, settings, progress):
+    """Run the network through ``points``, one Network.run with each pair held for
+    ``hold_s``; return the read times, the decoded values and the objects scheduled."""
+    encoder = Encoder(built, settings.n, settings.rate_max_hz)
+    decoder = TraceDecoder(built.spikes, built.neuron_slices["C"], settings.tau_s)
+    decoded_t, decoded_c = [], []
+    start = float(built.network.t / second)
+    held = [-1]                    # index of the pair the generators encode
+
+    def decode():
+        t = float(built.network.t / second)
+        decoded_t.append(t)
+        decoded_c.append(decoder.read(t))
+
+    def encode():
+        k = int((float(built.network.t / second) - start) / settings.hold_s + 1e-9)
+        if k != held[0] and k < len(points):
+            held[0] = k
+            encoder.set(*points[k])
+        encoder.apply()
+
+    ops = [built.every(settings.encode_period_s, encode, when="start", name="encoder"),
+           built.every(settings.decode_period_s, decode, when="end", name="decoder")]
+    built.network.add(*ops)
+    objects = built.brian_objects()
+    bar = tqdm(total=len(points), desc="open loop", unit="point", disable=not progress,
+               leave=False,
+               bar_format="{l_bar}{bar}| {n:.0f}/{total} points [{elapsed}<{remaining}]")
+    try:
+        built.network.run(len(points) * settings.hold_s * second,
+                          report=progress_report(bar, len(points)) if progress else None,
+                          report_period=1 * second)
+    finally:
+        bar.close()
+        built.network.remove(*ops)
+    return np.asarray(decoded_t), np.asarray(decoded_c), objects
+
+
+def _settled(t, c, points, start, settings):
+    """Each point's settled decoded value (``[a, b, c]``) and how long it took to settle."""
+    rows, latencies = [], []
+    spacing = neuron_value(1, settings.n) - neuron_value(0, settings.n)
+    for k, (a, b) in enumerate(points):
+        t0 = start + k * settings.hold_s
+        t1 = t0 + settings.hold_s
+        inside = (t > t0 + 1e-9) & (t <= t1 + 1e-9)
+        late = inside & (t > t0 + settings.hold_s / 2)
+        settled = float(np.nanmean(c[late])) if np.any(np.isfinite(c[late])) else float("nan")
+        rows.append([a, b, settled])
+        if np.isfinite(settled):
+            ts, cs = t[inside], c[inside]
+            bad = np.flatnonzero(~(np.abs(cs - settled) <= spacing))
+            first_ok = 0 if bad.size == 0 else int(bad[-1]) + 1
+            latencies.append(float(ts[first_ok] - t0) if first_ok < len(ts) else float("nan"))
+    return rows, latencies
+
+
+def save(result, directory):
+    """Write ``spikes.npz``, ``decoded.npz`` and ``openloop.json`` (with the parameters)
+    into ``directory``, each atomically."""
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    built = result.series["built"]
+    names = [p.name for p in built.netlist.populations if p.kind != "input"]
+    owner = np.empty(built.netlist.neurons, dtype=np.int16)
+    for k, name in enumerate(names):
+        owner[built.neuron_slices[name]] = k
+    idx = np.asarray(built.spikes.i_)
+    local = idx - np.asarray([built.neuron_slices[names[o]].start for o in owner[idx]],
+                             dtype=int) if idx.size else idx
+    save_npz_atomic(directory / "spikes.npz", t_s=np.asarray(built.spikes.t_), index=local,
+                    population=owner[idx], population_names=np.asarray(names))
+    pts = np.asarray([[np.nan if v is None else v for v in p] for p in result.points], float)
+    save_npz_atomic(directory / "decoded.npz", t_s=result.series["t_s"],
+                    c_decoded=result.series["c_decoded"], points=pts)
+    write_json_atomic(directory / "openloop.json", result.to_json())

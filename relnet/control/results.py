@@ -1,0 +1,54 @@
+"""What a closed-loop trial returns, whichever engine ran it."""
+from dataclasses import asdict, dataclass, field
+
+
+@dataclass
+class LoopResult:
+    """Trajectories of one trial and its measures."""
+
+    settings: dict
+    schedule: dict
+    measures: dict
+    series: dict = field(repr=False, default_factory=dict)
+    wall_s: float = 0.0
+    run_wall_s: float = 0.0          # time inside Network.run (no build, no compile)
+
+    def to_json(self):
+        return {**self.measures, "wall_s": self.wall_s,
+                "wall_per_sim_s": self.wall_s / self.settings["duration_s"],
+                "settings": self.settings, "schedule": self.schedule}
+
+    def table(self, profile_name):
+        """The readable report of ``relnet run step|dtp|sine``."""
+        s, m = self.settings, self.measures
+        lines = [f"{self.schedule['kind']} on {profile_name}: Kp {s['kp']:g}, trace tau "
+                 f"{s['tau_s']:g} s, scale {s['scale_deg_s']:g} deg/s, seed {s['seed']}, "
+                 f"chip seed {s['chip_seed']}, {s['duration_s']:g} s simulated, "
+                 f"{s['engine']} engine" + calibration_note(s)]
+        rows = [("RMSE (target - encoder, 40 s after onset)", m["rmse"], ""),
+                ("rise time to 90 %", m["rise_time_s"], "s"),
+                ("overshoot (fraction of the step)", m["overshoot"], ""),
+                ("settling time (+-5 % band)", m["settling_time_s"], "s"),
+                ("steady-state error", m["steady_state_error"], ""),
+                ("final position", m["final_position"], ""),
+                ("decoded c vs target - encoder, RMSE", m["decode_rmse"], ""),
+                ("velocity commands at the 100 deg/s limit", m["saturated_fraction"], "")]
+        lines += [f"  {label:<44} {value:8.4f} {unit}" for label, value, unit in rows]
+        lines.append(f"  {self.wall_s:.1f} s wall ({self.run_wall_s / s['duration_s']:.2f} s "
+                     f"per simulated s while running)")
+        if m.get("build_s"):
+            lines.append(f"  of which {m['build_s']:.1f} s generating and compiling the "
+                         f"program (reused by later runs)")
+        return "\n".join(lines)
+
+
+def calibration_note(settings):
+    """A run header's note on the chip's calibration (``settings`` as recorded)."""
+    if settings.get("calibration"):
+        return f", calibrated ({settings['calibration']})"
+    return ", calibrated" if settings.get("calibrate") else ""
+
+
+def fields_json(obj):
+    """A dataclass's fields as JSON-able values (tuples as lists)."""
+    return {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(obj).items()}

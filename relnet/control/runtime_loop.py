@@ -1,0 +1,106 @@
+"""The closed loop on Brian2's runtime device: target and encoder -> relational network ->
+decoded error -> P command -> plant -> encoder.
+
+Every ``encode_period_s`` (20 ms) the plant advances under the current command, its
+encoder is read (b) and the target schedule gives a; both set the generators' rates.
+Every ``decode_period_s`` (60 ms) the traces of C are decoded into ``c`` and the joint
+is commanded ``Kp * c * scale_deg_s`` deg/s (:mod:`relnet.control.controller`). Both run
+as Brian2 ``network_operation`` callbacks.
+"""
+import math
+import time
+
+import numpy as np
+from brian2 import second
+from brian2 import seed as brian_seed
+from tqdm import tqdm
+
+from relnet.chip.device import require_runtime
+from relnet.control.controller import p_command
+from relnet.control.measures import measure
+from relnet.control.plant import PymunkYaw
+from relnet.control.progress import progress_report
+from relnet.control.results import LoopResult, fields_json
+from relnet.errors import SimulationError
+from relnet.network.chip_settings import prepare
+from relnet.network.encoding import Encoder, TraceDecoder
+
+
+class _Loop:
+    """The two callbacks of one trial and what they record."""
+
+    def __init__(self, built, schedule, settings, plant):
+        self.built, self.schedule, self.settings, self.plant = built, schedule, settings, plant
+        self.encoder = Encoder(built, settings.n, settings.rate_max_hz)
+        self.decoder = TraceDecoder(built.spikes, built.neuron_slices["C"], settings.tau_s,
+                                    rule=settings.trace_rule)
+        self.rec = {"t": [], "target": [], "position": [], "t_dec": [], "c": [],
+                    "command": []}
+        self.plant_t = 0.0
+
+    def now(self):
+        return float(self.built.network.t / second)
+
+    def sense(self):
+        t = self.now()
+        self.plant.advance(t - self.plant_t)
+        self.plant_t = t
+        a, b = self.schedule(t), self.plant.position()
+        if not math.isfinite(b):
+            raise SimulationError(f"at t = {t:.3f} s the plant reported position {b!r}: "
+                                  f"its state is not finite")
+        # the encoder reads within the joint's range; a plant overshooting its own
+        # limits by a rounding error is read at the limit
+        self.encoder.set(a, min(1.0, max(0.0, b)))
+        self.encoder.apply()
+        for key, value in (("t", t), ("target", a), ("position", b)):
+            self.rec[key].append(value)
+
+    def act(self):
+        t = self.now()
+        c = self.decoder.read(t)
+        command = p_command(c, self.settings.kp, self.settings.scale_deg_s)
+        self.plant.command(command)
+        for key, value in (("t_dec", t), ("c", c), ("command", command)):
+            self.rec[key].append(value)
+
+    def operations(self):
+        s = self.settings
+        return [self.built.every(s.encode_period_s, self.sense, when="start",
+                                 name="loop_sense"),
+                self.built.every(s.decode_period_s, self.act, when="end", name="loop_act")]
+
+
+def run_runtime(schedule, settings, profile, plant=None, progress=True, built=None):
+    """Run one closed-loop trial on the runtime device (see
+    :func:`relnet.control.closed_loop.run_closed_loop`)."""
+    require_runtime("the closed loop")
+    wall0 = time.perf_counter()
+    built = built or prepare(settings, profile, progress=progress)
+    # after the build: a calibration there draws Poisson spikes of its own
+    brian_seed(settings.seed)
+    start = settings.start if settings.start is not None else schedule(0.0)
+    loop = _Loop(built, schedule, settings, plant or PymunkYaw(start=start))
+    ops = loop.operations()
+    built.network.add(*ops)
+    total = settings.duration_s
+    bar = tqdm(total=total, desc=f"{schedule.kind} Kp={settings.kp:g} tau={settings.tau_s:g}",
+               unit="sim s", disable=not progress, leave=False,
+               bar_format="{l_bar}{bar}| {n:.0f}/{total:.0f} sim s [{elapsed}<{remaining}]")
+    tick = time.perf_counter()
+    try:
+        # one run, with a progress callback: running in one-second chunks for the bar
+        # paid Network.run's before_run (code objects, spike queues) every second
+        built.network.run(total * second, report_period=1 * second,
+                          report=progress_report(bar, total) if progress else None)
+    finally:
+        bar.close()
+        built.network.remove(*ops)
+    run_wall = time.perf_counter() - tick
+    series = {k: np.asarray(v, dtype=float) for k, v in loop.rec.items()}
+    series["built"] = built
+    measures = measure(schedule, series)
+    measures["saturated_fraction"] = loop.plant.saturated_steps / max(1, loop.plant.steps)
+    return LoopResult(settings=settings.to_json(), schedule=fields_json(schedule),
+                      measures=measures, series=series,
+                      wall_s=time.perf_counter() - wall0, run_wall_s=run_wall)

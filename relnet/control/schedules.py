@@ -1,0 +1,85 @@
+"""Target schedules a(t) of the paper's closed-loop experiments (its Sec. III)."""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from relnet.chip.quantities import require_unit_interval
+from relnet.errors import UsageError
+
+#: Simulated seconds of each experiment: the step's RMSE window is the 40 s after onset.
+DURATIONS = {"step": 41.0, "dtp": 26.0, "sine": 36.0}
+
+
+@dataclass
+class Step:
+    """``start`` until ``onset_s``, then ``end``."""
+
+    start: float = 0.3
+    end: float = 0.85
+    onset_s: float = 1.0
+    kind: str = "step"
+
+    def __post_init__(self):
+        require_unit_interval(self.start, "--from")
+        require_unit_interval(self.end, "--to")
+        if self.start == self.end:
+            raise UsageError(f"--from and --to are both {self.start}: no step")
+
+    def __call__(self, t):
+        return self.end if t >= self.onset_s else self.start
+
+
+@dataclass
+class DiscretePursuit:
+    """The paper's discrete target pursuit: 0.3, 0.85 at 10 s, back to 0.3 at 16 s."""
+
+    levels: tuple = (0.3, 0.85, 0.3)
+    switch_s: tuple = (10.0, 16.0)
+    kind: str = "dtp"
+
+    def __post_init__(self):
+        for k, v in enumerate(self.levels):
+            require_unit_interval(v, f"level {k}")
+        if len(self.switch_s) != len(self.levels) - 1 or list(self.switch_s) != sorted(self.switch_s):
+            raise UsageError(f"switch times {self.switch_s}: need one increasing time per "
+                             f"change of level")
+
+    @property
+    def onset_s(self):
+        return self.switch_s[0]
+
+    def __call__(self, t):
+        return self.levels[int(np.searchsorted(self.switch_s, t, side="right"))]
+
+
+@dataclass
+class Sine:
+    """``centre + amplitude * sin(2 pi t / period)``."""
+
+    period_s: float = 12.0
+    centre: float = 0.5
+    amplitude: float = 0.3
+    onset_s: float = 0.0
+    kind: str = "sine"
+
+    def __post_init__(self):
+        if not (math.isfinite(self.period_s) and self.period_s > 0):
+            raise UsageError(f"--period {self.period_s!r}: must be a finite number > 0")
+        require_unit_interval(self.centre - self.amplitude, "sine minimum")
+        require_unit_interval(self.centre + self.amplitude, "sine maximum")
+
+    def __call__(self, t):
+        return self.centre + self.amplitude * math.sin(2 * math.pi * t / self.period_s)
+
+
+def make_schedule(kind, **kw):
+    """The target schedule of an experiment: ``step``, ``dtp`` or ``sine``."""
+    if kind == "step":
+        return Step(start=kw.get("start", 0.3), end=kw.get("end", 0.85),
+                    onset_s=kw.get("onset_s", 1.0))
+    if kind == "dtp":
+        return DiscretePursuit()
+    if kind == "sine":
+        return Sine(period_s=kw.get("period_s", 12.0))
+    raise UsageError(f"unknown experiment {kind!r}: step, dtp or sine")

@@ -1,0 +1,62 @@
+"""The settings of an open-loop and of a closed-loop run: the chip core
+(:class:`~relnet.network.chip_settings.ChipSettings`) plus what each experiment adds."""
+from dataclasses import dataclass
+
+from relnet.chip.quantities import require_positive, require_unit_interval
+from relnet.errors import UsageError
+from relnet.network.chip_settings import ChipSettings
+from relnet.network.encoding import check_trace_rule
+
+#: deg/s of joint velocity per unit of Kp * c: the one free scale of the reproduction.
+#: The paper multiplies the decoded error by Kp without units. It was calibrated once,
+#: on the dynapse1_mm10 chip (seed 1), so that Kp = 50 at tau = 0.75 s gives the paper's
+#: rise time of 1.92 s (2.64 deg/s gave 1.74 s, 1.8 deg/s gave 2.36 s), and is left
+#: alone for every other setting (docs/loop.md).
+SCALE_DEG_S = 2.3
+
+#: How a closed loop runs: ``runtime`` (network_operations with the pymunk plant, the
+#: reference) or ``standalone`` (plant, encoder and decoder as Brian2 code, compiled
+#: with the network into one program; :mod:`relnet.control.compiled_loop`).
+ENGINES = ("runtime", "standalone")
+
+
+@dataclass
+class OpenLoopSettings(ChipSettings):
+    """An open-loop run: each (a, b) held for ``hold_s``, C decoded with trace ``tau_s``."""
+
+    hold_s: float = 1.0
+    tau_s: float = 0.1             # decoder trace time constant
+
+    def __post_init__(self):
+        super().__post_init__()
+        for name in ("hold_s", "tau_s"):
+            require_positive(getattr(self, name), name)
+
+
+@dataclass
+class LoopSettings(ChipSettings):
+    """A closed-loop trial: the P controller's gain, the decoder and the run."""
+
+    kp: float = 100.0
+    tau_s: float = 0.75
+    duration_s: float = 41.0
+    scale_deg_s: float = SCALE_DEG_S
+    start: float = None              # initial plant position (default: the first target)
+    engine: str = "runtime"          # or "standalone": the loop as one compiled program
+    trace_rule: str = "exponential"  # or "paper": Eq. 2 read literally (encoding.TRACE_RULES)
+
+    def __post_init__(self):
+        super().__post_init__()
+        if self.engine not in ENGINES:
+            raise UsageError(f"--engine {self.engine!r}: one of {', '.join(ENGINES)}")
+        if self.calibrate and self.engine != "runtime" and not self.calibration:
+            raise UsageError("--calibrate needs --engine runtime: the calibration runs "
+                             "Brian2's runtime device; for the compiled loop calibrate "
+                             "first (relnet calibrate --save FILE) and give --calibration "
+                             "FILE")
+        check_trace_rule(self.trace_rule)
+        flags = {"kp": "--kp", "tau_s": "--tau", "duration_s": "--duration"}
+        for name in ("kp", "tau_s", "duration_s", "scale_deg_s"):
+            require_positive(getattr(self, name), flags.get(name, name))
+        if self.start is not None:
+            require_unit_interval(self.start, "start")

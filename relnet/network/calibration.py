@@ -1,0 +1,365 @@
+"""Spike-based calibration of a chip: trim each hidden neuron's two input weights.
+
+Under device mismatch the hidden layer H (and its twin H2) is where the relational
+network fails: a hidden neuron should fire only when both its A and its B input are
+active, but at 20 % mismatch about a third of them fire on one input alone and others
+stay silent with both. (On dynapse1 chip 1, with mismatch left only in H and H2 the
+8 x 8 grid's decode RMSE is 0.177 of the whole chip's 0.219; only in A and B, in the
+H' twins, or in C and the direction neurons, it is 0.034, 0.031, 0.026.) On a DYNAP-SE1 a neuron's biases are shared by its
+core, but the weight of each connection is a number of CAM entries, set per neuron. So
+a chip can be calibrated from spikes, as on the hardware, without reading a single
+circuit parameter:
+
+1. Program a calibration netlist on the same neurons: only the A -> H and B -> H
+   connections (all others emptied), with every multiplicity ``(m_a, m_b)`` in turn.
+2. Drive A and B from their generators at ``rate_hz`` and count each hidden neuron's
+   spikes with A alone, B alone, and both.
+3. Give each hidden neuron the ``(m_a, m_b)`` within its CAM budget (the entries its
+   other connections leave free) for which it stays silent on A alone and on B alone
+   and fires with both at the rate closest to the population's median at the nominal
+   weights. A neuron with no such choice is switched off (its input and output CAM
+   entries are removed): the twin copy carries its value, which is the twin's purpose.
+   A k-diagonal is never left without a neuron: if all of its neurons in every copy
+   fail, the least bad one is kept.
+
+4. Then, with both inputs on, give each inhibitory twin H' the weight from its H neuron
+   (half to twice the nominal entries) at which it fires closest to the twins' median
+   at the nominal weight.
+
+With ``input_layer``, each A and B neuron's weight from its generator is trimmed first,
+so that all answer the encoder's peak alike (off by default: it did not help).
+
+The result is a :class:`Calibration`, which writes the chosen multiplicities into a
+netlist (:meth:`Calibration.apply`); it belongs to one chip (profile + chip seed) and one
+network structure.
+"""
+
+from dataclasses import asdict, dataclass
+
+import numpy as np
+from brian2 import second
+from brian2 import seed as brian_seed
+from tqdm import tqdm
+
+from relnet.chip.equations import DEFAULT_DT_MS
+from relnet.chip.model import load_model
+from relnet.chip.quantities import require_positive
+from relnet.errors import PlacementError, UsageError
+from relnet.netlist.checker import check
+from relnet.network.builder import build
+from relnet.network.calibration_record import (Calibration, half_to_twice, hidden_projections,
+                                               input_projections, twin_projections)
+
+
+@dataclass
+class CalibrationSettings:
+    """How the calibration measures (recorded with its result)."""
+
+    duration_s: float = 2.0      # counting window per configuration
+    settle_s: float = 0.2        # run before counting, after the weights change
+    rate_hz: float = 250.0       # generator rate driving A and B (the encoder's peak)
+    #: at most this on one input alone counts as silent; 0: not one spike in the window
+    #: (1 Hz let through neurons that fired on one input in the network)
+    silent_hz: float = 0.0
+    max_per_input: int = 4       # largest multiplicity tried per input
+    seed: int = 0                # Poisson noise of the calibration runs (Brian2)
+    #: also trim each A and B neuron's generator weight first (off: on 3 chips it did
+    #: not lower the decode error, see README)
+    input_layer: bool = False
+    #: then trim each H' neuron's weight from its H neuron (half to twice the nominal 4)
+    #: so that every twin answers its calibrated hidden neuron alike
+    twins: bool = True
+
+    def __post_init__(self):
+        for name in ("duration_s", "rate_hz"):
+            require_positive(getattr(self, name), f"calibration {name}")
+        for name in ("settle_s", "silent_hz"):
+            value = getattr(self, name)
+            if not np.isfinite(value) or value < 0:
+                raise UsageError(f"calibration {name} = {value!r}: must be >= 0")
+        if not isinstance(self.max_per_input, int) or self.max_per_input < 1:
+            raise UsageError(f"calibration max_per_input = {self.max_per_input!r}: "
+                             f"a whole number >= 1")
+
+
+def cam_budget(netlist, profile, population, excluded):
+    """CAM entries left to each neuron of ``population`` by every projection into it
+    except ``excluded`` (the ones being calibrated): ``cam_per_neuron`` minus the rest."""
+    size = next(p.size for p in netlist.populations if p.name == population)
+    used = np.zeros(size)
+    for proj in netlist.projections:
+        if proj.post == population and not any(proj is e for e in excluded):
+            np.add.at(used, proj.post_idx, proj.multiplicity)
+    return profile.topology.cam_per_neuron - used
+
+
+class _Bench:
+    """The calibration netlist on the chip: the relational network built with every
+    connection between chip neurons emptied, whose projections' weights are set one
+    configuration at a time while the generators drive A, B or both."""
+
+    def __init__(self, netlist, profile, chip_seed, cfg, dt_ms, total, progress, model):
+        self.netlist, self.cfg = netlist, cfg
+        self.built = build(netlist, profile, seed=chip_seed, dt_ms=dt_ms, model=model)
+        self.index = {id(p): k for k, p in enumerate(netlist.projections)}
+        for syn, _ in self.built.projection_synapses.values():
+            if syn.source is self.built.neurons:
+                syn.multiplicity_ = np.zeros(len(syn))
+        brian_seed(cfg.seed)
+        self.bar = tqdm(total=total, desc="calibration", unit="config",
+                        disable=not progress, leave=False)
+
+    def rates_of(self, pop, hz):
+        """The entries of ``hz`` (one per chip neuron) that belong to ``pop``."""
+        return hz[self.built.neuron_slices[pop]]
+
+    def set_weights(self, weights):
+        """Give each projection of ``weights`` ([(projection, m)]) multiplicity m."""
+        for proj, m in weights:
+            syn, sl = self.built.projection_synapses[self.index[id(proj)]]
+            values = np.asarray(syn.multiplicity_)
+            values[sl] = m
+            syn.multiplicity_ = values
+
+    def count(self, weights, drive):
+        """Spike rate of every chip neuron with ``weights`` ([(projection, m)]) set and
+        the generators of ``drive`` ("A", "B" or "AB") at ``rate_hz``."""
+        built, cfg = self.built, self.cfg
+        self.set_weights(weights)
+        drive_hz = np.zeros(len(built.inputs))
+        for x in drive:
+            drive_hz[built.input_slices[f"{x}_in"]] = cfg.rate_hz
+        built.inputs.rates_ = drive_hz
+        built.network.run(cfg.settle_s * second)
+        first = built.spikes.num_spikes
+        built.network.run(cfg.duration_s * second)
+        self.bar.update()
+        spiked = np.bincount(np.asarray(built.spikes.i_[first:]),
+                             minlength=self.netlist.neurons)
+        return spiked / cfg.duration_s
+
+
+def calibrate(netlist, profile, chip_seed, settings=None, dt_ms=None, progress=True,
+              model=None):
+    """Calibrate the hidden layer of ``netlist`` on the chip ``(profile, chip_seed)``.
+
+    Parameters
+    ----------
+    netlist : Netlist
+        The relational network, placed (its neurons are the ones calibrated).
+    profile : Profile
+    chip_seed : int or None
+        Device mismatch of the chip (``None``: no mismatch).
+    settings : CalibrationSettings, optional
+    dt_ms : float, optional
+        Time step (default: the builder's).
+    progress : bool
+        Show a progress bar over the configurations.
+    model : NeuronModel, path or module, optional
+        The neuron's equations (default: :mod:`relnet.chip.equations`).
+
+    Returns
+    -------
+    Calibration
+    """
+    model = load_model(model)
+    cfg = settings or CalibrationSettings()
+    roles = hidden_projections(netlist)
+    if not roles:
+        raise UsageError(f"netlist {netlist.name!r} has no population fed by both A and B")
+    inputs = input_projections(netlist) if cfg.input_layer else {}
+    twins = twin_projections(netlist) if cfg.twins else {}
+    top = cfg.max_per_input
+    total = (sum(len(half_to_twice(p)) for p in inputs.values()) + 2 * top + top * top
+             + (len(half_to_twice(next(iter(twins.values())))) if twins else 0))
+    bench = _Bench(netlist, profile, chip_seed, cfg, dt_ms or DEFAULT_DT_MS, total, progress,
+                   model)
+    layer = _choose_input_layer(bench, inputs, profile)
+    hidden, measured, target = _choose_hidden(bench, roles, profile)
+    bench.bar.close()
+    if twins:
+        layer.update(_choose_twins(bench, roles, twins, hidden))
+    for x, chosen in layer.items():
+        measured[x] = {"nominal_hz": chosen["nominal_hz"],
+                       "calibrated_hz": chosen["calibrated_hz"]}
+    return Calibration(profile=profile.name, chip_seed=chip_seed, netlist=netlist.name,
+                       settings=asdict(cfg), target_hz=target, hidden=hidden, rates=measured,
+                       inputs={x: {"m_in": c["m_in"]} for x, c in layer.items()},
+                       dt_ms=float(dt_ms or DEFAULT_DT_MS), profile_digest=profile.digest,
+                       model_digest=model.digest)
+
+
+def _choose_input_layer(bench, inputs, profile):
+    """Phase 1: each A and B neuron's weight from its generator, so that every one
+    answers the encoder's peak rate alike (the bumps then sit where the encoder puts
+    them). Kept in the bench from here on."""
+    layer = {}
+    for x, proj in inputs.items():
+        tried = half_to_twice(proj)
+        nominal_m = int(np.max(proj.multiplicity))
+        rates = np.array([bench.rates_of(x, bench.count([(proj, m)], x)) for m in tried])
+        want = float(np.median(rates[list(tried).index(nominal_m)]))
+        budget = cam_budget(bench.netlist, profile, x, [proj])[proj.post_idx]
+        miss = np.abs(rates - want) + np.where(np.array(tried)[:, None] <= budget, 0, np.inf)
+        chosen = np.array(tried)[np.argmin(miss, axis=0)]
+        layer[x] = {"m_in": chosen, "nominal_hz": rates[list(tried).index(nominal_m)],
+                    "calibrated_hz": rates[np.argmin(miss, axis=0), np.arange(len(chosen))]}
+        bench.set_weights([(proj, chosen)])
+    return layer
+
+
+def _choose_hidden(bench, roles, profile):
+    """Phase 2: each hidden neuron's (m_a, m_b), from its rates with A alone, B alone
+    and both, at every pair of multiplicities; returns the choices, the rates and the
+    target rate (the population's median with both inputs at the nominal weights)."""
+    cfg, top = bench.cfg, bench.cfg.max_per_input
+    nominal = {pop: (int(np.max(r["a"].multiplicity)), int(np.max(r["b"].multiplicity)))
+               for pop, r in roles.items()}
+    alone = range(1, top + 1)
+    configs = ([("A", m, 0) for m in alone] + [("B", 0, m) for m in alone] +
+               [("AB", ma, mb) for ma in alone for mb in alone])
+    counts = {}
+    for drive, ma, mb in configs:
+        weights = [(r[role], m) for r in roles.values() for role, m in (("a", ma), ("b", mb))]
+        counts[(drive, ma, mb)] = bench.count(weights, drive)
+    hz = {pop: {key: bench.rates_of(pop, value) for key, value in counts.items()}
+          for pop in roles}
+    target = float(np.median(np.concatenate(
+        [hz[pop][("AB",) + nominal[pop]] for pop in roles])))
+    hidden, measured, score_of = {}, {}, {}
+    for pop, r in roles.items():
+        budget = cam_budget(bench.netlist, profile, pop, [r["a"], r["b"]])
+        hidden[pop], got, score_of[pop] = _choose_pairs(hz[pop], budget, nominal[pop],
+                                                        target, cfg.silent_hz)
+        measured[pop] = {"nominal_hz": hz[pop][("AB",) + nominal[pop]], "calibrated_hz": got}
+    _keep_every_diagonal(bench.netlist, roles, hidden, measured, score_of)
+    return hidden, measured, target
+
+
+def _choose_pairs(hz, budget, nominal, target, silent_hz):
+    """For one hidden population: the (m_a, m_b) within each neuron's CAM ``budget`` at
+    which it is silent on one input alone and fires with both closest to ``target``
+    (neurons with no such choice are off), and the least bad choice of each neuron, for
+    a diagonal that would otherwise go dark."""
+    size = len(budget)
+    cost, soft = np.full(size, np.inf), np.full(size, np.inf)
+    m_a, m_b = np.full(size, nominal[0]), np.full(size, nominal[1])
+    soft_a, soft_b = m_a.copy(), m_b.copy()
+    got = np.full(size, np.nan)
+    soft_got = got.copy()
+    for (drive, ma, mb), values in hz.items():
+        if drive != "AB":
+            continue
+        fits = ma + mb <= budget
+        a_alone, b_alone = hz[("A", ma, 0)], hz[("B", 0, mb)]
+        # a small preference for the nominal weights breaks ties
+        c = np.abs(values - target) + 1e-3 * (abs(ma - nominal[0]) + abs(mb - nominal[1]))
+        ok = fits & (a_alone <= silent_hz) & (b_alone <= silent_hz) & (values > silent_hz)
+        better = ok & (c < cost)
+        m_a[better], m_b[better], cost[better], got[better] = ma, mb, c[better], values[better]
+        s = np.where(fits & (values > silent_hz), c + 10 * (a_alone + b_alone), np.inf)
+        better = s < soft
+        soft_a[better], soft_b[better], soft[better] = ma, mb, s[better]
+        soft_got[better] = values[better]
+    chosen = {"m_a": m_a, "m_b": m_b, "off": ~np.isfinite(cost)}
+    return chosen, got, (soft, soft_a, soft_b, soft_got)
+
+
+def _choose_twins(bench, roles, twins, hidden):
+    """Phase 3: each H' neuron's weight from its (now calibrated) H neuron, so that every
+    twin fires with both inputs on at the twins' median rate at the nominal weight."""
+    weights = []
+    for pop, r in roles.items():
+        on = ~hidden[pop]["off"]
+        weights += [(r["a"], np.where(on, hidden[pop]["m_a"], 0)[r["a"].post_idx]),
+                    (r["b"], np.where(on, hidden[pop]["m_b"], 0)[r["b"].post_idx])]
+    tried = list(half_to_twice(next(iter(twins.values()))))
+    rates = {x: [] for x in twins}
+    for m in tried:
+        counted = bench.count(weights + [(proj, m) for proj in twins.values()], "AB")
+        for x in twins:
+            rates[x].append(bench.rates_of(x, counted))
+    layer = {}
+    for x, proj in twins.items():
+        r = np.array(rates[x])
+        nominal_m = int(np.max(proj.multiplicity))
+        live = ~hidden[proj.pre]["off"][proj.pre_idx]
+        at_nominal = r[tried.index(nominal_m)]
+        want = float(np.median(at_nominal[live]))
+        pick = np.where(live, np.argmin(np.abs(r - want), axis=0), tried.index(nominal_m))
+        layer[x] = {"m_in": np.array(tried)[pick], "nominal_hz": at_nominal,
+                    "calibrated_hz": r[pick, np.arange(r.shape[1])]}
+    return layer
+
+
+def _keep_every_diagonal(netlist, roles, hidden, measured, score_of):
+    """Switch back on the least bad neuron of any C neuron's input that lost all of them."""
+    feeders = {}                                  # C index -> [(pop, hidden index)]
+    for pop, r in roles.items():
+        for proj in r["out"]:
+            for pre, post in zip(proj.pre_idx.tolist(), proj.post_idx.tolist()):
+                feeders.setdefault(post, []).append((pop, pre))
+    for members in feeders.values():
+        if any(not hidden[pop]["off"][k] for pop, k in members):
+            continue
+        pop, k = min(members, key=lambda m: score_of[m[0]][0][m[1]])
+        soft, soft_a, soft_b, soft_got = score_of[pop]
+        if np.isfinite(soft[k]):
+            hidden[pop]["off"][k] = False
+            hidden[pop]["m_a"][k], hidden[pop]["m_b"][k] = soft_a[k], soft_b[k]
+            measured[pop]["calibrated_hz"][k] = soft_got[k]
+
+
+#: This process's calibrations: (profile and model contents, chip seed, netlist, dt) ->
+#: Calibration. A chip is calibrated once, as on the hardware, and every trial on it
+#: reuses that; an edited profile file is another chip.
+_DONE = {}
+
+
+def calibrated(netlist, profile, chip_seed, dt_ms=None, progress=False, path=None,
+               measure=True, model=None):
+    """Return ``netlist`` calibrated for the chip ``(profile, chip_seed)``.
+
+    Parameters
+    ----------
+    netlist, profile, chip_seed, dt_ms, progress, model
+        As for :func:`calibrate`.
+    path : str or Path, optional
+        A calibration file (:meth:`Calibration.save`). If it exists it is used, after
+        checking that it belongs to this chip and network; if not, the calibration is
+        measured and written there (with ``measure``) or refused (without).
+    measure : bool
+        Measure the calibration where no file holds it: the first time in this process
+        (reused after), and written to ``path`` if given. Off, ``path`` must exist.
+
+    Raises
+    ------
+    UsageError
+        ``path`` is missing (and ``measure`` is off), unreadable, or another chip's.
+    PlacementError
+        The calibrated netlist does not fit the chip (it cannot, by construction: each
+        neuron's weights are chosen within its CAM budget; this guards that).
+    """
+    model = load_model(model)
+    key = (profile.digest, model.digest, chip_seed, netlist.name, dt_ms)
+    if path is not None and (Calibration.file(path).exists() or not measure):
+        chosen = Calibration.load(path)
+        chosen.require_chip(profile.name, chip_seed, netlist.name,
+                            where=str(Calibration.file(path)), digest=profile.digest,
+                            model_digest=model.digest)
+    else:
+        if key not in _DONE:
+            _DONE[key] = calibrate(netlist, profile, chip_seed, dt_ms=dt_ms,
+                                   progress=progress, model=model)
+        chosen = _DONE[key]
+        if path is not None:
+            chosen.save(path)
+    out = chosen.apply(netlist)
+    if netlist.placement:
+        report = check(out, out.placement, profile)
+        if not report.ok:
+            err = PlacementError(f"the calibrated {netlist.name} does not fit {profile.name}: "
+                                 f"{report.violations[0].detail}")
+            err.violations = report.violations
+            raise err
+    return out

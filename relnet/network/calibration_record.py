@@ -1,0 +1,215 @@
+"""A chip's calibration as data: the CAM counts chosen for it, applied to a netlist,
+checked against the chip it is used on, and kept in a file.
+
+:mod:`relnet.network.calibration` measures one; this module holds the result.
+"""
+import json
+from copy import deepcopy
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from relnet.errors import UsageError
+from relnet.storage import save_npz_atomic, write_json_atomic
+
+
+@dataclass
+class Calibration:
+    """A chip's calibration: the chosen multiplicities, which hidden neurons are off, and
+    the rates they were chosen from."""
+
+    profile: str
+    chip_seed: int
+    netlist: str
+    settings: dict
+    target_hz: float
+    #: hidden population -> {"m_a", "m_b": int arrays (n*n,), "off": bool array}
+    hidden: dict
+    #: population fed one-to-one (the twins Hp, H2p; A, B with ``input_layer``) ->
+    #: {"m_in": int array}: the weight from its driver (its H neuron, its generator)
+    inputs: dict = field(default_factory=dict)
+    #: population -> {"nominal_hz", "calibrated_hz": rates with both inputs (n*n,)}
+    rates: dict = field(default_factory=dict, repr=False)
+    #: time step of the calibration runs (ms); a record, not a condition of use
+    dt_ms: float = None
+    #: the content digest of the profile it was measured on (``Profile.digest``); a file
+    #: without one (older) is checked by the profile's name only
+    profile_digest: str = None
+    #: the content digest of the neuron model it was measured with (``NeuronModel.digest``)
+    model_digest: str = None
+
+    def apply(self, netlist):
+        """Return a copy of ``netlist`` with the calibrated multiplicities (A -> H,
+        B -> H, H -> H', and generator -> A, B if trimmed) and the H -> C entries of
+        switched-off neurons removed (multiplicity 0)."""
+        if netlist.name != self.netlist:
+            raise UsageError(f"calibration of {self.netlist!r} applied to {netlist.name!r}")
+        out = deepcopy(netlist)
+        for x, proj in driver_projections(out).items():
+            if x in self.inputs:
+                proj.multiplicity = self.inputs[x]["m_in"][proj.post_idx].astype(float)
+        for pop, roles in hidden_projections(out).items():
+            chosen = self.hidden[pop]
+            a, b, down = roles["a"], roles["b"], roles["out"]
+            a.multiplicity = np.where(chosen["off"], 0, chosen["m_a"])[a.post_idx].astype(float)
+            b.multiplicity = np.where(chosen["off"], 0, chosen["m_b"])[b.post_idx].astype(float)
+            for proj in down:
+                proj.multiplicity = np.where(chosen["off"][proj.pre_idx], 0.0,
+                                             proj.multiplicity)
+        out.meta = {**out.meta, "calibration": {"profile": self.profile,
+                                                "chip_seed": self.chip_seed}}
+        return out
+
+    def require_chip(self, profile, chip_seed, netlist, where="calibration", digest=None,
+                     model_digest=None):
+        """Raise :class:`UsageError` unless this calibration belongs to the chip
+        ``(profile, chip_seed)`` and to ``netlist``'s structure (and, where both are
+        known, to a profile of the same contents, ``digest``, and the same neuron model,
+        ``model_digest``); ``where`` names it."""
+        checks = [("profile", self.profile, profile), ("chip_seed", self.chip_seed, chip_seed),
+                  ("netlist", self.netlist, netlist)]
+        for key, mine, theirs in (("profile_digest", self.profile_digest, digest),
+                                  ("model_digest", self.model_digest, model_digest)):
+            if mine is not None and theirs is not None:
+                checks.append((key, mine, theirs))
+        for key, mine, theirs in checks:
+            if mine != theirs:
+                raise UsageError(
+                    f"{where}: {key} is {mine!r}, this run's is {theirs!r}; a calibration "
+                    f"belongs to one chip and one network (make this one's with relnet "
+                    f"calibrate --save FILE and the run's --profile, --chip-seed, --n, "
+                    f"--without)")
+
+    def summary(self):
+        """``{population: {...}}``: neurons off, multiplicities used, rate spread."""
+        out = {}
+        for pop, chosen in self.hidden.items():
+            on = ~chosen["off"]
+            pairs = {}
+            for ma, mb in zip(chosen["m_a"][on].tolist(), chosen["m_b"][on].tolist()):
+                pairs[f"{ma}+{mb}"] = pairs.get(f"{ma}+{mb}", 0) + 1
+            out[pop] = {"neurons": int(len(on)), "off": int((~on).sum()),
+                        "multiplicities": dict(sorted(pairs.items())),
+                        **self._spread(pop, on)}
+        for pop, chosen in self.inputs.items():
+            used = np.unique(chosen["m_in"], return_counts=True)
+            # a twin whose hidden neuron is off is silent either way: not in the spread
+            driven = self.rates[pop]["nominal_hz"] > 0 if pop in self.rates else None
+            out[pop] = {"neurons": int(len(chosen["m_in"])), "off": 0,
+                        "multiplicities": {str(m): int(c) for m, c in zip(*used)},
+                        **self._spread(pop, driven)}
+        return out
+
+    def table(self):
+        """The readable report of ``relnet calibrate``."""
+        lines = [f"calibration of {self.netlist} on {self.profile}, chip seed "
+                 f"{self.chip_seed}: target {self.target_hz:.1f} Hz with both inputs (the "
+                 f"median at the nominal weights)", "",
+                 f"  {'population':<10} {'neurons':>7} {'off':>4} {'rate before (Hz)':>17} "
+                 f"{'spread after':>12}  multiplicities used"]
+        for pop, row in self.summary().items():
+            used = ", ".join(f"{k}: {v}" for k, v in row["multiplicities"].items())
+            lines.append(f"  {pop:<10} {row['neurons']:>7} {row['off']:>4} "
+                         f"{row['nominal_hz_mean']:8.1f} ± {row['nominal_hz_std']:<6.1f} "
+                         f"{row['calibrated_hz_std']:>10.1f}  {used}")
+        return "\n".join(lines)
+
+    def _spread(self, pop, on):
+        rates = self.rates.get(pop)
+        if not rates:
+            return {"nominal_hz_mean": None, "nominal_hz_std": None, "calibrated_hz_std": None}
+        return {"nominal_hz_mean": _f(np.mean(rates["nominal_hz"])),
+                "nominal_hz_std": _f(np.std(rates["nominal_hz"])),
+                "calibrated_hz_std": _f(np.std(rates["calibrated_hz"][on]))}
+
+    def to_json(self):
+        return {"profile": self.profile, "chip_seed": self.chip_seed,
+                "netlist": self.netlist, "settings": self.settings,
+                "target_hz": self.target_hz, "dt_ms": self.dt_ms,
+                "profile_digest": self.profile_digest, "model_digest": self.model_digest,
+                "populations": self.summary()}
+
+    def save(self, path):
+        """Write ``path`` (npz: every array) and ``path`` with ``.json`` (the summary),
+        each atomically."""
+        path = self.file(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        arrays = {f"{pop}.{key}": value for pop, chosen in {**self.inputs,
+                                                             **self.hidden}.items()
+                  for key, value in chosen.items()}
+        arrays.update({f"{pop}.{key}": value for pop, rates in self.rates.items()
+                       for key, value in rates.items()})
+        meta = json.dumps({k: v for k, v in self.to_json().items() if k != "populations"})
+        save_npz_atomic(path.with_suffix(".npz"), meta=np.asarray(meta), **arrays)
+        write_json_atomic(path.with_suffix(".json"), self.to_json())
+
+    @staticmethod
+    def file(path):
+        """The npz file of the calibration ``path`` (given with or without ``.npz``)."""
+        path = Path(path)
+        return path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
+
+    @classmethod
+    def load(cls, path):
+        """Read a calibration written by :meth:`save`."""
+        path = cls.file(path)
+        try:
+            with np.load(path) as data:
+                arrays = {key: data[key] for key in data.files}
+            meta = json.loads(str(arrays.pop("meta")))
+            fields = {k: meta[k] for k in ("profile", "chip_seed", "netlist", "settings",
+                                           "target_hz")}
+        except FileNotFoundError:
+            raise UsageError(f"{path}: no such calibration (make one with relnet calibrate "
+                             f"--save {path.with_suffix('')})") from None
+        except (OSError, ValueError, KeyError) as err:
+            raise UsageError(f"{path}: not a calibration file ({err})") from None
+        hidden, inputs, rates = {}, {}, {}
+        for key, value in arrays.items():
+            pop, _, name = key.partition(".")
+            target = (hidden if name in ("m_a", "m_b", "off") else
+                      inputs if name == "m_in" else rates)
+            target.setdefault(pop, {})[name] = value
+        return cls(rates=rates, hidden=hidden, inputs=inputs, dt_ms=meta.get("dt_ms"),
+                   profile_digest=meta.get("profile_digest"),
+                   model_digest=meta.get("model_digest"), **fields)
+
+
+def half_to_twice(proj):
+    """The multiplicities tried for a one-to-one projection: half to twice its nominal."""
+    nominal = int(np.max(proj.multiplicity))
+    return range(max(1, nominal // 2), 2 * nominal + 1)
+
+
+def _f(x):
+    return float(np.round(float(x), 3))
+
+
+def input_projections(netlist):
+    """``{"A": A_in->A, "B": B_in->B}``: each input population's generator weights."""
+    return {p.post: p for p in netlist.projections
+            if p.pre == f"{p.post}_in" and p.post in ("A", "B")}
+
+
+def twin_projections(netlist):
+    """``{"Hp": H->Hp, ...}``: each inhibitory twin's weight from its hidden neuron."""
+    return {p.post: p for p in netlist.projections if p.post == f"{p.pre}p"}
+
+
+def driver_projections(netlist):
+    """The one-to-one projections whose weights a calibration may trim, by target."""
+    return {**input_projections(netlist), **twin_projections(netlist)}
+
+
+def hidden_projections(netlist):
+    """``{hidden population: {"a": A->h, "b": B->h, "out": [h->C, ...]}}``: the
+    populations fed by both A and B."""
+    found = {}
+    for proj in netlist.projections:
+        if proj.pre in ("A", "B"):
+            found.setdefault(proj.post, {})[proj.pre.lower()] = proj
+    roles = {pop: r for pop, r in found.items() if "a" in r and "b" in r}
+    for pop, r in roles.items():
+        r["out"] = [p for p in netlist.projections if p.pre == pop and p.post == "C"]
+    return roles

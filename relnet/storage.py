@@ -1,0 +1,65 @@
+"""Writing results so that nothing is ever half written, and JSON that any parser reads.
+
+Every result file of relnet goes through here: a write goes to a temporary name in the
+same folder and is renamed into place, so a reader (or a rerun that resumes) never sees
+a torn file and an interrupted write leaves the old one.
+"""
+import json
+import math
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+
+def write_json_atomic(path, data):
+    """Write ``data`` as JSON to ``path`` via a temporary file and a rename, so a reader
+    never sees half a file and an interrupted write leaves the old one."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as handle:
+            json.dump(data, handle, indent=1)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def save_npz_atomic(path, **arrays):
+    """``numpy.savez_compressed`` to a temporary name in the same folder, then rename."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.tmp.npz")
+    try:
+        np.savez_compressed(tmp, **arrays)
+        os.replace(tmp, path)
+    except BaseException:
+        if tmp.exists():
+            tmp.unlink()
+        raise
+
+
+def strict(value):
+    """``value`` with every non-finite float (NaN, infinities) replaced by ``None``, and
+    numpy scalars and arrays made plain Python, so that it is valid JSON (RFC 8259 has
+    no NaN); a measure that is undefined is ``null``."""
+    if isinstance(value, dict):
+        return {str(k): strict(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [strict(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return strict(value.tolist())
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def dumps_strict(value):
+    """One line of strict JSON for ``value`` (see :func:`strict`)."""
+    return json.dumps(strict(value), allow_nan=False)

@@ -1,0 +1,19 @@
+"""Studies built on the runs: the paper's experiments as resumable sweeps of trials, the
+open-loop ablation and fixed points, comparisons between sets of trials, the figures
+and tables, and the speed benchmark.
+
+Last room of the data flow (chip -> netlist -> network -> control -> study); only the
+command line (:mod:`relnet.cli`) sits above it.
+
+- :mod:`~relnet.study.sweep`: trials in parallel processes or on a dask cluster, resumable
+- :mod:`~relnet.study.experiments`: the closed-loop protocols of the paper's Sec. III
+- :mod:`~relnet.study.openloop_studies`: the counter-measure ablation, fixed points
+- :mod:`~relnet.study.compare`: two sets of trials side by side
+- :mod:`~relnet.study.figures`: every figure and table, traced to its results
+- :mod:`~relnet.study.bench`: ``relnet bench``
+"""
+from relnet.study.experiments import protocol, run_experiment, summarise
+from relnet.study.openloop_studies import run_ablation
+from relnet.study.sweep import run_trials
+
+__all__ = ["protocol", "run_experiment", "summarise", "run_ablation", "run_trials"]

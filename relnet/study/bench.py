@@ -1,0 +1,249 @@
+"""``relnet bench``: how fast the simulation runs, measured, not asserted.
+
+RTF (real-time factor) is wall seconds per simulated second: below 1 the simulation is
+faster than the chip, which runs in real time. Measured after the code is compiled
+(the cold start is measured separately, in a scratch Cython cache).
+"""
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+from brian2 import second
+
+from relnet.chip.equations import DEFAULT_DT_MS
+from relnet.chip.profiles import DEFAULT_PROFILE, load_profile
+from relnet.control.closed_loop import run_closed_loop
+from relnet.control.schedules import Step
+from relnet.control.settings import LoopSettings
+from relnet.network.chip_settings import prepare
+from relnet.network.encoding import gaussian_rates
+from relnet.study.sweep import run_trials
+
+#: The chip measured: the default one. The bare network carries the chip, its
+#: generators at fixed rates, and the one SpikeMonitor the decoder and the figures read.
+BENCH_PROFILE = DEFAULT_PROFILE
+
+
+def cpu_name():
+    """The processor's model name (Linux), or what platform knows."""
+    try:
+        with open("/proc/cpuinfo") as handle:
+            for line in handle:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip() + f" ({os.cpu_count()} cores)"
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def _bare_network(profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS):
+    settings = LoopSettings(profile=profile_name, dt_ms=dt_ms)
+    built = prepare(settings, load_profile(profile_name))
+    rates = np.zeros(len(built.inputs))
+    rates[built.input_slices["A_in"]] = gaussian_rates(0.6, 16)
+    rates[built.input_slices["B_in"]] = gaussian_rates(0.4, 16)
+    built.inputs.rates_ = rates
+    return built
+
+
+def rtf_bare(duration_s, profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS, repeats=1):
+    """RTF of the network alone (Cython runtime), after a warm-up run that compiles:
+    the median of ``repeats`` runs, and each run's."""
+    built = _bare_network(profile_name, dt_ms)
+    built.network.run(0.05 * second)
+    runs = []
+    for _ in range(repeats):
+        tick = time.perf_counter()
+        built.network.run(duration_s * second)
+        runs.append((time.perf_counter() - tick) / duration_s)
+    return float(np.median(runs)), built.brian_objects(), runs
+
+
+def rtf_closed_loop(duration_s, profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS, repeats=1):
+    """RTF of the whole loop with the pymunk plant (runtime, network_operations): the
+    median of ``repeats`` trials (each with its own seed), and each trial's."""
+    profile = load_profile(profile_name)
+    # a first short loop loads the compiled code, which the measured one then reuses
+    warm = LoopSettings(kp=100, tau_s=0.75, duration_s=0.1, profile=profile_name, dt_ms=dt_ms)
+    run_closed_loop(Step(0.3, 0.85, onset_s=0.05), warm, profile, progress=False)
+    runs = []
+    for seed in range(1, repeats + 1):
+        settings = LoopSettings(kp=100, tau_s=0.75, duration_s=duration_s,
+                                profile=profile_name, dt_ms=dt_ms, seed=seed)
+        result = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings, profile,
+                                 progress=False)
+        runs.append(result.run_wall_s / duration_s)
+    return float(np.median(runs)), result.series["built"].brian_objects() + 2, runs
+
+
+def _subprocess(code, scratch):
+    """Run ``code`` in a new interpreter with the folder ``scratch`` for its files (it
+    is removed after); return the JSON its last line prints, or ``{"error": ...}``."""
+    with tempfile.TemporaryDirectory(prefix=f"relnet_{scratch}_") as folder:
+        out = subprocess.run([sys.executable, "-c", code.replace("@SCRATCH@", folder)],
+                             capture_output=True, text=True, check=False)
+    if out.returncode != 0:
+        return {"error": (out.stderr.strip().splitlines() or ["failed"])[-1]}
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def standalone_bare(duration_s, profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS):
+    """RTF of the same bare network in Brian2's cpp_standalone (the reference limit), and
+    its compile time; in a subprocess, since a device is chosen once per process. Built
+    as the compiled loop is (:func:`relnet.control.compiled.program.compile_program`),
+    so that the two differ only by the plant, encoder and decoder."""
+    code = f"""
+import json, time
+from brian2 import second
+from relnet.chip.device import standalone_device
+from relnet.control.compiled.program import compile_program
+from relnet.study.bench import _bare_network
+project = "@SCRATCH@"
+with standalone_device(project) as device:
+    built = _bare_network({profile_name!r}, {dt_ms!r})
+    built.network.run({duration_s} * second)
+    tick = time.perf_counter()
+    compile_program(device, project, built.neurons.name)   # as the compiled loop is built
+    compile_s = time.perf_counter() - tick
+device.run(directory=project, with_output=False)
+print(json.dumps({{"rtf": device._last_run_time / {duration_s}, "compile_s": compile_s}}))
+"""
+    return _subprocess(code, "sa")
+
+
+def standalone_closed_loop(duration_s, profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS):
+    """The whole loop as one compiled program (:mod:`relnet.control.compiled_loop`), in a scratch
+    cache: the build (code generation and compilation), the RTF of a first trial, a
+    second trial in the same process with other Kp, tau and seeds (no recompilation),
+    and a new process building the same structure again (the compiler finds it done)."""
+    with tempfile.TemporaryDirectory(prefix="relnet_sa_loop_") as cache:
+        return _standalone_closed_loop(duration_s, profile_name, dt_ms, cache)
+
+
+def _standalone_closed_loop(duration_s, profile_name, dt_ms, cache):
+    code = f"""
+import json, os, time
+os.environ["RELNET_STANDALONE_DIR"] = {cache!r}
+from relnet.control.closed_loop import run_closed_loop
+from relnet.control.schedules import Step
+from relnet.control.settings import LoopSettings
+from relnet.chip.profiles import load_profile
+profile = load_profile({profile_name!r})
+out = {{}}
+for name, kp, tau, seed in (("first", 100, 0.75, 1), ("second", 150, 0.3, 2)):
+    settings = LoopSettings(kp=kp, tau_s=tau, duration_s={duration_s}, profile={profile_name!r},
+                            seed=seed, chip_seed=seed, engine="standalone", dt_ms={dt_ms!r})
+    tick = time.perf_counter()
+    r = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings, profile, progress=False)
+    out[name] = {{"wall_s": time.perf_counter() - tick, "build_s": r.measures["build_s"],
+                  "loop_s": r.measures["program_loop_s"], "objects": r.series["built"].brian_objects()}}
+print(json.dumps(out))
+"""
+    first = _subprocess(code, "loop")
+    if "error" in first:
+        return first
+    again = _subprocess(code, "loop")
+    if "error" in again:
+        return again
+    return {"rtf": first["first"]["loop_s"] / duration_s,
+            "rtf_second": first["second"]["loop_s"] / duration_s,
+            "compile_s": first["first"]["build_s"],
+            "second_run_s": first["second"]["wall_s"],
+            "second_run_build_s": first["second"]["build_s"],
+            "new_process_build_s": again["first"]["build_s"],
+            "brian_objects": first["first"]["objects"]}
+
+
+def cold_start(profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS):
+    """Seconds from nothing to a first 0.1 s run, with an empty Cython cache."""
+    code = f"""
+import json, time
+tick = time.perf_counter()
+from brian2 import prefs, second
+prefs.codegen.runtime.cython.cache_dir = "@SCRATCH@"
+from relnet.study.bench import _bare_network
+built = _bare_network({profile_name!r}, {dt_ms!r})
+built.network.run(0.1 * second)
+print(json.dumps({{"cold_start_s": time.perf_counter() - tick}}))
+"""
+    return _subprocess(code, "cold_cache")
+
+
+def _bench_trial(seed, duration_s, dt_ms=DEFAULT_DT_MS):
+    settings = LoopSettings(kp=100, duration_s=duration_s, profile=BENCH_PROFILE, seed=seed,
+                            dt_ms=dt_ms)
+    result = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings,
+                             load_profile(BENCH_PROFILE), progress=False)
+    return {"rmse": result.measures["rmse"]}
+
+
+def parallel_efficiency(workers=2, trials=4, duration_s=3.0, dt_ms=DEFAULT_DT_MS):
+    """Speed-up of ``trials`` independent trials on ``workers`` local processes over one
+    process, divided by ``workers`` (1.0 = perfect)."""
+    tasks = [(f"t{k}", _bench_trial, {"seed": k, "duration_s": duration_s, "dt_ms": dt_ms})
+             for k in range(trials)]
+    walls = {}
+    for n in (1, workers):
+        with tempfile.TemporaryDirectory() as tmp:
+            tick = time.perf_counter()
+            run_trials(tasks, tmp, workers=n, progress=False)
+            walls[n] = time.perf_counter() - tick
+    return walls[1] / (workers * walls[workers]), walls
+
+
+def run_bench(duration_s=5.0, quick=False, progress=None, dt_ms=DEFAULT_DT_MS, repeats=3):
+    """Measure everything ``relnet bench`` reports at time step ``dt_ms``; return one
+    dict. The runtime RTFs are medians of ``repeats`` runs: on a shared virtual machine
+    one run can be 20 % off the next."""
+    say = progress or (lambda text: None)
+    result = {"profile": BENCH_PROFILE, "duration_s": duration_s, "dt_s": dt_ms * 1e-3,
+              "cpu": cpu_name(), "quick": quick, "repeats": repeats}
+    say(f"bare network (runtime, Cython), {repeats} runs")
+    result["rtf_bare"], result["brian_objects"], result["rtf_bare_runs"] = rtf_bare(
+        duration_s, dt_ms=dt_ms, repeats=repeats)
+    say(f"closed loop with the pymunk plant, {repeats} runs")
+    (result["rtf_closed_loop"], result["brian_objects_closed_loop"],
+     result["rtf_closed_loop_runs"]) = rtf_closed_loop(duration_s, dt_ms=dt_ms,
+                                                        repeats=repeats)
+    result["closed_loop_over_bare"] = result["rtf_closed_loop"] / result["rtf_bare"]
+    if quick:
+        result["rtf_standalone_bare"] = result["standalone_compile_s"] = None
+        result["rtf_standalone_closed_loop"] = None
+        result["cold_start_s"] = result["parallel_efficiency"] = None
+        result["skipped"] = ("standalone builds, parallel efficiency and cold start "
+                             "(quick mode)")
+        return result
+    say("bare network in cpp_standalone (compiles)")
+    sa = standalone_bare(duration_s, dt_ms=dt_ms)
+    result["rtf_standalone_bare"] = sa.get("rtf")
+    result["standalone_compile_s"] = sa.get("compile_s")
+    if "error" in sa:
+        result["standalone_error"] = sa["error"]
+    say("closed loop in cpp_standalone (compiles, then reruns with new Kp, tau, seeds)")
+    loop = standalone_closed_loop(duration_s, dt_ms=dt_ms)
+    if "error" in loop:
+        result["standalone_closed_loop_error"] = loop["error"]
+    else:
+        result["rtf_standalone_closed_loop"] = loop["rtf"]
+        result["standalone_closed_loop_compile_s"] = loop["compile_s"]
+        result["standalone_second_run_s"] = loop["second_run_s"]
+        result["standalone_new_process_build_s"] = loop["new_process_build_s"]
+        result["brian_objects_standalone_closed_loop"] = loop["brian_objects"]
+        if result.get("rtf_standalone_bare"):
+            result["standalone_closed_loop_over_bare"] = (loop["rtf"]
+                                                          / result["rtf_standalone_bare"])
+    say("parallel efficiency (4 trials, 1 vs 2 processes)")
+    eff, walls = parallel_efficiency(workers=min(2, os.cpu_count() or 1), dt_ms=dt_ms)
+    result["parallel_efficiency"] = eff
+    result["parallel_walls_s"] = {str(k): v for k, v in walls.items()}
+    say("cold start with an empty Cython cache")
+    cold = cold_start(dt_ms=dt_ms)
+    result["cold_start_s"] = cold.get("cold_start_s")
+    if "error" in cold:
+        result["cold_start_error"] = cold["error"]
+    return result

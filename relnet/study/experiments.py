@@ -1,0 +1,176 @@
+"""The paper's closed-loop experiments (Sec. III) as trials, sweeps and summaries.
+
+A trial is one run of the loop with one Poisson seed on one chip (mismatch seed).
+Each trial stores ``<key>.npz`` (trajectories, decoded error, spikes) and
+``<key>.json`` (measures and every parameter) under ``results/<experiment>/``; the JSON
+is written last, so its presence marks a finished trial and a rerun skips it.
+"""
+import math
+from pathlib import Path
+
+import numpy as np
+
+from relnet.chip.equations import DEFAULT_DT_MS
+from relnet.chip.profiles import DEFAULT_PROFILE, load_profile
+from relnet.control.closed_loop import run_closed_loop
+from relnet.control.schedules import DURATIONS, Step, make_schedule
+from relnet.control.settings import LoopSettings
+from relnet.network.calibration import calibrated
+from relnet.network.calibration_record import Calibration
+from relnet.network.chip_settings import placed_netlist
+from relnet.storage import save_npz_atomic
+from relnet.study.sweep import run_trials
+
+#: The paper's settings: Kp sweep at tau = 0.75 s, tau sweep at Kp = 150.
+KP_SWEEP = (50.0, 100.0, 150.0)
+TAU_SWEEP = (0.005, 0.75, 5.0)
+KP_FOR_TAU = 150.0
+TAU_FOR_KP = 0.75
+#: Paper values, for the tables.
+PAPER = {"step_rmse_kp": {50: 0.0228, 100: 0.0237, 150: 0.0311},
+         "rise_kp": {50: 1.92, 100: 0.89, 150: 0.66},
+         "dtp_rmse_kp": {50: 0.0494, 100: 0.0407, 150: 0.048},
+         "step_rmse_tau": {0.005: 0.0254, 0.75: 0.0311, 5.0: 0.046},
+         "rise_tau": {0.005: 0.54, 0.75: 0.66, 5.0: 0.80}}
+
+
+def trial(kind, settings, schedule, directory, key, save_spikes=True):
+    """Run one trial, store its npz, return its JSON-able summary (module-level, so a
+    process pool or a dask cluster can run it)."""
+    settings = LoopSettings(**{k: tuple(v) if isinstance(v, list) else v
+                               for k, v in settings.items()})
+    sched = make_schedule(kind, **schedule)
+    result = run_closed_loop(sched, settings, load_profile(settings.profile), progress=False)
+    save_trial_arrays(result, Path(directory) / f"{key}.npz", save_spikes)
+    return {"key": key, "experiment": kind, **result.to_json()}
+
+
+def save_trial_arrays(result, path, save_spikes=True):
+    """Write the trajectories (and the spikes of A, B and C) of a trial to ``path``."""
+    s = result.series
+    arrays = {k: s[k] for k in ("t", "target", "position", "t_dec", "c", "command")}
+    if save_spikes:
+        built = s["built"]
+        # a compiled program's monitors are read once, into the series
+        i = s["spike_i"] if "spike_i" in s else np.asarray(built.spikes.i_)
+        t = s["spike_t"] if "spike_t" in s else np.asarray(built.spikes.t_)
+        for name in ("A", "B", "C"):
+            sl = built.neuron_slices[name]
+            mine = (i >= sl.start) & (i < sl.stop)
+            arrays[f"spikes_{name}_t"] = t[mine]
+            arrays[f"spikes_{name}_i"] = (i[mine] - sl.start).astype(np.int16)
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    save_npz_atomic(path, **arrays)
+
+
+def protocol(kind, trials=3, chips=1, profile=DEFAULT_PROFILE, kp_values=None,
+             tau_values=None, duration_s=None, engine="runtime", dt_ms=None, trace_rule=None,
+             calibrate=False, out_dir=None):
+    """The (key, settings, schedule) of every trial of an experiment, in the paper's
+    settings: the Kp sweep at tau 0.75 s and the tau sweep at Kp 150 (sine: Kp sweep).
+    A standalone engine's trials carry ``_standalone`` in their key, so the two engines'
+    results sit side by side, and so do calibrated chips' (``_calibrated``). ``dt_ms`` and
+    ``trace_rule`` (default: the library's) are recorded in the settings, not in the
+    key: such trials belong in another directory. Calibrated trials under ``out_dir``
+    keep their chip's calibration in :func:`calibration_file`."""
+    kp_values = KP_SWEEP if kp_values is None else kp_values
+    tau_values = TAU_SWEEP if tau_values is None else tau_values
+    combos = [(kp, TAU_FOR_KP) for kp in kp_values]
+    if kind != "sine":
+        combos += [(KP_FOR_TAU, tau) for tau in tau_values if (KP_FOR_TAU, tau) not in combos]
+    out = []
+    for chip in range(1, chips + 1):
+        for kp, tau in combos:
+            for seed in range(1, trials + 1):
+                key = f"{kind}_{profile}_kp{kp:g}_tau{tau:g}_chip{chip}_trial{seed}"
+                if engine != "runtime":
+                    key += f"_{engine}"
+                if calibrate:
+                    key += "_calibrated"
+                settings = {"kp": kp, "tau_s": tau,
+                            "duration_s": duration_s or DURATIONS[kind],
+                            "profile": profile, "seed": 1000 * chip + seed, "chip_seed": chip,
+                            "engine": engine, "calibrate": bool(calibrate)}
+                if dt_ms is not None:
+                    settings["dt_ms"] = float(dt_ms)
+                if trace_rule is not None:
+                    settings["trace_rule"] = trace_rule
+                if calibrate and out_dir is not None:
+                    settings["calibration"] = str(calibration_file(out_dir, profile, chip,
+                                                                   dt_ms))
+                out.append((key, settings, {}))
+    return out
+
+
+_WARM = []
+
+
+def warm_cache():
+    """Compile the network's code once in this process, so that parallel workers find
+    Brian2's Cython cache warm instead of compiling the same code side by side."""
+    if _WARM:
+        return
+    settings = LoopSettings(kp=50, duration_s=0.1, profile="ideal")
+    run_closed_loop(Step(0.3, 0.85), settings, load_profile("ideal"), progress=False)
+    _WARM.append(True)
+
+
+def calibration_file(out_dir, profile, chip_seed, dt_ms=None, without=()):
+    """Where the experiments under ``out_dir`` keep chip ``chip_seed``'s calibration
+    (of the network without the counter-measures ``without``): measured once, then read
+    by every trial (and by a rerun), so that a figure's chip can be traced to the
+    weights it ran with."""
+    dt = "" if dt_ms is None or float(dt_ms) == DEFAULT_DT_MS else f"_dt{float(dt_ms):g}"
+    ablated = "".join(f"_without_{x}" for x in sorted(without))
+    return Path(out_dir) / "calibrations" / f"{profile}_chip{chip_seed}{ablated}{dt}"
+
+
+def run_experiment(kind, out_dir, trials=3, chips=1, profile=DEFAULT_PROFILE, workers=1,
+                   executor=None, progress=True, engine="runtime", **kw):
+    """Run (or resume) every trial of ``kind`` on ``engine``; return ``{key: summary}``.
+
+    Under the standalone engine each worker process compiles the loop once (into its own
+    cache slot, kept for later runs) and runs every further trial without recompiling.
+    """
+    chip = load_profile(profile)        # fail before starting a pool on a bad profile
+    LoopSettings(engine=engine)         # and on a bad engine
+    directory = Path(out_dir) / kind
+    specs = protocol(kind, trials, chips, profile, engine=engine, out_dir=out_dir, **kw)
+    if kw.get("calibrate"):
+        # every trial reads its chip's calibration: measure the missing ones here, once
+        # per chip (not once per worker), on the runtime device (the compiled trials
+        # cannot), before any trial starts
+        netlist = placed_netlist(chip)                # the protocol's network
+        for path, seed, dt in sorted({(s["calibration"], s["chip_seed"], s.get("dt_ms"))
+                                      for _, s, _ in specs}):
+            if not Calibration.file(path).exists():
+                calibrated(netlist, chip, chip.mismatch_seed(seed),
+                           dt_ms=DEFAULT_DT_MS if dt is None else dt, progress=progress,
+                           path=path)
+    tasks = [(key, trial, dict(kind=kind, settings=s, schedule=sch, directory=str(directory),
+                                key=key)) for key, s, sch in specs]
+    # a compiled program needs a fresh process (Brian2 picks its device once per
+    # process) and no warm Cython cache
+    return run_trials(tasks, directory, workers=workers, desc=f"{kind} ({engine})",
+                      progress=progress, executor=executor,
+                      before_pool=warm_cache if engine == "runtime" else None,
+                      fresh_processes=engine != "runtime")
+
+
+def summarise(results):
+    """Group trial summaries by (experiment, Kp, tau): mean and std of each measure."""
+    groups = {}
+    for r in results.values():
+        s = r["settings"]
+        groups.setdefault((r["experiment"], s["kp"], s["tau_s"]), []).append(r)
+    table = []
+    for (kind, kp, tau), rows in sorted(groups.items()):
+        entry = {"experiment": kind, "kp": kp, "tau_s": tau, "trials": len(rows)}
+        for m in ("rmse", "rise_time_s", "overshoot", "steady_state_error", "decode_rmse"):
+            vals = np.asarray([r[m] for r in rows], dtype=float)
+            ok = vals[np.isfinite(vals)]
+            entry[m] = float(ok.mean()) if ok.size else math.nan
+            entry[f"{m}_std"] = float(ok.std()) if ok.size else math.nan
+            entry[f"{m}_n"] = int(ok.size)
+        table.append(entry)
+    return table

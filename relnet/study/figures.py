@@ -1,0 +1,412 @@
+"""The paper's figures and tables, made from stored results.
+
+Each ``fig_*`` function reads ``results/`` (as written by the experiments), writes
+``<name>.png`` and ``<name>.pdf`` into the figures folder and a sidecar
+``<name>.sources.json`` naming every result file it used, so a figure can be traced to
+the runs that made it. A missing result raises :class:`MissingResults`, which says what
+is missing and which command makes it.
+"""
+import csv
+import functools
+import hashlib
+import json
+from pathlib import Path
+
+import numpy as np
+from matplotlib import rc_context
+from matplotlib.figure import Figure
+
+from relnet.errors import RelnetError
+from relnet.network.encoding import gaussian_rates
+from relnet.network.relational import direction_clusters, relational_netlist
+from relnet.storage import write_json_atomic
+from relnet.study.experiments import KP_FOR_TAU, KP_SWEEP, PAPER, TAU_FOR_KP, TAU_SWEEP, summarise
+
+#: The paper names black for the expected value and purple for the decoded one, grey for
+#: the +-5 % band.
+EXPECTED, DECODED, BAND = "black", "#7b2cbf", "0.85"
+KP_COLOURS = {50.0: "#1b9e77", 100.0: "#d95f02", 150.0: "#7570b3"}
+TAU_COLOURS = {0.005: "#e7298a", 0.75: "#7570b3", 5.0: "#66a61e"}
+COLUMN_WIDTH_IN = 3.5
+
+
+class MissingResults(RelnetError):
+    """A figure needs results that are not there."""
+
+    exit_code = 1
+
+
+#: The figures' style, applied while each is drawn (the caller's matplotlib settings
+#: are left as they were).
+STYLE = {"font.size": 8, "axes.titlesize": 8, "axes.labelsize": 8, "legend.fontsize": 7,
+         "xtick.labelsize": 7, "ytick.labelsize": 7, "axes.spines.top": False,
+         "axes.spines.right": False}
+
+
+class _Figures:
+    """``pyplot.subplots`` without pyplot: a Figure of its own, which needs no backend
+    and leaves pyplot's figure list and the process's backend alone."""
+
+    @staticmethod
+    def subplots(nrows=1, ncols=1, figsize=None, constrained_layout=False, **kw):
+        fig = Figure(figsize=figsize, layout="constrained" if constrained_layout else None)
+        return fig, fig.subplots(nrows, ncols, **kw)
+
+
+def _plt():
+    return _Figures
+
+
+def _styled(function):
+    """Draw under :data:`STYLE`, restoring the caller's rcParams after."""
+    @functools.wraps(function)
+    def drawn(*args, **kwargs):
+        with rc_context(STYLE):
+            return function(*args, **kwargs)
+    return drawn
+
+
+def load_trials(results_dir, kind, profile=None, engine="runtime"):
+    """Return ``{key: summary}`` of the finished trials of experiment ``kind`` run on
+    ``engine`` (the figures are the reference engine's unless asked otherwise)."""
+    folder = Path(results_dir) / kind
+    trials = {}
+    for path in sorted(folder.glob("*.json")):
+        data = json.loads(path.read_text(encoding="utf-8"))
+        if data["settings"].get("engine", "runtime") != engine:
+            continue
+        if profile is None or data["settings"]["profile"] == profile:
+            data["_path"] = str(path)
+            trials[path.stem] = data
+    return trials
+
+
+def require(trials, kind, combos, results_dir, profile, engine="runtime"):
+    """Raise MissingResults unless every (Kp, tau) in ``combos`` has a finished trial."""
+    have = {(t["settings"]["kp"], t["settings"]["tau_s"]) for t in trials.values()}
+    missing = [c for c in combos if c not in have]
+    if missing:
+        script = {"step": "step_response", "dtp": "discrete_pursuit", "sine": "sine_pursuit"}[kind]
+        flag = "" if engine == "runtime" else f" --engine {engine}"
+        raise MissingResults(
+            f"{kind}: no finished trial in {Path(results_dir) / kind} for "
+            + ", ".join(f"Kp={kp:g} tau={tau:g}" for kp, tau in missing)
+            + f" on {profile} ({engine} engine); make them with `relnet reproduce{flag}` or "
+              f"`python experiments/{script}.py --out {results_dir} --profile {profile}{flag}`")
+
+
+def _save(fig, out_dir, name, sources, extra=None):
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    meta = {"Title": name, "Creator": "relnet.study.figures",
+            "Source": ";".join(Path(s).name for s in sources)[:2000]}
+    fig.savefig(out / f"{name}.png", dpi=200, metadata=meta)
+    # no creation date: a figure redrawn from the same results is the same file
+    fig.savefig(out / f"{name}.pdf", metadata={"Title": name, "Creator": "relnet.study.figures",
+                                               "CreationDate": None})
+    digest = hashlib.sha256("".join(sorted(map(str, sources))).encode()).hexdigest()[:12]
+    write_json_atomic(out / f"{name}.sources.json",
+                      {"figure": name, "results": sorted(map(str, sources)),
+                       "sources_digest": digest, **(extra or {})})
+    return out / f"{name}.png"
+
+
+def _pick(trials, kp, tau, first=True):
+    rows = [t for t in trials.values() if t["settings"]["kp"] == kp and t["settings"]["tau_s"] == tau]
+    rows.sort(key=lambda t: t["_path"])
+    return rows[0] if first else rows
+
+
+def _arrays(trial):
+    return np.load(trial["_path"][:-5] + ".npz")
+
+
+# ---------------------------------------------------------------- network figures ---
+@_styled
+def fig_connectivity(out_dir, n=16):
+    """The wiring of the relational network, drawn from its netlist."""
+    plt = _plt()
+    net = relational_netlist()
+    by = {p.label: p for p in net.projections}
+    fig, ax = plt.subplots(1, 4, figsize=(2 * COLUMN_WIDTH_IN, 2.1), constrained_layout=True)
+    diag = np.full((n, n), -1)
+    hc = by["H->C (diagonals)"]
+    diag.ravel()[hc.pre_idx] = hc.post_idx
+    im = ax[0].imshow(diag, cmap="viridis", origin="lower")
+    fig.colorbar(im, ax=ax[0], shrink=0.8, label="C neuron k")
+    ax[0].set(title="H -> C: diagonal k feeds C[k]", xlabel="A neuron i (column)",
+              ylabel="B neuron j (row)")
+    hp = by["Hp->H (row, column, anti-diagonal)"]
+    centre = 5 * n + 9
+    pattern = np.zeros(n * n)
+    pattern[hp.post_idx[hp.pre_idx == centre]] = 1
+    pattern[centre] = 2
+    ax[1].imshow(pattern.reshape(n, n), cmap="Greys", origin="lower")
+    ax[1].set(title="H' at (9, 5) inhibits row,\ncolumn and anti-diagonal", xlabel="i")
+    lat = by["H self+lateral"]
+    local = np.zeros(n * n)
+    sel = lat.pre_idx == centre
+    local[lat.post_idx[sel]] = lat.multiplicity[sel]
+    ax[2].imshow(local.reshape(n, n)[2:9, 6:13], cmap="Reds", origin="lower",
+                 extent=(5.5, 12.5, 1.5, 8.5))
+    ax[2].set(title="H self : lateral = 1 : 3\n(CAM multiplicity)", xlabel="i")
+    clusters = direction_clusters(n)
+    colours = {"D_mm": "#2166ac", "D_m": "#92c5de", "D_p": "#f4a582", "D_pp": "#b2182b"}
+    for g, members in clusters.items():
+        ax[3].bar(members, np.ones(len(members)), color=colours[g], label=g.replace("D_", ""))
+    ax[3].set(title="direction clusters of C\n(each group inhibits the rest)",
+              xlabel="C neuron k", yticks=[], ylim=(0, 1.9))
+    ax[3].legend(ncol=4, frameon=False, loc="upper center", handlelength=1, columnspacing=0.8)
+    fig.suptitle(f"Relational network ({net.neurons} neurons; twin H2/H2' wired as H/H')")
+    return _save(fig, out_dir, "connectivity", [], {"netlist": net.name})
+
+
+@_styled
+def fig_tuning(out_dir, n=16):
+    """The Gaussian input tuning curves of Eq. 1."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.0), constrained_layout=True)
+    for a in (0.0, 0.3, 0.6, 0.85):
+        ax.plot(np.arange(n), gaussian_rates(a, n), "o-", ms=3, label=f"a = {a:g}")
+    ax.set(xlabel="input neuron i", ylabel="Poisson rate (Hz)",
+           title="Gaussian input encoding (Eq. 1, sigma = 1, 250 Hz)")
+    ax.legend(frameon=False)
+    return _save(fig, out_dir, "tuning_curves", [])
+
+
+# ---------------------------------------------------------------- closed-loop figures ---
+def _raster(trial, out_dir, name, title):
+    plt = _plt()
+    arr = _arrays(trial)
+    t, a, b = arr["t"], arr["target"], arr["position"]
+    fig, ax = plt.subplots(3, 1, figsize=(2 * COLUMN_WIDTH_IN, 4.2), sharex=True,
+                           constrained_layout=True)
+    n = 16
+    for k, (name_, value, size) in enumerate((("A", a, n), ("B", b, n),
+                                              ("C", None, 2 * n - 1))):
+        ax[k].plot(arr[f"spikes_{name_}_t"], arr[f"spikes_{name_}_i"], "|", ms=2,
+                   color="0.45", rasterized=True)
+        if value is not None:
+            ax[k].plot(t, value * (size - 1), color=EXPECTED, lw=1.2,
+                       label="target a" if name_ == "A" else "encoder b")
+        else:
+            ax[k].plot(t, (a - b + 1) / 2 * (size - 1), color=EXPECTED, lw=1.2,
+                       label="expected a - b")
+            ok = np.isfinite(arr["c"])
+            ax[k].plot(arr["t_dec"][ok], (arr["c"][ok] + 1) / 2 * (size - 1), color=DECODED,
+                       lw=1.0, label="decoded c")
+        ax[k].set(ylabel=f"{name_} neuron", ylim=(-0.5, size - 0.5))
+        ax[k].legend(frameon=False, loc="upper right")
+    ax[2].set_xlabel("time (s)")
+    fig.suptitle(title)
+    return _save(fig, out_dir, name, [trial["_path"]])
+
+
+@_styled
+def fig_raster_dtp(results_dir, out_dir, profile, engine="runtime"):
+    trials = load_trials(results_dir, "dtp", profile, engine)
+    require(trials, "dtp", [(KP_FOR_TAU, TAU_FOR_KP)], results_dir, profile, engine)
+    return _raster(_pick(trials, KP_FOR_TAU, TAU_FOR_KP), out_dir, "raster_dtp",
+                   f"Discrete target pursuit, Kp = {KP_FOR_TAU:g}, tau = {TAU_FOR_KP} s ({profile})")
+
+
+@_styled
+def fig_raster_sine(results_dir, out_dir, profile, engine="runtime"):
+    trials = load_trials(results_dir, "sine", profile, engine)
+    require(trials, "sine", [(100.0, TAU_FOR_KP)], results_dir, profile, engine)
+    return _raster(_pick(trials, 100.0, TAU_FOR_KP), out_dir, "raster_sine",
+                   f"Sinusoidal pursuit (12 s), Kp = 100, tau = {TAU_FOR_KP} s ({profile})")
+
+
+def _trajectories(results_dir, out_dir, profile, kind, combos, colours, label, name, title,
+                  band=False, engine="runtime"):
+    plt = _plt()
+    trials = load_trials(results_dir, kind, profile, engine)
+    require(trials, kind, combos, results_dir, profile, engine)
+    fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.4), constrained_layout=True)
+    sources = []
+    for (kp, tau) in combos:
+        trial = _pick(trials, kp, tau)
+        sources.append(trial["_path"])
+        arr = _arrays(trial)
+        value = kp if label == "Kp" else tau
+        ax.plot(arr["t"], arr["position"], color=colours[value], lw=1,
+                label=f"{label} = {value:g}: RMSE {trial['rmse']:.3f}")
+    arr = _arrays(_pick(trials, *combos[0]))
+    ax.plot(arr["t"], arr["target"], color=EXPECTED, lw=1, ls="--", label="target")
+    if band:
+        ax.fill_between(arr["t"], arr["target"] * 0.95, arr["target"] * 1.05, color=BAND,
+                        lw=0, label="+-5 % band")
+    ax.set(xlabel="time (s)", ylabel="normalised yaw position", title=title,
+           xlim=(0, min(arr["t"][-1], 26 if kind == "dtp" else 12)))
+    ax.legend(frameon=False, fontsize=6)
+    return _save(fig, out_dir, name, sources)
+
+
+@_styled
+def fig_step_kp(results_dir, out_dir, profile, engine="runtime"):
+    return _trajectories(results_dir, out_dir, profile, "step",
+                         [(kp, TAU_FOR_KP) for kp in KP_SWEEP], KP_COLOURS, "Kp", "step_kp",
+                         f"Step response, tau = {TAU_FOR_KP} s ({profile})", band=True, engine=engine)
+
+
+@_styled
+def fig_step_tau(results_dir, out_dir, profile, engine="runtime"):
+    return _trajectories(results_dir, out_dir, profile, "step",
+                         [(KP_FOR_TAU, tau) for tau in TAU_SWEEP], TAU_COLOURS, "tau",
+                         "step_tau", f"Step response, Kp = {KP_FOR_TAU:g} ({profile})", band=True, engine=engine)
+
+
+@_styled
+def fig_dtp_kp(results_dir, out_dir, profile, engine="runtime"):
+    return _trajectories(results_dir, out_dir, profile, "dtp",
+                         [(kp, TAU_FOR_KP) for kp in KP_SWEEP], KP_COLOURS, "Kp", "dtp_kp",
+                         f"Discrete target pursuit, tau = {TAU_FOR_KP} s ({profile})", engine=engine)
+
+
+@_styled
+def fig_sine(results_dir, out_dir, profile, engine="runtime"):
+    return _trajectories(results_dir, out_dir, profile, "sine",
+                         [(kp, TAU_FOR_KP) for kp in KP_SWEEP], KP_COLOURS, "Kp",
+                         "sine_trajectories", f"Sinusoidal pursuit, tau = {TAU_FOR_KP} s ({profile})", engine=engine)
+
+
+def _rmse_vs(results_dir, out_dir, profile, which, engine="runtime"):
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.2), constrained_layout=True)
+    sources = []
+    for kind, marker in (("step", "o"), ("dtp", "s")):
+        trials = load_trials(results_dir, kind, profile, engine)
+        combos = ([(kp, TAU_FOR_KP) for kp in KP_SWEEP] if which == "kp"
+                  else [(KP_FOR_TAU, tau) for tau in TAU_SWEEP])
+        require(trials, kind, combos, results_dir, profile, engine)
+        sources += [t["_path"] for t in trials.values()]
+        table = {(r["kp"], r["tau_s"]): r for r in summarise(trials)}
+        xs = list(range(len(combos)))
+        ys = [table[c]["rmse"] for c in combos]
+        es = [table[c]["rmse_std"] for c in combos]
+        ax.errorbar(xs, ys, yerr=es, marker=marker, capsize=3, label=f"{kind} (ours)")
+        paper = PAPER[f"{'step' if kind == 'step' else 'dtp'}_rmse_{which}"] if (
+            which == "kp" or kind == "step") else None
+        if paper:
+            ax.plot(xs, [paper[c[0] if which == "kp" else c[1]] for c in combos], marker,
+                    mfc="none", color="0.4", ls=":", label=f"{kind} (paper)")
+    labels = [f"{c[0]:g}" for c in combos] if which == "kp" else [f"{c[1]:g}" for c in combos]
+    ax.set_xticks(range(len(combos)), labels)
+    ax.set(xlabel="Kp" if which == "kp" else "trace tau (s)", ylabel="RMSE (mean +- std)",
+           title=f"RMSE vs {'Kp' if which == 'kp' else 'tau'} ({profile})")
+    ax.legend(frameon=False, fontsize=6)
+    return _save(fig, out_dir, f"rmse_vs_{which}", sources)
+
+
+@_styled
+def fig_rmse_kp(results_dir, out_dir, profile, engine="runtime"):
+    return _rmse_vs(results_dir, out_dir, profile, "kp", engine)
+
+
+@_styled
+def fig_rmse_tau(results_dir, out_dir, profile, engine="runtime"):
+    return _rmse_vs(results_dir, out_dir, profile, "tau", engine)
+
+
+def rise_time_tables(results_dir, out_dir, profile, engine="runtime"):
+    """Tables I and II (rise time vs Kp and vs tau), ours beside the paper's, as
+    Markdown and CSV."""
+    trials = load_trials(results_dir, "step", profile, engine)
+    kp_combos = [(kp, TAU_FOR_KP) for kp in KP_SWEEP]
+    tau_combos = [(KP_FOR_TAU, tau) for tau in TAU_SWEEP]
+    require(trials, "step", kp_combos + tau_combos, results_dir, profile, engine)
+    table = {(r["kp"], r["tau_s"]): r for r in summarise(trials)}
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for which, combos, paper in (("kp", kp_combos, PAPER["rise_kp"]),
+                                 ("tau", tau_combos, PAPER["rise_tau"])):
+        rows = []
+        for c in combos:
+            r = table[c]
+            x = c[0] if which == "kp" else c[1]
+            rows.append({"Kp" if which == "kp" else "tau_s": f"{x:g}",
+                         "rise_time_s": f"{r['rise_time_s']:.2f}",
+                         "rise_time_std_s": f"{r['rise_time_s_std']:.2f}",
+                         "trials_reaching_90pct": f"{r['rise_time_s_n']}/{r['trials']}",
+                         "paper_rise_time_s": f"{paper[x]:.2f}",
+                         "rmse": f"{r['rmse']:.4f}", "rmse_std": f"{r['rmse_std']:.4f}",
+                         "overshoot": f"{r['overshoot']:.3f}"})
+        name = f"rise_time_vs_{which}"
+        with open(out / f"{name}.csv", "w", newline="") as handle:
+            writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
+            writer.writeheader()
+            writer.writerows(rows)
+        head = list(rows[0])
+        md = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+        md += ["| " + " | ".join(r[h] for h in head) + " |" for r in rows]
+        (out / f"{name}.md").write_text("\n".join(md) + "\n")
+        write_json_atomic(out / f"{name}.sources.json",
+                          {"table": name, "profile": profile,
+                           "results": sorted(t["_path"] for t in trials.values())})
+        written.append(out / f"{name}.md")
+    return written
+
+
+@_styled
+def fig_ablation(results_dir, out_dir, calibrated=False):
+    """Open-loop decode RMSE of the full network and without each counter-measure (on
+    calibrated chips: ``ablation_calibrated``)."""
+    plt = _plt()
+    folder = Path(results_dir) / "openloop_accuracy"
+    files = [p for p in sorted(folder.glob("*.json"))
+             if p.stem.endswith("_calibrated") == calibrated]
+    rows = [json.loads(p.read_text()) for p in files]
+    name = "ablation_calibrated" if calibrated else "ablation"
+    if not rows:
+        raise MissingResults(f"no {name.replace('_', ' ')} results in {folder}; make them "
+                             f"with " + ("" if calibrated else "`relnet reproduce` or ")
+                             + f"`python experiments/openloop_accuracy.py --out "
+                             f"{results_dir}" + (" --calibrate`" if calibrated else "`"))
+    variants = ["full", "twin", "hprime", "lateral_h", "lateral_c", "direction"]
+    profiles = sorted({r["profile"] for r in rows})
+    fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.3), constrained_layout=True)
+    width = 0.8 / len(profiles)
+    lines = ["| network | " + " | ".join(f"{p} RMSE (mean ± std, chips)" for p in profiles)
+             + " |", "|---|" + "---|" * len(profiles)]
+    cells = {v: [] for v in variants}
+    for k, profile in enumerate(profiles):
+        means, stds = [], []
+        for v in variants:
+            vals = [r["rmse"] for r in rows if r["profile"] == profile
+                    and (r["without"] or ["full"])[0] == v]
+            means.append(np.mean(vals) if vals else np.nan)
+            stds.append(np.std(vals) if vals else np.nan)
+            cells[v].append(f"{means[-1]:.3f} ± {stds[-1]:.3f} ({len(vals)})")
+        ax.bar(np.arange(len(variants)) + k * width, means, width, yerr=stds, capsize=2,
+               label=profile)
+    ax.set_xticks(np.arange(len(variants)) + width * (len(profiles) - 1) / 2,
+                  ["full"] + [f"-{v}" for v in variants[1:]], rotation=30)
+    ax.set(ylabel="decode RMSE of c = a - b", title="Ablation of the counter-measures"
+           + (" (calibrated chips)" if calibrated else ""))
+    ax.set_ylim(0, ax.get_ylim()[1] * 1.25)
+    ax.legend(frameon=False, ncol=len(profiles), loc="upper center", fontsize=6)
+    for v in variants:
+        lines.append(f"| {'full network' if v == 'full' else 'without ' + v} | "
+                     + " | ".join(cells[v]) + " |")
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / f"{name}.md").write_text("\n".join(lines) + "\n")
+    return _save(fig, out_dir, name, [str(p) for p in files])
+
+
+def make_all(results_dir, out_dir, profile, engine="runtime"):
+    """Every figure and table, the closed-loop ones from the trials of ``engine``;
+    returns the paths written."""
+    made = [fig_connectivity(out_dir), fig_tuning(out_dir)]
+    for fn in (fig_raster_dtp, fig_raster_sine, fig_step_kp, fig_step_tau, fig_dtp_kp,
+               fig_sine, fig_rmse_kp, fig_rmse_tau):
+        made.append(fn(results_dir, out_dir, profile, engine))
+    made += rise_time_tables(results_dir, out_dir, profile, engine)
+    made.append(fig_ablation(results_dir, out_dir))
+    try:
+        made.append(fig_ablation(results_dir, out_dir, calibrated=True))
+    except MissingResults:
+        pass        # optional: python experiments/openloop_accuracy.py --calibrate
+    return made

@@ -1,0 +1,100 @@
+"""Open-loop studies of the network on a chip: the counter-measure ablation and where
+each chip's P controller should come to rest."""
+import math
+from pathlib import Path
+
+import numpy as np
+
+from relnet.chip.equations import DEFAULT_DT_MS
+from relnet.chip.profiles import load_profile
+from relnet.control.closed_loop import run_closed_loop
+from relnet.control.measures import zero_crossing
+from relnet.control.openloop import grid_points, random_points, run_openloop
+from relnet.control.schedules import Step
+from relnet.control.settings import LoopSettings, OpenLoopSettings
+from relnet.study.experiments import calibration_file, warm_cache
+from relnet.study.sweep import run_trials
+
+ABLATION_VARIANTS = ("full", "twin", "hprime", "lateral_h", "lateral_c", "direction")
+
+
+def ablation_trial(profile, without, seed, points, hold_s=1.0, grid=None, dt_ms=None,
+                   calibration=None):
+    """Open-loop decode error of ``points`` random pairs (or of the ``grid x grid``
+    neuron-centred pairs) on chip ``seed`` (module-level so that a pool can run it);
+    with ``calibration`` (a file, measured there if missing), on the calibrated chip."""
+    settings = OpenLoopSettings(profile=profile, seed=seed, hold_s=hold_s,
+                                without=tuple(without),
+                                dt_ms=DEFAULT_DT_MS if dt_ms is None else float(dt_ms),
+                                calibrate=calibration is not None, calibration=calibration)
+    pairs = grid_points(grid) if grid else random_points(points, 1000 + seed)
+    result = run_openloop(pairs, settings, load_profile(profile), progress=False)
+    return {"profile": profile, "without": list(without), "seed": seed,
+            "rmse": result.rmse, "max_abs_err": result.max_abs_err,
+            "latency_s": result.latency_s, "points": result.points,
+            "calibrate": settings.calibrate, "settings": result.settings}
+
+
+def fixed_point_trial(profile, chip_seed, target=0.85, half_width=0.15, points=11,
+                      hold_s=2.0, seed=7, kp=100.0, tau_s=0.75, dt_ms=None, calibrate=False,
+                      calibration=None):
+    """Where the controller should come to rest on chip ``chip_seed``, from the open loop,
+    and where it does, from the closed loop (module-level so that a pool can run it).
+
+    Open loop: a held at ``target``, b swept over ``target +- half_width``; the decoded c
+    (mean of each hold's second half, decoder as in the loop: tau ``tau_s``) crosses zero
+    at b0, so a P controller on this chip comes to rest at b0, ``b0 - target`` away.
+    Closed loop: the step 0.3 -> ``target`` at Kp ``kp``, its final position.
+    ``calibrate``: both on the chip calibrated first (one calibration, reused; kept in
+    the file ``calibration`` if given, or read from it if it is there).
+    """
+    dt = DEFAULT_DT_MS if dt_ms is None else float(dt_ms)
+    chip = load_profile(profile)
+    b = np.linspace(target - half_width, target + half_width, points)
+    b = b[(b >= 0) & (b <= 1)]
+    swept = run_openloop([(target, float(v)) for v in b],
+                         OpenLoopSettings(profile=profile, chip_seed=chip_seed, seed=seed,
+                                          hold_s=hold_s, tau_s=tau_s, dt_ms=dt,
+                                          calibrate=calibrate, calibration=calibration),
+                         chip, progress=False)
+    c = [row[2] for row in swept.points]
+    rest = zero_crossing(b, c)
+    loop = run_closed_loop(Step(0.3, target, onset_s=1.0),
+                           LoopSettings(kp=kp, tau_s=tau_s, profile=profile, seed=seed,
+                                        chip_seed=chip_seed, dt_ms=dt, calibrate=calibrate,
+                                        calibration=calibration),
+                           chip, progress=False)
+    tail = loop.series["t"] >= loop.series["t"][-1] - 5.0
+    return {"profile": profile, "chip_seed": chip_seed, "target": target, "b": b.tolist(),
+            "c_decoded": c, "rest_open_loop": rest,
+            "predicted_offset": rest - target if math.isfinite(rest) else float("nan"),
+            "rest_closed_loop": float(np.mean(loop.series["position"][tail])),
+            "closed_loop_steady_state_error": loop.measures["steady_state_error"],
+            "kp": kp, "tau_s": tau_s, "seed": seed, "hold_s": hold_s, "dt_ms": dt,
+            "calibrate": calibrate, "calibration": calibration,
+            "settling_time_s": loop.measures["settling_time_s"]}
+
+
+def run_ablation(out_dir, profiles=("dynapse1", "dynapse1_mm10", "ideal"), seeds=3, points=16,
+                 workers=1, executor=None, progress=True, calibrate=False):
+    """Run (or resume) the counter-measure ablation; return ``{key: result}``. With
+    ``calibrate``, each variant on each chip is calibrated first (its calibration kept in
+    :func:`calibration_file`), and the trials carry ``_calibrated`` in their key."""
+    trials = []
+    for profile in profiles:
+        load_profile(profile)
+        for variant in ABLATION_VARIANTS:
+            without = [] if variant == "full" else [variant]
+            # the ideal chip has no mismatch: one chip says all
+            for seed in range(1, (1 if profile == "ideal" else seeds) + 1):
+                key = f"{profile}_{variant}_seed{seed}_p{points}"
+                kept = None
+                if calibrate:
+                    key += "_calibrated"
+                    kept = str(calibration_file(out_dir, profile, seed, without=without))
+                trials.append((key, ablation_trial, dict(profile=profile, without=without,
+                                                         seed=seed, points=points,
+                                                         calibration=kept)))
+    return run_trials(trials, Path(out_dir) / "openloop_accuracy", workers=workers,
+                      desc="ablation", progress=progress, executor=executor,
+                      before_pool=warm_cache)

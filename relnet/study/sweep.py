@@ -1,0 +1,113 @@
+"""Run many independent trials, in parallel, without losing or redoing finished ones.
+
+Each trial is a ``(key, function, kwargs)``; its result (a JSON-able dict) is written to
+``<directory>/<key>.json`` atomically when it finishes. A rerun skips every key whose
+file exists, so an interrupted sweep resumes where it stopped.
+"""
+import json
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+from tqdm import tqdm
+
+from relnet.errors import UsageError
+from relnet.storage import write_json_atomic
+
+
+def result_path(directory, key):
+    """Path of the result file of trial ``key``."""
+    return Path(directory) / f"{key}.json"
+
+
+def load_result(directory, key):
+    """Return the stored result of ``key``, or None if the trial has not finished."""
+    path = result_path(directory, key)
+    if not path.exists():
+        return None
+    return json.loads(path.read_text(encoding="utf-8"))
+
+
+def run_trials(trials, directory, workers=1, desc="trials", progress=True, executor=None,
+               before_pool=None, fresh_processes=False):
+    """Run the trials not finished yet; return ``{key: result}`` for all of them.
+
+    Parameters
+    ----------
+    trials : list of (key, callable, dict)
+        The callable is importable at module level (it runs in another process) and
+        returns a JSON-able dict.
+    directory : path
+        Where each trial's ``<key>.json`` goes.
+    workers : int
+        Local processes (1: run here, in this process).
+    executor : concurrent.futures.Executor, optional
+        Use this instead of a local pool (e.g. a dask ``Client.get_executor()``).
+    before_pool : callable, optional
+        Called once before a local pool starts, and only if there is work for it (e.g.
+        to compile Brian2's code once instead of in every worker at the same time).
+    fresh_processes : bool
+        Start local workers as new interpreters ("spawn") rather than forks of this one,
+        and use them even for one worker: a trial that selects a Brian2 device (the
+        compiled loop) must not inherit this process's.
+    """
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    results = {key: load_result(directory, key) for key, _, _ in trials}
+    todo = [(k, f, kw) for k, f, kw in trials if results[k] is None]
+    bar = tqdm(total=len(trials), initial=len(trials) - len(todo), desc=desc, unit="trial",
+               disable=not progress)
+    try:
+        if workers <= 1 and executor is None and not fresh_processes:
+            for key, fn, kwargs in todo:
+                results[key] = _finish(directory, key, fn(**kwargs))
+                bar.update()
+        elif todo:
+            if executor is None and before_pool is not None:
+                before_pool()
+            context = multiprocessing.get_context("spawn") if fresh_processes else None
+            pool = executor or ProcessPoolExecutor(max_workers=max(1, workers),
+                                                   mp_context=context)
+            try:
+                futures = {pool.submit(fn, **kwargs): key for key, fn, kwargs in todo}
+                for future in as_completed(futures):
+                    key = futures[future]
+                    results[key] = _finish(directory, key, future.result())
+                    bar.update()
+            finally:
+                if executor is None:
+                    pool.shutdown(cancel_futures=True)
+    finally:
+        bar.close()
+    return results
+
+
+def cluster_executor(address):
+    """A ``concurrent.futures`` executor on the dask.distributed scheduler at ``address``
+    (``pip install relnet[cluster]``); the sweep code is the same as for a local pool."""
+    try:
+        from dask.distributed import Client
+    except ImportError:
+        raise UsageError("--scheduler needs dask.distributed: pip install 'relnet[cluster]'") from None
+    try:
+        client = Client(address, timeout="10s")
+    except (OSError, TimeoutError) as err:
+        raise UsageError(f"--scheduler {address}: cannot reach the dask scheduler ({err})") from None
+    prepare_dask_workers(client)
+    return client.get_executor()
+
+
+def _import_brian2():
+    import brian2  # noqa: F401  (installs its signal handler: main thread only)
+    return True
+
+
+def prepare_dask_workers(client):
+    """Import Brian2 in every worker's main thread: it installs a signal handler on
+    import, which fails in the worker threads that run dask's tasks."""
+    client.run(_import_brian2)
+
+
+def _finish(directory, key, result):
+    write_json_atomic(result_path(directory, key), result)
+    return result

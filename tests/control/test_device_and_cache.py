@@ -1,0 +1,99 @@
+"""The compiled loop hands the process's Brian2 device back, and its program cache is
+keyed by content, bounded, listed and cleared."""
+import fcntl
+import json
+import os
+import subprocess
+import sys
+import time
+
+import pytest
+
+from relnet.chip.profiles import load_profile, profiles_dir
+from relnet.cli.main import main
+from relnet.control.compiled import cache
+from relnet.control.settings import LoopSettings
+
+BOTH_ENGINES = """
+import json
+from brian2 import get_device
+from relnet import LoopSettings, Step, run_closed_loop
+out = {}
+for engine in ("standalone", "runtime"):
+    r = run_closed_loop(Step(0.3, 0.85, onset_s=0.2),
+                        LoopSettings(kp=100, duration_s=0.5, profile="ideal", engine=engine),
+                        progress=False)
+    out[engine] = {"final": r.measures["final_position"], "device": type(get_device()).__name__}
+print(json.dumps(out))
+"""
+
+
+@pytest.mark.slow
+@pytest.mark.standalone
+def test_a_runtime_run_after_a_compiled_one_in_one_process(tmp_path):
+    env = {**os.environ, cache.CACHE_ENV: str(tmp_path / "programs")}
+    out = subprocess.run([sys.executable, "-c", BOTH_ENGINES], capture_output=True,
+                         text=True, env=env, timeout=600)
+    assert out.returncode == 0, out.stderr[-2000:]
+    runs = json.loads(out.stdout.strip().splitlines()[-1])
+    assert runs["standalone"]["device"] == "RuntimeDevice"      # handed back
+    assert runs["runtime"]["device"] == "RuntimeDevice"
+    # both moved the head the same way from 0.3 (the engines agree, docs/loop.md)
+    assert abs(runs["runtime"]["final"] - runs["standalone"]["final"]) < 0.02
+    assert runs["runtime"]["final"] > 0.35
+
+
+def test_the_program_depends_on_the_profile_contents_not_its_name(tmp_path):
+    shipped = load_profile("ideal")
+    edited = tmp_path / "ideal.toml"
+    source = (profiles_dir() / "ideal.toml").read_text()
+    edited.write_text(source.replace("kappa = 0.7", "kappa = 0.71"))
+    other = load_profile(str(edited))
+    assert other.name == shipped.name and other.digest != shipped.digest
+    settings = LoopSettings(profile="ideal", duration_s=1.0)
+    a = cache.Structure.of(settings, shipped)
+    b = cache.Structure.of(settings, other)
+    assert a != b and a.key() != b.key()
+    # a comment or the description alone is the same chip
+    same = tmp_path / "same.toml"
+    same.write_text("# a comment\n" + source)
+    assert load_profile(str(same)).digest == shipped.digest
+
+
+def _fake_programs(root, count):
+    for k in range(count):
+        folder = root / f"prog{k:02d}"
+        folder.mkdir(parents=True)
+        (folder / "main.cpp").write_text("x" * 100)
+        meta = folder / "structure.json"
+        meta.write_text(json.dumps({"n": 16, "duration_s": k}))
+        stamp = time.time() - 1000 + k          # prog00 is the least recently used
+        os.utime(meta, (stamp, stamp))
+
+
+def test_the_cache_keeps_the_most_recent_programs_and_never_one_in_use(tmp_path):
+    _fake_programs(tmp_path, 10)
+    lock = open(tmp_path / "prog00" / "slot0.lock", "w")
+    fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)      # prog00 is running somewhere
+    try:
+        removed = cache.prune(tmp_path, keep=8)
+    finally:
+        lock.close()
+    assert removed == ["prog01"]                 # prog00 is older but in use
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["prog00"] + [
+        f"prog{k:02d}" for k in range(2, 10)]
+
+
+def test_relnet_cache_lists_and_clears(tmp_path, monkeypatch, capsys):
+    monkeypatch.setenv(cache.CACHE_ENV, str(tmp_path))
+    _fake_programs(tmp_path, 3)
+    assert main(["cache", "--json"]) == 0
+    listed = json.loads(capsys.readouterr().out)
+    assert [r["key"] for r in listed["programs"]] == ["prog02", "prog01", "prog00"]
+    assert all(r["bytes"] > 100 and not r["in_use"] for r in listed["programs"])
+    assert main(["cache"]) == 0
+    table = capsys.readouterr().out
+    assert "3 compiled program(s)" in table and "prog01" in table
+    assert main(["cache", "clear"]) == 0
+    assert "removed 3 program(s)" in capsys.readouterr().out
+    assert list(tmp_path.iterdir()) == []

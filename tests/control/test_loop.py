@@ -1,0 +1,141 @@
+"""The closed loop: the head reaches the target; checked on trajectories and spikes."""
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from relnet.cli.main import main
+from relnet.control.closed_loop import run_closed_loop
+from relnet.control.plant import PymunkYaw
+from relnet.control.schedules import Step
+from relnet.control.settings import LoopSettings
+from relnet.errors import SimulationError
+from relnet.network.encoding import centre_of_mass
+
+
+@pytest.fixture(scope="module")
+def step_run(ideal):
+    settings = LoopSettings(kp=100, tau_s=0.75, duration_s=16.0, profile="ideal", seed=2)
+    return run_closed_loop(Step(0.3, 0.85, onset_s=1.0), settings, ideal, progress=False)
+
+
+@pytest.mark.slow
+def test_step_reaches_within_5_percent_and_stays(step_run):
+    t, b = step_run.series["t"], step_run.series["position"]
+    late = t > 12.0
+    assert np.all(np.abs(b[late] - 0.85) <= 0.05 * 0.85), b[late].min()
+    assert np.isfinite(step_run.measures["settling_time_s"])
+    assert step_run.measures["rise_time_s"] < 3.0
+
+
+@pytest.mark.slow
+def test_decoded_error_follows_target_minus_encoder_in_C_spikes(step_run):
+    """From C's spikes alone (not the decoder): the winner tracks a - b over time."""
+    built = step_run.series["built"]
+    c = built.neuron_slices["C"]
+    i, ts = np.asarray(built.spikes.i_), np.asarray(built.spikes.t_)
+    t, a, b = (step_run.series[k] for k in ("t", "target", "position"))
+    spikes_c, expected = [], []
+    for t0 in np.arange(0.5, 16.0, 0.25):
+        inside = (ts >= t0) & (ts < t0 + 0.25) & (i >= c.start) & (i < c.stop)
+        counts = np.bincount(i[inside] - c.start, minlength=31)
+        if counts.sum() >= 5:
+            spikes_c.append(centre_of_mass(counts))
+            expected.append(np.interp(t0 + 0.125, t, a - b))
+    spikes_c, expected = np.asarray(spikes_c), np.asarray(expected)
+    assert len(expected) > 40
+    assert expected.max() > 0.4                      # the step is in there
+    assert np.corrcoef(spikes_c, expected)[0, 1] > 0.9
+    assert np.sqrt(np.mean((spikes_c - expected) ** 2)) < 0.12
+
+
+class _BrokenPlant(PymunkYaw):
+    def position(self):
+        return float("nan") if self.t > 0.1 else super().position()
+
+
+def test_a_non_finite_plant_stops_the_run_saying_when(ideal):
+    settings = LoopSettings(kp=100, duration_s=1.0, profile="ideal")
+    with pytest.raises(SimulationError, match=r"at t = 0\.1\d\d s"):
+        run_closed_loop(Step(0.3, 0.85), settings, ideal, plant=_BrokenPlant(0.3),
+                        progress=False)
+
+
+@pytest.mark.parametrize("args", [["step", "--kp", "0"], ["step", "--kp", "inf"],
+                                  ["step", "--tau", "-1"], ["step", "--to", "1.2"],
+                                  ["step", "--from", "-0.1"], ["dtp", "--duration", "0"],
+                                  ["sine", "--period", "0"], ["step", "--profile", "nochip"],
+                                  ["step", "--dt", "3"], ["step", "--dt", "0"],
+                                  ["step", "--trace-rule", "literal"]])
+def test_bad_input_is_one_line_and_exit_2(capsys, args):
+    assert main(["run", *args, "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "error" in err
+
+
+@pytest.mark.parametrize("script", ["step_response.py", "discrete_pursuit.py",
+                                    "sine_pursuit.py", "engine_validation.py",
+                                    "dt_convergence.py", "trace_rule.py"])
+def test_experiment_scripts_report_bad_input_in_one_line_with_exit_2(tmp_path, script):
+    import subprocess
+    import sys
+    path = Path(__file__).resolve().parents[2] / "experiments" / script
+    out = subprocess.run([sys.executable, str(path), "--profile", "nochip", "--out",
+                          str(tmp_path)], capture_output=True, text=True)
+    assert out.returncode == 2
+    assert out.stderr.count("\n") == 1 and "nochip" in out.stderr, out.stderr
+
+
+def test_cli_step_json(capsys, tmp_path):
+    assert main(["run", "step", "--profile", "ideal", "--duration", "3", "--quiet", "--json",
+                 "--save", str(tmp_path)]) == 0
+    data = json.loads(capsys.readouterr().out)
+    for key in ("rmse", "rise_time_s", "overshoot", "steady_state_error", "final_position"):
+        assert key in data
+    arrays = np.load(tmp_path / "trial.npz")
+    assert {"t", "target", "position", "c", "spikes_C_t"} <= set(arrays.files)
+    assert json.loads((tmp_path / "trial.json").read_text())["settings"]["kp"] == 100
+
+
+def test_json_is_strict_with_null_for_an_undefined_measure(capsys):
+    assert main(["run", "sine", "--profile", "ideal", "--duration", "1", "--quiet",
+                 "--json"]) == 0
+
+    def refuse(constant):
+        raise AssertionError(f"{constant} is not JSON")
+    data = json.loads(capsys.readouterr().out, parse_constant=refuse)
+    # a sine has no step: no rise time, overshoot or settling time
+    assert data["rise_time_s"] is None and data["overshoot"] is None
+    assert isinstance(data["rmse"], float) and data["settings"]["profile"] == "ideal"
+
+
+def test_standalone_device_is_refused_not_silently_skipped():
+    """network_operations do not run in cpp_standalone: the loop must say so."""
+    import subprocess
+    import sys
+    code = ("from brian2 import set_device\n"
+            "import tempfile\n"
+            "set_device('cpp_standalone', directory=tempfile.mkdtemp(), build_on_run=False)\n"
+            "from relnet.errors import UsageError\n"
+            "from relnet import LoopSettings, Step, run_closed_loop\n"
+            "from relnet.chip.profiles import load_profile\n"
+            "try:\n"
+            "    run_closed_loop(Step(), LoopSettings(duration_s=0.1, profile='ideal'),\n"
+            "                    load_profile('ideal'), progress=False)\n"
+            "except UsageError as err:\n"
+            "    print('refused:', err)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout
+    assert "refused:" in out and "network_operation" in out
+
+
+def test_zero_crossing_finds_where_the_decoded_error_changes_sign():
+    from relnet.control.measures import zero_crossing
+    b = np.array([0.7, 0.8, 0.9, 1.0])
+    assert zero_crossing(b, [0.2, 0.1, -0.1, -0.2]) == pytest.approx(0.85)
+    # a silent hold (nan) is skipped; the crossing is interpolated across it
+    assert zero_crossing(b, [0.3, np.nan, -0.1, -0.2]) == pytest.approx(0.7 + 0.2 * 0.75)
+    # the crossing nearest the middle of the sweep, of several
+    assert zero_crossing(np.arange(5.0), [1, -1, 1, -1, -2]) == pytest.approx(2.5)
+    assert np.isnan(zero_crossing(b, [0.1, 0.05, 0.02, 0.01]))     # never crosses

@@ -1,0 +1,101 @@
+"""The pymunk yaw rotor: velocity tracking, limits, velocity cap, integration."""
+import math
+
+import pytest
+
+from relnet.control.plant import PymunkYaw, YawParameters
+from relnet.errors import SimulationError, UsageError
+
+
+def test_reaches_the_commanded_velocity_and_integrates_position():
+    plant = PymunkYaw(start=0.5)
+    plant.command(40.0)
+    plant.advance(0.5)
+    assert plant.state()["velocity_deg_s"] == pytest.approx(40.0, rel=0.01)
+    # 40 deg/s for 0.5 s, less the first 10 ms physics step in which pymunk integrates
+    # the position before the motor has brought the rotor up to speed
+    assert plant.position() == pytest.approx(0.5 + 40 * (0.5 - 0.01) / 110, abs=1e-4)
+    plant.command(-20.0)
+    plant.advance(1.0)
+    assert plant.state()["angle_deg"] == pytest.approx(0.0, abs=0.3)
+
+
+def test_stops_at_the_limits():
+    plant = PymunkYaw(start=0.9)
+    plant.command(80.0)
+    plant.advance(3.0)
+    assert plant.state()["angle_deg"] == pytest.approx(55.0, abs=0.2)
+    assert plant.position() == pytest.approx(1.0, abs=2e-3)
+    plant.command(-80.0)
+    plant.advance(3.0)
+    assert plant.position() == pytest.approx(0.0, abs=2e-3)
+
+
+@pytest.mark.parametrize("speed", [5.0, 20.0])
+def test_leaves_a_limit_it_was_pressed_into(speed):
+    """Regression: after pressing into the stop at full speed, a slow reversal must move
+    the head away (it used to stay stuck at the limit)."""
+    plant = PymunkYaw(start=0.9)
+    plant.command(100.0)
+    plant.advance(1.5)
+    plant.command(-speed)
+    plant.advance(0.5)
+    assert plant.state()["angle_deg"] == pytest.approx(55.0 - speed * 0.5, abs=speed * 0.011)
+
+
+def test_never_exceeds_the_velocity_cap():
+    plant = PymunkYaw(start=0.0)
+    plant.command(500.0)
+    peak = 0.0
+    for _ in range(50):
+        plant.advance(0.02)
+        peak = max(peak, abs(plant.state()["velocity_deg_s"]))
+    assert peak <= YawParameters().velocity_limit_deg_s * 1.001
+    assert plant.saturated_steps == 1
+
+
+def test_substeps_are_at_most_10_ms():
+    plant = PymunkYaw(start=0.5)
+    calls = []
+    step = plant.space.step
+    plant.space.step = lambda dt: (calls.append(dt), step(dt))
+    plant.advance(0.06)
+    assert len(calls) == 6 and max(calls) <= 0.01 + 1e-12
+
+
+def test_bad_values_are_errors():
+    with pytest.raises(UsageError):
+        PymunkYaw(start=1.5)
+    plant = PymunkYaw()
+    with pytest.raises(SimulationError, match="not finite"):
+        plant.command(math.nan)
+
+
+def test_equation_plant_matches_pymunk_at_every_control_step():
+    """The Brian2 rotor (for a compiled loop) and the pymunk one, fed the same commands
+    (changing every 60 ms, into and out of both stops), agree within 1e-3 every 20 ms."""
+    import numpy as np
+    from brian2 import Hz, Network, StateMonitor, TimedArray, ms
+
+    from relnet.control.plant import make_plant_group
+    rng = np.random.default_rng(5)
+    commands = np.concatenate([rng.uniform(-150, 150, 40), [120] * 20, [-30] * 10,
+                               [-150] * 30, [40] * 10])
+    group = make_plant_group(start=0.6, name="checked_plant")
+    group.namespace["command_table"] = TimedArray(np.radians(commands) * Hz, dt=60 * ms)
+    group.run_regularly("command = command_table(t)", dt=60 * ms, when="start", order=-1)
+    # sampled before the updates of its time step: the state after all earlier steps,
+    # which is what pymunk holds after advance() to that time
+    monitor = StateMonitor(group, "position", record=0, dt=20 * ms, when="start", order=-2)
+    Network(group, monitor).run(len(commands) * 60 * ms + 20 * ms)
+    ref = PymunkYaw(start=0.6)
+    expected = []
+    for k in range(len(commands) * 3):
+        if k % 3 == 0:
+            ref.command(float(commands[k // 3]))
+        ref.advance(0.02)
+        expected.append(ref.position())
+    got = np.asarray(monitor.position[0])[1:len(expected) + 1]
+    assert len(got) == len(expected)
+    assert np.max(np.abs(got - np.asarray(expected))) <= 1e-3
+    assert np.isclose(min(expected), 0.0) and np.isclose(max(expected), 1.0)   # both stops

@@ -1,0 +1,181 @@
+"""The compiled closed loop (cpp_standalone) against the runtime reference."""
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from relnet.chip.profiles import load_profile
+from relnet.control.closed_loop import run_closed_loop
+from relnet.control.schedules import Step
+from relnet.control.settings import LoopSettings
+
+#: every test here simulates for seconds or compiles
+pytestmark = [pytest.mark.slow, pytest.mark.standalone]
+
+JOB = Path(__file__).with_name("standalone_job.py")
+BASE = {"kp": 100.0, "tau_s": 0.75, "duration_s": 2.0, "profile": "dynapse1_mm10",
+        "seed": 3, "chip_seed": 2}
+
+
+def _standalone(runs, cache):
+    env = {**os.environ, "RELNET_STANDALONE_DIR": str(cache)}
+    out = subprocess.run([sys.executable, str(JOB), json.dumps({"runs": runs})], env=env,
+                         capture_output=True, text=True, timeout=900)
+    assert out.returncode == 0, out.stderr[-3000:]
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def _programs(cache):
+    return sorted(Path(cache).glob("*/slot*/main"))
+
+
+@pytest.fixture(scope="module")
+def compiled(tmp_path_factory):
+    """One process: a trial, the same trial again, and one with other Kp, tau and
+    seeds (each of the last two must not recompile)."""
+    cache = tmp_path_factory.mktemp("standalone")
+    other = {**BASE, "kp": 150.0, "tau_s": 0.3, "seed": 4, "chip_seed": 5}
+    return cache, _standalone([dict(BASE), dict(BASE), other], cache)
+
+
+def test_standalone_loop_follows_the_runtime_reference(compiled):
+    """Same settings and seeds: the compiled plant, encoder and decoder give the runtime
+    loop's trajectory and decoded error (the Poisson streams coincide; the compiled
+    decoder sees a step's own C spikes one read later), at every control step."""
+    _, runs = compiled
+    settings = LoopSettings(**BASE)
+    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), settings,
+                          load_profile(settings.profile), progress=False)
+    got = np.asarray(runs[0]["position"])
+    want = ref.series["position"]
+    assert got.shape == want.shape
+    assert np.max(np.abs(got - want)) <= 0.02
+    assert want[-1] - want[0] > 0.3          # the head did move: not a trivial match
+    c_got = np.array([np.nan if x is None else x for x in runs[0]["c"]])
+    ok = np.isfinite(c_got) & np.isfinite(ref.series["c"])
+    assert ok.sum() > 20
+    assert np.max(np.abs(c_got[ok] - ref.series["c"][ok])) <= 0.05
+    assert abs(runs[0]["measures"]["rise_time_s"] - ref.measures["rise_time_s"]) <= 0.1
+
+
+def test_the_literal_trace_rule_compiles_and_follows_its_runtime_reference(compiled,
+                                                                          tmp_path):
+    """--trace-rule paper in the compiled loop: the runtime loop's literal Eq. 2, not the
+    exponential trace the compiled loop uses by default."""
+    literal = {**BASE, "trace_rule": "paper"}
+    run = _standalone([dict(literal)], tmp_path)[0]
+    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings(**literal),
+                          load_profile(BASE["profile"]), progress=False)
+    got = np.asarray(run["position"])
+    assert np.max(np.abs(got - ref.series["position"])) <= 0.02
+    exponential = np.asarray(compiled[1][0]["position"])
+    assert np.max(np.abs(got - exponential)) > 0.02          # the rule made a difference
+    assert abs(run["measures"]["rise_time_s"] - ref.measures["rise_time_s"]) <= 0.1
+
+
+def test_same_seed_same_result_and_new_parameters_without_recompiling(compiled):
+    cache, (first, again, other) = compiled
+    assert first["measures"]["build_s"] > 0
+    assert again["measures"]["build_s"] == 0 and other["measures"]["build_s"] == 0
+    assert again["position"] == first["position"]
+    # other Kp, tau and seeds reach the program: the trial differs
+    assert np.max(np.abs(np.subtract(other["position"], first["position"]))) > 0.01
+    assert len(_programs(cache)) == 1
+
+
+def test_a_new_process_reuses_the_compiled_program(compiled):
+    """A later process regenerates the code but compiles nothing: the program is not
+    rewritten, and the trial is the same."""
+    cache, (first, _, _) = compiled
+    program = _programs(cache)[0]
+    before = program.stat().st_mtime_ns
+    (later,) = _standalone([dict(BASE)], cache)
+    assert program.stat().st_mtime_ns == before
+    assert later["position"] == first["position"]
+
+
+def test_a_calibrated_chip_runs_compiled_as_on_the_runtime_engine(compiled, tmp_path):
+    """A calibration changes weights only: the compiled program of the nominal network
+    takes them as run arguments, and follows the runtime loop on the calibrated chip."""
+    from relnet.netlist.placement import place
+    from relnet.network import calibration
+    from relnet.network.relational import RelationalConfig, relational_netlist
+    profile = load_profile(BASE["profile"])
+    net = relational_netlist(RelationalConfig())
+    net.placement = place(net, profile)
+    calibration.calibrate(net, profile, BASE["chip_seed"],
+                          calibration.CalibrationSettings(duration_s=0.5),
+                          progress=False).save(tmp_path / "chip")
+    settings = {**BASE, "calibration": str(tmp_path / "chip")}
+    cache, (nominal, _, _) = compiled
+    program = _programs(cache)[0]
+    before = program.stat().st_mtime_ns
+    (run,) = _standalone([dict(settings)], cache)
+    assert program.stat().st_mtime_ns == before          # not recompiled
+    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings(**settings), profile,
+                          progress=False)
+    got = np.asarray(run["position"])
+    assert np.max(np.abs(got - ref.series["position"])) <= 0.02
+    # the weights reached the program: the nominal chip's trial differs (by 0.09)
+    assert np.max(np.abs(got - np.asarray(nominal["position"]))) > 0.03
+
+
+def test_standalone_refuses_a_python_plant():
+    from relnet.control.plant import PymunkYaw
+    from relnet.errors import UsageError
+    settings = LoopSettings(**{**BASE, "engine": "standalone"})
+    with pytest.raises(UsageError, match="standalone engine"):
+        run_closed_loop(Step(), settings, load_profile("ideal"), plant=PymunkYaw())
+
+
+def test_unknown_engine_is_a_usage_error():
+    from relnet.errors import UsageError
+    with pytest.raises(UsageError, match="--engine 'gpu'"):
+        LoopSettings(engine="gpu")
+
+
+def test_compare_engines_flags_means_apart_by_more_than_the_spread():
+    from relnet.study.compare import compare_engines
+    def trials(values):
+        return {f"k{s}": {"settings": {"seed": s, "chip_seed": 1}, "rise_time_s": v,
+                          "rmse": 0.1, "overshoot": 0.0, "steady_state_error": 0.0,
+                          "decode_rmse": 0.1}
+                for s, v in enumerate(values)}
+
+    same = compare_engines(trials([1.0, 1.1, 0.9]), trials([1.05, 0.95, 1.0]))
+    rise = {r["measure"]: r for r in same}["rise_time_s"]
+    assert rise["agree"] and rise["paired_max_abs_diff"] == pytest.approx(0.15)
+    assert {r["measure"]: r for r in same}["rmse"]["welch_p"] == 1.0
+    apart = compare_engines(trials([1.0, 1.1, 0.9]), trials([1.5, 1.6, 1.4]))
+    assert not {r["measure"]: r for r in apart}["rise_time_s"]["agree"]
+
+
+def test_a_standalone_sweep_stores_its_trials_beside_the_runtime_ones(tmp_path, monkeypatch):
+    """run_experiment on the standalone engine: a fresh worker process compiles the loop,
+    the trial is stored under its own key with its engine, spikes and trajectories."""
+    from relnet.study import experiments, figures
+    monkeypatch.setenv("RELNET_STANDALONE_DIR", str(tmp_path / "cache"))
+    results = experiments.run_experiment("step", tmp_path, trials=1, profile="ideal",
+                                         progress=False, duration_s=1.0, kp_values=(100.0,),
+                                         tau_values=(), engine="standalone")
+    (key, summary), = results.items()
+    assert key.endswith("_standalone") and summary["settings"]["engine"] == "standalone"
+    arrays = np.load(tmp_path / "step" / f"{key}.npz")
+    assert len(arrays["position"]) == 50 and len(arrays["spikes_C_t"]) > 0
+    assert list(figures.load_trials(tmp_path, "step", "ideal", engine="standalone")) == [key]
+    assert figures.load_trials(tmp_path, "step", "ideal") == {}
+    # calibrated: the chip is measured once in this (runtime) process, before the
+    # compiled trial, which reads it from the file its settings name
+    calibrated = experiments.run_experiment("step", tmp_path, trials=1, profile="ideal",
+                                            progress=False, duration_s=1.0,
+                                            kp_values=(100.0,), tau_values=(),
+                                            engine="standalone", calibrate=True)
+    (key, summary), = calibrated.items()
+    assert key.endswith("_standalone_calibrated")
+    kept = tmp_path / "calibrations" / "ideal_chip1"
+    assert summary["settings"]["calibration"] == str(kept)
+    assert (tmp_path / "calibrations" / "ideal_chip1.npz").exists()

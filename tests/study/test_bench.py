@@ -1,0 +1,41 @@
+"""The benchmark's standalone build stays in a scratch folder, removed after."""
+import os
+import tempfile
+
+import pytest
+
+from relnet.study.bench import standalone_bare
+
+
+@pytest.mark.slow
+@pytest.mark.standalone
+def test_standalone_bench_builds_outside_the_working_folder_and_cleans_up(tmp_path,
+                                                                          monkeypatch):
+    work, scratch = tmp_path / "work", tmp_path / "scratch"
+    work.mkdir()
+    scratch.mkdir()
+    monkeypatch.chdir(work)
+    monkeypatch.setattr(tempfile, "tempdir", str(scratch))
+    result = standalone_bare(0.05)
+    assert "error" not in result, result
+    assert result["rtf"] > 0 and result["compile_s"] > 0
+    assert os.listdir(work) == []           # Brian2 would default to ./output
+    assert os.listdir(scratch) == []        # the program's folder is removed after
+
+
+def test_bench_runs_the_network_at_the_dt_asked(monkeypatch):
+    from brian2 import ms
+
+    from relnet.study import bench
+    seen = {}
+    real = bench._bare_network
+
+    def spy(profile_name=bench.BENCH_PROFILE, dt_ms=bench.DEFAULT_DT_MS):
+        built = real(profile_name, dt_ms)
+        seen["dt"] = float(built.neurons.clock.dt / ms)
+        return built
+
+    monkeypatch.setattr(bench, "_bare_network", spy)
+    rtf, objects, runs = bench.rtf_bare(0.02, dt_ms=0.2, repeats=3)
+    assert seen["dt"] == 0.2 and rtf > 0 and objects == 5
+    assert len(runs) == 3 and rtf == sorted(runs)[1]

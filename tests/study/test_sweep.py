@@ -1,0 +1,90 @@
+"""Interrupting a sweep and rerunning it loses no finished trial and redoes none."""
+import json
+
+import pytest
+
+from relnet.study.sweep import prepare_dask_workers, run_trials
+
+CALLS = []
+
+
+def square(x, stop_at=None):
+    if x == stop_at:
+        raise KeyboardInterrupt
+    CALLS.append(x)
+    return {"x": x, "y": x * x}
+
+
+def test_interrupted_sweep_resumes_without_redoing(tmp_path):
+    CALLS.clear()
+    trials = [(f"t{x}", square, {"x": x, "stop_at": 2}) for x in range(4)]
+    with pytest.raises(KeyboardInterrupt):
+        run_trials(trials, tmp_path, workers=1, progress=False)
+    assert CALLS == [0, 1]
+    assert sorted(p.name for p in tmp_path.glob("*.json")) == ["t0.json", "t1.json"]
+    assert not list(tmp_path.glob(".*tmp"))           # no half-written file
+    trials = [(f"t{x}", square, {"x": x}) for x in range(4)]
+    results = run_trials(trials, tmp_path, workers=1, progress=False)
+    assert CALLS == [0, 1, 2, 3]                      # 0 and 1 were not redone
+    assert results["t3"] == {"x": 3, "y": 9}
+    assert json.loads((tmp_path / "t0.json").read_text()) == {"x": 0, "y": 0}
+
+
+def test_parallel_pool_gives_the_same_results(tmp_path):
+    trials = [(f"t{x}", square, {"x": x}) for x in range(4)]
+    serial = run_trials(trials, tmp_path / "a", workers=1, progress=False)
+    parallel = run_trials(trials, tmp_path / "b", workers=2, progress=False)
+    assert serial == parallel
+
+
+def _loop_trial(seed):
+    """A real (tiny) closed-loop trial: its measures must not depend on where it runs."""
+    from relnet.chip.profiles import load_profile
+    from relnet.control.closed_loop import run_closed_loop
+    from relnet.control.schedules import Step
+    from relnet.control.settings import LoopSettings
+    settings = LoopSettings(kp=100, duration_s=0.6, profile="ideal", seed=seed)
+    result = run_closed_loop(Step(0.3, 0.85, onset_s=0.1), settings, load_profile("ideal"),
+                             progress=False)
+    return {k: result.measures[k] for k in ("rmse", "final_position", "decode_rmse")}
+
+
+@pytest.mark.slow
+def test_dask_local_cluster_gives_the_local_results(tmp_path):
+    distributed = pytest.importorskip("dask.distributed")
+    _loop_trial(1)       # compile here once, so the workers find a warm cache
+    trials = [(f"t{s}", _loop_trial, {"seed": s}) for s in (1, 2)]
+    local = run_trials(trials, tmp_path / "local", workers=1, progress=False)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  host="127.0.0.1", dashboard_address=None) as cluster:
+        with distributed.Client(cluster) as client:
+            prepare_dask_workers(client)
+            remote = run_trials(trials, tmp_path / "dask", progress=False,
+                                executor=client.get_executor())
+    assert remote == local
+    assert local["t1"] != local["t2"]          # different seeds, different trials
+
+
+def test_a_trial_at_another_dt_runs_at_it(tmp_path):
+    """dt_convergence's trials: the protocol records the dt, the trial runs at it, and the
+    open-loop trial holds every grid point."""
+    from brian2 import ms
+
+    from relnet.chip.profiles import load_profile
+    from relnet.control.closed_loop import run_closed_loop
+    from relnet.control.schedules import make_schedule
+    from relnet.control.settings import LoopSettings
+    from relnet.study.experiments import protocol
+    from relnet.study.openloop_studies import ablation_trial
+    key, settings, schedule = protocol("step", trials=1, profile="ideal", kp_values=(100.0,),
+                                       tau_values=(), duration_s=0.3, dt_ms=0.2)[0]
+    assert settings["dt_ms"] == 0.2
+    # as experiments.trial runs it; the network's own clock says the step it ran at
+    result = run_closed_loop(make_schedule("step", **schedule), LoopSettings(**settings),
+                             load_profile("ideal"), progress=False)
+    assert result.series["built"].neurons.clock.dt == 0.2 * ms
+    assert float(result.series["built"].network.t / ms) == pytest.approx(300.0)
+    assert "dt_ms" not in protocol("step", trials=1, profile="ideal")[0][1]
+    grid = ablation_trial("ideal", [], seed=1, points=0, hold_s=0.2, grid=2, dt_ms=0.2)
+    assert [p[:2] for p in grid["points"]] == [[0.0, 0.0], [0.0, 1.0], [1.0, 0.0], [1.0, 1.0]]
+    assert grid["settings"]["dt_ms"] == 0.2

@@ -1,0 +1,96 @@
+"""The package's shape: imports run down the data flow, none hidden in a function, and
+the README's Python example runs as written."""
+import ast
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGE = ROOT / "relnet"
+#: the order of the rooms; a module may import from its own room and those before it
+FLOW = ["errors", "storage", "chip", "netlist", "network", "control", "study", "cli"]
+
+
+def _room(module):
+    parts = module.split(".")
+    return FLOW.index(parts[1]) if len(parts) > 1 and parts[1] in FLOW else None
+
+
+def _imports(path):
+    """(module imported, inside a function?) for every relnet import of ``path``."""
+    tree = ast.parse(path.read_text())
+    inner = {id(n) for f in ast.walk(tree) if isinstance(f, (ast.FunctionDef,
+                                                               ast.AsyncFunctionDef))
+             for n in ast.walk(f)}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("relnet"):
+            names = [node.module] if node.module != "relnet" else [
+                f"relnet.{a.name}" for a in node.names]
+            for name in names:
+                yield name, id(node) in inner
+        elif isinstance(node, ast.Import):
+            for alias in node.names:
+                if alias.name.startswith("relnet"):
+                    yield alias.name, id(node) in inner
+
+
+def _modules():
+    for path in sorted(PACKAGE.rglob("*.py")):
+        module = ".".join(path.relative_to(ROOT).with_suffix("").parts)
+        yield module.removesuffix(".__init__"), path
+
+
+def test_imports_run_down_the_data_flow_and_none_hides_in_a_function():
+    upward, hidden = [], []
+    for module, path in _modules():
+        if module == "relnet":
+            continue
+        mine = _room(module)
+        for imported, inside in _imports(path):
+            if inside:
+                hidden.append(f"{module} imports {imported} inside a function")
+            theirs = _room(imported)
+            if mine is not None and theirs is not None and theirs > mine:
+                upward.append(f"{module} ({FLOW[mine]}) imports {imported} ({FLOW[theirs]})")
+    assert not upward, "\n".join(upward)
+    assert not hidden, "\n".join(hidden)
+
+
+def test_every_subpackage_states_its_place_and_exports_names():
+    for room in ("chip", "netlist", "network", "control", "study"):
+        init = PACKAGE / room / "__init__.py"
+        tree = ast.parse(init.read_text())
+        assert ast.get_docstring(tree) and "data flow" in ast.get_docstring(tree), room
+        exported = next(n for n in tree.body if isinstance(n, ast.Assign)
+                        and n.targets[0].id == "__all__")
+        assert len(exported.value.elts) >= 3, room
+
+
+def test_the_public_api_is_importable_from_the_top():
+    import relnet
+    for name in ("load_profile", "relational_netlist", "build", "prepare", "run_openloop",
+                 "run_closed_loop", "Plant", "PymunkYaw", "LoopSettings", "OpenLoopSettings",
+                 "characterise", "load_model", "Step"):
+        assert hasattr(relnet, name), name
+    assert set(relnet.__all__) <= set(dir(relnet))
+
+
+@pytest.mark.slow
+def test_the_readme_python_example_runs_as_written(tmp_path):
+    text = (ROOT / "README.md").read_text()
+    blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)
+    assert len(blocks) == 1
+    out = subprocess.run([sys.executable, "-c", blocks[0]], cwd=tmp_path, text=True,
+                         capture_output=True, timeout=600)
+    assert out.returncode == 0, out.stderr[-2000:]
+    lines = out.stdout.strip().splitlines()
+    assert lines[0] == "fits the chip: True"
+    shipped, mine = lines[1], lines[2]
+    assert shipped.startswith("relnet.chip.equations") and shipped != mine.replace(
+        "equations given as a string", "relnet.chip.equations")
+    position = float(re.search(r"head is at ([\d.]+)", lines[3]).group(1))
+    assert 0.3 < position <= 1.0       # it moved towards the target
+    assert list(tmp_path.iterdir()) == []      # nothing written where it ran
