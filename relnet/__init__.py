@@ -20,22 +20,42 @@ The names a notebook starts from are here::
     result = relnet.run_closed_loop(relnet.Step(0.3, 0.85), settings)
     print(result.measures["rise_time_s"])
 """
-from relnet.chip import (DEFAULT_PROFILE, NeuronModel, Profile, available_profiles, characterise,
-                         load_model, load_profile, make_neuron_group)
-from relnet.control import (DiscretePursuit, LoopResult, LoopSettings, OpenLoopResult,
-                            OpenLoopSettings, Plant, PymunkYaw, Sine, Step, run_closed_loop,
-                            run_openloop)
-from relnet.errors import RelnetError, UsageError
-from relnet.netlist import Netlist, check, place
-from relnet.network import (Calibration, ChipSettings, RelationalConfig, build, calibrate, prepare,
-                            relational_netlist)
+from relnet.lazy import exports
 
 __version__ = "0.2.0"
 
-__all__ = ["DEFAULT_PROFILE", "NeuronModel", "Profile", "available_profiles",
-           "characterise", "load_model", "load_profile", "make_neuron_group",
-           "DiscretePursuit", "LoopResult", "LoopSettings", "OpenLoopResult",
-           "OpenLoopSettings", "Plant", "PymunkYaw", "Sine", "Step", "run_closed_loop",
-           "run_openloop", "RelnetError", "UsageError", "Netlist", "check", "place",
-           "Calibration", "ChipSettings", "RelationalConfig", "build", "calibrate",
-           "prepare", "relational_netlist"]
+_EXPORTS = {
+    "DEFAULT_PROFILE": "relnet.chip.profiles",
+    "NeuronModel": "relnet.chip.model",
+    "Profile": "relnet.chip.profiles",
+    "available_profiles": "relnet.chip.profiles",
+    "characterise": "relnet.chip.characterise",
+    "load_model": "relnet.chip.model",
+    "load_profile": "relnet.chip.profiles",
+    "make_neuron_group": "relnet.chip.groups",
+    "DiscretePursuit": "relnet.control.schedules",
+    "LoopResult": "relnet.control.results",
+    "LoopSettings": "relnet.control.settings",
+    "OpenLoopResult": "relnet.control.openloop",
+    "OpenLoopSettings": "relnet.control.settings",
+    "Plant": "relnet.control.plant",
+    "PymunkYaw": "relnet.control.plant",
+    "Sine": "relnet.control.schedules",
+    "Step": "relnet.control.schedules",
+    "run_closed_loop": "relnet.control.closed_loop",
+    "run_openloop": "relnet.control.openloop",
+    "RelnetError": "relnet.errors",
+    "UsageError": "relnet.errors",
+    "Netlist": "relnet.netlist.netlist",
+    "check": "relnet.netlist.checker",
+    "place": "relnet.netlist.placement",
+    "Calibration": "relnet.network.calibration_record",
+    "ChipSettings": "relnet.network.chip_settings",
+    "RelationalConfig": "relnet.network.relational",
+    "build": "relnet.network.builder",
+    "calibrate": "relnet.network.calibration",
+    "prepare": "relnet.network.chip_settings",
+    "relational_netlist": "relnet.network.relational",
+}
+__all__ = list(_EXPORTS)
+__getattr__, __dir__ = exports(__name__, _EXPORTS)

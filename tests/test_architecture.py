@@ -60,13 +60,23 @@ def test_imports_run_down_the_data_flow_and_none_hides_in_a_function():
 
 
 def test_every_subpackage_states_its_place_and_exports_names():
+    import importlib
     for room in ("chip", "netlist", "network", "control", "study"):
-        init = PACKAGE / room / "__init__.py"
-        tree = ast.parse(init.read_text())
-        assert ast.get_docstring(tree) and "data flow" in ast.get_docstring(tree), room
-        exported = next(n for n in tree.body if isinstance(n, ast.Assign)
-                        and n.targets[0].id == "__all__")
-        assert len(exported.value.elts) >= 3, room
+        package = importlib.import_module(f"relnet.{room}")
+        assert package.__doc__ and "data flow" in package.__doc__, room
+        assert len(package.__all__) >= 3, room
+        for name in package.__all__:         # each resolves, to what its module defines
+            value = getattr(package, name)
+            assert not hasattr(value, "__path__") and value is not None, (room, name)
+
+
+def test_the_command_line_answers_help_without_importing_brian2():
+    code = ("import sys\nfrom relnet.cli.parsers import build_parser\n"
+            "build_parser().format_help()\nprint(sorted(m for m in ('brian2', 'pymunk', "
+            "'matplotlib') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True)
+    assert out.stdout.strip() == "[]"
 
 
 def test_the_public_api_is_importable_from_the_top():

@@ -15,15 +15,26 @@ imports nothing else of relnet but :mod:`relnet.errors`.
 - :mod:`~relnet.chip.device`: the Brian2 device a job runs on, handed back after it
 - :mod:`~relnet.chip.characterise`: one neuron measured (``relnet neuron``)
 """
-from relnet.chip.characterise import Characterisation, characterise, fi_curve
-from relnet.chip.device import require_runtime, standalone_device
-from relnet.chip.equations import DEFAULT_DT_MS, PARAMETERS, SYNAPSE_TYPES
-from relnet.chip.groups import make_neuron_group, make_synapses, parse_overrides
-from relnet.chip.model import DEFAULT_MODEL, NeuronModel, load_model
-from relnet.chip.profiles import DEFAULT_PROFILE, Profile, available_profiles, load_profile
+from relnet.lazy import exports
 
-__all__ = ["Characterisation", "characterise", "fi_curve", "require_runtime",
-           "standalone_device", "DEFAULT_DT_MS", "PARAMETERS", "SYNAPSE_TYPES",
-           "make_neuron_group", "make_synapses", "parse_overrides", "DEFAULT_MODEL",
-           "NeuronModel", "load_model", "DEFAULT_PROFILE", "Profile", "available_profiles",
-           "load_profile"]
+_EXPORTS = {
+    "Characterisation": "relnet.chip.characterise",
+    "fi_curve": "relnet.chip.characterise",
+    "require_runtime": "relnet.chip.device",
+    "standalone_device": "relnet.chip.device",
+    "DEFAULT_DT_MS": "relnet.chip.equations",
+    "PARAMETERS": "relnet.chip.equations",
+    "SYNAPSE_TYPES": "relnet.chip.equations",
+    "make_neuron_group": "relnet.chip.groups",
+    "make_synapses": "relnet.chip.groups",
+    "parse_overrides": "relnet.chip.groups",
+    "DEFAULT_MODEL": "relnet.chip.model",
+    "NeuronModel": "relnet.chip.model",
+    "load_model": "relnet.chip.model",
+    "DEFAULT_PROFILE": "relnet.chip.profiles",
+    "Profile": "relnet.chip.profiles",
+    "available_profiles": "relnet.chip.profiles",
+    "load_profile": "relnet.chip.profiles",
+}
+__all__ = list(_EXPORTS)
+__getattr__, __dir__ = exports(__name__, _EXPORTS)

@@ -1,5 +1,7 @@
-"""The ``relnet`` command line: one module per sub-command, each adding its parser and
-its handler; :func:`main` is the console entry point."""
-from relnet.cli.main import build_parser, main
+"""The ``relnet`` command line: the parser of every sub-command
+(:mod:`~relnet.cli.parsers`), one module of handlers per sub-command, and :func:`main`,
+the console entry point, which imports only the command it runs."""
+from relnet.cli.main import main
+from relnet.cli.parsers import build_parser
 
 __all__ = ["build_parser", "main"]

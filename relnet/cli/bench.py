@@ -1,21 +1,8 @@
 """``relnet bench``: how fast the simulation runs on this machine."""
 from relnet.chip.quantities import require_positive
-from relnet.cli.options import add_dt, add_json, print_json, time_step
+from relnet.cli.options import print_json, time_step
 from relnet.errors import UsageError
 from relnet.study.bench import run_bench
-
-
-def add_parser(sub):
-    p = sub.add_parser("bench", help="measure simulation speed (wall s per simulated s)")
-    p.add_argument("--duration", type=float, default=5.0, metavar="S",
-                   help="simulated seconds per measurement (default 5)")
-    p.add_argument("--quick", action="store_true",
-                   help="1 s runs, no standalone build and no cold start (for CI)")
-    add_dt(p)
-    p.add_argument("--repeat", type=int, default=3, metavar="K",
-                   help="runs per runtime RTF, of which the median is reported (default 3)")
-    add_json(p)
-    p.set_defaults(handler=run)
 
 
 def run(args):

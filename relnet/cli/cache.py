@@ -1,17 +1,8 @@
 """``relnet cache``: the compiled loop programs kept on disk, listed or cleared."""
 import time
 
-from relnet.cli.options import add_json, print_json
+from relnet.cli.options import print_json
 from relnet.control.compiled import cache
-
-
-def add_parser(sub):
-    p = sub.add_parser("cache", help="list or clear the compiled loop programs "
-                       f"(at most {cache.MAX_PROGRAMS} kept)")
-    p.add_argument("action", nargs="?", default="list", choices=("list", "clear"),
-                   help="list (default) or clear (every program not in use)")
-    add_json(p)
-    p.set_defaults(handler=run)
 
 
 def run(args):

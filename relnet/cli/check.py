@@ -1,29 +1,12 @@
 """``relnet check`` (does a netlist fit the chip) and ``relnet export-netlist``."""
 from relnet.chip.profiles import load_profile
-from relnet.cli.options import add_json, add_network, add_profile, network_config, print_json
+from relnet.cli.options import network_config, print_json
 from relnet.errors import PlacementError
 from relnet.netlist import netlist as nl
 from relnet.netlist.checker import Report, check
 from relnet.netlist.placement import place
 from relnet.network.chip_settings import placed_netlist
 from relnet.network.relational import relational_netlist
-
-
-def add_parsers(sub):
-    p = sub.add_parser("check", help="check that a netlist fits the chip; list every "
-                       "violation")
-    p.add_argument("--netlist", metavar="FILE", help="netlist JSON (default: the "
-                   "relational network); placed by relnet unless it holds a placement")
-    add_profile(p)
-    add_json(p)
-    p.set_defaults(handler=run_check)
-
-    p = sub.add_parser("export-netlist", help="write the relational network's netlist "
-                       "with its placement")
-    p.add_argument("--out", required=True, metavar="FILE")
-    add_profile(p)
-    add_network(p)
-    p.set_defaults(handler=run_export)
 
 
 def run_check(args):

@@ -4,28 +4,19 @@ Every command that does real work prints a readable table, or one JSON object wi
 ``--json``. Errors in a user's input are caught here, once, and become a one-line
 message and exit code 2 (1 when a check or run fails on valid input).
 """
-import argparse
 import os
 import sys
+from importlib import import_module
 
-from relnet.cli import bench, cache, calibrate, check, neuron, reproduce, run
+from relnet.cli.parsers import build_parser
 from relnet.errors import RelnetError
 
 
-def build_parser():
-    """Return the argument parser of every sub-command (each module adds its own)."""
-    parser = argparse.ArgumentParser(
-        prog="relnet", description="DYNAP-SE in Brian2 and the spiking relational "
-        "network that controls a robot head in closed loop.")
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    neuron.add_parser(sub)
-    check.add_parsers(sub)
-    run.add_parser(sub)
-    reproduce.add_parser(sub)
-    calibrate.add_parser(sub)
-    bench.add_parser(sub)
-    cache.add_parser(sub)
-    return parser
+def handler_of(args):
+    """The function that runs a parsed command (named ``"module:function"`` by the
+    parser, so that only the command that runs is imported)."""
+    module, _, name = args.handler.partition(":")
+    return getattr(import_module(module), name)
 
 
 def main(argv=None):
@@ -33,10 +24,10 @@ def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(argv)
     if not getattr(args, "handler", None):
-        parser.print_help()
+        (getattr(args, "parser", None) or parser).print_help(sys.stderr)
         return 2
     try:
-        return args.handler(args) or 0
+        return handler_of(args)(args) or 0
     except RelnetError as err:
         print(f"relnet {args.command}: error: {err}", file=sys.stderr)
         return err.exit_code

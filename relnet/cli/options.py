@@ -88,3 +88,15 @@ def workers(value):
 def print_json(data):
     """Print ``data`` as one line of strict JSON."""
     print(dumps_strict(data))
+
+
+def report(args, data, table, note=None):
+    """Print ``data`` as one line of strict JSON with ``--json``, else the readable
+    ``table`` and then ``note`` (where something was written); return exit code 0."""
+    if args.json:
+        print_json(data)
+    else:
+        print(table)
+        if note:
+            print(note)
+    return 0

@@ -18,14 +18,26 @@ A closed-loop trial is a contract between three parts, as in Cleo: the network
 - :mod:`~relnet.control.openloop`, :mod:`~relnet.control.runtime_loop`,
   :mod:`~relnet.control.compiled`, :mod:`~relnet.control.closed_loop`: the runs
 """
-from relnet.control.closed_loop import run_closed_loop
-from relnet.control.openloop import OpenLoopResult, grid_points, random_points, run_openloop
-from relnet.control.plant import Plant, PymunkYaw, YawParameters
-from relnet.control.results import LoopResult
-from relnet.control.schedules import DiscretePursuit, Sine, Step, make_schedule
-from relnet.control.settings import ENGINES, SCALE_DEG_S, LoopSettings, OpenLoopSettings
+from relnet.lazy import exports
 
-__all__ = ["run_closed_loop", "OpenLoopResult", "grid_points", "random_points",
-           "run_openloop", "Plant", "PymunkYaw", "YawParameters", "LoopResult",
-           "DiscretePursuit", "Sine", "Step", "make_schedule", "ENGINES", "SCALE_DEG_S",
-           "LoopSettings", "OpenLoopSettings"]
+_EXPORTS = {
+    "run_closed_loop": "relnet.control.closed_loop",
+    "OpenLoopResult": "relnet.control.openloop",
+    "grid_points": "relnet.control.openloop",
+    "random_points": "relnet.control.openloop",
+    "run_openloop": "relnet.control.openloop",
+    "Plant": "relnet.control.plant",
+    "PymunkYaw": "relnet.control.plant",
+    "YawParameters": "relnet.control.plant",
+    "LoopResult": "relnet.control.results",
+    "DiscretePursuit": "relnet.control.schedules",
+    "Sine": "relnet.control.schedules",
+    "Step": "relnet.control.schedules",
+    "make_schedule": "relnet.control.schedules",
+    "ENGINES": "relnet.control.settings",
+    "SCALE_DEG_S": "relnet.control.settings",
+    "LoopSettings": "relnet.control.settings",
+    "OpenLoopSettings": "relnet.control.settings",
+}
+__all__ = list(_EXPORTS)
+__getattr__, __dir__ = exports(__name__, _EXPORTS)

@@ -9,9 +9,19 @@ imports from :mod:`relnet.chip` only.
 - :mod:`~relnet.netlist.checker`: every violation of a chip's limits, collected
 - :mod:`~relnet.netlist.placement`: neurons onto chips and cores
 """
-from relnet.netlist.checker import Report, Violation, check
-from relnet.netlist.netlist import Netlist, PlacementEntry, Population, Projection, load, save
-from relnet.netlist.placement import place
+from relnet.lazy import exports
 
-__all__ = ["Report", "Violation", "check", "Netlist", "PlacementEntry", "Population",
-           "Projection", "load", "save", "place"]
+_EXPORTS = {
+    "Report": "relnet.netlist.checker",
+    "Violation": "relnet.netlist.checker",
+    "check": "relnet.netlist.checker",
+    "Netlist": "relnet.netlist.netlist",
+    "PlacementEntry": "relnet.netlist.netlist",
+    "Population": "relnet.netlist.netlist",
+    "Projection": "relnet.netlist.netlist",
+    "load": "relnet.netlist.netlist",
+    "save": "relnet.netlist.netlist",
+    "place": "relnet.netlist.placement",
+}
+__all__ = list(_EXPORTS)
+__getattr__, __dir__ = exports(__name__, _EXPORTS)

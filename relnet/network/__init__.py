@@ -13,14 +13,24 @@ imports from :mod:`relnet.chip` and :mod:`relnet.netlist`.
 - :mod:`~relnet.network.chip_settings`: what every run on a chip shares, and
   :func:`prepare`, which builds it
 """
-from relnet.network.builder import Built, build
-from relnet.network.calibration import CalibrationSettings, calibrate, calibrated
-from relnet.network.calibration_record import Calibration
-from relnet.network.chip_settings import ChipSettings, placed_netlist, prepare
-from relnet.network.encoding import Encoder, TraceDecoder, gaussian_rates
-from relnet.network.relational import RelationalConfig, Weights, relational_netlist
+from relnet.lazy import exports
 
-__all__ = ["Built", "build", "CalibrationSettings", "calibrate", "calibrated",
-           "Calibration", "ChipSettings", "placed_netlist", "prepare", "Encoder",
-           "TraceDecoder", "gaussian_rates", "RelationalConfig", "Weights",
-           "relational_netlist"]
+_EXPORTS = {
+    "Built": "relnet.network.builder",
+    "build": "relnet.network.builder",
+    "CalibrationSettings": "relnet.network.calibration",
+    "calibrate": "relnet.network.calibration",
+    "calibrated": "relnet.network.calibration",
+    "Calibration": "relnet.network.calibration_record",
+    "ChipSettings": "relnet.network.chip_settings",
+    "placed_netlist": "relnet.network.chip_settings",
+    "prepare": "relnet.network.chip_settings",
+    "Encoder": "relnet.network.encoding",
+    "TraceDecoder": "relnet.network.encoding",
+    "gaussian_rates": "relnet.network.encoding",
+    "RelationalConfig": "relnet.network.relational",
+    "Weights": "relnet.network.relational",
+    "relational_netlist": "relnet.network.relational",
+}
+__all__ = list(_EXPORTS)
+__getattr__, __dir__ = exports(__name__, _EXPORTS)

@@ -12,8 +12,14 @@ command line (:mod:`relnet.cli`) sits above it.
 - :mod:`~relnet.study.figures`: every figure and table, traced to its results
 - :mod:`~relnet.study.bench`: ``relnet bench``
 """
-from relnet.study.experiments import protocol, run_experiment, summarise
-from relnet.study.openloop_studies import run_ablation
-from relnet.study.sweep import run_trials
+from relnet.lazy import exports
 
-__all__ = ["protocol", "run_experiment", "summarise", "run_ablation", "run_trials"]
+_EXPORTS = {
+    "protocol": "relnet.study.experiments",
+    "run_experiment": "relnet.study.experiments",
+    "summarise": "relnet.study.experiments",
+    "run_ablation": "relnet.study.openloop_studies",
+    "run_trials": "relnet.study.sweep",
+}
+__all__ = list(_EXPORTS)
+__getattr__, __dir__ = exports(__name__, _EXPORTS)

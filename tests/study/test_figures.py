@@ -57,12 +57,12 @@ def test_rerun_simulates_nothing(tiny_results, monkeypatch):
     def boom(**kwargs):
         raise AssertionError("a finished trial was run again")
     monkeypatch.setattr(experiments, "trial", boom)
-    monkeypatch.setattr(experiments, "ablation_trial", boom)
+    monkeypatch.setattr(openloop_studies, "ablation_trial", boom)
     again = experiments.run_experiment("step", tiny_results, trials=1, profile="ideal",
                                        progress=False, duration_s=2.0)
     assert len(again) == 5
     openloop_studies.run_ablation(tiny_results, profiles=("ideal",), seeds=1, points=2,
-                             progress=False)
+                                  progress=False)
 
 
 @pytest.mark.slow
@@ -74,7 +74,7 @@ def test_a_calibrated_ablation_keeps_a_calibration_per_variant_and_its_own_table
     monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
         calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05))
     results = openloop_studies.run_ablation(tmp_path, profiles=("ideal",), seeds=1, points=2,
-                                       progress=False, calibrate=True)
+                                            progress=False, calibrate=True)
     assert len(results) == 6
     assert all(k.endswith("_calibrated") and r["calibrate"] for k, r in results.items())
     kept = sorted(p.name for p in (tmp_path / "calibrations").glob("*.npz"))
