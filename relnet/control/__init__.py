@@ -15,6 +15,7 @@ A closed-loop trial is a contract between three parts, as in Cleo: the network
 - :mod:`~relnet.control.settings`: open- and closed-loop settings
 - :mod:`~relnet.control.controller`: the P command
 - :mod:`~relnet.control.measures`: rise time, overshoot, RMSE, ... from trajectories
+- :mod:`~relnet.control.reduced`: the loop with the network replaced by a lag and noise
 - :mod:`~relnet.control.openloop`, :mod:`~relnet.control.runtime_loop`,
   :mod:`~relnet.control.compiled`, :mod:`~relnet.control.closed_loop`: the runs
 """

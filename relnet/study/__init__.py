@@ -9,6 +9,7 @@ command line (:mod:`relnet.cli`) sits above it.
 - :mod:`~relnet.study.experiments`: the closed-loop protocols of the paper's Sec. III
 - :mod:`~relnet.study.openloop_studies`: the counter-measure ablation, fixed points
 - :mod:`~relnet.study.compare`: two sets of trials side by side
+- :mod:`~relnet.study.latency`: how long each stage takes to follow a step, from spikes
 - :mod:`~relnet.study.figures`: every figure and table, traced to its results
 - :mod:`~relnet.study.bench`: ``relnet bench``
 """

@@ -125,6 +125,19 @@ def calibration_file(out_dir, profile, chip_seed, dt_ms=None, without=()):
     return Path(out_dir) / "calibrations" / f"{profile}_chip{chip_seed}{ablated}{dt}"
 
 
+def measure_calibrations(profile, files, progress=True):
+    """Measure each missing calibration of ``files`` (``{(path, chip_seed, dt_ms)}``) of
+    the paper's network on ``profile``, here, once per chip: every trial then reads its
+    chip's file, so two workers never measure the same chip, and the compiled trials
+    (which cannot calibrate) find theirs made on the runtime device."""
+    netlist = placed_netlist(profile)
+    for path, seed, dt in sorted(files, key=str):
+        if not Calibration.file(path).exists():
+            calibrated(netlist, profile, profile.mismatch_seed(seed),
+                       dt_ms=DEFAULT_DT_MS if dt is None else dt, progress=progress,
+                       path=path)
+
+
 def run_experiment(kind, out_dir, trials=3, chips=1, profile=DEFAULT_PROFILE, workers=1,
                    executor=None, progress=True, engine="runtime", **kw):
     """Run (or resume) every trial of ``kind`` on ``engine``; return ``{key: summary}``.
@@ -137,16 +150,8 @@ def run_experiment(kind, out_dir, trials=3, chips=1, profile=DEFAULT_PROFILE, wo
     directory = Path(out_dir) / kind
     specs = protocol(kind, trials, chips, profile, engine=engine, out_dir=out_dir, **kw)
     if kw.get("calibrate"):
-        # every trial reads its chip's calibration: measure the missing ones here, once
-        # per chip (not once per worker), on the runtime device (the compiled trials
-        # cannot), before any trial starts
-        netlist = placed_netlist(chip)                # the protocol's network
-        for path, seed, dt in sorted({(s["calibration"], s["chip_seed"], s.get("dt_ms"))
-                                      for _, s, _ in specs}):
-            if not Calibration.file(path).exists():
-                calibrated(netlist, chip, chip.mismatch_seed(seed),
-                           dt_ms=DEFAULT_DT_MS if dt is None else dt, progress=progress,
-                           path=path)
+        measure_calibrations(chip, {(s["calibration"], s["chip_seed"], s.get("dt_ms"))
+                                    for _, s, _ in specs}, progress)
     tasks = [(key, trial, dict(kind=kind, settings=s, schedule=sch, directory=str(directory),
                                 key=key)) for key, s, sch in specs]
     # a compiled program needs a fresh process (Brian2 picks its device once per

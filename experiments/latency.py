@@ -1,0 +1,82 @@
+"""The loop's latency budget: how long A, B, H, C and the decoded error take to follow a
+step of the target, from spikes (relnet.study.latency; issue: the loop's lag).
+
+Open loop: a steps 0.3 -> 0.85 with b held at 0.3; each stage's t50 and t90 (time to
+half and 90 % of its change). Closed loop: the step 0.3 -> 0.85 at Kp 50, tau 0.75 s;
+each stage's best lag behind what it codes (A: the target, B: the head, H, C and the
+decoders: the true error a - b) over the 3 s after the step. The decoded error is
+recomputed from C's spikes for both readings of Eq. 2 at tau 0.005, 0.1, 0.75 and 5 s.
+On the ideal chip and on calibrated chips of the profile (--chips), several Poisson
+seeds each (--trials). Resumable; a table per loop is printed and kept beside the trials.
+
+    python experiments/latency.py [--trials 3] [--chips 3] [--profile dynapse1_mm10]
+"""
+from pathlib import Path
+
+import numpy as np
+from _common import executor, parse, run
+
+from relnet.chip.profiles import load_profile
+from relnet.storage import write_json_atomic
+from relnet.study.experiments import calibration_file, measure_calibrations, warm_cache
+from relnet.study.latency import closed_loop_trial, openloop_trial
+from relnet.study.sweep import run_trials
+
+
+def _trials(args):
+    chips = [("ideal", 1, None)] + [
+        (args.profile, chip, str(calibration_file(args.out, args.profile, chip)))
+        for chip in range(1, args.chips + 1)]
+    out = []
+    for profile, chip, kept in chips:
+        for seed in range(1, args.trials + 1):
+            tag = f"{profile}_chip{chip}_seed{seed}" + ("_calibrated" if kept else "")
+            common = dict(profile=profile, chip_seed=chip, seed=1000 * chip + seed,
+                          calibration=kept)
+            out.append((f"open_{tag}", openloop_trial, common))
+            out.append((f"closed_{tag}", closed_loop_trial, dict(common, kp=args.kp)))
+    return out
+
+
+def table(results, loop):
+    """Mean +- std over trials of each stage's latency, one row per stage, one column
+    per chip family (ideal, calibrated)."""
+    rows = [r for r in results.values() if r["loop"] == loop]
+    measure = ("t50_s", "t90_s") if loop == "open" else ("lag_s", "t50_s")
+    groups = {}
+    for r in rows:
+        family = "ideal" if r["profile"] == "ideal" else f"{r['profile']} calibrated"
+        for stage, values in r["rows"].items():
+            for m in measure:
+                groups.setdefault((stage, family, m), []).append(values[m])
+    families = sorted({k[1] for k in groups}, key=lambda f: (f != "ideal", f))
+    stages = list(dict.fromkeys(k[0] for k in groups))
+    lines = [f"| stage | " + " | ".join(f"{f}: {m}" for f in families for m in measure) + " |",
+             "|---" * (1 + len(families) * len(measure)) + "|"]
+    for stage in stages:
+        cells = []
+        for f in families:
+            for m in measure:
+                v = np.asarray(groups.get((stage, f, m), []), dtype=float)
+                v = v[np.isfinite(v)]
+                cells.append(f"{v.mean():.2f} ± {v.std():.2f}" if v.size else "–")
+        lines.append(f"| {stage} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def main():
+    args = parse(__doc__, trials=3, chips=3, engine=False,
+                 extra=lambda p: p.add_argument("--kp", type=float, default=50.0))
+    trials = _trials(args)
+    measure_calibrations(load_profile(args.profile), {
+        (kw["calibration"], kw["chip_seed"], None) for _, _, kw in trials if kw["calibration"]})
+    results = run_trials(trials, Path(args.out) / "latency", workers=args.workers,
+                         desc="latency", executor=executor(args), before_pool=warm_cache)
+    tables = {loop: table(results, loop) for loop in ("open", "closed")}
+    write_json_atomic(Path(args.out) / "latency" / "tables.json", tables)
+    for loop, text in tables.items():
+        print(f"\n{loop} loop\n{text}")
+
+
+if __name__ == "__main__":
+    run(main)
