@@ -247,3 +247,48 @@ def run_bench(duration_s=5.0, quick=False, progress=None, dt_ms=DEFAULT_DT_MS, r
     if "error" in cold:
         result["cold_start_error"] = cold["error"]
     return result
+
+
+
+def table(r):
+    """The readable report of ``relnet bench`` for the result ``r`` of :func:`run_bench`."""
+    row = lambda label, text: f"  {label:<44} {text}"
+    lines = [f"relnet bench on {r['cpu']}, profile {r['profile']}, dt {r['dt_s'] * 1e3:g} ms, "
+             f"{r['duration_s']:g} s simulated per run",
+             row("bare network, runtime (Cython)", f"RTF {fmt(r['rtf_bare'])} (median; "
+                 f"{spread(r['rtf_bare_runs'])})"),
+             row("closed loop with pymunk, runtime", f"RTF {fmt(r['rtf_closed_loop'])} "
+                 f"({r['closed_loop_over_bare']:.2f}x bare; "
+                 f"{spread(r['rtf_closed_loop_runs'])})"),
+             row("bare network, cpp_standalone", f"RTF {fmt(r['rtf_standalone_bare'])} "
+                 f"(compile {fmt(r['standalone_compile_s'], ' s')})")]
+    if r.get("rtf_standalone_closed_loop") is not None:
+        over = r.get("standalone_closed_loop_over_bare", float("nan"))
+        lines += [row("closed loop, cpp_standalone (compiled loop)",
+                      f"RTF {fmt(r['rtf_standalone_closed_loop'])} ({over:.2f}x standalone "
+                      f"bare; compile {fmt(r['standalone_closed_loop_compile_s'], ' s')})"),
+                  row("  second trial, new Kp, tau and seeds",
+                      f"{fmt(r['standalone_second_run_s'], ' s')} wall, nothing recompiled"),
+                  row("  a new process, same structure",
+                      f"{fmt(r['standalone_new_process_build_s'], ' s')} to build "
+                      f"(compiler no-op)")]
+    elif r.get("standalone_closed_loop_error"):
+        lines.append(f"  closed loop, cpp_standalone: failed: "
+                     f"{r['standalone_closed_loop_error']}")
+    lines += [row("cold start, empty Cython cache", fmt(r["cold_start_s"], " s")),
+              row("parallel efficiency, 2 local processes", fmt(r["parallel_efficiency"])),
+              f"  Brian2 objects: {r['brian_objects']} (closed loop "
+              f"{r['brian_objects_closed_loop']})"]
+    if r.get("skipped"):
+        lines.append(f"  skipped: {r['skipped']}")
+    return "\n".join(lines)
+
+
+def fmt(value, unit=""):
+    """A measured number (three decimals), or n/a where it was not measured."""
+    return "n/a" if value is None else f"{value:.3f}{unit}"
+
+
+def spread(runs):
+    """Each run's figure, for the spread behind a median."""
+    return f"runs {', '.join(f'{v:.3f}' for v in runs)}"

@@ -39,3 +39,17 @@ def test_bench_runs_the_network_at_the_dt_asked(monkeypatch):
     rtf, objects, runs = bench.rtf_bare(0.02, dt_ms=0.2, repeats=3)
     assert seen["dt"] == 0.2 and rtf > 0 and objects == 5
     assert len(runs) == 3 and rtf == sorted(runs)[1]
+
+
+def test_the_bench_table_shows_each_measured_figure_and_n_a_for_the_rest():
+    from relnet.study.bench import table
+    r = {"cpu": "cpu0", "profile": "ideal", "dt_s": 1e-4, "duration_s": 1.0,
+         "rtf_bare": 0.3125, "rtf_bare_runs": [0.3, 0.3125, 0.33], "rtf_closed_loop": 0.35,
+         "closed_loop_over_bare": 1.12, "rtf_closed_loop_runs": [0.35],
+         "rtf_standalone_bare": None, "standalone_compile_s": None,
+         "rtf_standalone_closed_loop": None, "cold_start_s": None,
+         "parallel_efficiency": 0.875, "brian_objects": 5, "brian_objects_closed_loop": 7}
+    text = table(r)
+    assert "RTF 0.312 (median; runs 0.300, 0.312, 0.330)" in text
+    assert "1.12x bare" in text and "0.875" in text and "compile n/a" in text
+    assert "closed loop, cpp_standalone" not in text       # not measured, not shown
