@@ -92,6 +92,9 @@ def _add_closed_loop(runs, kind, text):
                    help="decoder trace time constant in s (default 0.75)")
     p.add_argument("--duration", type=float, default=None, metavar="S",
                    help="simulated seconds (default: step 41, dtp 26, sine 36)")
+    p.add_argument("--rmse-window", type=float, default=40.0, metavar="S",
+                   help="the RMSE is over the S seconds after the onset (default 40, the "
+                   "paper's for the step)")
     if kind == "step":
         p.add_argument("--from", dest="start", type=float, default=0.3, metavar="A0",
                        help="target before the step (default 0.3)")

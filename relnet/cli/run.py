@@ -57,7 +57,8 @@ def run_closed(args):
     schedule = _schedule(args)
     duration = DURATIONS[args.kind] if args.duration is None else args.duration
     settings = LoopSettings(kp=args.kp, tau_s=args.tau, duration_s=duration,
-                            engine=args.engine, trace_rule=args.trace_rule, **_chip(args, cfg))
+                            engine=args.engine, trace_rule=args.trace_rule,
+                            rmse_window_s=args.rmse_window, **_chip(args, cfg))
     profile = settings.chip()
     result = run_closed_loop(schedule, settings, profile, progress=not args.quiet)
     data = {"experiment": args.kind, **result.to_json()}

@@ -69,13 +69,14 @@ def zero_crossing(x, y):
     return float(crossings[np.argmin(np.abs(crossings - (x[0] + x[-1]) / 2))])
 
 
-def measure(schedule, series):
+def measure(schedule, series, rmse_window_s=40.0):
     """The paper's measures (and overshoot, settling time, steady-state error, the
     decoded error's RMSE against the true one) of a trial's ``series`` (``t``,
-    ``target``, ``position``, ``t_dec``, ``c``) under ``schedule``."""
+    ``target``, ``position``, ``t_dec``, ``c``) under ``schedule``; the RMSE over the
+    ``rmse_window_s`` after the schedule's onset (the paper: the 40 s after the step)."""
     t, a, b = series["t"], series["target"], series["position"]
     onset = schedule.onset_s
-    out = {"rmse": rmse(t, a, b, t0=onset, window_s=40.0),
+    out = {"rmse": rmse(t, a, b, t0=onset, window_s=rmse_window_s),
            "final_position": float(b[-1]),
            "steady_state_error": steady_state_error(t, a, b, last_s=min(5.0, t[-1] / 4))}
     if schedule.kind in ("step", "dtp"):

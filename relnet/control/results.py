@@ -25,7 +25,8 @@ class LoopResult:
                  f"{s['tau_s']:g} s, scale {s['scale_deg_s']:g} deg/s, seed {s['seed']}, "
                  f"chip seed {s['chip_seed']}, {s['duration_s']:g} s simulated, "
                  f"{s['engine']} engine" + calibration_note(s)]
-        rows = [("RMSE (target - encoder, 40 s after onset)", m["rmse"], ""),
+        window = s.get("rmse_window_s", 40.0)
+        rows = [(f"RMSE (target - encoder, {window:g} s after onset)", m["rmse"], ""),
                 ("rise time to 90 %", m["rise_time_s"], "s"),
                 ("overshoot (fraction of the step)", m["overshoot"], ""),
                 ("settling time (+-5 % band)", m["settling_time_s"], "s"),

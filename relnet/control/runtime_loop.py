@@ -99,7 +99,7 @@ def run_runtime(schedule, settings, profile, plant=None, progress=True, built=No
     run_wall = time.perf_counter() - tick
     series = {k: np.asarray(v, dtype=float) for k, v in loop.rec.items()}
     series["built"] = built
-    measures = measure(schedule, series)
+    measures = measure(schedule, series, settings.rmse_window_s)
     measures["saturated_fraction"] = loop.plant.saturated_steps / max(1, loop.plant.steps)
     return LoopResult(settings=settings.to_json(), schedule=fields_json(schedule),
                       measures=measures, series=series,

@@ -44,6 +44,9 @@ class LoopSettings(ChipSettings):
     start: float = None              # initial plant position (default: the first target)
     engine: str = "runtime"          # or "standalone": the loop as one compiled program
     trace_rule: str = "exponential"  # or "paper": Eq. 2 read literally (encoding.TRACE_RULES)
+    #: the RMSE is taken over this long after the schedule's onset (the paper: 40 s
+    #: after the step; its numbers fit another reading, docs/loop-dynamics.md)
+    rmse_window_s: float = 40.0
 
     def __post_init__(self):
         super().__post_init__()
@@ -55,8 +58,9 @@ class LoopSettings(ChipSettings):
                              "first (relnet calibrate --save FILE) and give --calibration "
                              "FILE")
         check_trace_rule(self.trace_rule)
-        flags = {"kp": "--kp", "tau_s": "--tau", "duration_s": "--duration"}
-        for name in ("kp", "tau_s", "duration_s", "scale_deg_s"):
+        flags = {"kp": "--kp", "tau_s": "--tau", "duration_s": "--duration",
+                 "rmse_window_s": "--rmse-window"}
+        for name in ("kp", "tau_s", "duration_s", "scale_deg_s", "rmse_window_s"):
             require_positive(getattr(self, name), flags.get(name, name))
         if self.start is not None:
             require_unit_interval(self.start, "start")

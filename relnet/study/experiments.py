@@ -65,14 +65,16 @@ def save_trial_arrays(result, path, save_spikes=True):
 
 def protocol(kind, trials=3, chips=1, profile=DEFAULT_PROFILE, kp_values=None,
              tau_values=None, duration_s=None, engine="runtime", dt_ms=None, trace_rule=None,
-             calibrate=False, out_dir=None):
+             calibrate=False, out_dir=None, step=None, rmse_window_s=None):
     """The (key, settings, schedule) of every trial of an experiment, in the paper's
     settings: the Kp sweep at tau 0.75 s and the tau sweep at Kp 150 (sine: Kp sweep).
     A standalone engine's trials carry ``_standalone`` in their key, so the two engines'
     results sit side by side, and so do calibrated chips' (``_calibrated``). ``dt_ms`` and
     ``trace_rule`` (default: the library's) are recorded in the settings, not in the
     key: such trials belong in another directory. Calibrated trials under ``out_dir``
-    keep their chip's calibration in :func:`calibration_file`."""
+    keep their chip's calibration in :func:`calibration_file`. Another reading of the
+    step protocol (``step=(start, end)``, ``rmse_window_s``) is marked in the key
+    (``_from0.3_to0.5``, ``_rmse10s``); the figures draw the paper's reading only."""
     kp_values = KP_SWEEP if kp_values is None else kp_values
     tau_values = TAU_SWEEP if tau_values is None else tau_values
     combos = [(kp, TAU_FOR_KP) for kp in kp_values]
@@ -87,6 +89,7 @@ def protocol(kind, trials=3, chips=1, profile=DEFAULT_PROFILE, kp_values=None,
                     key += f"_{engine}"
                 if calibrate:
                     key += "_calibrated"
+                key += _reading_suffix(step, rmse_window_s)
                 settings = {"kp": kp, "tau_s": tau,
                             "duration_s": duration_s or DURATIONS[kind],
                             "profile": profile, "seed": 1000 * chip + seed, "chip_seed": chip,
@@ -98,8 +101,17 @@ def protocol(kind, trials=3, chips=1, profile=DEFAULT_PROFILE, kp_values=None,
                 if calibrate and out_dir is not None:
                     settings["calibration"] = str(calibration_file(out_dir, profile, chip,
                                                                    dt_ms))
-                out.append((key, settings, {}))
+                if rmse_window_s is not None:
+                    settings["rmse_window_s"] = float(rmse_window_s)
+                schedule = {"start": step[0], "end": step[1]} if step else {}
+                out.append((key, settings, schedule))
     return out
+
+
+def _reading_suffix(step, rmse_window_s):
+    """What marks a trial of another reading of the step protocol in its key."""
+    suffix = f"_from{step[0]:g}_to{step[1]:g}" if step else ""
+    return suffix + (f"_rmse{rmse_window_s:g}s" if rmse_window_s is not None else "")
 
 
 _WARM = []

@@ -68,17 +68,26 @@ def _styled(function):
 
 def load_trials(results_dir, kind, profile=None, engine="runtime"):
     """Return ``{key: summary}`` of the finished trials of experiment ``kind`` run on
-    ``engine`` (the figures are the reference engine's unless asked otherwise)."""
+    ``engine`` (the figures are the reference engine's unless asked otherwise) under the
+    paper's reading of its protocol (the step 0.3 -> 0.85, the RMSE over 40 s)."""
     folder = Path(results_dir) / kind
     trials = {}
     for path in sorted(folder.glob("*.json")):
         data = json.loads(path.read_text(encoding="utf-8"))
-        if data["settings"].get("engine", "runtime") != engine:
+        if data["settings"].get("engine", "runtime") != engine or not _papers_reading(data):
             continue
         if profile is None or data["settings"]["profile"] == profile:
             data["_path"] = str(path)
             trials[path.stem] = data
     return trials
+
+
+def _papers_reading(trial):
+    """True for a trial of the paper's step protocol (or of a pursuit)."""
+    schedule = trial.get("schedule", {})
+    step = (schedule.get("start", 0.3), schedule.get("end", 0.85))
+    return (trial["settings"].get("rmse_window_s", 40.0) == 40.0
+            and (schedule.get("kind") != "step" or step == (0.3, 0.85)))
 
 
 def require(trials, kind, combos, results_dir, profile, engine="runtime"):

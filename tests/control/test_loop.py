@@ -67,7 +67,9 @@ def test_a_non_finite_plant_stops_the_run_saying_when(ideal):
                                   ["step", "--from", "-0.1"], ["dtp", "--duration", "0"],
                                   ["sine", "--period", "0"], ["step", "--profile", "nochip"],
                                   ["step", "--dt", "3"], ["step", "--dt", "0"],
-                                  ["step", "--trace-rule", "literal"]])
+                                  ["step", "--trace-rule", "literal"],
+                                  ["step", "--rmse-window", "0"],
+                                  ["step", "--model", "nope.py"]])
 def test_bad_input_is_one_line_and_exit_2(capsys, args):
     assert main(["run", *args, "--quiet"]) == 2
     err = capsys.readouterr().err
@@ -96,6 +98,17 @@ def test_cli_step_json(capsys, tmp_path):
     arrays = np.load(tmp_path / "trial.npz")
     assert {"t", "target", "position", "c", "spikes_C_t"} <= set(arrays.files)
     assert json.loads((tmp_path / "trial.json").read_text())["settings"]["kp"] == 100
+
+
+def test_cli_rmse_window_is_the_one_measured_over(capsys):
+    outs = []
+    for window in ("1", "40"):
+        assert main(["run", "step", "--profile", "ideal", "--duration", "3", "--quiet",
+                     "--json", "--rmse-window", window]) == 0
+        outs.append(json.loads(capsys.readouterr().out))
+    assert outs[0]["settings"]["rmse_window_s"] == 1.0
+    # the first second after the step is all transient: its RMSE is the larger
+    assert outs[0]["rmse"] > outs[1]["rmse"] > 0
 
 
 def test_json_is_strict_with_null_for_an_undefined_measure(capsys):
