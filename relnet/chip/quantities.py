@@ -7,6 +7,8 @@ caught before it reaches Brian2.
 import math
 import re
 
+import numpy as np
+
 from relnet.errors import UsageError
 
 _PREFIXES = {"f": 1e-15, "p": 1e-12, "n": 1e-9, "u": 1e-6, "µ": 1e-6, "m": 1e-3,
@@ -82,6 +84,20 @@ def require_positive(value, what):
     if not math.isfinite(number) or number <= 0:
         raise UsageError(f"{what} {value!r}: must be a finite number > 0")
     return number
+
+
+#: Seeds numpy's and Brian2's generators accept.
+SEED_RANGE = (0, 2 ** 32 - 1)
+
+
+def require_seed(value, what):
+    """Return ``value`` if it is a whole number the random generators accept
+    (:data:`SEED_RANGE`), else raise a UsageError naming ``what``."""
+    low, high = SEED_RANGE
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) \
+            or not low <= value <= high:
+        raise UsageError(f"{what} {value!r}: a seed is a whole number from {low} to {high}")
+    return int(value)
 
 
 def require_unit_interval(value, what):

@@ -1,7 +1,7 @@
 """``relnet calibrate``: trim a mismatched chip's weights from its spikes."""
 from relnet.chip.model import load_model
 from relnet.chip.profiles import load_profile
-from relnet.chip.quantities import require_positive
+from relnet.chip.quantities import require_positive, require_seed
 from relnet.cli.options import network_config, report, time_step
 from relnet.network.calibration import CalibrationSettings, calibrate
 from relnet.network.calibration_record import Calibration
@@ -14,7 +14,8 @@ def run(args):
     cfg = CalibrationSettings(duration_s=require_positive(args.duration, "--duration"),
                               input_layer=args.input_layer)
     net = placed_netlist(profile, network_config(args))
-    seed = profile.mismatch_seed(args.chip_seed, not args.no_mismatch)
+    seed = profile.mismatch_seed(require_seed(args.chip_seed, "--chip-seed"),
+                                 not args.no_mismatch)
     result = calibrate(net, profile, seed, cfg, dt_ms=time_step(args.dt),
                        progress=not args.quiet, model=model)
     if args.save:

@@ -46,8 +46,9 @@ def add_run_common(p):
     p.add_argument("--no-mismatch", action="store_true",
                    help="switch device mismatch off (it is on for dynapse profiles)")
     p.add_argument("--seed", type=int, default=1, help="seed of the Poisson noise (and of "
-                   "the chip's mismatch unless --chip-seed is given)")
-    p.add_argument("--chip-seed", type=int, default=None, help="seed of the device mismatch")
+                   "the chip's mismatch unless --chip-seed is given), 0 to 2**32 - 1")
+    p.add_argument("--chip-seed", type=int, default=None, help="seed of the device mismatch, "
+                   "0 to 2**32 - 1")
     add_dt(p)
     p.add_argument("--save", metavar="DIR", help="write spikes, decoded values and "
                    "parameters (JSON + npz) into DIR")

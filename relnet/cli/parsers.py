@@ -92,6 +92,8 @@ def _add_closed_loop(runs, kind, text):
                    help="decoder trace time constant in s (default 0.75)")
     p.add_argument("--duration", type=float, default=None, metavar="S",
                    help="simulated seconds (default: step 41, dtp 26, sine 36)")
+    p.add_argument("--long-run", action="store_true", help="allow a --duration above "
+                   "3600 s simulated")
     p.add_argument("--rmse-window", type=float, default=40.0, metavar="S",
                    help="the RMSE is over the S seconds after the onset (default 40, the "
                    "paper's for the step)")

@@ -1,4 +1,5 @@
 """``relnet run openloop|step|dtp|sine``: one experiment, printed and optionally saved."""
+import os
 from pathlib import Path
 
 from relnet.chip.quantities import require_positive
@@ -23,6 +24,19 @@ def _points(args, n):
     return [(args.a, args.b)]
 
 
+def _save_folder(path):
+    """``--save DIR``: a folder (made if missing), not a file, and writable."""
+    if path is None:
+        return None
+    folder = Path(path)
+    if folder.exists() and not folder.is_dir():
+        raise UsageError(f"--save {path}: is a file; give a folder to write the results into")
+    parent = folder if folder.exists() else next(p for p in folder.parents if p.exists())
+    if not os.access(parent, os.W_OK):
+        raise UsageError(f"--save {path}: {parent} is not writable")
+    return path
+
+
 def _chip(args, cfg):
     """The chip and network options every run shares, as ChipSettings fields."""
     return dict(profile=args.profile, mismatch=not args.no_mismatch, seed=args.seed,
@@ -32,6 +46,7 @@ def _chip(args, cfg):
 
 
 def run_openloop(args):
+    _save_folder(args.save)
     cfg = network_config(args)
     points = _points(args, cfg.n)
     settings = OpenLoopSettings(hold_s=require_positive(args.hold, "--hold"),
@@ -53,12 +68,14 @@ def _schedule(args):
 
 
 def run_closed(args):
+    _save_folder(args.save)
     cfg = network_config(args)
     schedule = _schedule(args)
     duration = DURATIONS[args.kind] if args.duration is None else args.duration
     settings = LoopSettings(kp=args.kp, tau_s=args.tau, duration_s=duration,
                             engine=args.engine, trace_rule=args.trace_rule,
-                            rmse_window_s=args.rmse_window, **_chip(args, cfg))
+                            rmse_window_s=args.rmse_window, long_run=args.long_run,
+                            **_chip(args, cfg))
     profile = settings.chip()
     result = run_closed_loop(schedule, settings, profile, progress=not args.quiet)
     data = {"experiment": args.kind, **result.to_json()}

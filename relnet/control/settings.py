@@ -14,6 +14,10 @@ from relnet.network.encoding import check_trace_rule
 #: alone for every other setting (docs/loop.md).
 SCALE_DEG_S = 2.3
 
+#: Simulated seconds a closed-loop trial may run without ``long_run`` (10x the longest
+#: experiment of the paper).
+MAX_DURATION_S = 3600.0
+
 #: How a closed loop runs: ``runtime`` (network_operations with the pymunk plant, the
 #: reference) or ``standalone`` (plant, encoder and decoder as Brian2 code, compiled
 #: with the network into one program; :mod:`relnet.control.compiled_loop`).
@@ -47,6 +51,7 @@ class LoopSettings(ChipSettings):
     #: the RMSE is taken over this long after the schedule's onset (the paper: 40 s
     #: after the step; its numbers fit another reading, docs/loop-dynamics.md)
     rmse_window_s: float = 40.0
+    long_run: bool = False           # allow more than MAX_DURATION_S simulated
 
     def __post_init__(self):
         super().__post_init__()
@@ -64,3 +69,12 @@ class LoopSettings(ChipSettings):
             require_positive(getattr(self, name), flags.get(name, name))
         if self.start is not None:
             require_unit_interval(self.start, "start")
+        # a trial shorter than one read of the decoder measures nothing; one much longer
+        # than any experiment is more likely a slip of the keyboard than a plan
+        if self.duration_s < self.decode_period_s:
+            raise UsageError(f"--duration {self.duration_s:g}: at least one decoder period "
+                             f"({self.decode_period_s:g} s)")
+        if self.duration_s > MAX_DURATION_S and not self.long_run:
+            raise UsageError(f"--duration {self.duration_s:g}: more than {MAX_DURATION_S:g} "
+                             f"s simulated (each takes about 0.35 s of wall time); give "
+                             f"--long-run to go beyond")

@@ -10,7 +10,7 @@ from dataclasses import dataclass, fields
 from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.chip.model import load_model
 from relnet.chip.profiles import DEFAULT_PROFILE, load_profile
-from relnet.chip.quantities import require_positive, require_whole_steps
+from relnet.chip.quantities import require_positive, require_seed, require_whole_steps
 from relnet.errors import UsageError
 from relnet.netlist.placement import place
 from relnet.network.builder import build
@@ -45,8 +45,10 @@ class ChipSettings:
     model: object = None
 
     def __post_init__(self):
+        self.seed = require_seed(self.seed, "--seed")
         if self.chip_seed is None:
             self.chip_seed = self.seed
+        self.chip_seed = require_seed(self.chip_seed, "--chip-seed")
         self.without = tuple(self.without)
         for name in ("dt_ms", "encode_period_s", "decode_period_s", "rate_max_hz"):
             require_positive(getattr(self, name), name)

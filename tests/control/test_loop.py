@@ -69,11 +69,19 @@ def test_a_non_finite_plant_stops_the_run_saying_when(ideal):
                                   ["step", "--dt", "3"], ["step", "--dt", "0"],
                                   ["step", "--trace-rule", "literal"],
                                   ["step", "--rmse-window", "0"],
-                                  ["step", "--model", "nope.py"]])
+                                  ["step", "--model", "nope.py"],
+                                  ["step", "--seed", "-1"], ["step", "--chip-seed", "-4"],
+                                  ["step", "--seed", "99999999999999999999"],
+                                  ["sine", "--duration", "0.01"],
+                                  ["step", "--duration", "1e12"],
+                                  ["openloop", "--a", "0.5", "--b", "0.2", "--save",
+                                   __file__]])
 def test_bad_input_is_one_line_and_exit_2(capsys, args):
     assert main(["run", *args, "--quiet"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "error" in err
+    # the culprit is named: the option, or the value given
+    assert any(a in err for a in args if a.startswith("--")) or args[-1] in err
 
 
 @pytest.mark.parametrize("script", ["step_response.py", "discrete_pursuit.py",
