@@ -22,9 +22,9 @@ def _room(module):
 def _imports(path):
     """(module imported, inside a function?) for every relnet import of ``path``."""
     tree = ast.parse(path.read_text())
-    inner = {id(n) for f in ast.walk(tree) if isinstance(f, (ast.FunctionDef,
-                                                               ast.AsyncFunctionDef))
-             for n in ast.walk(f)}
+    functions = [f for f in ast.walk(tree)
+                 if isinstance(f, (ast.FunctionDef, ast.AsyncFunctionDef))]
+    inner = {id(n) for f in functions for n in ast.walk(f)}
     for node in ast.walk(tree):
         if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("relnet"):
             names = [node.module] if node.module != "relnet" else [

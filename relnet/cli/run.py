@@ -12,6 +12,7 @@ from relnet.errors import UsageError
 from relnet.storage import strict, write_json_atomic
 from relnet.study.experiments import save_trial_arrays
 
+
 def _points(args, n):
     if (args.a is not None or args.b is not None) and (args.grid or args.random):
         raise UsageError("--a/--b cannot be combined with --grid or --random")

@@ -249,7 +249,6 @@ def run_bench(duration_s=5.0, quick=False, progress=None, dt_ms=DEFAULT_DT_MS, r
     return result
 
 
-
 def table(r):
     """The readable report of ``relnet bench`` for the result ``r`` of :func:`run_bench`."""
     row = lambda label, text: f"  {label:<44} {text}"

@@ -121,8 +121,8 @@ def best_lag(times, x, true_t, true_e, t0, t1, lags=np.arange(0.0, 1.51, 0.01)):
     inside = (times >= t0) & (times <= t1) & np.isfinite(x)
     if not inside.any():
         return float("nan"), float("nan")
-    misses = [np.sqrt(np.mean((x[inside] - np.interp(times[inside] - lag, true_t,
-                                                      true_e)) ** 2)) for lag in lags]
+    shifted = [np.interp(times[inside] - lag, true_t, true_e) for lag in lags]
+    misses = [np.sqrt(np.mean((x[inside] - e) ** 2)) for e in shifted]
     k = int(np.argmin(misses))
     return float(lags[k]), float(misses[k])
 
@@ -133,8 +133,8 @@ TAUS = (0.005, 0.1, 0.75, 5.0)
 
 def _decoded_rows(t_spk, i_spk, c_slice, read_times, taus, rules):
     """``{f"{rule} tau={tau:g}": decoded values at read_times}``."""
-    return {f"{rule} tau={tau:g}": decode_offline(t_spk, i_spk, c_slice, tau, rule,
-                                                   read_times)
+    return {f"{rule} tau={tau:g}":
+            decode_offline(t_spk, i_spk, c_slice, tau, rule, read_times)
             for rule in rules for tau in taus}
 
 

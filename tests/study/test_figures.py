@@ -145,7 +145,7 @@ def test_importing_the_figure_code_chooses_no_backend():
 
 @pytest.mark.slow
 def test_reproduce_writes_its_figures_under_the_results_unless_told(tiny_results, tmp_path,
-                                                                   capsys):
+                                                                    capsys):
     results = tmp_path / "results"
     shutil.copytree(tiny_results, results)
     assert main(["reproduce", "--figures-only", "--results", str(results), "--profile",

@@ -19,8 +19,8 @@ def test_a_stage_value_crosses_half_its_change_half_a_window_after_the_switch():
     times = np.arange(0.0, 2.0, 0.001)
     a = stage_values(t, i, slices, N, times, window_s=0.05)["A"]
     assert a[500] == pytest.approx(3 / 15) and a[1900] == pytest.approx(12 / 15)
-    assert crossing_time(times, a, 1.0, 3 / 15, 12 / 15, 0.5) == pytest.approx(0.025,
-                                                                                abs=0.002)
+    half = crossing_time(times, a, 1.0, 3 / 15, 12 / 15, 0.5)
+    assert half == pytest.approx(0.025, abs=0.002)
 
 
 def test_an_exponential_trace_crosses_half_way_after_tau_ln2_at_the_next_read():

@@ -150,7 +150,7 @@ class CompiledLoop:
         self.runs += 1
         tick = time.perf_counter()
         self.device.run(directory=str(self.directory), results_directory=results,
-                   with_output=False, run_args=args)
+                        with_output=False, run_args=args)
         #: seconds the program spent in its simulation loop (the rest of ``wall`` is
         #: starting it, loading its arrays and reading its results)
         self.last_loop_s = self.device._last_run_time

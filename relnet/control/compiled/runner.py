@@ -64,4 +64,3 @@ def run_compiled(schedule, settings, profile, progress=True):
     return LoopResult(settings=settings.to_json(), schedule=fields_json(schedule),
                       measures=measures, series=series,
                       wall_s=time.perf_counter() - wall0, run_wall_s=run_wall)
-
