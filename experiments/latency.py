@@ -51,7 +51,7 @@ def table(results, loop):
                 groups.setdefault((stage, family, m), []).append(values[m])
     families = sorted({k[1] for k in groups}, key=lambda f: (f != "ideal", f))
     stages = list(dict.fromkeys(k[0] for k in groups))
-    lines = [f"| stage | " + " | ".join(f"{f}: {m}" for f in families for m in measure) + " |",
+    lines = ["| stage | " + " | ".join(f"{f}: {m}" for f in families for m in measure) + " |",
              "|---" * (1 + len(families) * len(measure)) + "|"]
     for stage in stages:
         cells = []

@@ -64,6 +64,14 @@ class NeuronModel:
 
 DEFAULT_MODEL = NeuronModel()
 
+#: Where the alternative models shipped with relnet live (:mod:`relnet.chip.models`).
+SHIPPED_DIR = Path(__file__).resolve().parent / "models"
+
+
+def shipped_models():
+    """Names of the alternative models shipped with relnet (``--model NAME``)."""
+    return sorted(p.stem for p in SHIPPED_DIR.glob("*.py") if not p.stem.startswith("_"))
+
 
 def load_model(model=None):
     """The :class:`NeuronModel` of ``model``.
@@ -71,8 +79,9 @@ def load_model(model=None):
     Parameters
     ----------
     model : None, NeuronModel, str, Path or module
-        ``None``: the shipped equations. A string that names an existing ``.py`` file,
-        or a Path: that file. Another string: replacement ``NEURON_EQUATIONS``. A module
+        ``None``: the shipped equations. The name of a model shipped with relnet
+        (:func:`shipped_models`, e.g. ``"rockpool"``): that model. A string ending in
+        ``.py``, or a Path: that file. Another string: replacement ``NEURON_EQUATIONS``. A module
         (or any object): its attributes named as in :data:`MODEL_NAMES`.
 
     Raises
@@ -83,6 +92,8 @@ def load_model(model=None):
     """
     if model is None or isinstance(model, NeuronModel):
         return model or DEFAULT_MODEL
+    if isinstance(model, str) and model in shipped_models():
+        return _from_names(_run_file(SHIPPED_DIR / f"{model}.py"), model)
     if isinstance(model, Path) or (isinstance(model, str) and model.endswith(".py")):
         return _from_names(_run_file(Path(model)), str(model))
     if isinstance(model, str):
@@ -94,7 +105,8 @@ def load_model(model=None):
 def _run_file(path):
     if not path.is_file():
         raise UsageError(f"--model {path}: no such file (a Python file that sets "
-                         f"{', '.join(MODEL_NAMES)})")
+                         f"{', '.join(MODEL_NAMES)}, or a shipped model: "
+                         f"{', '.join(shipped_models())})")
     try:
         return runpy.run_path(str(path))
     except SyntaxError as err:

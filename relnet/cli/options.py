@@ -16,9 +16,10 @@ def add_profile(p):
 
 
 def add_model(p):
-    p.add_argument("--model", metavar="FILE", help="the neuron's equations from FILE, a "
-                   "Python module that sets any of NEURON_EQUATIONS, THRESHOLD, RESET, "
-                   "DERIVED (default: relnet.chip.equations)")
+    p.add_argument("--model", metavar="FILE|NAME", help="the neuron's equations from "
+                   "FILE, a Python module that sets any of NEURON_EQUATIONS, THRESHOLD, "
+                   "RESET, DERIVED, or a shipped model (rockpool: DynapSim's membrane); "
+                   "default relnet.chip.equations")
 
 
 def add_dt(p):

@@ -60,3 +60,11 @@ def test_a_model_changes_what_the_neuron_does(dynapse1):
     mine = fi_curve(dynapse1, currents=currents, duration_s=0.5, model=flat)
     assert shipped[-1] > 0
     assert np.all(mine <= shipped) and mine[-1] < 0.9 * shipped[-1]
+
+
+@pytest.mark.slow
+def test_relnet_neuron_runs_the_shipped_rockpool_model(capsys):
+    import json
+    assert main(["neuron", "--model", "rockpool", "--profile", "ideal", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["model"] == "rockpool" and data["fi"][-1][1] > 0

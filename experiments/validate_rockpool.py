@@ -1,0 +1,89 @@
+"""relnet's DPI neuron beside Rockpool's DynapSim (rockpool 3.1.0): one neuron in both
+simulators with matched parameters (relnet.study.validation.MAPPING), under relnet's
+shipped equations and under the Rockpool-form ones shipped as --model rockpool.
+
+Measures, at the same 0.1 ms step: the f-I curve at levels from below rheobase to
+saturation, the rheobase (bisection), the subthreshold membrane decay from 100 pA (below the feedback's turning point; from 1 nA both spike), the
+fast excitatory synapse's decay after one spike, and the refractory-limited rate (at
+10 uA). Prints a table and writes OUT/validate_rockpool.json and, with --figure, a plot.
+Needs the optional extra: pip install 'relnet[validate]'.
+
+    python experiments/validate_rockpool.py [--out results] [--figure FILE]
+"""
+import argparse
+from pathlib import Path
+
+import numpy as np
+from _common import run
+
+from relnet.errors import UsageError
+from relnet.storage import write_json_atomic
+from relnet.study import validation as v
+
+LEVELS = np.geomspace(10e-12, 1e-6, 13)
+SATURATING = 1e-5
+
+
+def measure():
+    """Every measure in the three columns: Rockpool, relnet shipped, relnet Rockpool-form."""
+    columns = {"rockpool": (v.rockpool_fi, v.rockpool_membrane_decay, v.rockpool_synapse_decay)}
+    for name, model in (("relnet", None), ("relnet_rockpool_form", "rockpool")):
+        columns[name] = (lambda I, m=model: v.relnet_fi(I, model=m),
+                         lambda m=model: v.relnet_membrane_decay(model=m),
+                         lambda m=model: v.relnet_synapse_decay(model=m))
+    out = {}
+    for name, (fi, membrane, synapse) in columns.items():
+        out[name] = {"fi_hz": fi(LEVELS).tolist(), "rheobase_a": v.rheobase(fi),
+                     "membrane_decay_s": membrane(), "synapse_decay_s": synapse(),
+                     "max_rate_hz": float(fi(np.array([SATURATING]))[0])}
+    return out
+
+
+def table(out):
+    names = list(out)
+    lines = ["| measure | " + " | ".join(names) + " | relnet / rockpool | rockpool-form / rockpool |",
+             "|---" * (len(names) + 3) + "|"]
+    ratio = lambda a, b: f"{a / b:.3f}" if b else "–"
+    rows = [(f"rate at {I * 1e12:.3g} pA (Hz)", [out[n]["fi_hz"][k] for n in names])
+            for k, I in enumerate(LEVELS)]
+    rows += [("rheobase (pA)", [out[n]["rheobase_a"] * 1e12 for n in names]),
+             ("membrane decay (ms)", [out[n]["membrane_decay_s"] * 1e3 for n in names]),
+             ("synapse decay (ms)", [out[n]["synapse_decay_s"] * 1e3 for n in names]),
+             ("rate at 10 uA (Hz)", [out[n]["max_rate_hz"] for n in names])]
+    for label, values in rows:
+        lines.append(f"| {label} | " + " | ".join(f"{x:.2f}" for x in values) + " | "
+                     f"{ratio(values[1], values[0])} | {ratio(values[2], values[0])} |")
+    return "\n".join(lines)
+
+
+def plot(out, path):
+    from matplotlib.figure import Figure
+    fig = Figure(figsize=(5, 3.4), layout="constrained")
+    ax = fig.subplots()
+    for name, style in (("rockpool", "ko-"), ("relnet", "s--"), ("relnet_rockpool_form", "^:")):
+        ax.loglog(LEVELS * 1e12, np.maximum(out[name]["fi_hz"], 0.1), style, ms=4, label=name)
+    ax.set(xlabel="DC current (pA)", ylabel="rate (Hz)", title="f-I: relnet and Rockpool")
+    ax.legend(frameon=False, fontsize=8)
+    fig.savefig(path, dpi=150)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default="results")
+    parser.add_argument("--figure", metavar="FILE")
+    args = parser.parse_args()
+    try:
+        import rockpool  # noqa: F401  (the optional extra)
+    except ImportError:
+        raise UsageError("rockpool is not installed: pip install 'relnet[validate]'") from None
+    out = measure()
+    write_json_atomic(Path(args.out) / "validate_rockpool.json",
+                      {"levels_a": LEVELS.tolist(), "saturating_a": SATURATING,
+                       "mapping": v.MAPPING, "results": out})
+    if args.figure:
+        plot(out, args.figure)
+    print(table(out))
+
+
+if __name__ == "__main__":
+    run(main)

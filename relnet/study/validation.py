@@ -1,0 +1,152 @@
+"""One neuron in relnet and in Rockpool's DynapSim, with matched parameters.
+
+Rockpool (``pip install 'relnet[validate]'``: rockpool 3.1.0 and jax) simulates the
+DYNAP-SE neuron with its own code; nobody here wrote it. :func:`matched_profile` gives
+relnet the parameters of a DynapSim neuron at its defaults (:data:`MAPPING` says which
+is which), and each measure is taken the same way in both simulators at the same
+0.1 ms step: the f-I curve under DC injection, the rheobase, the subthreshold membrane
+decay, the decay of the fast excitatory synapse after one spike, the refractory-limited
+rate. Rockpool is imported only by the functions that run it.
+"""
+import math
+from dataclasses import replace
+
+import numpy as np
+from brian2 import Network, SpikeGeneratorGroup, StateMonitor, amp, ms, second
+
+from relnet.chip.characterise import fi_curve, measure_decay_tau
+from relnet.chip.groups import make_neuron_group, make_synapses
+from relnet.chip.profiles import load_profile
+
+#: DynapSim 3.1.0's defaults (SI), the ones the comparison uses.
+ROCKPOOL_DEFAULTS = {"Io": 0.5e-12, "kappa_n": 0.75, "kappa_p": 0.66, "Ut": 0.025,
+                     "Vth": 0.7, "C_mem": 3e-12, "Itau_mem": 5.319148936170212e-12,
+                     "Igain_mem": 2.1276595744680848e-11, "Ispkthr": 1e-7,
+                     "Iref": 1.05e-9, "C_ref": 1.5e-12, "Itau_syn": 8.687943262411346e-11,
+                     "C_syn": 2.45e-11, "Itau_ahp": 2.8368794326241126e-11, "C_ahp": 4e-11}
+
+#: relnet's name for each DynapSim parameter, and how its value follows.
+MAPPING = {
+    "I0": ("Io", "the same"),
+    "kappa": ("(kappa_n + kappa_p) / 2", "DynapSim averages the two"),
+    "Ut": ("Ut", "the same"),
+    "Cmem": ("C_mem", "the same"),
+    "Itau_mem": ("Itau_mem", "the same"),
+    "Ith_mem": ("Igain_mem", "the DPI's gain current"),
+    "Ispkthr": ("Ispkthr", "the same"),
+    "Ireset": ("Io", "DynapSim resets the membrane to Io"),
+    "I_refr": ("Iref, C_ref", "matched as a time: DynapSim's t_ref = Vth C_ref / Iref "
+               "(1.0 ms), relnet's C_refr Ut / (kappa I_refr)"),
+    "C_refr": ("C_ref", "the same"),
+    "Itau_fast_exc": ("Itau_syn", "DynapSim's AMPA synapse"),
+    "C_fast_exc": ("C_syn", "the same"),
+    "Itau_ahp": ("Itau_ahp", "the same; adaptation off in both (relnet Iw_ahp = 0)"),
+    "C_ahp": ("C_ahp", "the same"),
+    "Iw_ahp": ("-", "0: adaptation off (DynapSim's Iw_ahp = Io only keeps Iahp at Io)"),
+}
+
+
+def _kappa(d=ROCKPOOL_DEFAULTS):
+    return (d["kappa_n"] + d["kappa_p"]) / 2
+
+
+def refractory_s(d=ROCKPOOL_DEFAULTS):
+    """DynapSim's refractory period, ``Vth * C_ref / Iref``."""
+    return d["Vth"] * d["C_ref"] / d["Iref"]
+
+
+def matched_profile(d=ROCKPOOL_DEFAULTS):
+    """relnet's ``ideal`` profile with a DynapSim neuron's constants and biases
+    (:data:`MAPPING`)."""
+    base = load_profile("ideal")
+    kappa = _kappa(d)
+    neuron = dict(base.neuron)
+    neuron.update({"Cmem": d["C_mem"], "Itau_mem": d["Itau_mem"], "Ith_mem": d["Igain_mem"],
+                   "Ispkthr": d["Ispkthr"], "Ireset": d["Io"], "C_refr": d["C_ref"],
+                   "I_refr": d["C_ref"] * d["Ut"] / (kappa * refractory_s(d)),
+                   "Itau_fast_exc": d["Itau_syn"], "C_fast_exc": d["C_syn"],
+                   "Itau_ahp": d["Itau_ahp"], "C_ahp": d["C_ahp"], "Iw_ahp": 0.0})
+    constants = {"Ut": d["Ut"], "kappa": kappa, "I0": d["Io"]}
+    return replace(base, name="dynapsim_matched", constants=constants, neuron=neuron)
+
+
+def relnet_fi(currents, model=None, duration_s=1.0, settle_s=0.2, dt_ms=0.1):
+    """relnet's rates (Hz) at the DC ``currents`` (A)."""
+    return fi_curve(matched_profile(), currents=currents, duration_s=duration_s,
+                    settle_s=settle_s, dt_ms=dt_ms, model=model)
+
+
+def relnet_membrane_decay(model=None, start_amp=1e-10, dt_ms=0.1):
+    """Time constant (s) of relnet's membrane falling from ``start_amp`` with no input."""
+    group = make_neuron_group(1, matched_profile(), name="decay", dt=dt_ms * ms, model=model)
+    group.Imem = start_amp * amp
+    trace = StateMonitor(group, "Imem", record=0, dt=dt_ms * ms)
+    Network(group, trace).run(0.3 * second)
+    io = ROCKPOOL_DEFAULTS["Io"]
+    return measure_decay_tau(np.asarray(trace.t / second),
+                             np.asarray(trace.Imem[0] / amp) - io)
+
+
+def relnet_synapse_decay(model=None, dt_ms=0.1):
+    """Time constant (s) of relnet's fast excitatory synapse after one spike."""
+    profile, dt = matched_profile(), dt_ms * ms
+    group = make_neuron_group(1, profile, name="syn", dt=dt, model=model)
+    source = SpikeGeneratorGroup(1, [0], [0.05] * second, dt=dt, name="one_spike")
+    syn = make_synapses(source, group, "fast_exc", [0], [0], [1], name="kernel", dt=dt)
+    trace = StateMonitor(group, "I_fast_exc", record=0, dt=dt)
+    Network(group, source, syn, trace).run(0.3 * second)
+    return measure_decay_tau(np.asarray(trace.t / second),
+                             np.asarray(trace.I_fast_exc[0] / amp) - profile.constants["I0"])
+
+
+def rockpool_fi(currents, duration_s=1.0, settle_s=0.2, dt_ms=0.1):
+    """DynapSim's rates (Hz) at the DC ``currents`` (A)."""
+    module, steps = _dynapsim(len(currents), dt_ms, Idc=np.asarray(currents, dtype=float))
+    spikes, _, _ = module(np.zeros((1, steps(duration_s), len(currents))), record=False)
+    spikes = np.asarray(spikes).reshape(-1, len(currents))
+    return spikes[steps(settle_s):].sum(axis=0) / (duration_s - settle_s)
+
+
+def rockpool_membrane_decay(start_amp=1e-10, dt_ms=0.1):
+    """Time constant (s) of DynapSim's membrane falling from ``start_amp``."""
+    module, steps = _dynapsim(1, dt_ms)
+    module.imem = np.full((1,), start_amp)
+    _, _, record = module(np.zeros((1, steps(0.3), 1)), record=True)
+    imem = np.asarray(record["imem"]).reshape(-1)
+    t = np.arange(len(imem)) * dt_ms * 1e-3
+    return measure_decay_tau(t, imem - ROCKPOOL_DEFAULTS["Io"])
+
+
+def rockpool_synapse_decay(dt_ms=0.1):
+    """Time constant (s) of DynapSim's AMPA synapse after one input spike at 50 ms."""
+    module, steps = _dynapsim(1, dt_ms)
+    drive = np.zeros((1, steps(0.3), 1))
+    drive[0, steps(0.05), 0] = 1.0
+    _, _, record = module(drive, record=True)
+    isyn = np.asarray(record["isyn"]).reshape(-1)
+    t = np.arange(len(isyn)) * dt_ms * 1e-3
+    return measure_decay_tau(t, isyn - ROCKPOOL_DEFAULTS["Io"])
+
+
+def _dynapsim(n, dt_ms, **params):
+    """A DynapSim of ``n`` neurons at its defaults (with ``params``), in double
+    precision, and a seconds -> steps converter."""
+    import jax
+    from rockpool.devices.dynapse import DynapSim
+    jax.config.update("jax_enable_x64", True)
+    module = DynapSim((n,), dt=dt_ms * 1e-3, spiking_input=True, **params)
+    return module, lambda seconds: int(round(seconds / (dt_ms * 1e-3)))
+
+
+def rheobase(rates_of, low=1e-12, high=1e-9, rel=0.01):
+    """The smallest DC current at which ``rates_of([I])`` fires (bisection on a log
+    scale to ``rel``); nan if ``high`` does not fire."""
+    if rates_of(np.array([high]))[0] <= 0:
+        return float("nan")
+    while high / low > 1 + rel:
+        mid = math.sqrt(low * high)
+        if rates_of(np.array([mid]))[0] > 0:
+            high = mid
+        else:
+            low = mid
+    return math.sqrt(low * high)
