@@ -43,7 +43,7 @@ class Plant(ABC):
 
 @dataclass(frozen=True)
 class YawParameters:
-    """The iCub head yaw joint (sources in the README and DESIGN)."""
+    """The iCub head yaw joint (sources in docs/loop.md)."""
 
     limit_deg: float = 55.0          # iCub simulator (real robots: 45-50)
     velocity_limit_deg_s: float = 100.0

@@ -1,7 +1,7 @@
 """The netlist: the one hardware-independent description of a network.
 
 The checker, the placement and the Brian2 builder all read it; nothing else describes
-connectivity. On disk it is JSON (schema in the README)::
+connectivity. On disk it is JSON (schema in docs/netlist.md)::
 
     {"name": "...",
      "parameter_sets": {NAME: {PARAM: "5 pA", ...}},       # overrides of the profile

@@ -64,7 +64,7 @@ class CalibrationSettings:
     max_per_input: int = 4       # largest multiplicity tried per input
     seed: int = 0                # Poisson noise of the calibration runs (Brian2)
     #: also trim each A and B neuron's generator weight first (off: on 3 chips it did
-    #: not lower the decode error, see README)
+    #: not lower the decode error, docs/network.md)
     input_layer: bool = False
     #: then trim each H' neuron's weight from its H neuron (half to twice the nominal 4)
     #: so that every twin answers its calibrated hidden neuron alike
