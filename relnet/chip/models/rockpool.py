@@ -17,7 +17,10 @@ only these are changed here; synapses, adaptation, threshold and reset stay as s
   ``Igain / Itau * (Iin - Ileak)``;
 - the membrane's time constant follows ``Ileak``, not ``Itau_mem`` alone.
 """
-NEURON_EQUATIONS = """
+from relnet.chip.equations import NEURON_EQUATIONS as SHIPPED
+
+#: The membrane, as DynapSim integrates it; everything after it is relnet's, unchanged.
+MEMBRANE = """
 # ---- membrane (DPI), as Rockpool's DynapSim ----
 dImem/dt = (Imem / (Imem + Ith_mem) * (gain_mem * (I_in - Ileak) + Ifb / Ileak * (Imem + Ith_mem) - Imem * (1 + Iahp / Itau_mem)) * kappa * Ileak / (Cmem * Ut) + I_floor * rate_mem) : amp (unless refractory)
 I_floor = clip(I0 - Imem, 0*amp, I0) : amp
@@ -28,24 +31,6 @@ I_sh = clip(I_exc, 0*amp, inf*amp) * Itau_mem / (Itau_mem + I_shunt_inh) : amp
 I_exc = Idc + I_fast_exc + I_slow_exc / (1 + Inmda_thr / Imem) - I_sub_inh : amp
 # positive feedback: the exponential of Vmem = Ut/kappa log(Imem/I0)
 Ifb = I0 * (Imem / I0) ** (kappa / (kappa + 1)) : amp
-
-# ---- adaptation (AHP DPI) ----
-dIahp/dt = (I0 - Iahp) * rate_ahp : amp
-
-# ---- synaptic DPIs, one per type, shared by all synapses of that type ----
-dI_fast_exc/dt = (I0 - I_fast_exc) * rate_fast_exc : amp
-dI_slow_exc/dt = (I0 - I_slow_exc) * rate_slow_exc : amp
-dI_sub_inh/dt = (I0 - I_sub_inh) * rate_sub_inh : amp
-dI_shunt_inh/dt = (I0 - I_shunt_inh) * rate_shunt_inh : amp
-
-Idc : amp
-
-rate_mem : Hz (constant)
-gain_mem : 1 (constant)
-rate_ahp : Hz (constant)
-t_refr : second (constant)
-rate_fast_exc : Hz (constant)
-rate_slow_exc : Hz (constant)
-rate_sub_inh : Hz (constant)
-rate_shunt_inh : Hz (constant)
 """
+
+NEURON_EQUATIONS = MEMBRANE + SHIPPED[SHIPPED.index("# ---- adaptation"):]
