@@ -8,6 +8,7 @@ import json
 import math
 import os
 import tempfile
+from dataclasses import fields
 from pathlib import Path
 
 import numpy as np
@@ -41,6 +42,14 @@ def save_npz_atomic(path, **arrays):
         if tmp.exists():
             tmp.unlink()
         raise
+
+
+def fields_json(obj, **replaced):
+    """A dataclass's own fields (not recursed into), tuples as lists, with ``replaced``
+    values put in: a record of the settings a result was made with."""
+    data = {f.name: getattr(obj, f.name) for f in fields(obj)}
+    data.update(replaced)
+    return {k: (list(v) if isinstance(v, tuple) else v) for k, v in data.items()}
 
 
 def strict(value):

@@ -1,5 +1,5 @@
 """What a closed-loop trial returns, whichever engine ran it."""
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 
 
 @dataclass
@@ -49,7 +49,3 @@ def calibration_note(settings):
         return f", calibrated ({settings['calibration']})"
     return ", calibrated" if settings.get("calibrate") else ""
 
-
-def fields_json(obj):
-    """A dataclass's fields as JSON-able values (tuples as lists)."""
-    return {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(obj).items()}

@@ -20,10 +20,11 @@ from relnet.control.controller import p_command
 from relnet.control.measures import measure
 from relnet.control.plant import PymunkYaw
 from relnet.control.progress import progress_report
-from relnet.control.results import LoopResult, fields_json
+from relnet.control.results import LoopResult
 from relnet.errors import SimulationError
 from relnet.network.chip_settings import prepare
 from relnet.network.encoding import Encoder, TraceDecoder
+from relnet.storage import fields_json
 
 
 class _Loop:

@@ -20,7 +20,7 @@ MAX_DURATION_S = 3600.0
 
 #: How a closed loop runs: ``runtime`` (network_operations with the pymunk plant, the
 #: reference) or ``standalone`` (plant, encoder and decoder as Brian2 code, compiled
-#: with the network into one program; :mod:`relnet.control.compiled_loop`).
+#: with the network into one program; :mod:`relnet.control.compiled`).
 ENGINES = ("runtime", "standalone")
 
 

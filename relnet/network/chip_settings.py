@@ -5,7 +5,7 @@ add what their experiment needs); :func:`prepare` turns it into a built network:
 relational netlist, placed on the profile, calibrated if asked, built with the chip's
 mismatch.
 """
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.chip.model import load_model
@@ -16,6 +16,7 @@ from relnet.netlist.placement import place
 from relnet.network.builder import build
 from relnet.network.calibration import calibrated
 from relnet.network.relational import RelationalConfig, relational_netlist
+from relnet.storage import fields_json
 
 
 @dataclass
@@ -81,11 +82,10 @@ class ChipSettings:
     def to_json(self):
         """Every field, tuples as lists; a model given as an object is named by its
         source and digest."""
-        data = {f.name: getattr(self, f.name) for f in fields(self)}
-        if data["model"] is not None and not isinstance(data["model"], str):
-            model = self.neuron_model()
-            data["model"] = f"{model.source} ({model.digest})"
-        return {k: (list(v) if isinstance(v, tuple) else v) for k, v in data.items()}
+        if self.model is None or isinstance(self.model, str):
+            return fields_json(self)
+        model = self.neuron_model()
+        return fields_json(self, model=f"{model.source} ({model.digest})")
 
 
 def placed_netlist(profile, config=None):

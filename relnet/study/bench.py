@@ -117,7 +117,7 @@ print(json.dumps({{"rtf": device._last_run_time / {duration_s}, "compile_s": com
 
 
 def standalone_closed_loop(duration_s, profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS):
-    """The whole loop as one compiled program (:mod:`relnet.control.compiled_loop`), in a scratch
+    """The whole loop as one compiled program (:mod:`relnet.control.compiled`), in a scratch
     cache: the build (code generation and compilation), the RTF of a first trial, a
     second trial in the same process with other Kp, tau and seeds (no recompilation),
     and a new process building the same structure again (the compiler finds it done)."""

@@ -1,4 +1,4 @@
-"""Run by tests/test_standalone.py in a fresh interpreter (Brian2 picks its device once
+"""Run by tests/control/test_standalone.py in a fresh interpreter (Brian2 picks its device once
 per process): closed-loop trials on the standalone engine, their measures and
 trajectories as JSON on the last line of stdout."""
 import json

@@ -9,8 +9,9 @@ from relnet.control.compiled.cache import Structure
 from relnet.control.compiled.program import CompiledLoop
 from relnet.control.measures import measure
 from relnet.control.plant import YawParameters
-from relnet.control.results import LoopResult, fields_json
+from relnet.control.results import LoopResult
 from relnet.network.calibration import Calibration
+from relnet.storage import fields_json
 
 #: This process's compiled loop (Brian2 has one cpp_standalone device per process).
 _CURRENT = {}
