@@ -43,13 +43,20 @@ def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False):
 
     if calibrate:
         parser.add_argument("--calibrate", action="store_true",
-                            help="calibrate each chip first (relnet calibrate; runtime "
-                            "engine), kept in OUT/calibrations/ and reused")
+                            help="calibrate each chip first (the default: relnet calibrate, "
+                            "on the runtime engine), kept in OUT/calibrations/ and reused")
+        parser.add_argument("--raw", action="store_true",
+                            help="run the chips uncalibrated, as they come")
     parser.add_argument("--scheduler", metavar="ADDRESS",
                         help="dask.distributed scheduler to run the trials on")
     if extra is not None:
         extra(parser)
-    return parser.parse_args()
+    args = parser.parse_args()
+    if calibrate:
+        if args.raw and args.calibrate:
+            parser.error("--raw and --calibrate: choose one")
+        args.calibrate = not args.raw
+    return args
 
 
 def executor(args):

@@ -7,7 +7,7 @@ tau = 0.75 s and for tau in {0.005, 0.75, 5} s at Kp = 150. Several trials per s
 (Poisson noise) on one or more chips (mismatch seeds). Resumable: finished trials are kept.
 
     python experiments/discrete_pursuit.py [--trials 3] [--chips 1] [--profile dynapse1_mm10]
-        [--engine standalone] [--calibrate]
+        [--engine standalone] [--raw]
 """
 from relnet.study.experiments import run_experiment, summarise
 

@@ -5,7 +5,7 @@ iCub". The target is 0.5 + 0.3 sin(2 pi t / 12 s); RMSE between target and encod
 Kp in {50, 100, 150} at tau = 0.75 s. Resumable: finished trials are kept.
 
     python experiments/sine_pursuit.py [--trials 3] [--chips 1] [--profile dynapse1_mm10]
-        [--engine standalone] [--calibrate]
+        [--engine standalone] [--raw]
 """
 from relnet.study.experiments import run_experiment, summarise
 

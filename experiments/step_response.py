@@ -9,7 +9,7 @@ Where the paper is ambiguous (docs/loop-dynamics.md: a 0.55 step cannot give its
 --from/--to and --rmse-window give another reading; its trials carry it in their key.
 
     python experiments/step_response.py [--trials 3] [--chips 1] [--profile dynapse1_mm10]
-        [--engine standalone] [--calibrate] [--from 0.3 --to 0.469] [--rmse-window 40]
+        [--engine standalone] [--raw] [--from 0.3 --to 0.469] [--rmse-window 40]
 """
 from relnet.study.experiments import run_experiment, summarise
 

@@ -1,13 +1,14 @@
 """The paper's Eq. 2 read two ways: the step response under each rule of C's traces.
 
 Eq. 2 says E = E + 1 at each spike and E = E * exp(-(t - t_s)/tau), "t_s the time of
-last spike", updated every 60 ms. DESIGN.md reads it as the usual exponential trace (the
-default). Read literally, each 60 ms update decays a trace by the time since its
-neuron's last spike, so a neuron that has stopped firing fades ever faster. This runs
-the step protocol (Kp sweep at tau 0.75 s, tau sweep at Kp 150) with the literal rule
-(--trace-rule paper) and prints both beside the paper's rise times and RMSE. The
-default-rule trials are those under results/step (shared with step_response.py); the
-literal ones go to results/trace_rule_paper/. Resumable; either engine.
+last spike", updated every 60 ms. DESIGN.md read it as the usual exponential trace.
+Read literally (the default since its lag was measured: docs/loop-dynamics.md), each
+60 ms update decays a trace by the time since its neuron's last spike, so a neuron that
+has stopped firing fades ever faster. This runs the step protocol (Kp sweep at tau
+0.75 s, tau sweep at Kp 150) under both rules and prints both beside the paper's rise
+times and RMSE. The literal (default) trials are those under results/step (shared with
+step_response.py); the exponential ones go to results/trace_rule_exponential/.
+Resumable; either engine; chips calibrated unless --raw.
 
     python experiments/trace_rule.py [--trials 3] [--profile dynapse1_mm10] [--engine standalone]
 """
@@ -20,14 +21,14 @@ from _common import executor, parse, run
 
 
 def main():
-    args = parse(__doc__)
+    args = parse(__doc__, calibrate=True)
     out = Path(args.out)
     common = dict(trials=args.trials, chips=args.chips, profile=args.profile,
-                  workers=args.workers, executor=executor(args), engine=args.engine)
+                  workers=args.workers, executor=executor(args), engine=args.engine,
+                  calibrate=args.calibrate)
     tables = {rule: {(r["kp"], r["tau_s"]): r for r in summarise(
-        run_experiment("step", where, trace_rule=None if rule == "exponential" else rule,
-                       **common))}
-        for rule, where in (("exponential", out), ("paper", out / "trace_rule_paper"))}
+        run_experiment("step", where, trace_rule=rule, **common))}
+        for rule, where in (("paper", out), ("exponential", out / "trace_rule_exponential"))}
     label = {"exponential": "exponential", "paper": "literal"}
     rows = []
     for key in sorted(tables["exponential"]):

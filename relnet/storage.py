@@ -44,6 +44,15 @@ def save_npz_atomic(path, **arrays):
         raise
 
 
+def user_cache(kind, env):
+    """Folder of the user-level cache ``kind``: ``$env`` if set, else
+    ``$XDG_CACHE_HOME/relnet/kind`` (``~/.cache/relnet/kind``)."""
+    if os.environ.get(env):
+        return Path(os.environ[env])
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "relnet" / kind
+
+
 def fields_json(obj, **replaced):
     """A dataclass's own fields (not recursed into), tuples as lists, with ``replaced``
     values put in: a record of the settings a result was made with."""

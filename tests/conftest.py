@@ -13,3 +13,13 @@ def dynapse1():
 @pytest.fixture(scope="session")
 def ideal():
     return load_profile("ideal")
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _kept_calibrations(tmp_path_factory):
+    """Calibrations made on first use go to a folder of the test session, not the
+    user's cache."""
+    mp = pytest.MonkeyPatch()
+    mp.setenv("RELNET_CALIBRATION_DIR", str(tmp_path_factory.mktemp("kept_calibrations")))
+    yield
+    mp.undo()

@@ -56,7 +56,11 @@ def add_run_common(p):
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--calibrate", action="store_true", help="calibrate the chip first: "
                    "trim each hidden neuron's input weights from its spikes (relnet "
-                   "calibrate; runtime engine)")
+                   "calibrate; runtime engine) and do not keep it. Without it (and without "
+                   "--raw or --calibration) a mismatched chip is calibrated on first use "
+                   "and kept in the user cache")
+    p.add_argument("--raw", action="store_true", help="run the chip uncalibrated, as it "
+                   "comes (no calibration on first use)")
     p.add_argument("--calibration", metavar="FILE", help="run on the chip as calibrated in "
                    "FILE (made by relnet calibrate --save FILE); with --calibrate, measure "
                    "and write FILE unless it exists")

@@ -109,10 +109,10 @@ def _add_closed_loop(runs, kind, text):
                    help="runtime (default: Python loop with the pymunk plant, the "
                    "reference) or standalone (the whole loop compiled by Brian2's "
                    "cpp_standalone; compiles once, about 20 s, then runs ~7x faster)")
-    p.add_argument("--trace-rule", default="exponential", metavar="RULE",
-                   help="how C's traces decay: exponential (default) or paper (Eq. 2 "
-                   "read literally: each read decays a trace by the time since its "
-                   "neuron's last spike)")
+    p.add_argument("--trace-rule", default="paper", metavar="RULE",
+                   help="how C's traces decay: paper (default; Eq. 2 read literally: "
+                   "each read decays a trace by the time since its neuron's last spike) "
+                   "or exponential (a trace that jumps at each spike and decays with tau)")
     add_run_common(p)
     add_network(p)
     p.set_defaults(handler="relnet.cli.run:run_closed", kind=kind)
@@ -132,6 +132,9 @@ def add_reproduce(sub):
     p.add_argument("--profile", default=DEFAULT_PROFILE, metavar="NAME|FILE",
                    help=f"chip of the closed-loop experiments (default {DEFAULT_PROFILE})")
     p.add_argument("--figures-only", action="store_true", help="simulate nothing, redraw")
+    p.add_argument("--raw", action="store_true", help="run the closed-loop experiments on "
+                   "the chip uncalibrated (by default a mismatched chip is calibrated "
+                   "first, kept in RESULTS/calibrations/)")
     p.add_argument("--engine", default="runtime", metavar="ENGINE",
                    help="closed loop on runtime (default, the reference) or standalone "
                    "(compiled, ~7x faster; the open-loop ablation stays on runtime); the "

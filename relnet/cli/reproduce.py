@@ -7,6 +7,7 @@ from relnet.cli.options import workers
 from relnet.control.settings import LoopSettings
 from relnet.study import experiments, figures, openloop_studies
 from relnet.study.sweep import cluster_executor
+from relnet.study.trials import CONSISTENT_STEP
 
 
 def run(args):
@@ -18,10 +19,13 @@ def run(args):
     t0 = time.perf_counter()
     if not args.figures_only:
         executor = cluster_executor(args.scheduler) if args.scheduler else None
-        for kind in ("step", "dtp", "sine"):
+        # the step protocol under both readings (docs/loop-dynamics.md), then the pursuits
+        for kind, step in (("step", None), ("step", CONSISTENT_STEP), ("dtp", None),
+                           ("sine", None)):
             experiments.run_experiment(kind, args.results, trials=trials, chips=1,
                                        profile=args.profile, workers=pool,
-                                       executor=executor, engine=args.engine)
+                                       executor=executor, engine=args.engine,
+                                       calibrate=not args.raw, step=step)
         openloop_studies.run_ablation(args.results, seeds=1 if args.quick else 3,
                                       points=8 if args.quick else 16, workers=pool,
                                       executor=executor)

@@ -40,10 +40,13 @@ def _save_folder(path):
 
 def _chip(args, cfg):
     """The chip and network options every run shares, as ChipSettings fields."""
+    if args.raw and (args.calibrate or args.calibration):
+        raise UsageError("--raw runs the chip uncalibrated: it cannot be combined with "
+                         "--calibrate or --calibration")
     return dict(profile=args.profile, mismatch=not args.no_mismatch, seed=args.seed,
                 chip_seed=args.chip_seed, dt_ms=time_step(args.dt), n=cfg.n,
                 without=cfg.without, calibrate=args.calibrate,
-                calibration=args.calibration, model=args.model)
+                calibration=args.calibration, raw=args.raw, model=args.model)
 
 
 def run_openloop(args):

@@ -2,6 +2,7 @@
 from relnet.control.compiled.runner import run_compiled
 from relnet.control.runtime_loop import run_runtime
 from relnet.errors import UsageError
+from relnet.network.kept_calibration import with_kept_calibration
 
 
 def run_closed_loop(schedule, settings, profile=None, plant=None, progress=True, built=None):
@@ -26,6 +27,9 @@ def run_closed_loop(schedule, settings, profile=None, plant=None, progress=True,
     With ``settings.engine == "standalone"`` the loop runs as a compiled program
     (:func:`relnet.control.compiled.runner.run_compiled`), which brings its own plant and
     network; the process's Brian2 device is the runtime one again afterwards.
+    A mismatched chip with no calibration asked for is calibrated on first use and kept
+    (:func:`~relnet.network.kept_calibration.with_kept_calibration`), unless
+    ``settings.raw``; the result's settings name the file.
 
     Returns
     -------
@@ -41,6 +45,9 @@ def run_closed_loop(schedule, settings, profile=None, plant=None, progress=True,
         if plant is not None or built is not None:
             raise UsageError("the standalone engine compiles its own plant and network; "
                              "a Python plant or a prebuilt network needs --engine runtime")
+        settings = with_kept_calibration(settings, profile, fresh_process=True)
         return run_compiled(schedule, settings, profile, progress=progress)
+    if built is None:
+        settings = with_kept_calibration(settings, profile)
     return run_runtime(schedule, settings, profile, plant=plant, progress=progress,
                        built=built)

@@ -14,6 +14,7 @@ from relnet.control.progress import progress_report
 from relnet.control.results import calibration_note
 from relnet.errors import UsageError
 from relnet.network.chip_settings import prepare
+from relnet.network.kept_calibration import with_kept_calibration
 from relnet.network.encoding import Encoder, TraceDecoder, neuron_value
 from relnet.storage import save_npz_atomic, write_json_atomic
 
@@ -102,6 +103,8 @@ def run_openloop(points, settings, profile=None, progress=True, built=None):
                 require_unit_interval(v, name)
     require_runtime("the open-loop run")
     profile = profile or settings.chip()
+    if built is None:
+        settings = with_kept_calibration(settings, profile)
     t_build = time.perf_counter()
     built = built or prepare(settings, profile, progress=progress)
     # after the build: a calibration there draws Poisson spikes of its own

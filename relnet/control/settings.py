@@ -8,11 +8,12 @@ from relnet.network.chip_settings import ChipSettings
 from relnet.network.encoding import check_trace_rule
 
 #: deg/s of joint velocity per unit of Kp * c: the one free scale of the reproduction.
-#: The paper multiplies the decoded error by Kp without units. It was calibrated once,
-#: on the dynapse1_mm10 chip (seed 1), so that Kp = 50 at tau = 0.75 s gives the paper's
-#: rise time of 1.92 s (2.64 deg/s gave 1.74 s, 1.8 deg/s gave 2.36 s), and is left
-#: alone for every other setting (docs/loop.md).
-SCALE_DEG_S = 2.3
+#: The paper multiplies the decoded error by Kp without units. It was fitted once, on
+#: the calibrated dynapse1_mm10 chip 1 with the literal trace (the defaults), so that
+#: Kp = 50 at tau = 0.75 s gives the paper's rise time of 1.92 s, and is left alone for
+#: every other setting (docs/loop-dynamics.md; 2.3 before, fitted on the uncalibrated
+#: chip with the exponential trace).
+SCALE_DEG_S = 2.25
 
 #: Simulated seconds a closed-loop trial may run without ``long_run`` (10x the longest
 #: experiment of the paper).
@@ -47,7 +48,9 @@ class LoopSettings(ChipSettings):
     scale_deg_s: float = SCALE_DEG_S
     start: float = None              # initial plant position (default: the first target)
     engine: str = "runtime"          # or "standalone": the loop as one compiled program
-    trace_rule: str = "exponential"  # or "paper": Eq. 2 read literally (encoding.TRACE_RULES)
+    #: "paper": Eq. 2 read literally (the default: its lag is 0.3 s where the exponential
+    #: trace's is 0.5 s, docs/loop-dynamics.md), or "exponential" (encoding.TRACE_RULES)
+    trace_rule: str = "paper"
     #: the RMSE is taken over this long after the schedule's onset (the paper: 40 s
     #: after the step; its numbers fit another reading, docs/loop-dynamics.md)
     rmse_window_s: float = 40.0

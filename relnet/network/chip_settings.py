@@ -26,7 +26,9 @@ class ChipSettings:
     ``chip_seed`` ``None`` means: the same as ``seed`` (one number names a chip and its
     noise). ``calibrate`` trims the hidden layer's weights from spikes first
     (:mod:`relnet.network.calibration`); ``calibration`` is a file holding such a trim
-    (with ``calibrate``: written there if missing, read back if there).
+    (with ``calibrate``: written there if missing, read back if there). With neither,
+    a run on a mismatched chip uses its calibration kept in the user cache, measured on
+    first use (:mod:`relnet.network.kept_calibration`), unless ``raw``.
     """
 
     profile: str = DEFAULT_PROFILE
@@ -41,6 +43,7 @@ class ChipSettings:
     decode_period_s: float = 0.06
     calibrate: bool = False
     calibration: str = None
+    raw: bool = False                # no calibration on first use: the chip as it comes
     #: the neuron's equations: ``None`` (:mod:`relnet.chip.equations`), a user's file, or
     #: anything :func:`relnet.chip.model.load_model` takes
     model: object = None

@@ -65,18 +65,21 @@ def save_trial_arrays(result, path, save_spikes=True):
 
 def protocol(kind, trials=3, chips=1, profile=DEFAULT_PROFILE, kp_values=None,
              tau_values=None, duration_s=None, engine="runtime", dt_ms=None, trace_rule=None,
-             calibrate=False, out_dir=None, step=None, rmse_window_s=None):
+             calibrate=True, out_dir=None, step=None, rmse_window_s=None):
     """The (key, settings, schedule) of every trial of an experiment, in the paper's
     settings: the Kp sweep at tau 0.75 s and the tau sweep at Kp 150 (sine: Kp sweep).
     A standalone engine's trials carry ``_standalone`` in their key, so the two engines'
-    results sit side by side, and so do calibrated chips' (``_calibrated``). ``dt_ms`` and
+    results sit side by side, and so do calibrated chips' (``_calibrated``): a chip with
+    mismatch is calibrated unless ``calibrate`` is off (a raw chip). ``dt_ms`` and
     ``trace_rule`` (default: the library's) are recorded in the settings, not in the
-    key: such trials belong in another directory. Calibrated trials under ``out_dir``
-    keep their chip's calibration in :func:`calibration_file`. Another reading of the
+    key: such trials belong in another directory (a result whose recorded settings differ
+    from its trial's is run again, :func:`relnet.study.sweep.run_trials`). Calibrated
+    trials under ``out_dir`` keep their chip's calibration in :func:`calibration_file`. Another reading of the
     step protocol (``step=(start, end)``, ``rmse_window_s``) is marked in the key
     (``_from0.3_to0.5``, ``_rmse10s``); the figures draw the paper's reading only."""
     kp_values = KP_SWEEP if kp_values is None else kp_values
     tau_values = TAU_SWEEP if tau_values is None else tau_values
+    calibrate = bool(calibrate) and load_profile(profile).has_mismatch
     combos = [(kp, TAU_FOR_KP) for kp in kp_values]
     if kind != "sine":
         combos += [(KP_FOR_TAU, tau) for tau in tau_values if (KP_FOR_TAU, tau) not in combos]
@@ -93,11 +96,11 @@ def protocol(kind, trials=3, chips=1, profile=DEFAULT_PROFILE, kp_values=None,
                 settings = {"kp": kp, "tau_s": tau,
                             "duration_s": duration_s or DURATIONS[kind],
                             "profile": profile, "seed": 1000 * chip + seed, "chip_seed": chip,
-                            "engine": engine, "calibrate": bool(calibrate)}
+                            "engine": engine, "calibrate": calibrate, "raw": not calibrate,
+                            "trace_rule": trace_rule or LoopSettings.trace_rule,
+                            "scale_deg_s": LoopSettings.scale_deg_s}
                 if dt_ms is not None:
                     settings["dt_ms"] = float(dt_ms)
-                if trace_rule is not None:
-                    settings["trace_rule"] = trace_rule
                 if calibrate and out_dir is not None:
                     settings["calibration"] = str(calibration_file(out_dir, profile, chip,
                                                                    dt_ms))
@@ -161,9 +164,10 @@ def run_experiment(kind, out_dir, trials=3, chips=1, profile=DEFAULT_PROFILE, wo
     LoopSettings(engine=engine)         # and on a bad engine
     directory = Path(out_dir) / kind
     specs = protocol(kind, trials, chips, profile, engine=engine, out_dir=out_dir, **kw)
-    if kw.get("calibrate"):
-        measure_calibrations(chip, {(s["calibration"], s["chip_seed"], s.get("dt_ms"))
-                                    for _, s, _ in specs}, progress)
+    kept = {(s["calibration"], s["chip_seed"], s.get("dt_ms")) for _, s, _ in specs
+            if s.get("calibration")}
+    if kept:
+        measure_calibrations(chip, kept, progress)
     tasks = [(key, trial, dict(kind=kind, settings=s, schedule=sch, directory=str(directory),
                                 key=key)) for key, s, sch in specs]
     # a compiled program needs a fresh process (Brian2 picks its device once per

@@ -6,7 +6,6 @@ Each ``fig_*`` function reads ``results/`` (as written by the experiments), writ
 the runs that made it. A missing result raises :class:`MissingResults`, which says what
 is missing and which command makes it.
 """
-import csv
 import functools
 import hashlib
 import json
@@ -16,11 +15,12 @@ import numpy as np
 from matplotlib import rc_context
 from matplotlib.figure import Figure
 
-from relnet.errors import RelnetError
 from relnet.network.encoding import gaussian_rates
 from relnet.network.relational import direction_clusters, relational_netlist
 from relnet.storage import write_json_atomic
 from relnet.study.experiments import KP_FOR_TAU, KP_SWEEP, PAPER, TAU_FOR_KP, TAU_SWEEP, summarise
+from relnet.study.tables import rise_time_tables
+from relnet.study.trials import MissingResults, load_trials, require
 
 #: The paper names black for the expected value and purple for the decoded one, grey for
 #: the +-5 % band.
@@ -28,12 +28,6 @@ EXPECTED, DECODED, BAND = "black", "#7b2cbf", "0.85"
 KP_COLOURS = {50.0: "#1b9e77", 100.0: "#d95f02", 150.0: "#7570b3"}
 TAU_COLOURS = {0.005: "#e7298a", 0.75: "#7570b3", 5.0: "#66a61e"}
 COLUMN_WIDTH_IN = 3.5
-
-
-class MissingResults(RelnetError):
-    """A figure needs results that are not there."""
-
-    exit_code = 1
 
 
 #: The figures' style, applied while each is drawn (the caller's matplotlib settings
@@ -64,44 +58,6 @@ def _styled(function):
         with rc_context(STYLE):
             return function(*args, **kwargs)
     return drawn
-
-
-def load_trials(results_dir, kind, profile=None, engine="runtime"):
-    """Return ``{key: summary}`` of the finished trials of experiment ``kind`` run on
-    ``engine`` (the figures are the reference engine's unless asked otherwise) under the
-    paper's reading of its protocol (the step 0.3 -> 0.85, the RMSE over 40 s)."""
-    folder = Path(results_dir) / kind
-    trials = {}
-    for path in sorted(folder.glob("*.json")):
-        data = json.loads(path.read_text(encoding="utf-8"))
-        if data["settings"].get("engine", "runtime") != engine or not _papers_reading(data):
-            continue
-        if profile is None or data["settings"]["profile"] == profile:
-            data["_path"] = str(path)
-            trials[path.stem] = data
-    return trials
-
-
-def _papers_reading(trial):
-    """True for a trial of the paper's step protocol (or of a pursuit)."""
-    schedule = trial.get("schedule", {})
-    step = (schedule.get("start", 0.3), schedule.get("end", 0.85))
-    return (trial["settings"].get("rmse_window_s", 40.0) == 40.0
-            and (schedule.get("kind") != "step" or step == (0.3, 0.85)))
-
-
-def require(trials, kind, combos, results_dir, profile, engine="runtime"):
-    """Raise MissingResults unless every (Kp, tau) in ``combos`` has a finished trial."""
-    have = {(t["settings"]["kp"], t["settings"]["tau_s"]) for t in trials.values()}
-    missing = [c for c in combos if c not in have]
-    if missing:
-        script = {"step": "step_response", "dtp": "discrete_pursuit", "sine": "sine_pursuit"}[kind]
-        flag = "" if engine == "runtime" else f" --engine {engine}"
-        raise MissingResults(
-            f"{kind}: no finished trial in {Path(results_dir) / kind} for "
-            + ", ".join(f"Kp={kp:g} tau={tau:g}" for kp, tau in missing)
-            + f" on {profile} ({engine} engine); make them with `relnet reproduce{flag}` or "
-              f"`python experiments/{script}.py --out {results_dir} --profile {profile}{flag}`")
 
 
 def _save(fig, out_dir, name, sources, extra=None):
@@ -316,46 +272,6 @@ def fig_rmse_kp(results_dir, out_dir, profile, engine="runtime"):
 @_styled
 def fig_rmse_tau(results_dir, out_dir, profile, engine="runtime"):
     return _rmse_vs(results_dir, out_dir, profile, "tau", engine)
-
-
-def rise_time_tables(results_dir, out_dir, profile, engine="runtime"):
-    """Tables I and II (rise time vs Kp and vs tau), ours beside the paper's, as
-    Markdown and CSV."""
-    trials = load_trials(results_dir, "step", profile, engine)
-    kp_combos = [(kp, TAU_FOR_KP) for kp in KP_SWEEP]
-    tau_combos = [(KP_FOR_TAU, tau) for tau in TAU_SWEEP]
-    require(trials, "step", kp_combos + tau_combos, results_dir, profile, engine)
-    table = {(r["kp"], r["tau_s"]): r for r in summarise(trials)}
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    written = []
-    for which, combos, paper in (("kp", kp_combos, PAPER["rise_kp"]),
-                                 ("tau", tau_combos, PAPER["rise_tau"])):
-        rows = []
-        for c in combos:
-            r = table[c]
-            x = c[0] if which == "kp" else c[1]
-            rows.append({"Kp" if which == "kp" else "tau_s": f"{x:g}",
-                         "rise_time_s": f"{r['rise_time_s']:.2f}",
-                         "rise_time_std_s": f"{r['rise_time_s_std']:.2f}",
-                         "trials_reaching_90pct": f"{r['rise_time_s_n']}/{r['trials']}",
-                         "paper_rise_time_s": f"{paper[x]:.2f}",
-                         "rmse": f"{r['rmse']:.4f}", "rmse_std": f"{r['rmse_std']:.4f}",
-                         "overshoot": f"{r['overshoot']:.3f}"})
-        name = f"rise_time_vs_{which}"
-        with open(out / f"{name}.csv", "w", newline="") as handle:
-            writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
-            writer.writeheader()
-            writer.writerows(rows)
-        head = list(rows[0])
-        md = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-        md += ["| " + " | ".join(r[h] for h in head) + " |" for r in rows]
-        (out / f"{name}.md").write_text("\n".join(md) + "\n")
-        write_json_atomic(out / f"{name}.sources.json",
-                          {"table": name, "profile": profile,
-                           "results": sorted(t["_path"] for t in trials.values())})
-        written.append(out / f"{name}.md")
-    return written
 
 
 @_styled

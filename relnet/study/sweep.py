@@ -28,6 +28,17 @@ def load_result(directory, key):
     return json.loads(path.read_text(encoding="utf-8"))
 
 
+def _current(result, kwargs):
+    """``result``, unless it was made with other settings than its trial's now (a
+    default that changed since, an edited protocol): then None, so it is run again."""
+    if result is None or "settings" not in kwargs or "settings" not in result:
+        return result
+    stored = result["settings"]
+    same = all(k in stored and stored[k] == (list(v) if isinstance(v, tuple) else v)
+               for k, v in kwargs["settings"].items())
+    return result if same else None
+
+
 def run_trials(trials, directory, workers=1, desc="trials", progress=True, executor=None,
                before_pool=None, fresh_processes=False):
     """Run the trials not finished yet; return ``{key: result}`` for all of them.
@@ -53,7 +64,7 @@ def run_trials(trials, directory, workers=1, desc="trials", progress=True, execu
     """
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
-    results = {key: load_result(directory, key) for key, _, _ in trials}
+    results = {key: _current(load_result(directory, key), kw) for key, _, kw in trials}
     todo = [(k, f, kw) for k, f, kw in trials if results[k] is None]
     bar = tqdm(total=len(trials), initial=len(trials) - len(todo), desc=desc, unit="trial",
                disable=not progress)

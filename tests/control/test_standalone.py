@@ -18,11 +18,11 @@ pytestmark = [pytest.mark.slow, pytest.mark.standalone]
 
 JOB = Path(__file__).with_name("standalone_job.py")
 BASE = {"kp": 100.0, "tau_s": 0.75, "duration_s": 2.0, "profile": "dynapse1_mm10",
-        "seed": 3, "chip_seed": 2}
+        "seed": 3, "chip_seed": 2, "raw": True}
 
 
-def _standalone(runs, cache):
-    env = {**os.environ, "RELNET_STANDALONE_DIR": str(cache)}
+def _standalone(runs, cache, **env):
+    env = {**os.environ, "RELNET_STANDALONE_DIR": str(cache), **env}
     out = subprocess.run([sys.executable, str(JOB), json.dumps({"runs": runs})], env=env,
                          capture_output=True, text=True, timeout=900)
     assert out.returncode == 0, out.stderr[-3000:]
@@ -62,19 +62,43 @@ def test_standalone_loop_follows_the_runtime_reference(compiled):
     assert abs(runs[0]["measures"]["rise_time_s"] - ref.measures["rise_time_s"]) <= 0.1
 
 
-def test_the_literal_trace_rule_compiles_and_follows_its_runtime_reference(compiled,
-                                                                          tmp_path):
-    """--trace-rule paper in the compiled loop: the runtime loop's literal Eq. 2, not the
-    exponential trace the compiled loop uses by default."""
-    literal = {**BASE, "trace_rule": "paper"}
-    run = _standalone([dict(literal)], tmp_path)[0]
-    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings(**literal),
+def test_the_exponential_trace_rule_compiles_and_follows_its_runtime_reference(
+        compiled, tmp_path):
+    """--trace-rule exponential in the compiled loop: the runtime loop's exponential
+    trace, not the literal Eq. 2 the compiled loop uses by default."""
+    other = {**BASE, "trace_rule": "exponential"}
+    run = _standalone([dict(other)], tmp_path)[0]
+    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings(**other),
                           load_profile(BASE["profile"]), progress=False)
     got = np.asarray(run["position"])
     assert np.max(np.abs(got - ref.series["position"])) <= 0.02
-    exponential = np.asarray(compiled[1][0]["position"])
-    assert np.max(np.abs(got - exponential)) > 0.02          # the rule made a difference
+    literal = np.asarray(compiled[1][0]["position"])
+    assert np.max(np.abs(got - literal)) > 0.02              # the rule made a difference
     assert abs(run["measures"]["rise_time_s"] - ref.measures["rise_time_s"]) <= 0.1
+
+
+def test_a_chip_is_calibrated_on_first_use_before_a_compiled_run(compiled, tmp_path,
+                                                                 monkeypatch):
+    """With no calibration option the compiled run measures the chip's calibration
+    first (in a fresh process: the compiling one must not have run the runtime device),
+    keeps it, and follows the runtime loop that reads it back."""
+    from relnet.network import calibration, kept_calibration
+    kept = tmp_path / "kept"
+    settings = {**BASE, "raw": False}
+    cache, (nominal, _, _) = compiled
+    (run,) = _standalone([dict(settings)], cache, RELNET_CALIBRATION_DIR=str(kept))
+    assert len(list(kept.glob("*.npz"))) == 1
+    monkeypatch.setenv(kept_calibration.CALIBRATION_ENV, str(kept))
+
+    def no_measuring(*args, **kwargs):
+        raise AssertionError("the kept calibration was measured again")
+    monkeypatch.setattr(calibration, "calibrate", no_measuring)
+    monkeypatch.setattr(calibration, "_DONE", {})
+    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings(**settings),
+                          load_profile(BASE["profile"]), progress=False)
+    got = np.asarray(run["position"])
+    assert np.max(np.abs(got - ref.series["position"])) <= 0.02
+    assert np.max(np.abs(got - np.asarray(nominal["position"]))) > 0.03   # calibrated
 
 
 def test_same_seed_same_result_and_new_parameters_without_recompiling(compiled):
@@ -168,14 +192,19 @@ def test_a_standalone_sweep_stores_its_trials_beside_the_runtime_ones(tmp_path, 
     assert len(arrays["position"]) == 50 and len(arrays["spikes_C_t"]) > 0
     assert list(figures.load_trials(tmp_path, "step", "ideal", engine="standalone")) == [key]
     assert figures.load_trials(tmp_path, "step", "ideal") == {}
-    # calibrated: the chip is measured once in this (runtime) process, before the
-    # compiled trial, which reads it from the file its settings name
-    calibrated = experiments.run_experiment("step", tmp_path, trials=1, profile="ideal",
-                                            progress=False, duration_s=1.0,
-                                            kp_values=(100.0,), tau_values=(),
-                                            engine="standalone", calibrate=True)
+    # a mismatched chip is calibrated (the default): measured once in this (runtime)
+    # process, before the compiled trial, which reads it from the file its settings name
+    import functools
+
+    from relnet.network import calibration
+    monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
+        calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05))
+    calibrated = experiments.run_experiment("step", tmp_path, trials=1,
+                                            profile="dynapse1_mm10", progress=False,
+                                            duration_s=1.0, kp_values=(100.0,),
+                                            tau_values=(), engine="standalone")
     (key, summary), = calibrated.items()
     assert key.endswith("_standalone_calibrated")
-    kept = tmp_path / "calibrations" / "ideal_chip1"
+    kept = tmp_path / "calibrations" / "dynapse1_mm10_chip1"
     assert summary["settings"]["calibration"] == str(kept)
-    assert (tmp_path / "calibrations" / "ideal_chip1.npz").exists()
+    assert (tmp_path / "calibrations" / "dynapse1_mm10_chip1.npz").exists()

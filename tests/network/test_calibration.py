@@ -181,11 +181,15 @@ def test_cli_refuses_bad_calibration_input(capsys, tmp_path):
 def test_calibrated_trials_sit_beside_the_others():
     from relnet.control.settings import LoopSettings
     from relnet.study.experiments import protocol
-    plain = protocol("step", trials=1)
-    calibrated = protocol("step", trials=1, calibrate=True)
+    plain = protocol("step", trials=1, calibrate=False)
+    calibrated = protocol("step", trials=1)          # a mismatched chip: calibrated
     assert [k + "_calibrated" for k, _, _ in plain] == [k for k, _, _ in calibrated]
     assert all(LoopSettings(**s).calibrate for _, s, _ in calibrated)
     assert not any(LoopSettings(**s).calibrate for _, s, _ in plain)
+    assert all(LoopSettings(**s).raw for _, s, _ in plain)
+    # a chip without mismatch has nothing to calibrate: its keys say nothing of it
+    ideal = protocol("step", trials=1, profile="ideal")
+    assert not any(k.endswith("_calibrated") or s["calibrate"] for k, s, _ in ideal)
     # under an output directory each chip's trials share one calibration file
     kept = protocol("step", trials=2, chips=2, calibrate=True, out_dir="out")
     files = {}
@@ -212,7 +216,8 @@ def test_calibrated_chip_holds_the_step_in_the_5_percent_band():
     tails = {}
     for calibrate in (False, True):
         settings = LoopSettings(kp=100, tau_s=0.75, duration_s=16.0, profile=chip.name,
-                                seed=1001, chip_seed=1, calibrate=calibrate)
+                                seed=1001, chip_seed=1, calibrate=calibrate,
+                                raw=not calibrate)
         result = run_closed_loop(Step(0.3, end, onset_s=1.0), settings, chip, progress=False)
         t, position = result.series["t"], result.series["position"]
         tails[calibrate] = np.abs(position[t >= 11.0] - end)

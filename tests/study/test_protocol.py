@@ -5,7 +5,7 @@ import numpy as np
 from relnet.control.measures import measure
 from relnet.control.schedules import Step
 from relnet.study.experiments import protocol
-from relnet.study.figures import _papers_reading
+from relnet.study.trials import _papers_reading
 
 
 def test_another_reading_is_marked_in_key_settings_and_schedule():

@@ -30,6 +30,23 @@ def test_interrupted_sweep_resumes_without_redoing(tmp_path):
     assert json.loads((tmp_path / "t0.json").read_text()) == {"x": 0, "y": 0}
 
 
+def recorded(settings):
+    CALLS.append(settings["kp"])
+    return {"settings": {**settings, "duration_s": 41.0}}
+
+
+def test_a_result_made_with_other_settings_is_run_again(tmp_path):
+    CALLS.clear()
+    made = [("t", recorded, {"settings": {"kp": 50, "trace_rule": "exponential"}})]
+    run_trials(made, tmp_path, progress=False)
+    run_trials(made, tmp_path, progress=False)        # the same: resumed, not redone
+    assert CALLS == [50]
+    changed = [("t", recorded, {"settings": {"kp": 50, "trace_rule": "paper"}})]
+    result = run_trials(changed, tmp_path, progress=False)
+    assert CALLS == [50, 50]
+    assert result["t"]["settings"]["trace_rule"] == "paper"
+
+
 def test_parallel_pool_gives_the_same_results(tmp_path):
     trials = [(f"t{x}", square, {"x": x}) for x in range(4)]
     serial = run_trials(trials, tmp_path / "a", workers=1, progress=False)

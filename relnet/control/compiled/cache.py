@@ -10,12 +10,12 @@ write into a program another one is running. ``relnet cache`` lists and clears t
 import fcntl
 import hashlib
 import json
-import os
 import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
 from relnet.errors import SimulationError, UsageError
+from relnet.storage import user_cache
 
 #: Environment variable naming the folder of compiled programs (default: the user cache).
 CACHE_ENV = "RELNET_STANDALONE_DIR"
@@ -59,10 +59,7 @@ class Structure:
 def cache_dir():
     """Folder of the compiled programs: ``$RELNET_STANDALONE_DIR``, or
     ``$XDG_CACHE_HOME/relnet/standalone`` (``~/.cache/relnet/standalone``)."""
-    if os.environ.get(CACHE_ENV):
-        return Path(os.environ[CACHE_ENV])
-    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
-    return Path(base) / "relnet" / "standalone"
+    return user_cache("standalone", CACHE_ENV)
 
 
 def claim_slot(structure, root=None):

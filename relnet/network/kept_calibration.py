@@ -1,0 +1,109 @@
+"""A chip calibrated once, on first use, and kept: how a DYNAP-SE user runs a chip.
+
+With no calibration asked for (``calibrate``, ``calibration``) and ``raw`` off, a run on
+a mismatched chip uses the calibration kept for that chip in the user cache
+(:func:`calibration_dir`), measuring it first if there is none. A kept calibration is
+named by what it depends on: the profile's contents, the neuron model's, the chip seed,
+the network and the time step; an edited profile file is another chip and is
+calibrated anew. Two processes that need the same chip at once measure it once: the
+second waits on a lock and reads what the first wrote.
+"""
+import fcntl
+import multiprocessing
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
+from pathlib import Path
+
+from relnet.chip.equations import DEFAULT_DT_MS
+from relnet.network.calibration import calibrated
+from relnet.network.calibration_record import Calibration
+from relnet.network.chip_settings import placed_netlist
+from relnet.storage import user_cache
+
+#: Environment variable naming the folder of kept calibrations (default: the user cache).
+CALIBRATION_ENV = "RELNET_CALIBRATION_DIR"
+
+
+def calibration_dir():
+    """Folder of the kept calibrations: ``$RELNET_CALIBRATION_DIR``, or
+    ``$XDG_CACHE_HOME/relnet/calibrations`` (``~/.cache/relnet/calibrations``)."""
+    return user_cache("calibrations", CALIBRATION_ENV)
+
+
+def needs_kept(settings, profile):
+    """True when ``settings`` run a mismatched chip with no calibration asked for and
+    without ``raw``: the run uses (and if need be makes) the kept calibration."""
+    return not (settings.raw or settings.calibrate or settings.calibration
+                or settings.mismatch_seed(profile) is None)
+
+
+def kept_path(settings, profile):
+    """Where the calibration of ``settings``' chip is kept (without suffix)."""
+    model = settings.neuron_model()
+    dt = "" if float(settings.dt_ms) == DEFAULT_DT_MS else f"_dt{float(settings.dt_ms):g}"
+    name = (f"{profile.name}-{profile.digest[:10]}-{model.digest[:8]}_chip{settings.chip_seed}"
+            f"_{settings.network().netlist_name()}{dt}")
+    return calibration_dir() / name
+
+
+def with_kept_calibration(settings, profile=None, say=None, fresh_process=False):
+    """``settings`` with the kept calibration of their chip, made here if missing.
+
+    Parameters
+    ----------
+    settings : ChipSettings
+        Returned unchanged unless :func:`needs_kept`.
+    profile : Profile, optional
+        Default: ``settings.chip()``.
+    say : callable, optional
+        Given one line saying what was done (default: printed on stderr).
+    fresh_process : bool
+        Measure in a new process (needed before a compiled run: Brian2's runtime
+        device must not have run in the process that compiles).
+
+    Returns
+    -------
+    ChipSettings
+        A copy whose ``calibration`` names the kept file.
+    """
+    profile = profile or settings.chip()
+    if not needs_kept(settings, profile):
+        return settings
+    say = say or _stderr
+    path = kept_path(settings, profile)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path.with_name(path.name + ".lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)    # one process measures; the others wait
+        if Calibration.file(path).exists():
+            say(f"chip {settings.chip_seed} of {profile.name}: calibrated as kept in "
+                f"{Calibration.file(path)} (--raw runs it uncalibrated)")
+        else:
+            t0 = time.perf_counter()
+            _measure(settings, profile, path, fresh_process)
+            say(f"chip {settings.chip_seed} of {profile.name}: calibrated on first use in "
+                f"{time.perf_counter() - t0:.0f} s, kept in {Calibration.file(path)} "
+                f"(--raw runs it uncalibrated)")
+    return replace(settings, calibration=str(path))
+
+
+def _measure(settings, profile, path, fresh_process):
+    if fresh_process:
+        spawn = multiprocessing.get_context("spawn")
+        with ProcessPoolExecutor(1, mp_context=spawn) as pool:
+            pool.submit(measure_into, settings, path).result()
+    else:
+        measure_into(settings, path, profile)
+
+
+def measure_into(settings, path, profile=None):
+    """Measure the calibration of ``settings``' chip and write it to ``path``."""
+    profile = profile or settings.chip()
+    calibrated(placed_netlist(profile, settings.network()), profile,
+               settings.mismatch_seed(profile), dt_ms=settings.dt_ms, path=Path(path),
+               model=settings.neuron_model())
+
+
+def _stderr(line):
+    print(f"relnet: {line}", file=sys.stderr, flush=True)

@@ -1,0 +1,75 @@
+"""The finished trials of an experiment, as the figures and tables read them: by engine,
+by chip, and by the reading of the paper's step protocol they were run under."""
+import json
+from pathlib import Path
+
+from relnet.errors import RelnetError
+
+#: The paper's reading of its step protocol: the step of its DTP description, the RMSE
+#: over the 40 s after it.
+PAPERS_STEP = (0.3, 0.85)
+RMSE_WINDOW_S = 40.0
+#: The step that makes the paper's numbers consistent: with the loop lag and the scale
+#: refitted to its rise times at each size, the reduced loop gives the paper's Kp 50
+#: RMSE (0.0228) for a step of 0.169 (bisection over the size;
+#: experiments/reduced_model.py, docs/loop-dynamics.md). The 0.55 step cannot: any
+#: response with its rise times has an RMSE of at least 0.039.
+CONSISTENT_STEP = (0.3, 0.469)
+
+
+class MissingResults(RelnetError):
+    """A figure needs results that are not there."""
+
+    exit_code = 1
+
+
+def load_trials(results_dir, kind, profile=None, engine="runtime", step=PAPERS_STEP):
+    """Return ``{key: summary}`` of the finished trials of experiment ``kind`` run on
+    ``engine`` (the figures are the reference engine's unless asked otherwise) under a
+    reading of the step protocol: the step ``step`` (default the paper's, 0.3 -> 0.85)
+    and the RMSE over 40 s. Where both raw and calibrated trials of a mismatched chip
+    are there, the calibrated ones (the default of every run: a chip is calibrated on
+    first use)."""
+    folder = Path(results_dir) / kind
+    trials = {}
+    for path in sorted(folder.glob("*.json")):
+        data = json.loads(path.read_text(encoding="utf-8"))
+        if data["settings"].get("engine", "runtime") != engine or not _reading(data, step):
+            continue
+        if profile is None or data["settings"]["profile"] == profile:
+            data["_path"] = str(path)
+            trials[path.stem] = data
+    calibrated = {k: t for k, t in trials.items() if _calibrated(t)}
+    return calibrated or trials
+
+
+def _calibrated(trial):
+    """True for a trial on a calibrated chip (measured for it, or read from a file)."""
+    return bool(trial["settings"].get("calibrate") or trial["settings"].get("calibration"))
+
+
+def _reading(trial, step):
+    """True for a trial of the step protocol read with ``step`` (or of a pursuit)."""
+    schedule = trial.get("schedule", {})
+    ran = (schedule.get("start", PAPERS_STEP[0]), schedule.get("end", PAPERS_STEP[1]))
+    return (trial["settings"].get("rmse_window_s", RMSE_WINDOW_S) == RMSE_WINDOW_S
+            and (schedule.get("kind") != "step" or ran == tuple(step)))
+
+
+def _papers_reading(trial):
+    """True for a trial of the paper's step protocol (or of a pursuit)."""
+    return _reading(trial, PAPERS_STEP)
+
+
+def require(trials, kind, combos, results_dir, profile, engine="runtime"):
+    """Raise MissingResults unless every (Kp, tau) in ``combos`` has a finished trial."""
+    have = {(t["settings"]["kp"], t["settings"]["tau_s"]) for t in trials.values()}
+    missing = [c for c in combos if c not in have]
+    if missing:
+        script = {"step": "step_response", "dtp": "discrete_pursuit", "sine": "sine_pursuit"}[kind]
+        flag = "" if engine == "runtime" else f" --engine {engine}"
+        raise MissingResults(
+            f"{kind}: no finished trial in {Path(results_dir) / kind} for "
+            + ", ".join(f"Kp={kp:g} tau={tau:g}" for kp, tau in missing)
+            + f" on {profile} ({engine} engine); make them with `relnet reproduce{flag}` or "
+              f"`python experiments/{script}.py --out {results_dir} --profile {profile}{flag}`")

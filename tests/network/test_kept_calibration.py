@@ -1,0 +1,85 @@
+"""A chip calibrated on first use and kept (relnet.network.kept_calibration)."""
+import dataclasses
+
+import pytest
+
+from relnet.cli.main import main
+from relnet.control.openloop import run_openloop
+from relnet.control.settings import LoopSettings, OpenLoopSettings
+from relnet.network import calibration, kept_calibration
+from relnet.network.calibration_record import Calibration
+
+N = 6
+POINTS = [(0.8, 0.2), (0.2, 0.6)]
+
+
+@pytest.fixture
+def kept_dir(tmp_path, monkeypatch):
+    monkeypatch.setenv(kept_calibration.CALIBRATION_ENV, str(tmp_path / "kept"))
+    monkeypatch.setattr(calibration, "_DONE", {})
+    return tmp_path / "kept"
+
+
+def test_only_a_mismatched_chip_with_no_calibration_asked_for_is_calibrated(dynapse1,
+                                                                            ideal):
+    plain = OpenLoopSettings(n=N)
+    assert kept_calibration.needs_kept(plain, dynapse1)
+    assert not kept_calibration.needs_kept(plain, ideal)
+    assert not kept_calibration.needs_kept(OpenLoopSettings(n=N, mismatch=False), dynapse1)
+    for asked in (dict(raw=True), dict(calibrate=True), dict(calibration="file")):
+        assert not kept_calibration.needs_kept(OpenLoopSettings(n=N, **asked), dynapse1)
+    assert kept_calibration.with_kept_calibration(plain, ideal) is plain
+
+
+def test_a_kept_calibration_is_named_by_everything_it_depends_on(dynapse1, kept_dir):
+    base = kept_calibration.kept_path(OpenLoopSettings(n=N, chip_seed=1), dynapse1)
+    assert base.parent == kept_dir
+    others = [kept_calibration.kept_path(OpenLoopSettings(n=N, chip_seed=2), dynapse1),
+              kept_calibration.kept_path(OpenLoopSettings(n=8, chip_seed=1), dynapse1),
+              kept_calibration.kept_path(OpenLoopSettings(n=N, chip_seed=1, dt_ms=0.05),
+                                         dynapse1),
+              kept_calibration.kept_path(OpenLoopSettings(n=N, chip_seed=1,
+                                                          without=("twin",)), dynapse1)]
+    edited = dataclasses.replace(dynapse1, mismatch={**dynapse1.mismatch, "currents": 0.3})
+    others.append(kept_calibration.kept_path(OpenLoopSettings(n=N, chip_seed=1), edited))
+    assert len({base, *others}) == 1 + len(others)
+
+
+@pytest.mark.slow
+def test_a_mismatched_chip_is_calibrated_on_first_use_then_read_back(dynapse1, kept_dir,
+                                                                     capsys, monkeypatch):
+    settings = OpenLoopSettings(n=N, hold_s=0.3, seed=3, chip_seed=1)
+    first = run_openloop(POINTS, settings, dynapse1, progress=False)
+    said = capsys.readouterr().err
+    path = kept_calibration.kept_path(settings, dynapse1)
+    assert "calibrated on first use" in said and str(Calibration.file(path)) in said
+    assert first.settings["calibration"] == str(path) and not first.settings["raw"]
+    assert Calibration.file(path).exists()
+
+    def no_measuring(*args, **kwargs):
+        raise AssertionError("the kept calibration was measured again")
+    monkeypatch.setattr(calibration, "calibrate", no_measuring)
+    monkeypatch.setattr(calibration, "_DONE", {})
+    again = run_openloop(POINTS, settings, dynapse1, progress=False)
+    assert "calibrated as kept in" in capsys.readouterr().err
+    assert again.points == first.points
+    # the same run as one given the kept file by hand
+    by_hand = run_openloop(POINTS, dataclasses.replace(settings, calibration=str(path)),
+                           dynapse1, progress=False)
+    assert by_hand.points == first.points
+    raw = run_openloop(POINTS, dataclasses.replace(settings, raw=True), dynapse1,
+                       progress=False)
+    assert raw.settings["calibration"] is None and "calibrat" not in capsys.readouterr().err
+    assert raw.points != first.points
+
+
+def test_cli_raw_excludes_calibration_options(capsys):
+    for given in (["--calibrate"], ["--calibration", "somewhere"]):
+        assert main(["run", "step", "--raw", "--duration", "1", *given]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "--raw" in err[0]
+
+
+def test_the_defaults_are_the_retuned_loop():
+    s = LoopSettings()
+    assert s.trace_rule == "paper" and not s.raw
