@@ -31,3 +31,10 @@ class SimulationError(RelnetError):
     """A run that had to stop: a non-finite state, a diverging plant (says when and why)."""
 
     exit_code = 1
+
+
+class StorageError(RelnetError):
+    """A result that could not be written (no space left, a read-only disk): nothing
+    partial is left behind (names the file and the reason)."""
+
+    exit_code = 1

@@ -13,22 +13,27 @@ from pathlib import Path
 
 import numpy as np
 
+from relnet.errors import StorageError, UsageError
+
 
 def write_json_atomic(path, data):
     """Write ``data`` as JSON to ``path`` via a temporary file and a rename, so a reader
     never sees half a file and an interrupted write leaves the old one."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    except OSError as err:
+        _failed_write(path, err)
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as handle:
             json.dump(data, handle, indent=1)
         os.chmod(tmp, 0o644)
         os.replace(tmp, path)
-    except BaseException:
+    except BaseException as err:
         if os.path.exists(tmp):
             os.unlink(tmp)
-        raise
+        _failed_write(path, err)
 
 
 def save_npz_atomic(path, **arrays):
@@ -38,10 +43,38 @@ def save_npz_atomic(path, **arrays):
     try:
         np.savez_compressed(tmp, **arrays)
         os.replace(tmp, path)
-    except BaseException:
+    except BaseException as err:
         if tmp.exists():
             tmp.unlink()
-        raise
+        _failed_write(path, err)
+
+
+def _failed_write(path, err):
+    """Re-raise ``err``; a failed write to disk (no space, a read-only or vanished
+    folder) as a StorageError naming the file: the temporary file is already gone and
+    the previous ``path``, if any, is untouched."""
+    if isinstance(err, OSError):
+        raise StorageError(f"could not write {path} ({err.strerror or err}); nothing "
+                           f"partial was left") from None
+    raise err
+
+
+def read_json(path, what="JSON file"):
+    """The JSON object in ``path``; a UsageError naming the file if it is not one (a
+    folder, unreadable, not JSON, not an object)."""
+    path = Path(path)
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, ValueError) as err:
+        raise UsageError(f"{path}: not a readable {what} ({_short(err)})") from None
+    if not isinstance(data, dict):
+        raise UsageError(f"{path}: not a {what} (a JSON {type(data).__name__}, not an "
+                         f"object)")
+    return data
+
+
+def _short(err):
+    return str(err).splitlines()[0][:160] if str(err) else type(err).__name__
 
 
 def user_cache(kind, env):

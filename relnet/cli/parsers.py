@@ -16,9 +16,17 @@ CLOSED_LOOPS = (("step", "step response"),
                 ("sine", "sinusoidal pursuit"))
 
 
+class _Parser(argparse.ArgumentParser):
+    """A parser whose usage errors are one line, naming the option and the value, and
+    pointing at ``--help`` (argparse's own prints the whole usage first)."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def build_parser():
     """Return the argument parser of every sub-command."""
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="relnet", description="DYNAP-SE in Brian2 and the spiking relational "
         "network that controls a robot head in closed loop.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")

@@ -9,6 +9,7 @@ from relnet.control.closed_loop import run_closed_loop
 from relnet.control.schedules import DURATIONS, make_schedule
 from relnet.control.settings import LoopSettings, OpenLoopSettings
 from relnet.errors import UsageError
+from relnet.network.calibration_record import Calibration
 from relnet.storage import strict, write_json_atomic
 from relnet.study.experiments import save_trial_arrays
 
@@ -43,6 +44,9 @@ def _chip(args, cfg):
     if args.raw and (args.calibrate or args.calibration):
         raise UsageError("--raw runs the chip uncalibrated: it cannot be combined with "
                          "--calibrate or --calibration")
+    if args.calibration and (Calibration.file(args.calibration).exists()
+                             or not args.calibrate):
+        Calibration.load(args.calibration)      # is it one? (before anything is built)
     return dict(profile=args.profile, mismatch=not args.no_mismatch, seed=args.seed,
                 chip_seed=args.chip_seed, dt_ms=time_step(args.dt), n=cfg.n,
                 without=cfg.without, calibrate=args.calibrate,

@@ -241,6 +241,11 @@ def _population(p, k, param_sets, where):
     return Population(name=name, size=size, kind=kind, params=params)
 
 
+#: The largest multiplicity a netlist may state: far above any chip's CAM (64), so that
+#: the checker, not the loader, says what a chip cannot hold; beyond it, a slip.
+MAX_MULTIPLICITY = 1e6
+
+
 def _projection(q, k, pops, where):
     label = f"projections[{k}]"
     if not isinstance(q, dict):
@@ -263,16 +268,19 @@ def _projection(q, k, pops, where):
         arr = np.asarray(pairs, dtype=float).reshape(-1, 2) if len(pairs) else np.zeros((0, 2))
     except (TypeError, ValueError):
         raise NetlistError(f"{where}: {label}: 'pairs' must be a list of [i, j]") from None
-    if len(pairs) and (np.any(arr != np.round(arr)) or arr.shape[0] != len(pairs)):
+    if len(pairs) and (not np.all(np.isfinite(arr)) or np.any(arr != np.round(arr))
+                       or arr.shape[0] != len(pairs)):
         raise NetlistError(f"{where}: {label}: 'pairs' must be a list of [i, j] integers")
-    arr = arr.astype(int)
+    # the range is checked on the floats: a huge index must not wrap when made an int
     for col, role in ((0, "pre"), (1, "post")):
         size = pops[q[role]].size
         bad = np.flatnonzero((arr[:, col] < 0) | (arr[:, col] >= size))
         if bad.size:
             b = int(bad[0])
-            raise NetlistError(f"{where}: {label}: pairs[{b}] = {arr[b].tolist()}: {role} "
-                               f"index {arr[b, col]} out of range 0-{size - 1}")
+            raise NetlistError(f"{where}: {label}: pairs[{b}] = [{arr[b, 0]:g}, "
+                               f"{arr[b, 1]:g}]: {role} index {arr[b, col]:g} out of range "
+                               f"0-{size - 1}")
+    arr = arr.astype(int)
     mult = q.get("multiplicity", [1] * len(arr))
     try:
         mult = np.asarray(mult, dtype=float)
@@ -281,11 +289,11 @@ def _projection(q, k, pops, where):
     if mult.shape != (len(arr),):
         raise NetlistError(f"{where}: {label}: 'multiplicity' has {mult.size} entries for "
                            f"{len(arr)} pairs (one per pair)")
-    bad = np.flatnonzero(~np.isfinite(mult) | (mult < 0))
+    bad = np.flatnonzero(~np.isfinite(mult) | (mult < 0) | (mult > MAX_MULTIPLICITY))
     if bad.size:
         b = int(bad[0])
-        raise NetlistError(f"{where}: {label}: multiplicity[{b}] = {mult[b]:g} must be "
-                           f">= 0")
+        raise NetlistError(f"{where}: {label}: multiplicity[{b}] = {mult[b]:g}: must be "
+                           f"from 0 to {MAX_MULTIPLICITY:g} (a count of CAM entries)")
     return Projection(pre=pre, post=post, synapse=syn, pre_idx=arr[:, 0], post_idx=arr[:, 1],
                       multiplicity=mult, label=str(q.get("label", "")))
 

@@ -4,6 +4,7 @@ checked against the chip it is used on, and kept in a file.
 :mod:`relnet.network.calibration` measures one; this module holds the result.
 """
 import json
+import zipfile
 from copy import deepcopy
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -46,6 +47,7 @@ class Calibration:
         if netlist.name != self.netlist:
             raise UsageError(f"calibration of {self.netlist!r} applied to {netlist.name!r}")
         out = deepcopy(netlist)
+        self._require_sizes(out)
         for x, proj in driver_projections(out).items():
             if x in self.inputs:
                 proj.multiplicity = self.inputs[x]["m_in"][proj.post_idx].astype(float)
@@ -60,6 +62,17 @@ class Calibration:
         out.meta = {**out.meta, "calibration": {"profile": self.profile,
                                                 "chip_seed": self.chip_seed}}
         return out
+
+    def _require_sizes(self, netlist):
+        sizes = {p.name: p.size for p in netlist.populations}
+        for pop in hidden_projections(netlist):
+            if pop not in self.hidden or len(self.hidden[pop]["off"]) != sizes[pop]:
+                raise UsageError(f"the calibration of {self.netlist!r} has no weights for "
+                                 f"the {sizes[pop]} neurons of {pop}")
+        for x, proj in driver_projections(netlist).items():
+            if x in self.inputs and len(self.inputs[x]["m_in"]) < proj.post_idx.max() + 1:
+                raise UsageError(f"the calibration of {self.netlist!r} has too few "
+                                 f"generator weights for {x}")
 
     def require_chip(self, profile, chip_seed, netlist, where="calibration", digest=None,
                      model_digest=None):
@@ -163,7 +176,7 @@ class Calibration:
         except FileNotFoundError:
             raise UsageError(f"{path}: no such calibration (make one with relnet calibrate "
                              f"--save {path.with_suffix('')})") from None
-        except (OSError, ValueError, KeyError) as err:
+        except (OSError, ValueError, KeyError, TypeError, EOFError, zipfile.BadZipFile) as err:
             raise UsageError(f"{path}: not a calibration file ({err})") from None
         hidden, inputs, rates = {}, {}, {}
         for key, value in arrays.items():
@@ -171,9 +184,29 @@ class Calibration:
             target = (hidden if name in ("m_a", "m_b", "off") else
                       inputs if name == "m_in" else rates)
             target.setdefault(pop, {})[name] = value
+        _require_weights(path, hidden, inputs)
         return cls(rates=rates, hidden=hidden, inputs=inputs, dt_ms=meta.get("dt_ms"),
                    profile_digest=meta.get("profile_digest"),
                    model_digest=meta.get("model_digest"), **fields)
+
+
+def _require_weights(path, hidden, inputs):
+    """Each hidden population's m_a, m_b and off, of one length, and every multiplicity
+    a whole number >= 0: what :meth:`Calibration.apply` writes into a netlist."""
+    for pop, chosen in hidden.items():
+        missing = {"m_a", "m_b", "off"} - set(chosen)
+        if missing:
+            raise UsageError(f"{path}: {pop} has no {', '.join(sorted(missing))}: not a "
+                             f"calibration file")
+        if len({np.shape(v) for v in chosen.values()}) != 1 or np.ndim(chosen["m_a"]) != 1:
+            raise UsageError(f"{path}: {pop}'s m_a, m_b and off differ in shape")
+    for pop, chosen in {**hidden, **inputs}.items():
+        for name in ("m_a", "m_b", "m_in"):
+            m = np.asarray(chosen.get(name, []), dtype=float)
+            bad = m[~np.isfinite(m) | (m < 0) | (m != np.round(m))]
+            if bad.size:
+                raise UsageError(f"{path}: {pop}.{name} holds {bad[:3]}: multiplicities "
+                                 f"are whole numbers >= 0")
 
 
 def half_to_twice(proj):

@@ -17,6 +17,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from relnet.chip.equations import DEFAULT_DT_MS
+from relnet.errors import UsageError
 from relnet.network.calibration import calibrated
 from relnet.network.calibration_record import Calibration
 from relnet.network.chip_settings import placed_netlist
@@ -76,6 +77,13 @@ def with_kept_calibration(settings, profile=None, say=None, fresh_process=False)
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path.with_name(path.name + ".lock"), "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)    # one process measures; the others wait
+        damage = _damage(path, settings, profile)
+        if damage:
+            say(f"the kept calibration {Calibration.file(path)} is damaged ({damage}); "
+                f"measuring it again")
+            kept = Calibration.file(path)
+            for damaged in (kept, kept.with_suffix(".json")):
+                damaged.unlink(missing_ok=True)
         if Calibration.file(path).exists():
             say(f"chip {settings.chip_seed} of {profile.name}: calibrated as kept in "
                 f"{Calibration.file(path)} (--raw runs it uncalibrated)")
@@ -86,6 +94,21 @@ def with_kept_calibration(settings, profile=None, say=None, fresh_process=False)
                 f"{time.perf_counter() - t0:.0f} s, kept in {Calibration.file(path)} "
                 f"(--raw runs it uncalibrated)")
     return replace(settings, calibration=str(path))
+
+
+def _damage(path, settings, profile):
+    """Why the kept file at ``path`` cannot be used (unreadable, another chip's), or
+    None if it is missing or sound."""
+    if not Calibration.file(path).exists():
+        return None
+    try:
+        kept = Calibration.load(path)
+        kept.require_chip(profile.name, settings.mismatch_seed(profile),
+                          settings.network().netlist_name(), digest=profile.digest,
+                          model_digest=settings.neuron_model().digest)
+    except UsageError as err:
+        return str(err)
+    return None
 
 
 def _measure(settings, profile, path, fresh_process):

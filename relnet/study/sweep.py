@@ -4,15 +4,19 @@ Each trial is a ``(key, function, kwargs)``; its result (a JSON-able dict) is wr
 ``<directory>/<key>.json`` atomically when it finishes. A rerun skips every key whose
 file exists, so an interrupted sweep resumes where it stopped.
 """
-import json
+import fcntl
 import multiprocessing
+import os
+import sys
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
+from contextlib import contextmanager
 from pathlib import Path
 
 from tqdm import tqdm
 
-from relnet.errors import UsageError
-from relnet.storage import write_json_atomic
+from relnet.errors import SimulationError, UsageError
+from relnet.storage import read_json, write_json_atomic
 
 
 def result_path(directory, key):
@@ -25,7 +29,13 @@ def load_result(directory, key):
     path = result_path(directory, key)
     if not path.exists():
         return None
-    return json.loads(path.read_text(encoding="utf-8"))
+    try:
+        return read_json(path, "trial result")
+    except UsageError as err:
+        # written atomically, a result is whole or absent: this one was edited or damaged
+        # on disk; the trial is run again and the file replaced
+        print(f"relnet: {err}; running that trial again", file=sys.stderr)
+        return None
 
 
 def _current(result, kwargs):
@@ -64,33 +74,67 @@ def run_trials(trials, directory, workers=1, desc="trials", progress=True, execu
     """
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
-    results = {key: _current(load_result(directory, key), kw) for key, _, kw in trials}
-    todo = [(k, f, kw) for k, f, kw in trials if results[k] is None]
-    bar = tqdm(total=len(trials), initial=len(trials) - len(todo), desc=desc, unit="trial",
-               disable=not progress)
-    try:
-        if workers <= 1 and executor is None and not fresh_processes:
-            for key, fn, kwargs in todo:
-                results[key] = _finish(directory, key, fn(**kwargs))
-                bar.update()
-        elif todo:
-            if executor is None and before_pool is not None:
-                before_pool()
-            context = multiprocessing.get_context("spawn") if fresh_processes else None
-            pool = executor or ProcessPoolExecutor(max_workers=max(1, workers),
-                                                   mp_context=context)
-            try:
-                futures = {pool.submit(fn, **kwargs): key for key, fn, kwargs in todo}
-                for future in as_completed(futures):
-                    key = futures[future]
-                    results[key] = _finish(directory, key, future.result())
+    with _only_sweep_on(directory):
+        results = {key: _current(load_result(directory, key), kw) for key, _, kw in trials}
+        todo = [(k, f, kw) for k, f, kw in trials if results[k] is None]
+        bar = tqdm(total=len(trials), initial=len(trials) - len(todo), desc=desc,
+                   unit="trial", disable=not progress)
+        try:
+            if workers <= 1 and executor is None and not fresh_processes:
+                for key, fn, kwargs in todo:
+                    results[key] = _finish(directory, key, fn(**kwargs))
                     bar.update()
-            finally:
-                if executor is None:
-                    pool.shutdown(cancel_futures=True)
-    finally:
-        bar.close()
+            elif todo:
+                if executor is None and before_pool is not None:
+                    before_pool()
+                _run_pool(todo, directory, results, bar, executor, workers, fresh_processes)
+        finally:
+            bar.close()
     return results
+
+
+def _run_pool(todo, directory, results, bar, executor, workers, fresh_processes):
+    """Run ``todo`` on ``executor`` or a local pool, storing each result as it comes."""
+    context = multiprocessing.get_context("spawn") if fresh_processes else None
+    pool = executor or ProcessPoolExecutor(max_workers=max(1, workers), mp_context=context)
+    try:
+        futures = {pool.submit(fn, **kwargs): key for key, fn, kwargs in todo}
+        for future in as_completed(futures):
+            key = futures[future]
+            try:
+                results[key] = _finish(directory, key, future.result())
+            except BrokenProcessPool:
+                done = sum(r is not None for r in results.values())
+                raise SimulationError(
+                    f"a worker process died (killed, or out of memory) while running "
+                    f"{key} or a trial beside it; the {done} finished trials in "
+                    f"{directory} are kept: rerun to run the rest") from None
+            bar.update()
+    finally:
+        if executor is None:
+            pool.shutdown(cancel_futures=True)
+
+
+@contextmanager
+def _only_sweep_on(directory):
+    """Hold ``directory``'s sweep lock: two sweeps on one folder (two ``relnet reproduce``
+    started at once) would run the same trials twice; the second is refused."""
+    with open(directory / ".sweep.lock", "a+") as lock:
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            lock.seek(0)
+            holder = lock.read().strip() or "another process"
+            raise UsageError(f"{directory}: another sweep (process {holder}) is running "
+                             f"on it; wait for it to finish or give another folder") from None
+        lock.seek(0)
+        lock.truncate()
+        lock.write(str(os.getpid()))
+        lock.flush()
+        try:
+            yield
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
 
 
 def cluster_executor(address):
@@ -102,7 +146,7 @@ def cluster_executor(address):
         raise UsageError("--scheduler needs dask.distributed: pip install 'relnet[cluster]'") from None
     try:
         client = Client(address, timeout="10s")
-    except (OSError, TimeoutError) as err:
+    except (OSError, TimeoutError, ValueError) as err:
         raise UsageError(f"--scheduler {address}: cannot reach the dask scheduler ({err})") from None
     prepare_dask_workers(client)
     return client.get_executor()

@@ -1,9 +1,11 @@
 """The finished trials of an experiment, as the figures and tables read them: by engine,
 by chip, and by the reading of the paper's step protocol they were run under."""
-import json
+import math
+from numbers import Real
 from pathlib import Path
 
-from relnet.errors import RelnetError
+from relnet.errors import RelnetError, UsageError
+from relnet.storage import read_json
 
 #: The paper's reading of its step protocol: the step of its DTP description, the RMSE
 #: over the 40 s after it.
@@ -33,7 +35,7 @@ def load_trials(results_dir, kind, profile=None, engine="runtime", step=PAPERS_S
     folder = Path(results_dir) / kind
     trials = {}
     for path in sorted(folder.glob("*.json")):
-        data = json.loads(path.read_text(encoding="utf-8"))
+        data = read_trial(path)
         if data["settings"].get("engine", "runtime") != engine or not _reading(data, step):
             continue
         if profile is None or data["settings"]["profile"] == profile:
@@ -41,6 +43,37 @@ def load_trials(results_dir, kind, profile=None, engine="runtime", step=PAPERS_S
             trials[path.stem] = data
     calibrated = {k: t for k, t in trials.items() if _calibrated(t)}
     return calibrated or trials
+
+
+#: What a stored trial must hold for the figures and tables to read it.
+MEASURES = ("rmse", "rise_time_s", "overshoot", "steady_state_error", "decode_rmse")
+
+
+def read_trial(path):
+    """A stored trial's record, checked for what the figures read: its settings (Kp, tau,
+    profile) and its measures (numbers, or null where undefined). A UsageError names
+    the file and the culprit."""
+    data = read_json(path, "trial record")
+    settings = data.get("settings")
+    redo = "remove it and rerun to redo that trial"
+    if not isinstance(settings, dict) or not isinstance(settings.get("profile"), str):
+        raise UsageError(f"{path}: no settings with a profile: not a trial record ({redo})")
+    for key in ("kp", "tau_s"):
+        if not _number(settings.get(key)) or not math.isfinite(settings[key]):
+            raise UsageError(f"{path}: settings {key} = {settings.get(key)!r}: not a finite "
+                             f"number ({redo})")
+    for key in MEASURES:
+        if key not in data:
+            raise UsageError(f"{path}: no {key}: not a trial record ({redo})")
+        if data[key] is not None and not _number(data[key]):
+            raise UsageError(f"{path}: {key} = {data[key]!r}: not a number ({redo})")
+    if not isinstance(data.get("schedule", {}), dict):
+        raise UsageError(f"{path}: schedule = {data['schedule']!r}: not an object ({redo})")
+    return data
+
+
+def _number(x):
+    return isinstance(x, Real) and not isinstance(x, bool)
 
 
 def _calibrated(trial):

@@ -208,3 +208,13 @@ def test_a_standalone_sweep_stores_its_trials_beside_the_runtime_ones(tmp_path, 
     kept = tmp_path / "calibrations" / "dynapse1_mm10_chip1"
     assert summary["settings"]["calibration"] == str(kept)
     assert (tmp_path / "calibrations" / "dynapse1_mm10_chip1.npz").exists()
+
+
+def test_a_damaged_compiled_program_is_rebuilt_and_runs_the_same(compiled):
+    """(Last in this file: it rewrites the program the tests above reuse.)"""
+    cache, (first, _, _) = compiled
+    program = _programs(cache)[0]
+    program.write_bytes(program.read_bytes()[:4096])         # a torn copy
+    (later,) = _standalone([dict(BASE)], cache)
+    assert later["position"] == first["position"]
+    assert program.stat().st_size > 4096

@@ -83,3 +83,21 @@ def test_cli_raw_excludes_calibration_options(capsys):
 def test_the_defaults_are_the_retuned_loop():
     s = LoopSettings()
     assert s.trace_rule == "paper" and not s.raw
+
+
+@pytest.mark.slow
+def test_a_damaged_kept_calibration_is_said_and_measured_again(dynapse1, kept_dir, capsys,
+                                                               monkeypatch):
+    import functools
+    monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
+        calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05))
+    settings = OpenLoopSettings(n=4, chip_seed=1)
+    kept = Calibration.file(kept_calibration.kept_path(settings, dynapse1))
+    kept.parent.mkdir(parents=True)
+    kept.write_bytes(b"PK\x03\x04 not a whole file")
+    got = kept_calibration.with_kept_calibration(settings, dynapse1)
+    said = capsys.readouterr().err
+    assert "is damaged" in said and "calibrated on first use" in said
+    assert Calibration.load(got.calibration).chip_seed == 1
+    kept_calibration.with_kept_calibration(settings, dynapse1)
+    assert "calibrated as kept" in capsys.readouterr().err

@@ -7,9 +7,11 @@ the target schedule and a calibration's CAM counts are run-time arguments of the
 them), so a trial that changes only those does not recompile.
 """
 import math
+import hashlib
 import os
 import re
 import shutil
+import sys
 import time
 from pathlib import Path
 
@@ -243,8 +245,28 @@ def compile_program(device, directory, chip_name):
     device.build(directory=str(directory), compile=False, run=False, with_output=False)
     for path, edit in edits.items():
         _edit_source(path, edit, before.get(path))
+    _drop_if_damaged(directory / "main")
     device.compile_source(str(directory), get_compiler_and_args()[0], debug=False,
                           clean=False)
+    _stamp(directory / "main").write_text(_digest(directory / "main"))
+
+
+def _stamp(binary):
+    return binary.with_name(binary.name + ".sha256")
+
+
+def _digest(path):
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def _drop_if_damaged(binary):
+    """Remove a compiled program whose bytes are not those it was built with (a
+    damaged cache, an interrupted copy), so that make links it anew; say so."""
+    stamp = _stamp(binary)
+    if binary.exists() and (not stamp.exists() or stamp.read_text() != _digest(binary)):
+        binary.unlink()
+        print(f"relnet: the compiled program {binary} was damaged (its checksum changed); "
+              f"rebuilding it", file=sys.stderr, flush=True)
 
 
 def _config(structure):
