@@ -45,6 +45,11 @@ PARAMETER_SETS = {
 }
 
 
+#: Values per input population at most: a DYNAP-SE1 board holds the paper's n = 16
+#: (1090 neurons); beyond 64 the hidden layer alone would not fit 100 boards.
+MAX_N = 64
+
+
 @dataclass
 class Weights:
     """Multiplicities (CAM entries) of each connection of the relational network."""
@@ -88,8 +93,9 @@ class RelationalConfig:
                                                           PARAMETER_SETS.items()})
 
     def __post_init__(self):
-        if not isinstance(self.n, int) or self.n < 3:
-            raise UsageError(f"n = {self.n!r}: the network needs at least 3 values per input")
+        if not isinstance(self.n, int) or not 3 <= self.n <= MAX_N:
+            raise UsageError(f"n = {self.n!r}: from 3 to {MAX_N} values per input (the "
+                             f"network has 4 n^2 hidden neurons: 16384 at {MAX_N})")
         unknown = [w for w in self.without if w not in COUNTER_MEASURES]
         if unknown:
             raise UsageError(f"--without {','.join(unknown)}: unknown counter-measure; "

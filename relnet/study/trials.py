@@ -56,6 +56,9 @@ def read_trial(path):
     data = read_json(path, "trial record")
     settings = data.get("settings")
     redo = "remove it and rerun to redo that trial"
+    if not isinstance(data.get("experiment"), str):
+        raise UsageError(f"{path}: experiment = {data.get('experiment')!r}: not a trial "
+                         f"record ({redo})")
     if not isinstance(settings, dict) or not isinstance(settings.get("profile"), str):
         raise UsageError(f"{path}: no settings with a profile: not a trial record ({redo})")
     for key in ("kp", "tau_s"):
