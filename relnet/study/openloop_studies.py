@@ -26,7 +26,8 @@ def ablation_trial(profile, without, seed, points, hold_s=1.0, grid=None, dt_ms=
     settings = OpenLoopSettings(profile=profile, seed=seed, hold_s=hold_s,
                                 without=tuple(without),
                                 dt_ms=DEFAULT_DT_MS if dt_ms is None else float(dt_ms),
-                                calibrate=calibration is not None, calibration=calibration)
+                                calibrate=calibration is not None, calibration=calibration,
+                                raw=calibration is None)
     pairs = grid_points(grid) if grid else random_points(points, 1000 + seed)
     result = run_openloop(pairs, settings, load_profile(profile), progress=False)
     return {"profile": profile, "without": list(without), "seed": seed,
@@ -55,14 +56,16 @@ def fixed_point_trial(profile, chip_seed, target=0.85, half_width=0.15, points=1
     swept = run_openloop([(target, float(v)) for v in b],
                          OpenLoopSettings(profile=profile, chip_seed=chip_seed, seed=seed,
                                           hold_s=hold_s, tau_s=tau_s, dt_ms=dt,
-                                          calibrate=calibrate, calibration=calibration),
+                                          calibrate=calibrate, calibration=calibration,
+                                          raw=not (calibrate or calibration)),
                          chip, progress=False)
     c = [row[2] for row in swept.points]
     rest = zero_crossing(b, c)
     loop = run_closed_loop(Step(0.3, target, onset_s=1.0),
                            LoopSettings(kp=kp, tau_s=tau_s, profile=profile, seed=seed,
                                         chip_seed=chip_seed, dt_ms=dt, calibrate=calibrate,
-                                        calibration=calibration),
+                                        calibration=calibration,
+                                        raw=not (calibrate or calibration)),
                            chip, progress=False)
     tail = loop.series["t"] >= loop.series["t"][-1] - 5.0
     return {"profile": profile, "chip_seed": chip_seed, "target": target, "b": b.tolist(),

@@ -65,3 +65,50 @@ def test_whole_steps():
     for period, dt in ((0.00005, 0.1), (0.06, 0.07), (0.0, 0.1)):
         with pytest.raises(UsageError, match="whole number of time steps"):
             require_whole_steps(period, dt, "decode_period_s")
+
+
+@pytest.mark.parametrize("dimension,example", [
+    ("amp", "7 pA"), ("farad", "2 pF"), ("volt", "25 mV"), ("second", "10 ms"),
+    ("hertz", "250 Hz")])
+def test_each_message_shows_an_example_of_its_dimension(dimension, example):
+    with pytest.raises(UsageError) as err:
+        parse_quantity("oops", dimension, "key")
+    assert str(err.value) == f"key: cannot read 'oops' as a quantity (e.g. '{example}')"
+    with pytest.raises(UsageError) as err:
+        parse_quantity(1.0, dimension, "key")
+    assert str(err.value) == (f"key: expected a quantity with a unit of {dimension} "
+                              f"(e.g. '{example}'), got 1.0")
+    other = "7 pF" if dimension != "farad" else "7 pA"
+    with pytest.raises(UsageError) as err:
+        parse_quantity(other, dimension, "key")
+    unit = "farad" if dimension != "farad" else "amp"
+    assert str(err.value) == (f"key: '{other}' is in {unit}, expected {dimension} "
+                              f"(e.g. '{example}')")
+
+
+def test_exact_messages_of_the_range_checks():
+    with pytest.raises(UsageError) as err:
+        require_positive(-2, "--kp")
+    assert str(err.value) == "--kp -2: must be a finite number > 0"
+    with pytest.raises(UsageError) as err:
+        require_positive("x", "--kp")
+    assert str(err.value) == "--kp 'x': expected a number"
+    with pytest.raises(UsageError) as err:
+        require_seed(-1, "--seed")
+    assert str(err.value) == "--seed -1: a seed is a whole number from 0 to 4294967295"
+    with pytest.raises(UsageError) as err:
+        require_unit_interval(2, "start")
+    assert str(err.value) == "start = 2: must be in [0, 1]"
+    with pytest.raises(UsageError) as err:
+        require_whole_steps(0.06, 0.07, "decode_period_s")
+    assert str(err.value) == ("decode_period_s 0.06 s is not a whole number of time steps "
+                              "of 0.07 ms: choose a --dt that divides it")
+    with pytest.raises(UsageError) as err:
+        parse_quantity("nan", "1", "x")
+    assert str(err.value) == "x: 'nan' is not finite"
+    with pytest.raises(UsageError) as err:
+        parse_quantity("abc", "1", "x")
+    assert str(err.value) == "x: expected a dimensionless number, got 'abc'"
+    with pytest.raises(UsageError) as err:
+        parse_quantity([1], "1", "x")
+    assert str(err.value) == "x: expected a number, got [1]"

@@ -106,6 +106,25 @@ def test_cli_step_json(capsys, tmp_path):
     arrays = np.load(tmp_path / "trial.npz")
     assert {"t", "target", "position", "c", "spikes_C_t"} <= set(arrays.files)
     assert json.loads((tmp_path / "trial.json").read_text())["settings"]["kp"] == 100
+    # the reported numbers are the saved trajectory's, read here without relnet's measures
+    t, b, a = arrays["t"], arrays["position"], arrays["target"]
+    after = t >= 1.0                                  # the step's onset
+    crossed = t[after][np.flatnonzero(b[after] >= 0.3 + 0.9 * 0.55)[0]] - 1.0
+    assert data["rise_time_s"] == pytest.approx(crossed)
+    assert data["final_position"] == pytest.approx(b[-1])
+    window = (t >= 1.0) & (t < 41.0)
+    assert data["rmse"] == pytest.approx(np.sqrt(np.mean((a - b)[window] ** 2)))
+    assert data["overshoot"] == pytest.approx(max(0.0, (b[after].max() - 0.85) / 0.55))
+
+
+def test_cli_openloop_at_a_equals_b_decodes_about_zero(capsys):
+    assert main(["run", "openloop", "--profile", "ideal", "--a", "0.5", "--b", "0.5",
+                 "--hold", "1", "--quiet", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    (point,) = data["points"]
+    decoded = point["c_decoded"] if isinstance(point, dict) else point[2]
+    assert abs(decoded) <= 1 / 15                  # within one C neuron of 0
+    assert data["rmse"] == pytest.approx(abs(decoded))
 
 
 def test_cli_rmse_window_is_the_one_measured_over(capsys):
@@ -160,3 +179,40 @@ def test_zero_crossing_finds_where_the_decoded_error_changes_sign():
     # the crossing nearest the middle of the sweep, of several
     assert zero_crossing(np.arange(5.0), [1, -1, 1, -1, -2]) == pytest.approx(2.5)
     assert np.isnan(zero_crossing(b, [0.1, 0.05, 0.02, 0.01]))     # never crosses
+
+
+@pytest.mark.slow
+def test_dtp_follows_each_switch_of_the_target(ideal):
+    """The discrete target pursuit on its trajectory: after each switch (0.85 at 10 s,
+    0.3 at 16 s) the head covers 90 % of the change within 2 s, then circles the new
+    target (on average within 0.03 of it; the literal trace at Kp 100 leaves an
+    oscillation of about +-0.05 on the ideal chip) and never touches a stop."""
+    from relnet.control.schedules import DiscretePursuit
+    settings = LoopSettings(kp=100, tau_s=0.75, duration_s=22.0, profile="ideal", seed=3)
+    result = run_closed_loop(DiscretePursuit(), settings, ideal, progress=False)
+    t, b = result.series["t"], result.series["position"]
+    for switch, old, new, end in ((10.0, 0.3, 0.85, 16.0), (16.0, 0.85, 0.3, 22.0)):
+        after = (t >= switch) & (t < end)
+        progress = (b[after] - old) / (new - old)
+        assert t[after][np.flatnonzero(progress >= 0.9)[0]] - switch <= 2.0
+        held = (t >= switch + 3.0) & (t < end)
+        assert abs(np.mean(b[held]) - new) <= 0.03, (new, np.mean(b[held]))
+    assert abs(np.mean(b[(t >= 3.0) & (t < 10.0)]) - 0.3) <= 0.03
+    assert 0.0 < b.min() and b.max() < 1.0
+    assert result.measures["rise_time_s"] <= 2.0      # of the first switch
+
+
+@pytest.mark.slow
+def test_sine_pursuit_follows_the_target_with_a_short_lag(ideal):
+    """The sine on its trajectory: the head moves with the target (its best alignment
+    is a lag under 1 s, and there the two agree within 0.06 RMS)."""
+    from relnet.control.schedules import Sine
+    settings = LoopSettings(kp=100, tau_s=0.75, duration_s=24.0, profile="ideal", seed=4)
+    result = run_closed_loop(Sine(period_s=12.0), settings, ideal, progress=False)
+    t, a, b = result.series["t"], result.series["target"], result.series["position"]
+    late = t >= 6.0
+    lags = np.arange(0.0, 2.0, 0.02)
+    miss = [np.sqrt(np.mean((b[late] - np.interp(t[late] - lag, t, a)) ** 2)) for lag in lags]
+    best = lags[int(np.argmin(miss))]
+    assert 0.0 < best < 1.0 and min(miss) <= 0.06, (best, min(miss))
+    assert np.ptp(b[late]) > 0.45                    # it swings with the 0.6 peak to peak

@@ -90,3 +90,105 @@ def test_measure_reads_a_step_a_dtp_and_a_sine_as_their_schedules_ask():
     m = measures.measure(sine, _series(sine, lagging), rmse_window_s=8.0)
     assert math.isnan(m["rise_time_s"])
     assert m["rmse"] == pytest.approx(2 * sine.amplitude / math.sqrt(2), rel=0.02)
+
+
+# -- each measure's edges: which samples count, and what an empty window gives --------
+
+def test_the_rmse_window_includes_its_start_and_excludes_its_end():
+    t = np.array([0.0, 1.0, 2.0, 3.0])
+    target = np.zeros(4)
+    position = np.array([9.0, 1.0, 3.0, 9.0])
+    # window [1, 3): the samples at 1 and 2 s
+    assert measures.rmse(t, target, position, t0=1.0, window_s=2.0) == pytest.approx(
+        math.sqrt((1 + 9) / 2))
+    assert math.isnan(measures.rmse(t, target, position, t0=1.5, window_s=0.2))
+
+
+def test_rise_time_counts_the_onset_sample_and_exactly_90_percent():
+    t = np.array([0.0, 1.0, 2.0, 3.0])
+    assert measures.rise_time(t, np.array([0.0, 0.9, 1.0, 1.0]), 1.0, 0.0, 1.0) == 0.0
+    assert measures.rise_time(t, np.array([0.0, 0.5, 0.9, 1.0]), 1.0, 0.0, 1.0) == 1.0
+    assert measures.rise_time(t, np.array([0.9, 0.0, 0.5, 0.95]), 1.0, 0.0, 1.0) == 2.0
+
+
+def test_overshoot_counts_the_onset_sample_and_nan_without_samples():
+    t = np.array([0.0, 1.0, 2.0])
+    assert measures.overshoot(t, np.array([0.0, 1.2, 1.0]), 1.0, 0.0, 1.0) == pytest.approx(0.2)
+    assert math.isnan(measures.overshoot(t, np.zeros(3), 5.0, 0.0, 1.0))
+
+
+def test_settling_time_band_edges_and_the_sample_after_the_last_exit():
+    t = np.arange(0.0, 6.0)
+    end = 1.0
+    # exactly on the band's edge counts as inside (a band of 25 %: exact in binary)
+    on_edge = np.array([0.0, 0.75, 1.25, 1.0, 1.0, 1.0])
+    assert measures.settling_time(t, on_edge, 0.0, 0.0, end, band=0.25) == 1.0
+    assert measures.settling_time(t, on_edge, 0.0, 0.0, end, band=0.2) == 3.0
+    # last outside at 3 s: settled from the next sample, 4 s
+    late = np.array([0.0, 1.0, 1.0, 0.5, 1.0, 1.0])
+    assert measures.settling_time(t, late, 0.0, 0.0, end) == 4.0
+    # outside at the one-but-last sample: settled at the last
+    assert measures.settling_time(t, np.array([0, 1, 1, 1, 0.5, 1.0]), 0.0, 0.0, end) == 5.0
+    # the onset sample counts
+    assert measures.settling_time(t, np.array([0.0, 0.5, 1, 1, 1, 1]), 1.0, 0.0, end) == 1.0
+
+
+def test_steady_state_error_takes_the_last_seconds_inclusive():
+    t = np.arange(0.0, 11.0)                       # 0..10 s
+    err = np.array([9.0] * 5 + [1.0] + [3.0] * 5)   # 1.0 at 5 s, 3.0 from 6 s on
+    assert measures.steady_state_error(t, np.zeros(11), err, last_s=5.0) == pytest.approx(
+        (1 + 5 * 3) / 6)
+
+
+def test_zero_crossing_of_a_falling_curve_interpolated_nearest_the_middle():
+    x = np.array([0.0, 1.0, 2.0, 3.0, 4.0])
+    assert measures.zero_crossing(x, np.array([1.0, 0.5, -0.5, -1.0, -2.0])) == 1.5
+    assert measures.zero_crossing(x, np.array([3.0, 1.0, 0.0, -1.0, -2.0])) == 2.0
+    # rising crossings do not count; none at all is nan
+    assert math.isnan(measures.zero_crossing(x, np.array([-1.0, 0.0, 1.0, 2.0, 3.0])))
+    # non-finite samples are skipped; of two crossings, the one nearer the middle (2.0)
+    y = np.array([1.0, -1.0, np.nan, 1.0, -1.0])
+    assert measures.zero_crossing(x, y) == pytest.approx(0.5)
+    y2 = np.array([1.0, 1.0, 1.0, 1.0, -1.0, 1.0, -1.0])
+    assert measures.zero_crossing(np.arange(7.0), y2) == pytest.approx(3.5)
+
+
+def test_measure_uses_the_onset_window_and_the_trials_own_length():
+    step = Step(0.3, 0.85, onset_s=1.0)
+    t = np.arange(0.0, 8.0, DT)
+    b = np.where(t < 3.0, 0.3 + 0.55 * np.clip((t - 1.0) / 2.0, 0, 1), 0.84)
+    a = np.array([step(x) for x in t])
+    t_dec = t[::60]
+    c = np.interp(t_dec, t, a - b) + np.where(t_dec > 0.5, 0.1, 5.0)   # off by 0.1 after 0.5 s
+    c[3] = np.nan
+    m = measures.measure(step, {"t": t, "target": a, "position": b, "t_dec": t_dec, "c": c},
+                         rmse_window_s=2.0)
+    inside = (t >= 1.0) & (t < 3.0)
+    assert m["rmse"] == pytest.approx(np.sqrt(np.mean((a - b)[inside] ** 2)))
+    # 8 s long: the last 2 s (a quarter of it, under 5 s)
+    assert m["steady_state_error"] == pytest.approx(0.01)
+    assert m["final_position"] == b[-1] and m["decode_rmse"] == pytest.approx(0.1)
+    assert m["settling_time_s"] == pytest.approx(2.0 * (1 - 0.0425 / 0.55), abs=2 * DT)
+    assert m["overshoot"] == 0.0
+    assert m["rise_time_s"] == pytest.approx(1.8, abs=2 * DT)
+
+
+def test_a_dtp_is_measured_on_its_first_switch_only():
+    dtp, t = DiscretePursuit(), np.arange(0.0, 26.0, DT)
+    # rises 0.3 -> 0.85 after 10 s and is still high (0.95) when the second switch comes
+    b = np.where(t < 10.0, 0.3, np.where(t < 15.9, 0.85, 0.95))
+    a = np.array([dtp(x) for x in t])
+    t_dec = t[::60]
+    m = measures.measure(dtp, {"t": t, "target": a, "position": b, "t_dec": t_dec,
+                               "c": np.interp(t_dec, t, a - b)})
+    assert m["rise_time_s"] == 0.0
+    assert m["overshoot"] == pytest.approx(0.1 / 0.55)     # before 16 s: 0.95 at 15.9 s
+    assert math.isnan(m["settling_time_s"])       # outside at the window's last sample
+    b2 = np.where(t < 10.0, 0.3, np.where(t < 16.0, 0.85, 1.0))   # high only after 16 s
+    m2 = measures.measure(dtp, {"t": t, "target": a, "position": b2, "t_dec": t_dec,
+                                "c": np.interp(t_dec, t, a - b2)})
+    assert m2["overshoot"] == 0.0 and m2["settling_time_s"] == 0.0
+    sine = Sine()
+    m3 = measures.measure(sine, {"t": t, "target": a, "position": b, "t_dec": t_dec,
+                                 "c": np.interp(t_dec, t, a - b)})
+    assert all(math.isnan(m3[k]) for k in ("rise_time_s", "overshoot", "settling_time_s"))

@@ -100,3 +100,37 @@ def test_trace_rules_and_time_constants_are_checked():
     for tau in (0, -1, float("nan"), float("inf")):
         with pytest.raises(UsageError, match="trace tau"):
             TraceDecoder(Spikes(), slice(0, 3), tau)
+
+
+class _Built:
+    """What the Encoder reads of a built network: its generators and their slices."""
+
+    class _Inputs:
+        rates_ = None
+
+        def __len__(self):
+            return 12
+
+    def __init__(self):
+        self.inputs = self._Inputs()
+        self.input_slices = {"A_in": slice(2, 7), "B_in": slice(7, 12)}
+
+
+def test_the_encoder_writes_eq1_into_each_populations_generators():
+    from relnet.network.encoding import Encoder
+    built = _Built()
+    encoder = Encoder(built, 5, 100.0)
+    assert encoder.a is None and encoder.b is None and encoder.n == 5
+    encoder.set(0.25, 1.0)
+    encoder.apply()
+    rates = np.asarray(built.inputs.rates_)
+    assert rates.shape == (12,) and np.all(rates[:2] == 0)
+    assert np.allclose(rates[2:7], gaussian_rates(0.25, 5, 100.0))
+    assert np.allclose(rates[7:12], gaussian_rates(1.0, 5, 100.0))
+    assert (encoder.a, encoder.b) == (0.25, 1.0)
+    encoder.set(None, 0.5)                          # silent A
+    encoder.apply()
+    rates = np.asarray(built.inputs.rates_)
+    assert np.all(rates[2:7] == 0) and rates[9] == 100.0
+    encoder.set(0.5, None)
+    assert np.all(encoder.rates[7:12] == 0) and encoder.rates[4] == 100.0

@@ -1,0 +1,101 @@
+"""Each violation's record, whole: kind, where, detail, value and limit, as ``relnet
+check --json`` prints them (an interface), for netlists whose answers are worked out by
+hand on dynapse1 (4 chips x 4 cores x 256 neurons, 64 CAM, 3 usable SRAM, 10-bit tags)."""
+import pytest
+
+from relnet.chip.profiles import load_profile
+from relnet.netlist.checker import check
+
+from test_checker import CASES, at, net, pop, proj
+
+EXPECTED = {
+    "aliasing": [{"kind": "aliasing", "where": {"chip": 2, "core": 0, "tag": 0,
+                                                "sources": ["S1[0]", "S2[0]"]},
+                  "detail": "S1[0], S2[0] carry the same tag 0 into core (2, 0): its CAMs "
+                            "cannot tell them apart", "value": 2, "limit": 1}],
+    "chips": [{"kind": "chips", "where": {"population": "X", "entry": 0, "chip": 4, "core": 0},
+               "detail": "chip 4 does not exist (board has 4)", "value": 5, "limit": 4}],
+    "cores": [{"kind": "cores", "where": {"population": "X", "entry": 0, "chip": 0, "core": 4},
+               "detail": "core 4 does not exist (chip has 4)", "value": 5, "limit": 4}],
+    "fan_in": [{"kind": "fan_in", "where": {"population": "Y", "neuron": 0, "chip": 0,
+                                            "core": 1},
+                "detail": "needs 66 CAM entries, a neuron has 64", "value": 66, "limit": 64}],
+    "fan_out": [{"kind": "fan_out", "where": {"population": "S", "neuron": 0, "chip": 0,
+                                              "core": 0},
+                 "detail": "reaches 4 chips, a neuron has 3 usable SRAM entries (one per "
+                           "destination chip)", "value": 4, "limit": 3}],
+    "input_generators": [
+        {"kind": "input_generators", "where": {"population": "G", "entry": 0, "chip": 0,
+                                               "core": 0},
+         "detail": "generator address 1024 needs more than 10 tag bits", "value": 1024,
+         "limit": 1023},
+        {"kind": "input_generators", "where": {"populations": ["G"]},
+         "detail": "1025 input generators needed, the FPGA has 1024", "value": 1025,
+         "limit": 1024}],
+    "neurons_per_core": [
+        {"kind": "neurons_per_core", "where": {"population": "X", "entry": 0, "chip": 0,
+                                               "core": 0},
+         "detail": "neurons 0-299 do not fit a core of 256", "value": 300, "limit": 256},
+        {"kind": "neurons_per_core", "where": {"chip": 0, "core": 0},
+         "detail": "300 neurons placed in a core of 256", "value": 300, "limit": 256}],
+    "parameter_sharing": [{"kind": "parameter_sharing",
+                           "where": {"chip": 0, "core": 0, "populations": ["X", "Y"]},
+                           "detail": "parameter sets p, q share core (0, 0), which holds 1",
+                           "value": 2, "limit": 1}],
+    "weight_resolution": [{"kind": "weight_resolution",
+                           "where": {"projection": "X->Y (fast_exc)", "pair": 0,
+                                     "population": "Y", "neuron": 0},
+                           "detail": "multiplicity 2.5 cannot be expressed with "
+                                     "multiplicity weights (max 64)", "value": 2.5,
+                           "limit": 64}],
+}
+
+
+@pytest.mark.parametrize("kind", sorted(EXPECTED))
+def test_each_violation_record_whole(dynapse1, kind):
+    netlist = CASES[kind]
+    report = check(netlist, netlist.placement, dynapse1)
+    assert [v.to_json() for v in report.violations] == EXPECTED[kind]
+
+
+def test_two_populations_on_one_neuron_name_it(dynapse1):
+    overlap = net([pop("X", 128), pop("Y", 128)], [], {"X": at(0, 0, 0, 128),
+                                                        "Y": at(0, 0, 127, 128)})
+    report = check(overlap, overlap.placement, dynapse1)
+    assert [v.to_json() for v in report.violations] == [
+        {"kind": "neurons_per_core", "where": {"population": "Y", "chip": 0, "core": 0},
+         "detail": "neurons 127-127 of core (0, 0) are also given to X", "value": 256,
+         "limit": 256}]
+
+
+def test_mask_weights_name_their_mode_and_limit():
+    netlist = net([pop("X", 1), pop("Y", 1)], [proj("X", "Y", [[0, 0]], [16])],
+                  {"X": at(0, 0, 0, 1), "Y": at(0, 0, 1, 1)})
+    report = check(netlist, netlist.placement, load_profile("dynapse2"))
+    assert [v.to_json() for v in report.violations] == [
+        {"kind": "weight_resolution", "where": {"projection": "X->Y (fast_exc)", "pair": 0,
+                                                "population": "Y", "neuron": 0},
+         "detail": "multiplicity 16 cannot be expressed with mask weights (max 15)",
+         "value": 16, "limit": 15}]
+
+
+def test_the_report_and_its_table(dynapse1):
+    netlist = CASES["fan_in"]
+    report = check(netlist, netlist.placement, dynapse1)
+    summary = {k: v for k, v in report.to_json().items() if k != "violations"}
+    assert summary == {"ok": False, "profile": "dynapse1", "neurons": 3, "inputs": 0,
+                       "cores_used": 2, "chips_used": 1, "max_fan_in": 66,
+                       "max_fan_out": 1, "neurons_per_core": {"0.0": 2, "0.1": 1}}
+    assert report.table(netlist, netlist.placement, "net.json").splitlines() == [
+        "netlist net.json on dynapse1: does NOT fit: 1 violation(s)",
+        "  3 neurons, 0 input generators, 2 cores on 1 chip(s), max fan-in 66 CAM, "
+        "max fan-out 1 SRAM",
+        "",
+        "  chip.core     used  parameter set  populations",
+        "  0.0          2/256  default        X[2]@0",
+        "  0.1          1/256  default        Y[1]@0",
+        "",
+        "  violations by kind:",
+        "  fan_in (1):",
+        "    - needs 66 CAM entries, a neuron has 64  [population=Y, neuron=0, chip=0, "
+        "core=1]"]
