@@ -140,6 +140,9 @@ def add_reproduce(sub):
     p.add_argument("--profile", default=DEFAULT_PROFILE, metavar="NAME|FILE",
                    help=f"chip of the closed-loop experiments (default {DEFAULT_PROFILE})")
     p.add_argument("--figures-only", action="store_true", help="simulate nothing, redraw")
+    p.add_argument("--chips", type=int, default=1, help="chips (mismatch seeds 1..N) of the "
+                   "closed-loop experiments, each calibrated (default 1; the published "
+                   "figures: 3)")
     p.add_argument("--raw", action="store_true", help="run the closed-loop experiments on "
                    "the chip uncalibrated (by default a mismatched chip is calibrated "
                    "first, kept in RESULTS/calibrations/)")

@@ -5,6 +5,7 @@ from pathlib import Path
 from relnet.chip.profiles import load_profile
 from relnet.cli.options import workers
 from relnet.control.settings import LoopSettings
+from relnet.errors import UsageError
 from relnet.study import experiments, figures, openloop_studies
 from relnet.study.sweep import cluster_executor
 from relnet.study.trials import CONSISTENT_STEP
@@ -15,6 +16,8 @@ def run(args):
     LoopSettings(engine=args.engine)        # a bad --engine fails before any work
     pool = workers(args.workers)
     trials = 1 if args.quick else 3
+    if args.chips < 1:
+        raise UsageError(f"--chips {args.chips}: at least 1")
     out = Path(args.figures) if args.figures else Path(args.results) / "figures"
     t0 = time.perf_counter()
     if not args.figures_only:
@@ -22,7 +25,7 @@ def run(args):
         # the step protocol under both readings (docs/loop-dynamics.md), then the pursuits
         for kind, step in (("step", None), ("step", CONSISTENT_STEP), ("dtp", None),
                            ("sine", None)):
-            experiments.run_experiment(kind, args.results, trials=trials, chips=1,
+            experiments.run_experiment(kind, args.results, trials=trials, chips=args.chips,
                                        profile=args.profile, workers=pool,
                                        executor=executor, engine=args.engine,
                                        calibrate=not args.raw, step=step)
