@@ -192,3 +192,32 @@ def test_a_dtp_is_measured_on_its_first_switch_only():
     m3 = measures.measure(sine, {"t": t, "target": a, "position": b, "t_dec": t_dec,
                                  "c": np.interp(t_dec, t, a - b)})
     assert all(math.isnan(m3[k]) for k in ("rise_time_s", "overshoot", "settling_time_s"))
+
+
+def test_zero_crossing_on_plateaus_uneven_spacing_and_shifted_axes():
+    # y sits at 0 for a while: the crossing is where it first left the positive side
+    assert measures.zero_crossing(np.arange(5.0), [1.0, 0.0, 0.0, 0.0, -1.0]) == 1.0
+    # spacing 2: interpolated in x, not in samples
+    assert measures.zero_crossing(np.array([0.0, 2.0, 4.0]), [1.0, -1.0, -2.0]) == 1.0
+    # the middle of x = 10..14 is 12: of crossings at 10.5 and 13.5, equally near, the
+    # first; at 10.5 and 12.5, the second
+    x = np.arange(10.0, 15.0)
+    assert measures.zero_crossing(x, [1.0, -1.0, -1.0, 1.0, -1.0]) == pytest.approx(10.5)
+    assert measures.zero_crossing(x, [1.0, -1.0, 1.0, -1.0, -1.0]) == pytest.approx(12.5)
+
+
+def test_measure_reads_the_last_samples_and_the_decoder_after_half_a_second():
+    step = Step(0.3, 0.85, onset_s=1.0)
+    t = np.arange(0.0, 8.0, 0.5)                   # 16 samples
+    b = np.full_like(t, 0.85)
+    b[-1] = 0.80                                   # only the last sample is off
+    b[-4:-1] = 0.83                                # 6.5-7.5 s
+    a = np.array([step(x) for x in t])
+    t_dec = np.array([0.0, 0.5, 1.0, 2.0, 3.0])
+    c = np.array([9.0, 9.0, 0.0, 0.3, 0.3]) + np.interp(t_dec, t, a - b)
+    m = measures.measure(step, {"t": t, "target": a, "position": b, "t_dec": t_dec, "c": c})
+    assert m["final_position"] == 0.80
+    # the last quarter of 7.5 s (1.875 s): the samples at 6.0, 6.5, 7.0 (0.83) and 7.5
+    assert m["steady_state_error"] == pytest.approx((0.02 + 0.02 + 0.02 + 0.05) / 4)
+    # decoded from after 0.5 s: the reads at 1, 2 and 3 s
+    assert m["decode_rmse"] == pytest.approx(np.sqrt((0 + 0.09 + 0.09) / 3))

@@ -132,3 +132,47 @@ def test_one_parameter_set_per_core(dynapse1):
                                                           "Y": at(0, 0, 2, 2)}, sets=("p", "q"))
     found, report = kinds(two, dynapse1)
     assert found == {"parameter_sharing"} and report.violations[0].value == 2
+
+
+def test_mask_weights_take_one_cam_entry_per_live_connection(dynapse2):
+    found, report = kinds(one_target([1] * 64 + [0] * 10), dynapse2)
+    assert found == set() and report.max_fan_in == 64
+    assert kinds(one_target([1] * 65), dynapse2)[0] == {"fan_in"}
+
+
+def test_weights_a_profile_cannot_sum_to_and_free_weights(dynapse2):
+    from relnet.netlist.checker import expressible
+    sparse = dataclasses.replace(dynapse2, base_weights=(1, 4))
+    assert expressible(sparse, [0, 1, 4, 5, 2, 3, 6]).tolist() == [True, True, True, True,
+                                                                   False, False, False]
+    assert expressible(dynapse2, [0]).tolist() == [True]
+    free = dataclasses.replace(dynapse2, weight_mode="free")
+    assert expressible(free, [[0.3, 99.5]]).tolist() == [[True, True]]
+
+
+def test_a_population_split_over_two_cores_is_located_entry_by_entry(dynapse1):
+    from relnet.netlist.checker import locate
+    split = net([pop("X", 4), pop("Y", 1)], [proj("X", "Y", [[i, 0] for i in range(4)])],
+                {"X": at(0, 0, 0, 2) + at(1, 2, 10, 2), "Y": at(0, 1, 0, 1)})
+    chip, core, slot = locate(split, split.placement)["X"]
+    assert chip.tolist() == [0, 0, 1, 1] and core.tolist() == [0, 0, 2, 2]
+    assert slot.tolist() == [0, 1, 10, 11]
+    assert check(split, split.placement, dynapse1).max_fan_out == 1
+
+
+def test_a_fitting_report_and_a_long_list_of_one_kind(dynapse1):
+    fits = net([pop("X", 2)], [], {"X": at(0, 0, 0, 2)})
+    report = check(fits, fits.placement, dynapse1)
+    assert report.table(fits, fits.placement, "f.json").splitlines()[0] == \
+        "netlist f.json on dynapse1: fits"
+    many = net([pop("X", 7), pop("Y", 7)],
+               [proj("X", "Y", [[i, i] for i in range(7)], [65] * 7)],
+               {"X": at(0, 0, 0, 7), "Y": at(0, 1, 0, 7)})
+    text = check(many, many.placement, dynapse1).table(many, many.placement, "m.json")
+    assert "fan_in (7):" in text and text.count("needs 65 CAM entries") == 5
+    assert "    ... and 2 more (see --json)" in text.splitlines()
+    six = net([pop("X", 6), pop("Y", 6)],
+              [proj("X", "Y", [[i, i] for i in range(6)], [65] * 6)],
+              {"X": at(0, 0, 0, 6), "Y": at(0, 1, 0, 6)})
+    text = check(six, six.placement, dynapse1).table(six, six.placement, "s.json")
+    assert text.count("needs 65 CAM entries") == 5 and "... and 1 more" in text

@@ -140,3 +140,21 @@ def test_a_parameter_set_overrides_the_profile_and_keeps_the_rest(dynapse1):
     assert {k: v for k, v in values.items() if k != "Itau_mem"} == {
         k: v for k, v in dynapse1.neuron.items() if k != "Itau_mem"}
     assert net.parameter_values("default", dynapse1) == dict(dynapse1.neuron)
+
+
+def test_defaults_and_zero_values_a_netlist_may_hold():
+    data = broken(lambda d: (d.pop("name"), d["projections"][1].update(multiplicity=[0, 1]),
+                             d["parameter_sets"]["p"].update(Itau_mem=0)))
+    net = nl.from_dict(data)
+    assert net.name == "network" and net.meta == {}
+    assert net.projections[1].multiplicity.tolist() == [0.0, 1.0]
+    assert net.parameter_sets["p"]["Itau_mem"] == 0.0
+    empty = nl.from_dict(broken(lambda d: d["projections"][1].update(pairs=[], multiplicity=[])))
+    assert empty.projections[1].pre_idx.shape == (0,)
+    with pytest.raises(NetlistError, match="placement of 'X'\\[0\\]"):
+        nl.from_dict(broken(lambda d: d["placement"]["X"][0].update(extra=1)))
+    with pytest.raises(NetlistError) as err:
+        nl.from_dict(broken(lambda d: d["parameter_sets"]["p"].update(Cmem="1 pA")),
+                     where="w")
+    assert str(err.value).startswith("w: parameter set 'p' Cmem")
+    assert "farad" in str(err.value)

@@ -134,3 +134,19 @@ def test_the_encoder_writes_eq1_into_each_populations_generators():
     assert np.all(rates[2:7] == 0) and rates[9] == 100.0
     encoder.set(0.5, None)
     assert np.all(encoder.rates[7:12] == 0) and encoder.rates[4] == 100.0
+
+
+def test_eq1_width_and_the_decoders_edges():
+    rates = gaussian_rates(0.25, 5, rate_max=100.0, sigma=2.0)        # mu = 1
+    assert rates[3] == pytest.approx(100.0 * math.exp(-4 / 8))
+    spikes = Spikes()
+    decoder = TraceDecoder(spikes, slice(10, 13), 0.5, rule="paper")
+    spikes.add(13, 0.01)                 # the neuron just past C: not read
+    spikes.add(9, 0.01)                  # and the one just before
+    assert math.isnan(decoder.read(0.06))
+    spikes.add(12, 0.07)
+    assert decoder.read(0.12) == 1.0
+    decoder.reset()
+    spikes.add(10, 0.13)                 # after a reset, a new spike counts from nothing
+    decoder.read(0.18)
+    assert decoder.traces.tolist() == pytest.approx([math.exp(-0.05 / 0.5), 0.0, 0.0])
