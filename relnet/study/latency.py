@@ -172,7 +172,7 @@ def openloop_trial(profile, chip_seed, seed, a0=0.3, a1=0.85, b=0.3, hold_s=2.0,
 
 def closed_loop_trial(profile, chip_seed, seed, kp=50.0, tau_s=0.75, a0=0.3, a1=0.85,
                       onset_s=1.0, after_s=3.0, calibration=None, taus=TAUS,
-                      rules=("exponential", "paper"), window_s=0.05, trace_rule="exponential"):
+                      rules=("exponential", "paper"), window_s=0.05, trace_rule="paper"):
     """A step of the target in closed loop: each stage's best lag behind what it codes
     (A: the target, B: the head, H and C and each decoder: the true error a - b) over
     the ``after_s`` after the step, and each one's t50 from the step."""
@@ -197,6 +197,7 @@ def closed_loop_trial(profile, chip_seed, seed, kp=50.0, tau_s=0.75, a0=0.3, a1=
                                         settings.duration_s)
     return {"loop": "closed", "profile": profile, "chip_seed": chip_seed, "seed": seed,
             "calibration": calibration, "kp": kp, "tau_s": tau_s, "a0": a0, "a1": a1,
+            "trace_rule": trace_rule,
             "window_s": window_s, "rows": rows, "measures": result.measures,
             "c_rate_hz": _rate(t_spk, i_spk, built, "C", onset_s, settings.duration_s)}
 

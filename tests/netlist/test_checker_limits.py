@@ -176,3 +176,16 @@ def test_a_fitting_report_and_a_long_list_of_one_kind(dynapse1):
               {"X": at(0, 0, 0, 6), "Y": at(0, 1, 0, 6)})
     text = check(six, six.placement, dynapse1).table(six, six.placement, "s.json")
     assert text.count("needs 65 CAM entries") == 5 and "... and 1 more" in text
+
+
+def test_tags_with_the_chip_id_never_collide_across_chips_and_slots(dynapse1):
+    """With the chip in the tag (DYNAP-SE2-like), two sources on different chips never
+    alias, whatever their slots: chip 0 slot 120 and chip 1 slot 0 included."""
+    with_chip = dataclasses.replace(dynapse1, topology=dataclasses.replace(
+        dynapse1.topology, tag_includes_chip=True))
+    for slots in ((120, 0), (0, 120), (255, 0), (1, 0)):
+        netlist = net([pop("S1", 1), pop("S2", 1), pop("T", 1)],
+                      [proj("S1", "T", [[0, 0]]), proj("S2", "T", [[0, 0]])],
+                      {"S1": at(0, 0, slots[0], 1), "S2": at(1, 0, slots[1], 1),
+                       "T": at(2, 1, 0, 1)})
+        assert kinds(netlist, with_chip)[0] == set(), slots

@@ -158,3 +158,15 @@ def test_defaults_and_zero_values_a_netlist_may_hold():
                      where="w")
     assert str(err.value).startswith("w: parameter set 'p' Cmem")
     assert "farad" in str(err.value)
+
+
+def test_lists_in_messages_are_comma_separated():
+    two = broken(lambda d: d["populations"].extend([{"name": "X", "size": 1, "kind": "input"},
+                                                    {"name": "Y", "size": 1, "kind": "input"}]))
+    with pytest.raises(NetlistError) as err:
+        nl.from_dict(two, where="w")
+    assert str(err.value) == "w: population name(s) used twice: X, Y"
+    with pytest.raises(NetlistError) as err:
+        nl.from_dict(broken(lambda d: (d["placement"].pop("Y"), d["placement"].pop("G"))),
+                     where="w")
+    assert str(err.value) == "w: placement leaves out population(s) G, Y"

@@ -150,3 +150,9 @@ def test_eq1_width_and_the_decoders_edges():
     spikes.add(10, 0.13)                 # after a reset, a new spike counts from nothing
     decoder.read(0.18)
     assert decoder.traces.tolist() == pytest.approx([math.exp(-0.05 / 0.5), 0.0, 0.0])
+
+
+def test_the_trace_rule_message_lists_the_rules():
+    with pytest.raises(UsageError) as err:
+        check_trace_rule("x")
+    assert str(err.value) == "--trace-rule 'x': one of exponential, paper"
