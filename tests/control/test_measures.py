@@ -221,3 +221,20 @@ def test_measure_reads_the_last_samples_and_the_decoder_after_half_a_second():
     assert m["steady_state_error"] == pytest.approx((0.02 + 0.02 + 0.02 + 0.05) / 4)
     # decoded from after 0.5 s: the reads at 1, 2 and 3 s
     assert m["decode_rmse"] == pytest.approx(np.sqrt((0 + 0.09 + 0.09) / 3))
+
+
+def test_the_defaults_are_the_papers_windows():
+    t = np.arange(0.0, 50.0, 0.5)
+    target = np.zeros_like(t)
+    position = np.where(t < 40.0, 0.1, 0.3)        # 0.1 for the first 40 s, then 0.3
+    assert measures.rmse(t, target, position) == pytest.approx(0.1)   # from 0, for 40 s
+    assert measures.steady_state_error(t, target, position) == pytest.approx(0.3)  # last 5 s
+    # the last 5 s of a record ending at 49.5 s start at 44.5 s: 0.1 before is not read
+    tail = np.where(t < 44.5, 0.1, 0.3)
+    assert measures.steady_state_error(t, target, tail) == pytest.approx(0.3)
+    step = Step(0.3, 0.85, onset_s=1.0)
+    a = np.array([step(x) for x in t])
+    b = np.where(t < 41.0, a - 0.1, a - 0.5)
+    m = measures.measure(step, {"t": t, "target": a, "position": b, "t_dec": t[::2],
+                                "c": np.interp(t[::2], t, a - b)})
+    assert m["rmse"] == pytest.approx(0.1)          # 1 s to 41 s, not beyond

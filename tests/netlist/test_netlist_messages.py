@@ -170,3 +170,12 @@ def test_lists_in_messages_are_comma_separated():
         nl.from_dict(broken(lambda d: (d["placement"].pop("Y"), d["placement"].pop("G"))),
                      where="w")
     assert str(err.value) == "w: placement leaves out population(s) G, Y"
+
+
+def test_messages_name_the_netlist_by_default():
+    with pytest.raises(NetlistError) as err:
+        nl.from_dict([])
+    assert str(err.value) == "netlist: top level must be an object"
+    with pytest.raises(NetlistError) as err:
+        nl.parse_placement([], {})
+    assert str(err.value) == "placement: 'placement' must be an object"

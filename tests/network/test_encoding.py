@@ -156,3 +156,7 @@ def test_the_trace_rule_message_lists_the_rules():
     with pytest.raises(UsageError) as err:
         check_trace_rule("x")
     assert str(err.value) == "--trace-rule 'x': one of exponential, paper"
+
+
+def test_the_decoders_default_rule_is_the_exponential_trace():
+    assert TraceDecoder(Spikes(), slice(0, 3), 0.1).rule == "exponential"
