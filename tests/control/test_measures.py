@@ -238,3 +238,25 @@ def test_the_defaults_are_the_papers_windows():
     m = measures.measure(step, {"t": t, "target": a, "position": b, "t_dec": t[::2],
                                 "c": np.interp(t[::2], t, a - b)})
     assert m["rmse"] == pytest.approx(0.1)          # 1 s to 41 s, not beyond
+
+
+def test_measure_with_no_finite_decoded_value_and_a_long_trial():
+    step = Step(0.3, 0.85, onset_s=1.0)
+    t = np.arange(0.0, 30.0, 0.5)                 # 29.5 s long: the last 5 s, not t/4
+    a = np.array([step(x) for x in t])
+    b = np.where(t >= 24.0, a - 0.3, a)           # off from 24.0 s: inside 6 s, not 5 s
+    b[-1] = a[-1] - 0.1
+    t_dec = t[::4]
+    m = measures.measure(step, {"t": t, "target": a, "position": b, "t_dec": t_dec,
+                                "c": np.full(len(t_dec), np.nan)})
+    assert math.isnan(m["decode_rmse"])
+    # the last 5 s of a 29.5 s record: 24.5 .. 29.5, eleven samples
+    assert m["steady_state_error"] == pytest.approx((10 * 0.3 + 0.1) / 11)
+    short = np.arange(0.0, 8.0, 0.1)              # 7.9 s long: the last quarter, 1.975 s
+    a2 = np.array([step(x) for x in short])
+    b2 = np.where(short >= 6.45, a2 - 0.2, a2)    # off from 6.5 s: 15 of the 20 samples
+    m2 = measures.measure(step, {"t": short, "target": a2, "position": b2,
+                                 "t_dec": short[::6], "c": np.zeros(len(short[::6]))})
+    inside = short >= short[-1] - short[-1] / 4
+    assert m2["steady_state_error"] == pytest.approx(np.mean(np.abs(a2 - b2)[inside]))
+    assert m2["steady_state_error"] == pytest.approx(15 * 0.2 / 20)

@@ -99,3 +99,34 @@ def test_the_report_and_its_table(dynapse1):
         "  fan_in (1):",
         "    - needs 66 CAM entries, a neuron has 64  [population=Y, neuron=0, chip=0, "
         "core=1]"]
+
+
+def test_records_name_chip_and_core_apart(dynapse1):
+    full = net([pop("X", 300)], [], {"X": at(1, 2, 0, 300)})
+    wheres = [v.where for v in check(full, full.placement, dynapse1).violations]
+    assert {"chip": 1, "core": 2} in wheres
+    shared = net([pop("X", 2, "p"), pop("Y", 2, "q")], [],
+                 {"X": at(1, 2, 0, 2), "Y": at(1, 2, 2, 2)}, sets=("p", "q"))
+    (v,) = check(shared, shared.placement, dynapse1).violations
+    assert v.where == {"chip": 1, "core": 2, "populations": ["X", "Y"]}
+    overlap = net([pop("X", 3), pop("Y", 3)], [], {"X": at(1, 3, 0, 3), "Y": at(1, 3, 2, 3)})
+    (v,) = check(overlap, overlap.placement, dynapse1).violations
+    assert v.where == {"population": "Y", "chip": 1, "core": 3}
+
+
+def test_aliased_sources_are_named_whatever_the_populations_order(dynapse1):
+    """Sources not at index 0, in populations not in alphabetical order."""
+    netlist = net([pop("Z", 3), pop("A", 3), pop("T", 1)],
+                  [proj("Z", "T", [[2, 0]]), proj("A", "T", [[1, 0]])],
+                  {"Z": at(0, 0, 0, 3), "A": at(1, 0, 1, 3), "T": at(2, 0, 0, 1)})
+    (v,) = check(netlist, netlist.placement, dynapse1).violations
+    assert v.kind == "aliasing" and v.where["sources"] == ["Z[2]", "A[1]"]
+    assert v.where["tag"] == 2
+
+
+def test_every_projections_weight_violations_are_kept(dynapse1):
+    netlist = net([pop("X", 1), pop("Y", 1), pop("W", 1)],
+                  [proj("X", "Y", [[0, 0]], [1.5]), proj("X", "W", [[0, 0]], [2.5])],
+                  {"X": at(0, 0, 0, 1), "Y": at(0, 0, 1, 1), "W": at(0, 0, 2, 1)})
+    report = check(netlist, netlist.placement, dynapse1)
+    assert [v.value for v in report.violations] == [1.5, 2.5]

@@ -179,3 +179,22 @@ def test_messages_name_the_netlist_by_default():
     with pytest.raises(NetlistError) as err:
         nl.parse_placement([], {})
     assert str(err.value) == "placement: 'placement' must be an object"
+
+
+def test_a_netlist_without_parameter_sets_has_the_default_one():
+    data = broken(lambda d: (d.pop("parameter_sets"), d["populations"][2].pop("params")))
+    net = nl.from_dict(data)
+    assert net.parameter_sets == {"default": {}}
+    assert {p.params for p in net.populations} == {"default"}
+    with pytest.raises(NetlistError) as err:
+        nl.from_dict(broken(lambda d: d["projections"][0].update(post="Q")), where="w")
+    assert str(err.value) == "w: projections[0] G->Q: unknown population 'Q' as post"
+
+
+def test_generators_and_neurons_are_numbered_apart_over_several_populations():
+    data = broken(lambda d: d["populations"].extend([
+        {"name": "G2", "size": 3, "kind": "input"},
+        {"name": "Z", "size": 4, "kind": "excitatory"}]))
+    data.pop("placement")
+    net = nl.from_dict(data)
+    assert net.offsets() == {"G": 0, "X": 0, "Y": 2, "G2": 2, "Z": 3}
