@@ -121,7 +121,8 @@ def test_aliased_sources_are_named_whatever_the_populations_order(dynapse1):
                   {"Z": at(0, 0, 0, 3), "A": at(1, 0, 1, 3), "T": at(2, 0, 0, 1)})
     (v,) = check(netlist, netlist.placement, dynapse1).violations
     assert v.kind == "aliasing" and v.where["sources"] == ["Z[2]", "A[1]"]
-    assert v.where["tag"] == 2
+    assert (v.where["chip"], v.where["core"], v.where["tag"]) == (2, 0, 2)
+    assert "into core (2, 0)" in v.detail
 
 
 def test_every_projections_weight_violations_are_kept(dynapse1):
@@ -130,3 +131,11 @@ def test_every_projections_weight_violations_are_kept(dynapse1):
                   {"X": at(0, 0, 0, 1), "Y": at(0, 0, 1, 1), "W": at(0, 0, 2, 1)})
     report = check(netlist, netlist.placement, dynapse1)
     assert [v.value for v in report.violations] == [1.5, 2.5]
+
+
+def test_exactly_five_violations_of_a_kind_are_all_listed(dynapse1):
+    five = net([pop("X", 5), pop("Y", 5)],
+               [proj("X", "Y", [[i, i] for i in range(5)], [65] * 5)],
+               {"X": at(0, 0, 0, 5), "Y": at(0, 1, 0, 5)})
+    text = check(five, five.placement, dynapse1).table(five, five.placement, "f.json")
+    assert text.count("needs 65 CAM entries") == 5 and "more (see --json)" not in text

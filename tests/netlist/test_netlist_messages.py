@@ -46,6 +46,8 @@ CASES = [
     (lambda d: d.update(populations={}), "w: 'populations' must be a list"),
     (lambda d: d.update(projections=None), "w: 'projections' must be a list"),
     (lambda d: d.update(parameter_sets=[]), "w: 'parameter_sets' must be an object of named sets"),
+    (lambda d: d.update(parameter_sets=["p"]),
+     "w: 'parameter_sets' must be an object of named sets"),
     (lambda d: d["parameter_sets"].update(q=3), "w: parameter set 'q' must be an object"),
     (lambda d: d["parameter_sets"]["p"].update(bogus="1 pA"),
      "w: parameter set 'p': unknown parameter 'bogus'"),
@@ -198,3 +200,8 @@ def test_generators_and_neurons_are_numbered_apart_over_several_populations():
     data.pop("placement")
     net = nl.from_dict(data)
     assert net.offsets() == {"G": 0, "X": 0, "Y": 2, "G2": 2, "Z": 3}
+
+
+def test_capacitances_in_a_parameter_set_are_read_in_farad():
+    net = nl.from_dict(broken(lambda d: d["parameter_sets"]["p"].update(Cmem="2 pF")))
+    assert net.parameter_sets["p"]["Cmem"] == pytest.approx(2e-12)
