@@ -139,3 +139,14 @@ def test_exactly_five_violations_of_a_kind_are_all_listed(dynapse1):
                {"X": at(0, 0, 0, 5), "Y": at(0, 1, 0, 5)})
     text = check(five, five.placement, dynapse1).table(five, five.placement, "f.json")
     assert text.count("needs 65 CAM entries") == 5 and "more (see --json)" not in text
+
+
+def test_limits_are_checked_on_neurons_listed_after_the_generators(dynapse1):
+    netlist = net([pop("G", 2, kind="input"), pop("X", 2), pop("Y", 1)],
+                  [proj("G", "X", [[0, 0]]), proj("X", "Y", [[0, 0], [1, 0]], [33, 32])],
+                  {"G": at(0, 0, 0, 2), "X": at(0, 0, 0, 2), "Y": at(0, 1, 0, 1)})
+    report = check(netlist, netlist.placement, dynapse1)
+    assert [(v.kind, v.value) for v in report.violations] == [("fan_in", 65)]
+    lines = report.table(netlist, netlist.placement, "g.json").splitlines()
+    assert "  0.0          2/256  default        X[2]@0" in lines
+    assert "  0.1          1/256  default        Y[1]@0" in lines

@@ -205,3 +205,9 @@ def test_generators_and_neurons_are_numbered_apart_over_several_populations():
 def test_capacitances_in_a_parameter_set_are_read_in_farad():
     net = nl.from_dict(broken(lambda d: d["parameter_sets"]["p"].update(Cmem="2 pF")))
     assert net.parameter_sets["p"]["Cmem"] == pytest.approx(2e-12)
+
+
+def test_labels_are_written_only_where_there_is_one():
+    data = broken(lambda d: d["projections"][0].update(label="drive"))
+    written = nl.from_dict(data).to_dict()["projections"]
+    assert written[0]["label"] == "drive" and "label" not in written[1]
