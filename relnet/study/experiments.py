@@ -6,6 +6,8 @@ Each trial stores ``<key>.npz`` (trajectories, decoded error, spikes) and
 is written last, so its presence marks a finished trial and a rerun skips it.
 """
 import math
+import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -147,10 +149,17 @@ def measure_calibrations(profile, files, progress=True):
     (which cannot calibrate) find theirs made on the runtime device."""
     netlist = placed_netlist(profile)
     for path, seed, dt in sorted(files, key=str):
-        if not Calibration.file(path).exists():
-            calibrated(netlist, profile, profile.mismatch_seed(seed),
-                       dt_ms=DEFAULT_DT_MS if dt is None else dt, progress=progress,
-                       path=path)
+        kept = Calibration.file(path)
+        if kept.exists():
+            print(f"relnet: chip {seed} of {profile.name}: calibrated as kept in {kept} "
+                  f"(--raw runs it uncalibrated)", file=sys.stderr)
+            continue
+        t0 = time.perf_counter()
+        calibrated(netlist, profile, profile.mismatch_seed(seed),
+                   dt_ms=DEFAULT_DT_MS if dt is None else dt, progress=progress, path=path)
+        print(f"relnet: chip {seed} of {profile.name}: calibrated on first use in "
+              f"{time.perf_counter() - t0:.0f} s, kept in {kept} (--raw runs it "
+              f"uncalibrated)", file=sys.stderr)
 
 
 def run_experiment(kind, out_dir, trials=3, chips=1, profile=DEFAULT_PROFILE, workers=1,

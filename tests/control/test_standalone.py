@@ -178,7 +178,8 @@ def test_compare_engines_flags_means_apart_by_more_than_the_spread():
     assert not {r["measure"]: r for r in apart}["rise_time_s"]["agree"]
 
 
-def test_a_standalone_sweep_stores_its_trials_beside_the_runtime_ones(tmp_path, monkeypatch):
+def test_a_standalone_sweep_stores_its_trials_beside_the_runtime_ones(tmp_path, monkeypatch,
+                                                                     capsys):
     """run_experiment on the standalone engine: a fresh worker process compiles the loop,
     the trial is stored under its own key with its engine, spikes and trajectories."""
     from relnet.study import experiments, figures
@@ -205,6 +206,7 @@ def test_a_standalone_sweep_stores_its_trials_beside_the_runtime_ones(tmp_path, 
                                             tau_values=(), engine="standalone")
     (key, summary), = calibrated.items()
     assert key.endswith("_standalone_calibrated")
+    assert "chip 1 of dynapse1_mm10: calibrated on first use" in capsys.readouterr().err
     kept = tmp_path / "calibrations" / "dynapse1_mm10_chip1"
     assert summary["settings"]["calibration"] == str(kept)
     assert (tmp_path / "calibrations" / "dynapse1_mm10_chip1.npz").exists()
