@@ -22,7 +22,7 @@ The names a notebook starts from are here::
 """
 from relnet.lazy import exports
 
-__version__ = "0.2.0"
+__version__ = "0.3.0"
 
 _EXPORTS = {
     "DEFAULT_PROFILE": "relnet.chip.profiles",
