@@ -99,13 +99,20 @@ def with_kept_calibration(settings, profile=None, say=None, fresh_process=False)
 def _damage(path, settings, profile):
     """Why the kept file at ``path`` cannot be used (unreadable, another chip's), or
     None if it is missing or sound."""
+    return unusable(path, profile, settings.mismatch_seed(profile),
+                    settings.network().netlist_name(), settings.neuron_model().digest)
+
+
+def unusable(path, profile, chip_seed, netlist_name, model_digest):
+    """Why the calibration file at ``path`` cannot serve this chip and network (it is
+    unreadable, or another chip's, profile contents', model's or network's), or None if
+    it is missing or sound: a caller then measures it again instead of refusing it."""
     if not Calibration.file(path).exists():
         return None
     try:
         kept = Calibration.load(path)
-        kept.require_chip(profile.name, settings.mismatch_seed(profile),
-                          settings.network().netlist_name(), digest=profile.digest,
-                          model_digest=settings.neuron_model().digest)
+        kept.require_chip(profile.name, chip_seed, netlist_name, digest=profile.digest,
+                          model_digest=model_digest)
     except UsageError as err:
         return str(err)
     return None

@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from relnet.chip.equations import DEFAULT_DT_MS
+from relnet.chip.model import load_model
 from relnet.chip.profiles import DEFAULT_PROFILE, load_profile
 from relnet.control.closed_loop import run_closed_loop
 from relnet.control.schedules import DURATIONS, Step, make_schedule
@@ -20,6 +21,7 @@ from relnet.control.settings import LoopSettings
 from relnet.network.calibration import calibrated
 from relnet.network.calibration_record import Calibration
 from relnet.network.chip_settings import placed_netlist
+from relnet.network.kept_calibration import unusable
 from relnet.storage import save_npz_atomic
 from relnet.study.sweep import run_trials
 
@@ -144,22 +146,36 @@ def calibration_file(out_dir, profile, chip_seed, dt_ms=None, without=()):
 
 def measure_calibrations(profile, files, progress=True):
     """Measure each missing calibration of ``files`` (``{(path, chip_seed, dt_ms)}``) of
-    the paper's network on ``profile``, here, once per chip: every trial then reads its
+    the paper's network on ``profile``, and each that cannot serve it (another profile's
+    contents, model or network: measured again, said on stderr), here, once per chip:
+    every trial then reads its
     chip's file, so two workers never measure the same chip, and the compiled trials
     (which cannot calibrate) find theirs made on the runtime device."""
     netlist = placed_netlist(profile)
+    model_digest = load_model(None).digest
     for path, seed, dt in sorted(files, key=str):
         kept = Calibration.file(path)
-        if kept.exists():
-            print(f"relnet: chip {seed} of {profile.name}: calibrated as kept in {kept} "
-                  f"(--raw runs it uncalibrated)", file=sys.stderr)
+        stale = unusable(path, profile, profile.mismatch_seed(seed), netlist.name,
+                         model_digest)
+        if stale:
+            # keyed by the chip's contents: an edited profile is another chip
+            say(f"{kept} cannot serve this chip ({stale}); measuring it again")
+            for old in (kept, kept.with_suffix(".json")):
+                old.unlink(missing_ok=True)
+        elif kept.exists():
+            say(f"chip {seed} of {profile.name}: calibrated as kept in {kept} (--raw runs "
+                f"it uncalibrated)")
             continue
         t0 = time.perf_counter()
         calibrated(netlist, profile, profile.mismatch_seed(seed),
                    dt_ms=DEFAULT_DT_MS if dt is None else dt, progress=progress, path=path)
-        print(f"relnet: chip {seed} of {profile.name}: calibrated on first use in "
-              f"{time.perf_counter() - t0:.0f} s, kept in {kept} (--raw runs it "
-              f"uncalibrated)", file=sys.stderr)
+        say(f"chip {seed} of {profile.name}: calibrated on first use in "
+            f"{time.perf_counter() - t0:.0f} s, kept in {kept} (--raw runs it uncalibrated)")
+
+
+def say(line):
+    """One line on stderr about what was done to a chip."""
+    print(f"relnet: {line}", file=sys.stderr, flush=True)
 
 
 def run_experiment(kind, out_dir, trials=3, chips=1, profile=DEFAULT_PROFILE, workers=1,

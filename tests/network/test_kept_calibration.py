@@ -101,3 +101,29 @@ def test_a_damaged_kept_calibration_is_said_and_measured_again(dynapse1, kept_di
     assert Calibration.load(got.calibration).chip_seed == 1
     kept_calibration.with_kept_calibration(settings, dynapse1)
     assert "calibrated as kept" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_an_experiments_calibration_of_an_edited_profile_is_measured_again(tmp_path, capsys,
+                                                                          monkeypatch):
+    """The experiments keep their chips' calibrations under RESULTS/calibrations, named
+    by profile and chip; one made before the profile file was edited is another chip's:
+    it is measured again, and said, not refused."""
+    import functools
+
+    from relnet.chip.profiles import load_profile
+    from relnet.study.experiments import measure_calibrations
+    monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
+        calibration.CalibrationSettings, duration_s=0.05, settle_s=0.02, max_per_input=2))
+    profile = load_profile("dynapse1_mm10")
+    path = tmp_path / "calibrations" / "dynapse1_mm10_chip1"
+    measure_calibrations(profile, {(str(path), 1, None)}, progress=False)
+    assert "calibrated on first use" in capsys.readouterr().err
+    measure_calibrations(profile, {(str(path), 1, None)}, progress=False)
+    assert "calibrated as kept" in capsys.readouterr().err
+    edited = dataclasses.replace(profile, mismatch={**profile.mismatch, "currents": 0.12})
+    monkeypatch.setattr(calibration, "_DONE", {})
+    measure_calibrations(edited, {(str(path), 1, None)}, progress=False)
+    said = capsys.readouterr().err
+    assert "cannot serve this chip" in said and "profile_digest" in said
+    assert Calibration.load(path).profile_digest == edited.digest
