@@ -102,6 +102,11 @@ def _add_closed_loop(runs, kind, text):
                    help="simulated seconds (default: step 41, dtp 26, sine 36)")
     p.add_argument("--long-run", action="store_true", help="allow a --duration above "
                    "3600 s simulated")
+    p.add_argument("--disturbance", type=float, default=0.0, metavar="DEG_S",
+                   help="a velocity offset (deg/s) added to the command, as a motor "
+                   "offset would, from --disturbance-from on (default 0: none)")
+    p.add_argument("--disturbance-from", type=float, default=None, metavar="S",
+                   help="when the disturbance starts (s; default: the step's onset)")
     p.add_argument("--rmse-window", type=float, default=40.0, metavar="S",
                    help="the RMSE is over the S seconds after the onset (default 40, the "
                    "paper's for the step)")

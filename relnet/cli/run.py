@@ -83,6 +83,8 @@ def run_closed(args):
     settings = LoopSettings(kp=args.kp, tau_s=args.tau, duration_s=duration,
                             engine=args.engine, trace_rule=args.trace_rule,
                             rmse_window_s=args.rmse_window, long_run=args.long_run,
+                            disturbance_deg_s=args.disturbance,
+                            disturbance_from_s=args.disturbance_from,
                             **_chip(args, cfg))
     profile = settings.chip()
     result = run_closed_loop(schedule, settings, profile, progress=not args.quiet)

@@ -69,10 +69,20 @@ class PymunkYaw(Plant):
     start : float
         Initial normalised position in [0, 1].
     params : YawParameters, optional
+    disturbance_deg_s : float
+        Velocity offset (deg/s) added to the (limited) command from
+        ``disturbance_from_s`` on; the sum is limited again.
+    disturbance_from_s : float, optional
+        When the offset starts (s; default: never).
     """
 
-    def __init__(self, start=0.5, params=None):
+    def __init__(self, start=0.5, params=None, disturbance_deg_s=0.0, disturbance_from_s=None):
         self.params = p = params or YawParameters()
+        #: a constant velocity offset added to the commanded velocity from a time on (a
+        #: motor offset after the controller: what a P loop on an integrator cannot
+        #: remove), the joint's limit still holding
+        self.disturbance = float(disturbance_deg_s)
+        self.disturbance_from = math.inf if disturbance_from_s is None else float(disturbance_from_s)
         if not (0.0 <= start <= 1.0):
             raise UsageError(f"plant start position {start!r} outside [0, 1]")
         self.space = pymunk.Space()
@@ -106,8 +116,8 @@ class PymunkYaw(Plant):
         if dt_s < 0:
             raise SimulationError(f"plant asked to go back in time by {-dt_s} s")
         n = max(1, math.ceil(dt_s / self.params.physics_dt_s - 1e-9)) if dt_s > 0 else 0
-        for _ in range(n):
-            self.motor.rate = self._motor_rate()
+        for k in range(n):
+            self.motor.rate = self._motor_rate(self.t + k * dt_s / n)
             # joint damping; pymunk clears applied torques after every step
             self.body.torque = -self.params.damping_n_m_s * self.body.angular_velocity
             self.space.step(dt_s / n)
@@ -128,15 +138,20 @@ class PymunkYaw(Plant):
             self.body.angle = math.copysign(limit, self.body.angle)
             self.body.angular_velocity = 0.0
 
-    def _motor_rate(self):
-        """The motor's rate: the applied velocity, or 0 when that would push the joint
-        further into a stop (the robot's joint controller stops at its limits)."""
+    def _motor_rate(self, t):
+        """The motor's rate at time ``t``: the applied velocity (plus the disturbance,
+        limited again), or 0 when that would push the joint further into a stop (the
+        robot's joint controller stops at its limits)."""
+        velocity = self.applied
+        if t >= self.disturbance_from - 1e-9:
+            cap = self.params.velocity_limit_deg_s
+            velocity = max(-cap, min(cap, velocity + self.disturbance))
         angle = math.degrees(self.body.angle)
         limit = self.params.limit_deg
-        pushing_out = ((angle >= limit and self.applied > 0)
-                       or (angle <= -limit and self.applied < 0))
+        pushing_out = ((angle >= limit and velocity > 0)
+                       or (angle <= -limit and velocity < 0))
         # pymunk's SimpleMotor drives its second body at -rate relative to the first
-        return 0.0 if pushing_out else -math.radians(self.applied)
+        return 0.0 if pushing_out else -math.radians(velocity)
 
     def state(self):
         return {"angle_deg": math.degrees(self.body.angle),
@@ -153,10 +168,12 @@ PLANT_MODEL = """
 theta : 1
 omega : Hz
 command : Hz
+disturbance : Hz (shared, constant)     # velocity offset from t_disturbance on
+t_disturbance : second (shared, constant)
 position = (theta * 180 / pi + limit_deg) / (2 * limit_deg) : 1
 """
 PLANT_STEP = """
-applied = clip(command, -omega_max, omega_max)
+applied = clip(clip(command, -omega_max, omega_max) + disturbance * int(t >= t_disturbance - 1e-9*second), -omega_max, omega_max)
 pushing = int(theta >= theta_max and applied > 0*Hz) + int(theta <= -theta_max and applied < 0*Hz)
 theta = theta + omega * physics_dt
 omega = applied * (1 - pushing)

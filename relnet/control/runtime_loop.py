@@ -81,7 +81,9 @@ def run_runtime(schedule, settings, profile, plant=None, progress=True, built=No
     # after the build: a calibration there draws Poisson spikes of its own
     brian_seed(settings.seed)
     start = settings.start if settings.start is not None else schedule(0.0)
-    loop = _Loop(built, schedule, settings, plant or PymunkYaw(start=start))
+    plant = plant or PymunkYaw(start=start, disturbance_deg_s=settings.disturbance_deg_s,
+                               disturbance_from_s=settings.disturbance_onset(schedule))
+    loop = _Loop(built, schedule, settings, plant)
     ops = loop.operations()
     built.network.add(*ops)
     total = settings.duration_s

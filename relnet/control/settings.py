@@ -1,8 +1,10 @@
 """The settings of an open-loop and of a closed-loop run: the chip core
 (:class:`~relnet.network.chip_settings.ChipSettings`) plus what each experiment adds."""
+import math
 from dataclasses import dataclass
 
 from relnet.chip.quantities import require_positive, require_unit_interval
+from relnet.control.plant import YawParameters
 from relnet.errors import UsageError
 from relnet.network.chip_settings import ChipSettings
 from relnet.network.encoding import check_trace_rule
@@ -55,6 +57,17 @@ class LoopSettings(ChipSettings):
     #: after the step; its numbers fit another reading, docs/loop-dynamics.md)
     rmse_window_s: float = 40.0
     long_run: bool = False           # allow more than MAX_DURATION_S simulated
+    #: a velocity offset (deg/s) added to the command from ``disturbance_from_s`` on
+    #: (default: the schedule's onset), as a motor offset would (docs/loop.md)
+    disturbance_deg_s: float = 0.0
+    disturbance_from_s: float = None
+
+    def disturbance_onset(self, schedule):
+        """When the disturbance starts (s): ``disturbance_from_s``, or the schedule's
+        onset; infinity without a disturbance."""
+        if not self.disturbance_deg_s:
+            return math.inf
+        return schedule.onset_s if self.disturbance_from_s is None else self.disturbance_from_s
 
     def __post_init__(self):
         super().__post_init__()
@@ -72,6 +85,13 @@ class LoopSettings(ChipSettings):
             require_positive(getattr(self, name), flags.get(name, name))
         if self.start is not None:
             require_unit_interval(self.start, "start")
+        limit = YawParameters().velocity_limit_deg_s
+        if not (math.isfinite(self.disturbance_deg_s) and abs(self.disturbance_deg_s) <= limit):
+            raise UsageError(f"--disturbance {self.disturbance_deg_s!r}: a velocity offset "
+                             f"from -{limit:g} to {limit:g} deg/s")
+        if self.disturbance_from_s is not None and not (
+                math.isfinite(self.disturbance_from_s) and self.disturbance_from_s >= 0):
+            raise UsageError(f"--disturbance-from {self.disturbance_from_s!r}: a time >= 0 s")
         # a trial shorter than one read of the decoder measures nothing; one much longer
         # than any experiment is more likely a slip of the keyboard than a plan
         if self.duration_s < self.decode_period_s:

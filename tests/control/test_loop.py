@@ -216,3 +216,22 @@ def test_sine_pursuit_follows_the_target_with_a_short_lag(ideal):
     best = lags[int(np.argmin(miss))]
     assert 0.0 < best < 1.0 and min(miss) <= 0.06, (best, min(miss))
     assert np.ptp(b[late]) > 0.45                    # it swings with the 0.6 peak to peak
+
+
+@pytest.mark.slow
+def test_p_control_rests_where_the_offset_is_balanced(ideal):
+    """An integrator plant under P control with a velocity offset d comes to rest where
+    Kp * c * scale balances d: d / (Kp * scale) above the target for a positive offset
+    (which pushes the head up), read from the trajectory."""
+    from relnet.control.settings import SCALE_DEG_S
+    rest = {}
+    for d in (0.0, 10.0):
+        settings = LoopSettings(kp=100, tau_s=0.75, duration_s=12.0, profile="ideal", seed=5,
+                                disturbance_deg_s=d)
+        result = run_closed_loop(Step(0.3, 0.85, onset_s=1.0), settings, ideal, progress=False)
+        t, b = result.series["t"], result.series["position"]
+        rest[d] = float(np.mean(b[t >= 8.0]))
+        assert result.settings["disturbance_deg_s"] == d
+    expected = 10.0 / (100 * SCALE_DEG_S)           # c = a - b, command = Kp c scale
+    assert rest[10.0] - rest[0.0] == pytest.approx(expected, abs=0.02)
+    assert rest[10.0] - rest[0.0] > 0.02           # and it is there: the P loop keeps it

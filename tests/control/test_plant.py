@@ -99,3 +99,18 @@ def test_equation_plant_matches_pymunk_at_every_control_step():
     assert len(got) == len(expected)
     assert np.max(np.abs(got - np.asarray(expected))) <= 1e-3
     assert np.isclose(min(expected), 0.0) and np.isclose(max(expected), 1.0)   # both stops
+
+
+def test_a_velocity_offset_moves_the_joint_from_its_onset_and_keeps_the_limit():
+    plant = PymunkYaw(start=0.5, disturbance_deg_s=10.0, disturbance_from_s=0.5)
+    plant.command(0.0)
+    plant.advance(0.5)
+    assert plant.state()["angle_deg"] == pytest.approx(0.0, abs=1e-9)   # not yet
+    plant.advance(1.0)
+    assert plant.state()["angle_deg"] == pytest.approx(10.0, abs=0.2)   # 10 deg/s for 1 s
+    plant.command(100.0)                                                 # at the cap
+    plant.advance(0.2)
+    assert plant.state()["velocity_deg_s"] == pytest.approx(100.0, abs=1e-6)
+    plant.command(-30.0)                                                 # offset adds: -20
+    plant.advance(0.2)
+    assert plant.state()["velocity_deg_s"] == pytest.approx(-20.0, abs=1e-6)

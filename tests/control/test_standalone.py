@@ -212,6 +212,22 @@ def test_a_standalone_sweep_stores_its_trials_beside_the_runtime_ones(tmp_path, 
     assert (tmp_path / "calibrations" / "dynapse1_mm10_chip1.npz").exists()
 
 
+def test_a_velocity_offset_runs_compiled_as_on_the_runtime_engine(compiled):
+    """The disturbance is a run argument: no recompile, and the compiled plant moves as
+    the pymunk one under the same offset."""
+    cache, (nominal, _, _) = compiled
+    program = _programs(cache)[0]
+    before = program.stat().st_mtime_ns
+    pushed = {**BASE, "disturbance_deg_s": 30.0, "disturbance_from_s": 1.0}
+    (run,) = _standalone([dict(pushed)], cache)
+    assert program.stat().st_mtime_ns == before
+    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings(**pushed),
+                          load_profile(BASE["profile"]), progress=False)
+    got = np.asarray(run["position"])
+    assert np.max(np.abs(got - ref.series["position"])) <= 0.02
+    assert np.max(np.abs(got - np.asarray(nominal["position"]))) > 0.03
+
+
 def test_a_damaged_compiled_program_is_rebuilt_and_runs_the_same(compiled):
     """(Last in this file: it rewrites the program the tests above reuse.)"""
     cache, (first, _, _) = compiled

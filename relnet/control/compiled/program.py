@@ -122,6 +122,8 @@ class CompiledLoop:
             ctl.scale: math.radians(settings.scale_deg_s) * Hz,
             ctl.tau_trace: settings.tau_s * second,
             ctl.noise_seed: int(settings.seed),
+            ctl.disturbance: math.radians(settings.disturbance_deg_s) * Hz,
+            ctl.t_disturbance: min(settings.disturbance_onset(schedule), 1e9) * second,
             self.generators.rate_max: settings.rate_max_hz * Hz,
         })
         if settings.calibration:
