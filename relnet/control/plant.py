@@ -76,13 +76,15 @@ class PymunkYaw(Plant):
         When the offset starts (s; default: never).
     """
 
-    def __init__(self, start=0.5, params=None, disturbance_deg_s=0.0, disturbance_from_s=None):
+    def __init__(self, start=0.5, params=None, disturbance_deg_s=0.0,
+                 disturbance_from_s=None):
         self.params = p = params or YawParameters()
         #: a constant velocity offset added to the commanded velocity from a time on (a
         #: motor offset after the controller: what a P loop on an integrator cannot
         #: remove), the joint's limit still holding
         self.disturbance = float(disturbance_deg_s)
-        self.disturbance_from = math.inf if disturbance_from_s is None else float(disturbance_from_s)
+        self.disturbance_from = (math.inf if disturbance_from_s is None
+                                 else float(disturbance_from_s))
         if not (0.0 <= start <= 1.0):
             raise UsageError(f"plant start position {start!r} outside [0, 1]")
         self.space = pymunk.Space()

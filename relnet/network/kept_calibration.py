@@ -72,41 +72,44 @@ def with_kept_calibration(settings, profile=None, say=None, fresh_process=False)
     profile = profile or settings.chip()
     if not needs_kept(settings, profile):
         return settings
-    say = say or _stderr
     path = kept_path(settings, profile)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path.with_name(path.name + ".lock"), "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)    # one process measures; the others wait
-        damage = _damage(path, settings, profile)
-        if damage:
-            say(f"the kept calibration {Calibration.file(path)} is damaged ({damage}); "
-                f"measuring it again")
-            kept = Calibration.file(path)
-            for damaged in (kept, kept.with_suffix(".json")):
-                damaged.unlink(missing_ok=True)
-        if Calibration.file(path).exists():
-            say(f"chip {settings.chip_seed} of {profile.name}: calibrated as kept in "
-                f"{Calibration.file(path)} (--raw runs it uncalibrated)")
-        else:
-            t0 = time.perf_counter()
-            _measure(settings, profile, path, fresh_process)
-            say(f"chip {settings.chip_seed} of {profile.name}: calibrated on first use in "
-                f"{time.perf_counter() - t0:.0f} s, kept in {Calibration.file(path)} "
-                f"(--raw runs it uncalibrated)")
+    keep(path, profile, settings.chip_seed, settings.mismatch_seed(profile),
+         settings.network().netlist_name(), settings.neuron_model().digest,
+         lambda: _measure(settings, profile, path, fresh_process), say)
     return replace(settings, calibration=str(path))
 
 
-def _damage(path, settings, profile):
-    """Why the kept file at ``path`` cannot be used (unreadable, another chip's), or
-    None if it is missing or sound."""
-    return unusable(path, profile, settings.mismatch_seed(profile),
-                    settings.network().netlist_name(), settings.neuron_model().digest)
+def keep(path, profile, chip_seed, mismatch_seed, netlist_name, model_digest, measure,
+         say=None):
+    """Make sure the calibration file ``path`` serves this chip and network: read it as
+    kept, or (missing, unreadable, or another chip's, profile contents', model's or
+    network's) call ``measure()`` to write it; one line on stderr (or to ``say``) says
+    which. Under a lock beside the file, so two processes that need the same chip at
+    once measure it once: the second waits and reads what the first wrote."""
+    say = say or say_on_stderr
+    kept = Calibration.file(path)
+    kept.parent.mkdir(parents=True, exist_ok=True)
+    with open(kept.with_name(kept.name + ".lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        stale = unusable(path, profile, mismatch_seed, netlist_name, model_digest)
+        if stale:
+            say(f"{kept} cannot serve this chip ({stale}); measuring it again")
+            for old in (kept, kept.with_suffix(".json")):
+                old.unlink(missing_ok=True)
+        if kept.exists():
+            say(f"chip {chip_seed} of {profile.name}: calibrated as kept in {kept} (--raw "
+                f"runs it uncalibrated)")
+            return
+        t0 = time.perf_counter()
+        measure()
+        say(f"chip {chip_seed} of {profile.name}: calibrated on first use in "
+            f"{time.perf_counter() - t0:.0f} s, kept in {kept} (--raw runs it uncalibrated)")
 
 
 def unusable(path, profile, chip_seed, netlist_name, model_digest):
     """Why the calibration file at ``path`` cannot serve this chip and network (it is
     unreadable, or another chip's, profile contents', model's or network's), or None if
-    it is missing or sound: a caller then measures it again instead of refusing it."""
+    it is missing or sound."""
     if not Calibration.file(path).exists():
         return None
     try:
@@ -135,5 +138,6 @@ def measure_into(settings, path, profile=None):
                model=settings.neuron_model())
 
 
-def _stderr(line):
+def say_on_stderr(line):
+    """One line on stderr about what was done to a chip."""
     print(f"relnet: {line}", file=sys.stderr, flush=True)

@@ -6,8 +6,6 @@ Each trial stores ``<key>.npz`` (trajectories, decoded error, spikes) and
 is written last, so its presence marks a finished trial and a rerun skips it.
 """
 import math
-import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -19,9 +17,8 @@ from relnet.control.closed_loop import run_closed_loop
 from relnet.control.schedules import DURATIONS, Step, make_schedule
 from relnet.control.settings import LoopSettings
 from relnet.network.calibration import calibrated
-from relnet.network.calibration_record import Calibration
 from relnet.network.chip_settings import placed_netlist
-from relnet.network.kept_calibration import unusable
+from relnet.network.kept_calibration import keep
 from relnet.storage import save_npz_atomic
 from relnet.study.sweep import run_trials
 
@@ -78,8 +75,8 @@ def protocol(kind, trials=3, chips=1, profile=DEFAULT_PROFILE, kp_values=None,
     ``trace_rule`` (default: the library's) are recorded in the settings, not in the
     key: such trials belong in another directory (a result whose recorded settings differ
     from its trial's is run again, :func:`relnet.study.sweep.run_trials`). Calibrated
-    trials under ``out_dir`` keep their chip's calibration in :func:`calibration_file`. Another reading of the
-    step protocol (``step=(start, end)``, ``rmse_window_s``) is marked in the key
+    trials under ``out_dir`` keep their chip's calibration in :func:`calibration_file`.
+    Another reading of the step protocol (``step=(start, end)``, ``rmse_window_s``) is marked in the key
     (``_from0.3_to0.5``, ``_rmse10s``); the figures draw the paper's reading only."""
     kp_values = KP_SWEEP if kp_values is None else kp_values
     tau_values = TAU_SWEEP if tau_values is None else tau_values
@@ -148,34 +145,16 @@ def measure_calibrations(profile, files, progress=True):
     """Measure each missing calibration of ``files`` (``{(path, chip_seed, dt_ms)}``) of
     the paper's network on ``profile``, and each that cannot serve it (another profile's
     contents, model or network: measured again, said on stderr), here, once per chip:
-    every trial then reads its
-    chip's file, so two workers never measure the same chip, and the compiled trials
-    (which cannot calibrate) find theirs made on the runtime device."""
+    every trial then reads its chip's file, so two workers never measure the same chip,
+    and the compiled trials (which cannot calibrate) find theirs made on the runtime
+    device."""
     netlist = placed_netlist(profile)
     model_digest = load_model(None).digest
     for path, seed, dt in sorted(files, key=str):
-        kept = Calibration.file(path)
-        stale = unusable(path, profile, profile.mismatch_seed(seed), netlist.name,
-                         model_digest)
-        if stale:
-            # keyed by the chip's contents: an edited profile is another chip
-            say(f"{kept} cannot serve this chip ({stale}); measuring it again")
-            for old in (kept, kept.with_suffix(".json")):
-                old.unlink(missing_ok=True)
-        elif kept.exists():
-            say(f"chip {seed} of {profile.name}: calibrated as kept in {kept} (--raw runs "
-                f"it uncalibrated)")
-            continue
-        t0 = time.perf_counter()
-        calibrated(netlist, profile, profile.mismatch_seed(seed),
-                   dt_ms=DEFAULT_DT_MS if dt is None else dt, progress=progress, path=path)
-        say(f"chip {seed} of {profile.name}: calibrated on first use in "
-            f"{time.perf_counter() - t0:.0f} s, kept in {kept} (--raw runs it uncalibrated)")
-
-
-def say(line):
-    """One line on stderr about what was done to a chip."""
-    print(f"relnet: {line}", file=sys.stderr, flush=True)
+        mismatch_seed = profile.mismatch_seed(seed)
+        keep(path, profile, seed, mismatch_seed, netlist.name, model_digest,
+             lambda: calibrated(netlist, profile, mismatch_seed, progress=progress, path=path,
+                                dt_ms=DEFAULT_DT_MS if dt is None else dt))
 
 
 def run_experiment(kind, out_dir, trials=3, chips=1, profile=DEFAULT_PROFILE, workers=1,

@@ -97,7 +97,7 @@ def test_a_damaged_kept_calibration_is_said_and_measured_again(dynapse1, kept_di
     kept.write_bytes(b"PK\x03\x04 not a whole file")
     got = kept_calibration.with_kept_calibration(settings, dynapse1)
     said = capsys.readouterr().err
-    assert "is damaged" in said and "calibrated on first use" in said
+    assert "cannot serve this chip" in said and "calibrated on first use" in said
     assert Calibration.load(got.calibration).chip_seed == 1
     kept_calibration.with_kept_calibration(settings, dynapse1)
     assert "calibrated as kept" in capsys.readouterr().err
