@@ -23,11 +23,13 @@ def run(main):
         sys.exit(130)
 
 
-def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False):
+def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False, controller=False):
     """The scripts' shared options; ``extra(parser)`` adds a script's own. A script
     without Poisson-noise trials passes ``trials=None``, one that runs the runtime engine
     only ``engine=False``, one that can calibrate its chips ``calibrate=True``: it then
-    has no option it would ignore."""
+    has no option it would ignore; a closed-loop script passes ``controller=True`` for
+    ``--controller``, ``--ki``, ``--kd`` and ``--terms`` (read them with
+    :func:`controller_of`)."""
     parser = argparse.ArgumentParser(description=doc.strip().splitlines()[0])
     if trials is not None:
         parser.add_argument("--trials", type=int, default=trials,
@@ -49,6 +51,9 @@ def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False):
                             help="run the chips uncalibrated, as they come")
     parser.add_argument("--scheduler", metavar="ADDRESS",
                         help="dask.distributed scheduler to run the trials on")
+    if controller:
+        from relnet.cli.parsers import add_controller
+        add_controller(parser)
     if extra is not None:
         extra(parser)
     args = parser.parse_args()
@@ -68,10 +73,15 @@ def executor(args):
 
 
 def print_table(table):
-    print("| experiment | Kp | tau (s) | trials | RMSE | rise time (s) | overshoot | steady-state error |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| experiment | controller | Kp | tau (s) | trials | RMSE | rise time (s) | overshoot | steady-state error |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for r in table:
-        print(f"| {r['experiment']} | {r['kp']:g} | {r['tau_s']:g} | {r['trials']} | "
+        print(f"| {r['experiment']} | {r.get('controller', 'p')} | {r['kp']:g} | {r['tau_s']:g} | {r['trials']} | "
               f"{r['rmse']:.4f} ± {r['rmse_std']:.4f} | {r['rise_time_s']:.2f} ± "
               f"{r['rise_time_s_std']:.2f} | {r['overshoot']:.3f} | "
               f"{r['steady_state_error']:.4f} |")
+
+
+def controller_of(args):
+    """The controller options of :func:`parse` as ``protocol(controller=...)`` takes them."""
+    return {"controller": args.controller, "ki": args.ki, "kd": args.kd, "terms": args.terms}

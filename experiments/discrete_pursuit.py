@@ -11,15 +11,15 @@ tau = 0.75 s and for tau in {0.005, 0.75, 5} s at Kp = 150. Several trials per s
 """
 from relnet.study.experiments import run_experiment, summarise
 
-from _common import executor, parse, print_table, run
+from _common import controller_of, executor, parse, print_table, run
 
 
 def main():
-    args = parse(__doc__, calibrate=True)
+    args = parse(__doc__, calibrate=True, controller=True)
     results = run_experiment("dtp", args.out, trials=args.trials, chips=args.chips,
                              profile=args.profile, workers=args.workers,
                              executor=executor(args), engine=args.engine,
-                             calibrate=args.calibrate)
+                             calibrate=args.calibrate, controller=controller_of(args))
     print_table(summarise(results))
 
 

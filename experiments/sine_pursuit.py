@@ -9,15 +9,15 @@ Kp in {50, 100, 150} at tau = 0.75 s. Resumable: finished trials are kept.
 """
 from relnet.study.experiments import run_experiment, summarise
 
-from _common import executor, parse, print_table, run
+from _common import controller_of, executor, parse, print_table, run
 
 
 def main():
-    args = parse(__doc__, calibrate=True)
+    args = parse(__doc__, calibrate=True, controller=True)
     results = run_experiment("sine", args.out, trials=args.trials, chips=args.chips,
                              profile=args.profile, workers=args.workers,
                              executor=executor(args), engine=args.engine,
-                             calibrate=args.calibrate)
+                             calibrate=args.calibrate, controller=controller_of(args))
     print_table(summarise(results))
 
 

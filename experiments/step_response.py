@@ -13,7 +13,7 @@ Where the paper is ambiguous (docs/loop-dynamics.md: a 0.55 step cannot give its
 """
 from relnet.study.experiments import run_experiment, summarise
 
-from _common import executor, parse, print_table, run
+from _common import controller_of, executor, parse, print_table, run
 
 
 def _reading(parser):
@@ -26,12 +26,12 @@ def _reading(parser):
 
 
 def main():
-    args = parse(__doc__, calibrate=True, extra=_reading)
+    args = parse(__doc__, calibrate=True, controller=True, extra=_reading)
     paper = (args.start, args.end) == (0.3, 0.85)
     results = run_experiment("step", args.out, trials=args.trials, chips=args.chips,
                              profile=args.profile, workers=args.workers,
                              executor=executor(args), engine=args.engine,
-                             calibrate=args.calibrate,
+                             calibrate=args.calibrate, controller=controller_of(args),
                              step=None if paper else (args.start, args.end),
                              rmse_window_s=None if args.rmse_window == 40.0
                              else args.rmse_window)

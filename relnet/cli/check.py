@@ -1,17 +1,24 @@
 """``relnet check`` (does a netlist fit the chip) and ``relnet export-netlist``."""
 from relnet.chip.profiles import load_profile
 from relnet.cli.options import network_config, print_json
-from relnet.errors import PlacementError
+from relnet.errors import PlacementError, UsageError
 from relnet.netlist import netlist as nl
 from relnet.netlist.checker import Report, check
 from relnet.netlist.placement import place
 from relnet.network.chip_settings import placed_netlist
 from relnet.network.relational import relational_netlist
+from relnet.network.terms import TermsConfig, add_terms, check_controller
 
 
 def run_check(args):
     profile = load_profile(args.profile)
+    check_controller(args.controller)
+    if args.netlist and args.controller != "p":
+        raise UsageError(f"--controller {args.controller} adds its populations to the "
+                         f"relational network: it cannot be given with --netlist")
     net = nl.load(args.netlist) if args.netlist else relational_netlist()
+    if args.controller != "p":
+        add_terms(net, net.meta["n"], TermsConfig(controller=args.controller))
     placement = net.placement
     try:
         if not placement:

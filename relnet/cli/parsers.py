@@ -55,6 +55,9 @@ def add_check_and_export(sub):
                        "violation")
     p.add_argument("--netlist", metavar="FILE", help="netlist JSON (default: the "
                    "relational network); placed by relnet unless it holds a placement")
+    p.add_argument("--controller", default="p", metavar="NAME",
+                   help="with the I and D populations of this controller: p (default), "
+                   "pi, pd or pid")
     add_profile(p)
     add_json(p)
     p.set_defaults(handler="relnet.cli.check:run_check")
@@ -65,6 +68,21 @@ def add_check_and_export(sub):
     add_profile(p)
     add_network(p)
     p.set_defaults(handler="relnet.cli.check:run_export")
+
+
+def add_controller(p):
+    """``--controller``, ``--ki``, ``--kd``, ``--terms``: the closed loops' controller."""
+    p.add_argument("--controller", default="p", metavar="NAME",
+                   help="p (default, the paper's), pi, pd or pid: the I and D terms are "
+                   "populations on the chip reading C (docs/pid.md)")
+    p.add_argument("--ki", type=float, default=None,
+                   help="integral gain, per unit of the I term (default 20; pi, pid)")
+    p.add_argument("--kd", type=float, default=None,
+                   help="derivative gain, per unit of the D term (default 10; pd, pid)")
+    p.add_argument("--terms", default="spiking", metavar="SOURCE",
+                   help="spiking (default: the chip's I and D populations) or reference "
+                   "(an ideal integral and difference of the decoded c, computed in "
+                   "Python: what the spiking terms cost; runtime engine)")
 
 
 def add_run(sub):
@@ -107,6 +125,13 @@ def _add_closed_loop(runs, kind, text):
                    "offset would, from --disturbance-from on (default 0: none)")
     p.add_argument("--disturbance-from", type=float, default=None, metavar="S",
                    help="when the disturbance starts (s; default: the step's onset)")
+    p.add_argument("--load-torque", type=float, default=0.0, metavar="N_M",
+                   help="a constant torque on the head (N m, + towards +yaw) from "
+                   "--disturbance-from on; the motor becomes a finite velocity loop "
+                   "(default 0: none)")
+    p.add_argument("--friction", type=float, default=0.0, metavar="N_M",
+                   help="the joint's Coulomb friction (N m; default 0: none)")
+    add_controller(p)
     p.add_argument("--rmse-window", type=float, default=40.0, metavar="S",
                    help="the RMSE is over the S seconds after the onset (default 40, the "
                    "paper's for the step)")

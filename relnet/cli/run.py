@@ -85,7 +85,9 @@ def run_closed(args):
                             rmse_window_s=args.rmse_window, long_run=args.long_run,
                             disturbance_deg_s=args.disturbance,
                             disturbance_from_s=args.disturbance_from,
-                            **_chip(args, cfg))
+                            load_torque_n_m=args.load_torque, friction_n_m=args.friction,
+                            ki=args.ki, kd=args.kd, terms=args.terms,
+                            controller=args.controller, **_chip(args, cfg))
     profile = settings.chip()
     result = run_closed_loop(schedule, settings, profile, progress=not args.quiet)
     data = {"experiment": args.kind, **result.to_json()}

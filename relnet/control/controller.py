@@ -1,15 +1,108 @@
-"""The P controller: the decoded error times Kp times the one free scale, as the joint's
-velocity command; in Python for the runtime loop and as Brian2 code for the compiled one.
+"""The controller: ``scale * (Kp c + Ki i + Kd d)`` as the joint's velocity command, in
+Python for the runtime loop and as Brian2 code for the compiled one.
+
+``c`` is the decoded error (Eqs. 2-3). ``i`` and ``d`` come either from the chip's I
+and D populations (:mod:`relnet.network.terms`; ``terms="spiking"``), read as rates by
+:class:`TermReader`, or from ``c`` itself by :class:`ReferenceTerms` (``terms="reference"``:
+an ideal integral and a filtered difference), the non-spiking PID on the same decoded
+error that shows what the spiking terms cost.
 """
 import math
 
+import numpy as np
+
 from relnet.control.plant import PLANT_MODEL
+from relnet.network.terms import TERM_POPULATIONS
+
+#: How the I and D terms are computed: by the chip's populations, or from c in Python.
+TERM_SOURCES = ("spiking", "reference")
+
+#: Rate difference (Hz per neuron, ``_pos`` minus ``_neg``) that stands for one unit of
+#: a spiking term: for I, one unit of c held for about a second (the integrator's
+#: initial slope on the ideal chip, docs/pid.md); for D, c changing by one per second.
+TERM_UNIT_HZ = {"i": 100.0, "d": 60.0}
+#: The rate traces' time constant (s): the spiking terms' rates are read over it.
+TERM_TAU_S = 0.1
+#: The reference D term's low-pass (s): the difference of c over one decoder period,
+#: smoothed as the spiking term's rate trace smooths its spikes.
+REFERENCE_D_TAU_S = TERM_TAU_S
 
 
 def p_command(c, kp, scale_deg_s):
     """Velocity command (deg/s) for the decoded error ``c``: ``kp * c * scale_deg_s``; a
     silent C (``c`` nan) carries no error, so the joint holds still rather than guess."""
     return kp * c * scale_deg_s if math.isfinite(c) else 0.0
+
+
+def pid_command(c, i, d, gains, scale_deg_s):
+    """``scale * (Kp c + Ki i + Kd d)`` (deg/s); ``gains`` is ``(kp, ki, kd)``. A silent
+    C adds no P term; the I and D terms still act."""
+    kp, ki, kd = gains
+    return p_command(c, kp, scale_deg_s) + scale_deg_s * (ki * i + kd * d)
+
+
+class TermReader:
+    """The spiking I and D terms from the spikes of their populations: per population
+    an exponential trace of its spikes (time constant :data:`TERM_TAU_S`), read as a
+    rate per neuron; a term is ``(rate(_pos) - rate(_neg)) / TERM_UNIT_HZ``.
+
+    Parameters
+    ----------
+    spikes : brian2.SpikeMonitor
+        Monitor of the whole chip.
+    slices : dict
+        ``{population: slice}`` of the chip's neurons (``Built.neuron_slices``).
+    terms : tuple
+        Which of ``"i"`` and ``"d"`` to read.
+    """
+
+    def __init__(self, spikes, slices, terms):
+        self.spikes, self.terms = spikes, tuple(terms)
+        self.pops = [(term, sign, slices[name]) for term in self.terms
+                     for name, _, sign in TERM_POPULATIONS[term]]
+        self.traces = np.zeros(len(self.pops))
+        self.read_upto, self.last_t = 0, 0.0
+
+    def read(self, t, c=None):
+        """Advance to time ``t`` (s); return ``{"i": ..., "d": ...}`` (0 for a term not
+        read). ``c`` is not needed: the populations read C themselves."""
+        n_new = len(self.spikes.i_)
+        idx = np.asarray(self.spikes.i_[self.read_upto:n_new])
+        ts = np.asarray(self.spikes.t_[self.read_upto:n_new])
+        self.read_upto = n_new
+        self.traces *= math.exp(-(t - self.last_t) / TERM_TAU_S)
+        for k, (_, _, sl) in enumerate(self.pops):
+            mine = (idx >= sl.start) & (idx < sl.stop)
+            self.traces[k] += np.exp(-(t - ts[mine]) / TERM_TAU_S).sum()
+        self.last_t = t
+        value = {"i": 0.0, "d": 0.0}
+        for k, (term, sign, sl) in enumerate(self.pops):
+            rate = self.traces[k] / TERM_TAU_S / (sl.stop - sl.start)
+            value[term] += sign * rate / TERM_UNIT_HZ[term]
+        return value
+
+
+class ReferenceTerms:
+    """The non-spiking I and D terms on the decoded ``c``: ``i`` its integral (a silent
+    C adds nothing), ``d`` its difference over one read, low-passed with
+    :data:`REFERENCE_D_TAU_S`."""
+
+    def __init__(self):
+        self.i = self.d = 0.0
+        self.last_c, self.last_t = None, None
+
+    def read(self, t, c):
+        """Take in ``c`` (nan: C silent) at time ``t`` (s); return ``{"i", "d"}``."""
+        if self.last_t is not None and math.isfinite(c):
+            dt = t - self.last_t
+            self.i += c * dt
+            if self.last_c is not None and dt > 0:
+                slope = (c - self.last_c) / dt
+                self.d += (slope - self.d) * (1 - math.exp(-dt / REFERENCE_D_TAU_S))
+        if math.isfinite(c):
+            self.last_c = c
+        self.last_t = t
+        return {"i": self.i, "d": self.d}
 
 
 #: The controller: the plant's state plus the decoder's sums and the P command.
@@ -19,13 +112,47 @@ den : 1
 c : 1
 silent : 1
 kp : 1 (shared, constant)
+ki : 1 (shared, constant)
+kd : 1 (shared, constant)
+i_term : 1
+d_term : 1
 scale : Hz (shared, constant)      # rad/s of joint velocity per unit of Kp * c
 tau_trace : second (shared, constant)
 noise_seed : integer (shared, constant)
 """
-#: Paper Eq. 3 and the P command; a silent C carries no error, so the joint holds still.
+#: Paper Eq. 3 and the command; a silent C carries no error (no P term).
 DECODE = """
 silent = int(den <= 0)
 c = (2 * num / (den + silent) / c_span - 1) * (1 - silent)
-command = kp * c * scale
+command = (kp * c + ki * i_term + kd * d_term) * scale
 """
+#: The twin of :class:`TermReader`: one synapse per I or D neuron onto the controller,
+#: holding that neuron's spike trace ``R`` (at its last spike ``tR``), summed into the
+#: terms with the weight ``sign / (TERM_TAU_S * size * TERM_UNIT_HZ)`` of its term.
+TERM_MODEL = """
+w_i : 1 (constant)
+w_d : 1 (constant)
+R : 1
+tR : second
+i_term_post = w_i * R * exp(-(t - tR) / tau_terms) : 1 (summed)
+d_term_post = w_d * R * exp(-(t - tR) / tau_terms) : 1 (summed)
+"""
+TERM_ON_PRE = """
+R = R * exp(-(t - tR) / tau_terms) + 1
+tR = t
+"""
+
+
+def term_weights(netlist, terms):
+    """``(first, stop, w_i, w_d)``: the chip indices of the I and D neurons (contiguous,
+    appended last) and each one's weight in :data:`TERM_MODEL`."""
+    offsets = netlist.offsets()
+    names = [(term, name, sign) for term in terms for name, _, sign in TERM_POPULATIONS[term]]
+    first = min(offsets[name] for _, name, _ in names)
+    stop = max(offsets[name] + netlist.population(name).size for _, name, _ in names)
+    w = {"i": np.zeros(stop - first), "d": np.zeros(stop - first)}
+    for term, name, sign in names:
+        size = netlist.population(name).size
+        start = offsets[name] - first
+        w[term][start:start + size] = sign / (TERM_TAU_S * size * TERM_UNIT_HZ[term])
+    return first, stop, w["i"], w["d"]

@@ -51,6 +51,11 @@ class YawParameters:
     damping_n_m_s: float = 0.06      # joint damping (icub-models URDF)
     torque_cap_n_m: float = 1000.0   # ODE motor max force in the iCub simulator
     physics_dt_s: float = 0.01       # the simulator's physics step
+    #: the joint's velocity loop under a load torque or Coulomb friction: torque
+    #: K_v (omega_cmd - omega). The simulator's ideal motor (1000 N m) rejects any load
+    #: below its cap; a real joint's velocity loop droops by tau / K_v. With
+    #: 1 N m s/rad the head settles in I / K_v = 6.4 ms, within one physics step.
+    servo_gain_n_m_s: float = 1.0
 
     def normalise(self, angle_deg):
         """Angle (deg) -> normalised position in [0, 1]."""
@@ -73,11 +78,23 @@ class PymunkYaw(Plant):
         Velocity offset (deg/s) added to the (limited) command from
         ``disturbance_from_s`` on; the sum is limited again.
     disturbance_from_s : float, optional
-        When the offset starts (s; default: never).
+        When the offset and the load torque start (s; default: never).
+    load_torque_n_m : float
+        A constant torque (N m, positive towards +yaw) on the head from
+        ``disturbance_from_s`` on.
+    friction_n_m : float
+        Coulomb friction (N m): the joint holds still until the servo's torque exceeds
+        it, and loses it while moving.
+
+    With a load torque or friction the motor is the finite velocity loop of
+    ``params.servo_gain_n_m_s`` (a kinematic body the head is damped to, pymunk's way of
+    a velocity servo), and the friction a pymunk motor of rate 0 whose force is capped
+    at ``friction_n_m`` (pymunk's way of Coulomb friction); without them, the
+    simulator's ideal motor.
     """
 
     def __init__(self, start=0.5, params=None, disturbance_deg_s=0.0,
-                 disturbance_from_s=None):
+                 disturbance_from_s=None, load_torque_n_m=0.0, friction_n_m=0.0):
         self.params = p = params or YawParameters()
         #: a constant velocity offset added to the commanded velocity from a time on (a
         #: motor offset after the controller: what a P loop on an integrator cannot
@@ -93,8 +110,14 @@ class PymunkYaw(Plant):
         static = self.space.static_body
         self.motor = pymunk.SimpleMotor(static, self.body, 0.0)
         self.motor.max_force = p.torque_cap_n_m
-        self.space.add(self.body, pymunk.PivotJoint(static, self.body, (0, 0), (0, 0)),
-                       self.motor)
+        self.space.add(self.body, pymunk.PivotJoint(static, self.body, (0, 0), (0, 0)))
+        self.load, self.friction = float(load_torque_n_m), float(friction_n_m)
+        if self.friction < 0:
+            raise UsageError(f"friction {friction_n_m!r} N m: must be >= 0")
+        #: with a load or friction: the velocity loop's step (:func:`servo_values`)
+        self.servo = (servo_values(self.load, self.friction, p, units=False)
+                      if self.load or self.friction else None)
+        self.space.add(self.motor)
         self.t = 0.0
         self.commanded = self.applied = 0.0
         self.saturated_steps = 0
@@ -119,7 +142,10 @@ class PymunkYaw(Plant):
             raise SimulationError(f"plant asked to go back in time by {-dt_s} s")
         n = max(1, math.ceil(dt_s / self.params.physics_dt_s - 1e-9)) if dt_s > 0 else 0
         for k in range(n):
-            self.motor.rate = self._motor_rate(self.t + k * dt_s / n)
+            t = self.t + k * dt_s / n
+            self.motor.rate = self._motor_rate(t)
+            if self.servo is not None:
+                self.motor.rate = -self._servo_velocity(-self.motor.rate, t)
             # joint damping; pymunk clears applied torques after every step
             self.body.torque = -self.params.damping_n_m_s * self.body.angular_velocity
             self.space.step(dt_s / n)
@@ -129,6 +155,17 @@ class PymunkYaw(Plant):
             raise SimulationError(f"at t = {self.t:.3f} s the plant state is not finite "
                                   f"(angle {self.body.angle}, velocity "
                                   f"{self.body.angular_velocity}): the physics diverged")
+
+    def _servo_velocity(self, target_rad_s, t):
+        """The head's velocity after one physics step of the velocity loop towards
+        ``target_rad_s``, under the load (from its onset) and the friction."""
+        v = self.servo
+        load = v["load_step"] if t >= self.disturbance_from - 1e-9 else 0.0
+        driven = (v["servo_keep"] * self.body.angular_velocity
+                  + v["servo_take"] * target_rad_s + load)
+        if abs(driven) <= v["friction_step"]:
+            return 0.0
+        return driven - math.copysign(v["friction_step"], driven)
 
     def _hard_stop(self):
         """A hard mechanical stop at +-limit: the head stops there, velocity zero. (A
@@ -172,13 +209,20 @@ omega : Hz
 command : Hz
 disturbance : Hz (shared, constant)     # velocity offset from t_disturbance on
 t_disturbance : second (shared, constant)
+servo : 1 (shared, constant)            # 1: the finite velocity loop (load, friction)
+servo_keep : 1 (shared, constant)       # I / (I + dt (K_v + B))
+servo_take : 1 (shared, constant)       # dt K_v / (I + dt (K_v + B))
+load_step : Hz (shared, constant)       # dt load / (I + dt (K_v + B)), from t_disturbance
+friction_step : Hz (shared, constant)   # dt friction / (I + dt (K_v + B))
 position = (theta * 180 / pi + limit_deg) / (2 * limit_deg) : 1
 """
 PLANT_STEP = """
 applied = clip(clip(command, -omega_max, omega_max) + disturbance * int(t >= t_disturbance - 1e-9*second), -omega_max, omega_max)
 pushing = int(theta >= theta_max and applied > 0*Hz) + int(theta <= -theta_max and applied < 0*Hz)
 theta = theta + omega * physics_dt
-omega = applied * (1 - pushing)
+driven = servo_keep * omega + servo_take * applied * (1 - pushing) + load_step * int(t >= t_disturbance - 1e-9*second)
+held = (driven - sign(driven) * friction_step) * int(abs(driven) > friction_step)
+omega = servo * held + (1 - servo) * applied * (1 - pushing)
 stopped = int(abs(theta) > theta_max)
 theta = clip(theta, -theta_max, theta_max)
 omega = omega * (1 - stopped)
@@ -193,13 +237,31 @@ def plant_namespace(params=None):
             "physics_dt": p.physics_dt_s * second}
 
 
-def make_plant_group(start=0.5, params=None, name="plant"):
+def servo_values(load_torque_n_m=0.0, friction_n_m=0.0, params=None, units=True):
+    """The shared constants of :data:`PLANT_STEP`'s velocity loop: one implicit Euler
+    step of ``I dω/dt = K_v (ω_cmd - ω) - B ω + load - friction``, the friction held
+    to what stops the head (as pymunk's capped motor does)."""
+    p = params or YawParameters()
+    dt = p.physics_dt_s
+    denominator = p.inertia_kg_m2 + dt * (p.servo_gain_n_m_s + p.damping_n_m_s)
+    hz = Hz if units else 1.0
+    return {"servo": float(bool(load_torque_n_m or friction_n_m)),
+            "servo_keep": p.inertia_kg_m2 / denominator,
+            "servo_take": dt * p.servo_gain_n_m_s / denominator,
+            "load_step": dt * load_torque_n_m / denominator * hz,
+            "friction_step": dt * friction_n_m / denominator * hz}
+
+
+def make_plant_group(start=0.5, params=None, name="plant", load_torque_n_m=0.0,
+                     friction_n_m=0.0):
     """A one-row NeuronGroup holding the rotor, updated every physics step by
-    :data:`PLANT_STEP` (a ``run_regularly`` operation)."""
+    :data:`PLANT_STEP` (a ``run_regularly`` operation); a load acts from t = 0."""
     p = params or YawParameters()
     if not (0.0 <= start <= 1.0):
         raise UsageError(f"plant start position {start!r} outside [0, 1]")
     group = NeuronGroup(1, PLANT_MODEL, namespace=plant_namespace(p), name=name)
     group.theta = math.radians(p.angle(start))
+    for key, value in servo_values(load_torque_n_m, friction_n_m, p).items():
+        setattr(group, key, value)
     group.run_regularly(PLANT_STEP, dt=p.physics_dt_s * second, when="start")
     return group

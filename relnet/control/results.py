@@ -25,6 +25,9 @@ class LoopResult:
                  f"{s['tau_s']:g} s, scale {s['scale_deg_s']:g} deg/s, seed {s['seed']}, "
                  f"chip seed {s['chip_seed']}, {s['duration_s']:g} s simulated, "
                  f"{s['engine']} engine" + calibration_note(s)]
+        extra = controller_note(s)
+        if extra:
+            lines.append("  " + extra)
         window = s.get("rmse_window_s", 40.0)
         rows = [(f"RMSE (target - encoder, {window:g} s after onset)", m["rmse"], ""),
                 ("rise time to 90 %", m["rise_time_s"], "s"),
@@ -41,6 +44,24 @@ class LoopResult:
             lines.append(f"  of which {m['build_s']:.1f} s generating and compiling the "
                          f"program (reused by later runs)")
         return "\n".join(lines)
+
+
+def controller_note(settings):
+    """A run header's line on a controller other than P and on the plant's disturbances
+    (empty for the paper's loop)."""
+    parts = []
+    name = settings.get("controller", "p")
+    if name != "p":
+        gains = [f"Ki {settings['ki']:g}"] if "i" in name else []
+        gains += [f"Kd {settings['kd']:g}"] if "d" in name else []
+        parts.append(f"{name.upper()} controller ({', '.join(gains)}; "
+                     f"{settings.get('terms', 'spiking')} terms)")
+    for key, text in (("disturbance_deg_s", "velocity offset {:g} deg/s"),
+                      ("load_torque_n_m", "load torque {:g} N m"),
+                      ("friction_n_m", "Coulomb friction {:g} N m")):
+        if settings.get(key):
+            parts.append(text.format(settings[key]))
+    return "; ".join(parts)
 
 
 def calibration_note(settings):

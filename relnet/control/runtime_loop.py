@@ -16,7 +16,7 @@ from brian2 import seed as brian_seed
 from tqdm import tqdm
 
 from relnet.chip.device import require_runtime
-from relnet.control.controller import p_command
+from relnet.control.controller import ReferenceTerms, TermReader, pid_command
 from relnet.control.measures import measure
 from relnet.control.plant import PymunkYaw
 from relnet.control.progress import progress_report
@@ -35,8 +35,10 @@ class _Loop:
         self.encoder = Encoder(built, settings.n, settings.rate_max_hz)
         self.decoder = TraceDecoder(built.spikes, built.neuron_slices["C"], settings.tau_s,
                                     rule=settings.trace_rule)
+        self.terms = (TermReader(built.spikes, built.neuron_slices, settings.spiking_terms())
+                      if settings.terms == "spiking" else ReferenceTerms())
         self.rec = {"t": [], "target": [], "position": [], "t_dec": [], "c": [],
-                    "command": []}
+                    "command": [], "i": [], "d": []}
         self.plant_t = 0.0
 
     def now(self):
@@ -60,9 +62,12 @@ class _Loop:
     def act(self):
         t = self.now()
         c = self.decoder.read(t)
-        command = p_command(c, self.settings.kp, self.settings.scale_deg_s)
+        terms = self.terms.read(t, c)
+        command = pid_command(c, terms["i"], terms["d"], self.settings.gains(),
+                              self.settings.scale_deg_s)
         self.plant.command(command)
-        for key, value in (("t_dec", t), ("c", c), ("command", command)):
+        for key, value in (("t_dec", t), ("c", c), ("command", command),
+                           ("i", terms["i"]), ("d", terms["d"])):
             self.rec[key].append(value)
 
     def operations(self):
@@ -82,7 +87,9 @@ def run_runtime(schedule, settings, profile, plant=None, progress=True, built=No
     brian_seed(settings.seed)
     start = settings.start if settings.start is not None else schedule(0.0)
     plant = plant or PymunkYaw(start=start, disturbance_deg_s=settings.disturbance_deg_s,
-                               disturbance_from_s=settings.disturbance_onset(schedule))
+                               disturbance_from_s=settings.disturbance_onset(schedule),
+                               load_torque_n_m=settings.load_torque_n_m,
+                               friction_n_m=settings.friction_n_m)
     loop = _Loop(built, schedule, settings, plant)
     ops = loop.operations()
     built.network.add(*ops)

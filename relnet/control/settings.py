@@ -4,10 +4,12 @@ import math
 from dataclasses import dataclass
 
 from relnet.chip.quantities import require_positive, require_unit_interval
+from relnet.control.controller import TERM_SOURCES
 from relnet.control.plant import YawParameters
 from relnet.errors import UsageError
 from relnet.network.chip_settings import ChipSettings
 from relnet.network.encoding import check_trace_rule
+from relnet.network.terms import CONTROLLERS, TermsConfig
 
 #: deg/s of joint velocity per unit of Kp * c: the one free scale of the reproduction.
 #: The paper multiplies the decoded error by Kp without units. It was fitted once, on
@@ -16,6 +18,13 @@ from relnet.network.encoding import check_trace_rule
 #: every other setting (docs/loop-dynamics.md; 2.3 before, fitted on the uncalibrated
 #: chip with the exponential trace).
 SCALE_DEG_S = 2.25
+
+#: The I and D gains when --ki / --kd are not given (docs/pid.md: chosen on the
+#: calibrated dynapse1_mm10 chip 1 at Kp 100 under a 10 deg/s offset, and for PD at
+#: Kp 150); Ki per unit of the I term, Kd per unit of the D term
+#: (relnet.control.controller.TERM_UNIT_HZ).
+DEFAULT_KI = 20.0
+DEFAULT_KD = 10.0
 
 #: Simulated seconds a closed-loop trial may run without ``long_run`` (10x the longest
 #: experiment of the paper).
@@ -42,7 +51,10 @@ class OpenLoopSettings(ChipSettings):
 
 @dataclass
 class LoopSettings(ChipSettings):
-    """A closed-loop trial: the P controller's gain, the decoder and the run."""
+    """A closed-loop trial: the controller's gains, the decoder, the plant's
+    disturbances and the run. ``controller`` (of :class:`ChipSettings`) names the
+    terms; ``ki`` and ``kd`` default to :data:`DEFAULT_KI` and :data:`DEFAULT_KD` where
+    it has them and must be left out where it has not."""
 
     kp: float = 100.0
     tau_s: float = 0.75
@@ -61,11 +73,21 @@ class LoopSettings(ChipSettings):
     #: (default: the schedule's onset), as a motor offset would (docs/loop.md)
     disturbance_deg_s: float = 0.0
     disturbance_from_s: float = None
+    #: a constant torque on the head (N m) from the same time on, and the joint's
+    #: Coulomb friction (N m); either makes the motor a finite velocity loop
+    #: (relnet.control.plant.PymunkYaw)
+    load_torque_n_m: float = 0.0
+    friction_n_m: float = 0.0
+    ki: float = None
+    kd: float = None
+    #: the I and D terms from the chip's populations ("spiking") or computed from c
+    #: ("reference", runtime engine; relnet.control.controller.TERM_SOURCES)
+    terms: str = "spiking"
 
     def disturbance_onset(self, schedule):
-        """When the disturbance starts (s): ``disturbance_from_s``, or the schedule's
-        onset; infinity without a disturbance."""
-        if not self.disturbance_deg_s:
+        """When the disturbance (velocity offset, load) starts (s):
+        ``disturbance_from_s``, or the schedule's onset; infinity without one."""
+        if not (self.disturbance_deg_s or self.load_torque_n_m):
             return math.inf
         return schedule.onset_s if self.disturbance_from_s is None else self.disturbance_from_s
 
@@ -89,6 +111,8 @@ class LoopSettings(ChipSettings):
         if not (math.isfinite(self.disturbance_deg_s) and abs(self.disturbance_deg_s) <= limit):
             raise UsageError(f"--disturbance {self.disturbance_deg_s!r}: a velocity offset "
                              f"from -{limit:g} to {limit:g} deg/s")
+        self._check_plant()
+        self._resolve_gains()
         if self.disturbance_from_s is not None and not (
                 math.isfinite(self.disturbance_from_s) and self.disturbance_from_s >= 0):
             raise UsageError(f"--disturbance-from {self.disturbance_from_s!r}: a time >= 0 s")
@@ -101,3 +125,46 @@ class LoopSettings(ChipSettings):
             raise UsageError(f"--duration {self.duration_s:g}: more than {MAX_DURATION_S:g} "
                              f"s simulated (each takes about 0.35 s of wall time); give "
                              f"--long-run to go beyond")
+
+    def _check_plant(self):
+        cap = YawParameters().torque_cap_n_m
+        for name, flag, low in (("load_torque_n_m", "--load-torque", -cap),
+                                ("friction_n_m", "--friction", 0.0)):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and low <= value <= cap):
+                raise UsageError(f"{flag} {value!r}: a torque from {low:g} to {cap:g} N m "
+                                 f"(the motor's cap)")
+
+    def _resolve_gains(self):
+        for name, term, default in (("ki", "i", DEFAULT_KI), ("kd", "d", DEFAULT_KD)):
+            value = getattr(self, name)
+            if term not in self.controller:
+                if value:
+                    raise UsageError(f"--{name} {value:g}: the {self.controller.upper()} "
+                                     f"controller has no {term.upper()} term; give "
+                                     f"--controller with {term} in it (pi, pd or pid)")
+                setattr(self, name, 0.0)
+                continue
+            value = default if value is None else value
+            if not (math.isfinite(value) and value >= 0):
+                raise UsageError(f"--{name} {value!r}: a gain >= 0")
+            setattr(self, name, float(value))
+        if self.terms not in TERM_SOURCES:
+            raise UsageError(f"--terms {self.terms!r}: one of {', '.join(TERM_SOURCES)}")
+        if self.terms == "reference" and self.engine != "runtime":
+            raise UsageError("--terms reference needs --engine runtime: the reference "
+                             "terms are computed in Python")
+
+    def terms_config(self):
+        """The I and D populations: none where the terms are the reference's."""
+        return TermsConfig(controller=self.controller if self.terms == "spiking" else "p")
+
+    def gains(self):
+        """``(kp, ki, kd)``."""
+        return self.kp, self.ki, self.kd
+
+    def spiking_terms(self):
+        """The terms the chip's populations compute: a subset of ``("i", "d")``."""
+        if self.terms != "spiking":
+            return ()
+        return tuple(t for t in ("i", "d") if t in self.controller)

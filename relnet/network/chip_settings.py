@@ -5,6 +5,7 @@ add what their experiment needs); :func:`prepare` turns it into a built network:
 relational netlist, placed on the profile, calibrated if asked, built with the chip's
 mismatch.
 """
+from copy import deepcopy
 from dataclasses import dataclass
 
 from relnet.chip.equations import DEFAULT_DT_MS
@@ -16,6 +17,7 @@ from relnet.netlist.placement import place
 from relnet.network.builder import build
 from relnet.network.calibration import calibrated
 from relnet.network.relational import RelationalConfig, relational_netlist
+from relnet.network.terms import TermsConfig, add_terms, check_controller
 from relnet.storage import fields_json
 
 
@@ -47,6 +49,9 @@ class ChipSettings:
     #: the neuron's equations: ``None`` (:mod:`relnet.chip.equations`), a user's file, or
     #: anything :func:`relnet.chip.model.load_model` takes
     model: object = None
+    #: the controller's spiking terms (:data:`relnet.network.terms.CONTROLLERS`): "pi",
+    #: "pd" and "pid" add the I and D populations to the network
+    controller: str = "p"
 
     def __post_init__(self):
         self.seed = require_seed(self.seed, "--seed")
@@ -54,6 +59,7 @@ class ChipSettings:
             self.chip_seed = self.seed
         self.chip_seed = require_seed(self.chip_seed, "--chip-seed")
         self.without = tuple(self.without)
+        check_controller(self.controller)
         for name in ("dt_ms", "encode_period_s", "decode_period_s", "rate_max_hz"):
             require_positive(getattr(self, name), name)
         if self.rate_max_hz > 1000:
@@ -78,6 +84,10 @@ class ChipSettings:
         """The :class:`RelationalConfig` of ``n`` and ``without``."""
         return RelationalConfig(n=self.n, without=tuple(self.without))
 
+    def terms_config(self):
+        """The I and D populations the network holds (:class:`TermsConfig`)."""
+        return TermsConfig(controller=self.controller)
+
     def mismatch_seed(self, profile=None):
         """The seed of this chip's mismatch (``None``: a chip without mismatch)."""
         return (profile or self.chip()).mismatch_seed(self.chip_seed, self.mismatch)
@@ -91,11 +101,26 @@ class ChipSettings:
         return fields_json(self, model=f"{model.source} ({model.digest})")
 
 
-def placed_netlist(profile, config=None):
-    """The relational network of ``config`` (default: the paper's), placed on ``profile``."""
+def placed_netlist(profile, config=None, terms=None):
+    """The relational network of ``config`` (default: the paper's), with the I and D
+    populations of ``terms`` (a :class:`TermsConfig`; default: none), placed on
+    ``profile``."""
     netlist = relational_netlist(config)
+    if terms is not None:
+        add_terms(netlist, netlist.meta["n"], terms)
     netlist.placement = place(netlist, profile)
     return netlist
+
+
+def with_terms(netlist, profile, terms):
+    """``netlist`` (the relational network, perhaps calibrated) with the populations of
+    ``terms`` added and placed again; the relational part keeps its cores, being placed
+    first."""
+    if not terms.populations():
+        return netlist
+    out = add_terms(deepcopy(netlist), netlist.meta["n"], terms)
+    out.placement = place(out, profile)
+    return out
 
 
 def prepare(settings, profile=None, progress=False):
@@ -113,4 +138,5 @@ def prepare(settings, profile=None, progress=False):
         netlist = calibrated(netlist, profile, mismatch_seed, dt_ms=settings.dt_ms,
                              progress=progress, path=settings.calibration,
                              measure=settings.calibrate, model=model)
+    netlist = with_terms(netlist, profile, settings.terms_config())
     return build(netlist, profile, seed=mismatch_seed, dt_ms=settings.dt_ms, model=model)

@@ -143,7 +143,7 @@ def relational_netlist(config=None):
             "clusters": {g: m.tolist() for g, m in clusters.items()}}
     return Netlist(populations=_populations(cfg, hiddens, clusters, off),
                    projections=wiring.projections,
-                   parameter_sets={k: dict(_si(v)) for k, v in cfg.parameter_sets.items()},
+                   parameter_sets={k: dict(si_parameters(v)) for k, v in cfg.parameter_sets.items()},
                    name=cfg.netlist_name(), meta=meta)
 
 
@@ -266,7 +266,8 @@ def _output_layer(wiring, cfg, clusters, off):
                        w.direction_to_c, f"{g}->other C clusters")
 
 
-def _si(params):
+def si_parameters(params):
+    """A parameter set's values in SI units (floats), from quantities like \"5 pA\"."""
     return {k: (float(v) if isinstance(v, (int, float)) else
                 parse_quantity(v, "amp" if k.startswith("I") else "farad", f"parameter {k}"))
             for k, v in params.items()}

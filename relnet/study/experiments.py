@@ -49,7 +49,8 @@ def trial(kind, settings, schedule, directory, key, save_spikes=True):
 def save_trial_arrays(result, path, save_spikes=True):
     """Write the trajectories (and the spikes of A, B and C) of a trial to ``path``."""
     s = result.series
-    arrays = {k: s[k] for k in ("t", "target", "position", "t_dec", "c", "command")}
+    arrays = {k: s[k] for k in ("t", "target", "position", "t_dec", "c", "command", "i", "d")
+              if k in s}
     if save_spikes:
         built = s["built"]
         # a compiled program's monitors are read once, into the series
@@ -66,7 +67,7 @@ def save_trial_arrays(result, path, save_spikes=True):
 
 def protocol(kind, trials=3, chips=1, profile=DEFAULT_PROFILE, kp_values=None,
              tau_values=None, duration_s=None, engine="runtime", dt_ms=None, trace_rule=None,
-             calibrate=True, out_dir=None, step=None, rmse_window_s=None):
+             calibrate=True, out_dir=None, step=None, rmse_window_s=None, controller=None):
     """The (key, settings, schedule) of every trial of an experiment, in the paper's
     settings: the Kp sweep at tau 0.75 s and the tau sweep at Kp 150 (sine: Kp sweep).
     A standalone engine's trials carry ``_standalone`` in their key, so the two engines'
@@ -77,7 +78,10 @@ def protocol(kind, trials=3, chips=1, profile=DEFAULT_PROFILE, kp_values=None,
     from its trial's is run again, :func:`relnet.study.sweep.run_trials`). Calibrated
     trials under ``out_dir`` keep their chip's calibration in :func:`calibration_file`.
     Another reading of the step protocol (``step=(start, end)``, ``rmse_window_s``) is marked in the key
-    (``_from0.3_to0.5``, ``_rmse10s``); the figures draw the paper's reading only."""
+    (``_from0.3_to0.5``, ``_rmse10s``); the figures draw the paper's reading only.
+    ``controller`` (LoopSettings fields: ``controller``, ``ki``, ``kd``, ``terms``) runs
+    another controller than P, marked in the key (``_pid_ki20_kd10``)."""
+    controller = _controller_fields(controller)
     kp_values = KP_SWEEP if kp_values is None else kp_values
     tau_values = TAU_SWEEP if tau_values is None else tau_values
     calibrate = bool(calibrate) and load_profile(profile).has_mismatch
@@ -93,8 +97,8 @@ def protocol(kind, trials=3, chips=1, profile=DEFAULT_PROFILE, kp_values=None,
                     key += f"_{engine}"
                 if calibrate:
                     key += "_calibrated"
-                key += _reading_suffix(step, rmse_window_s)
-                settings = {"kp": kp, "tau_s": tau,
+                key += _reading_suffix(step, rmse_window_s) + _controller_suffix(controller)
+                settings = {**controller, "kp": kp, "tau_s": tau,
                             "duration_s": duration_s or DURATIONS[kind],
                             "profile": profile, "seed": 1000 * chip + seed, "chip_seed": chip,
                             "engine": engine, "calibrate": calibrate, "raw": not calibrate,
@@ -110,6 +114,24 @@ def protocol(kind, trials=3, chips=1, profile=DEFAULT_PROFILE, kp_values=None,
                 schedule = {"start": step[0], "end": step[1]} if step else {}
                 out.append((key, settings, schedule))
     return out
+
+
+def _controller_fields(controller):
+    """The controller's settings as a trial records them (gains resolved); none for P."""
+    if not controller or controller.get("controller", "p") == "p" and not (
+            controller.get("ki") or controller.get("kd")):
+        return {}
+    s = LoopSettings(**controller)
+    return {"controller": s.controller, "ki": s.ki, "kd": s.kd, "terms": s.terms}
+
+
+def _controller_suffix(fields):
+    if not fields:
+        return ""
+    suffix = f"_{fields['controller']}"
+    suffix += f"_ki{fields['ki']:g}" if "i" in fields["controller"] else ""
+    suffix += f"_kd{fields['kd']:g}" if "d" in fields["controller"] else ""
+    return suffix + ("_reference" if fields["terms"] == "reference" else "")
 
 
 def _reading_suffix(step, rmse_window_s):
@@ -182,15 +204,24 @@ def run_experiment(kind, out_dir, trials=3, chips=1, profile=DEFAULT_PROFILE, wo
                       fresh_processes=engine != "runtime")
 
 
+def _recorded_controller(settings):
+    if settings.get("controller", "p") == "p":
+        return {}
+    return {k: settings[k] for k in ("controller", "ki", "kd", "terms")}
+
+
 def summarise(results):
     """Group trial summaries by (experiment, Kp, tau): mean and std of each measure."""
     groups = {}
     for r in results.values():
         s = r["settings"]
-        groups.setdefault((r["experiment"], s["kp"], s["tau_s"]), []).append(r)
+        name = _controller_suffix(_recorded_controller(s))[1:] or "p"
+        groups.setdefault((r["experiment"], s["kp"], s["tau_s"], name), []).append(r)
     table = []
-    for (kind, kp, tau), rows in sorted(groups.items()):
+    for (kind, kp, tau, name), rows in sorted(groups.items()):
         entry = {"experiment": kind, "kp": kp, "tau_s": tau, "trials": len(rows)}
+        if name != "p":
+            entry["controller"] = name
         for m in ("rmse", "rise_time_s", "overshoot", "steady_state_error", "decode_rmse"):
             vals = np.asarray([r[m] for r in rows], dtype=float)
             ok = vals[np.isfinite(vals)]

@@ -71,9 +71,11 @@ def test_bad_values_are_errors():
         plant.command(math.nan)
 
 
-def test_equation_plant_matches_pymunk_at_every_control_step():
+@pytest.mark.parametrize("load, friction", [(0.0, 0.0), (0.1, 0.0), (-0.05, 0.08)])
+def test_equation_plant_matches_pymunk_at_every_control_step(load, friction):
     """The Brian2 rotor (for a compiled loop) and the pymunk one, fed the same commands
-    (changing every 60 ms, into and out of both stops), agree within 1e-3 every 20 ms."""
+    (changing every 60 ms, into and out of both stops), agree within 1e-3 every 20 ms,
+    with and without a load torque and Coulomb friction."""
     import numpy as np
     from brian2 import Hz, Network, StateMonitor, TimedArray, ms
 
@@ -81,14 +83,16 @@ def test_equation_plant_matches_pymunk_at_every_control_step():
     rng = np.random.default_rng(5)
     commands = np.concatenate([rng.uniform(-150, 150, 40), [120] * 20, [-30] * 10,
                                [-150] * 30, [40] * 10])
-    group = make_plant_group(start=0.6, name="checked_plant")
+    group = make_plant_group(start=0.6, name="checked_plant", load_torque_n_m=load,
+                             friction_n_m=friction)
     group.namespace["command_table"] = TimedArray(np.radians(commands) * Hz, dt=60 * ms)
     group.run_regularly("command = command_table(t)", dt=60 * ms, when="start", order=-1)
     # sampled before the updates of its time step: the state after all earlier steps,
     # which is what pymunk holds after advance() to that time
     monitor = StateMonitor(group, "position", record=0, dt=20 * ms, when="start", order=-2)
     Network(group, monitor).run(len(commands) * 60 * ms + 20 * ms)
-    ref = PymunkYaw(start=0.6)
+    ref = PymunkYaw(start=0.6, load_torque_n_m=load, friction_n_m=friction,
+                    disturbance_from_s=0.0)
     expected = []
     for k in range(len(commands) * 3):
         if k % 3 == 0:
@@ -114,3 +118,34 @@ def test_a_velocity_offset_moves_the_joint_from_its_onset_and_keeps_the_limit():
     plant.command(-30.0)                                                 # offset adds: -20
     plant.advance(0.2)
     assert plant.state()["velocity_deg_s"] == pytest.approx(-20.0, abs=1e-6)
+
+
+def _velocity_after(plant, command, seconds=0.5):
+    plant.command(command)
+    plant.advance(seconds)
+    return plant.state()["velocity_deg_s"]
+
+
+def test_a_load_torque_droops_the_velocity_loop_by_load_over_gain():
+    """Steady state of K_v (w_cmd - w) - B w + load = 0, worked out by hand: K_v 1,
+    B 0.06 N m s/rad, 0.1 N m -> w = (K_v w_cmd + 0.1) / 1.06."""
+    plant = PymunkYaw(start=0.5, load_torque_n_m=0.1, disturbance_from_s=0.3)
+    assert _velocity_after(plant, 0.0, 0.3) == pytest.approx(0.0, abs=1e-9)   # not yet
+    assert _velocity_after(plant, 0.0) == pytest.approx(math.degrees(0.1 / 1.06), rel=1e-3)
+    expected = math.degrees((math.radians(20.0) + 0.1) / 1.06)
+    assert _velocity_after(plant, 20.0) == pytest.approx(expected, rel=1e-3)
+
+
+def test_coulomb_friction_holds_the_joint_until_the_servo_exceeds_it():
+    plant = PymunkYaw(start=0.5, friction_n_m=0.05)
+    # K_v w_cmd = 0.0349 N m < 0.05 N m: the head sticks
+    assert _velocity_after(plant, 2.0) == 0.0
+    assert plant.state()["angle_deg"] == 0.0
+    expected = math.degrees((math.radians(10.0) - 0.05) / 1.06)     # 6.73 deg/s
+    assert _velocity_after(plant, 10.0) == pytest.approx(expected, rel=1e-3)
+    assert _velocity_after(plant, -10.0) == pytest.approx(-expected, rel=1e-3)
+
+
+def test_negative_friction_is_refused():
+    with pytest.raises(UsageError, match="friction"):
+        PymunkYaw(friction_n_m=-0.1)

@@ -41,6 +41,8 @@ class Structure:
     #: model file is another program
     profile_digest: str = ""
     model_digest: str = ""
+    #: the I and D populations the program holds (relnet.network.terms.CONTROLLERS)
+    controller: str = "p"
 
     @classmethod
     def of(cls, settings, profile):
@@ -49,10 +51,14 @@ class Structure:
                    encode_period_s=float(settings.encode_period_s),
                    decode_period_s=float(settings.decode_period_s), profile=profile.name,
                    trace_rule=settings.trace_rule, profile_digest=profile.digest,
-                   model_digest=settings.neuron_model().digest)
+                   model_digest=settings.neuron_model().digest,
+                   controller=settings.terms_config().controller)
 
     def key(self):
-        text = json.dumps(self.__dict__, sort_keys=True, default=list)
+        fields = dict(self.__dict__)
+        if fields["controller"] == "p":
+            del fields["controller"]       # a P program keeps the key it had before
+        text = json.dumps(fields, sort_keys=True, default=list)
         return hashlib.sha1(text.encode()).hexdigest()[:12]
 
 

@@ -24,13 +24,15 @@ from relnet.chip.device import standalone_device
 from relnet.chip.groups import derived_values, neuron_parameters
 from relnet.control.compiled.cache import Structure, claim_slot
 from relnet.control.compiled.models import (make_controller, make_generators, make_monitors,
-                                            make_target_schedule, make_traces)
-from relnet.control.plant import YawParameters
+                                            make_target_schedule, make_term_readers,
+                                            make_traces)
+from relnet.control.plant import YawParameters, servo_values
 from relnet.errors import SimulationError, UsageError
 from relnet.network.builder import build, core_parameters
 from relnet.network.calibration import calibrated
 from relnet.network.chip_settings import placed_netlist
 from relnet.network.relational import RelationalConfig
+from relnet.network.terms import TermsConfig
 
 
 class CompiledLoop:
@@ -75,7 +77,7 @@ class CompiledLoop:
 
     def _create(self):
         s, yaw = self.structure, YawParameters()
-        self.netlist = placed_netlist(self.profile, _config(s))
+        self.netlist = placed_netlist(self.profile, _config(s), TermsConfig(s.controller))
         self.controller = make_controller(s, yaw)
         self.target_schedule = make_target_schedule(s)
         self.generators = make_generators(s, self.netlist, self.controller,
@@ -85,6 +87,9 @@ class CompiledLoop:
         traces = make_traces(s, self.built.views["C"], self.controller)
         self.sensed, self.acted = make_monitors(s, self.controller)
         self.built.network.add(self.controller, traces, self.sensed, self.acted)
+        readers = make_term_readers(s, self.built, self.controller)
+        if readers is not None:
+            self.built.network.add(readers)
         # values given on the command line replace the build's from here on
         self.device.apply_run_args()
         seed_name = self.device.get_array_name(self.controller.variables["noise_seed"])
@@ -119,6 +124,8 @@ class CompiledLoop:
             self.target_schedule: np.array([schedule(t) for t in times], dtype=float),
             ctl.theta: math.radians(yaw.angle(start)),
             ctl.kp: float(settings.kp),
+            ctl.ki: float(settings.ki),
+            ctl.kd: float(settings.kd),
             ctl.scale: math.radians(settings.scale_deg_s) * Hz,
             ctl.tau_trace: settings.tau_s * second,
             ctl.noise_seed: int(settings.seed),
@@ -126,6 +133,8 @@ class CompiledLoop:
             ctl.t_disturbance: min(settings.disturbance_onset(schedule), 1e9) * second,
             self.generators.rate_max: settings.rate_max_hz * Hz,
         })
+        servo = servo_values(settings.load_torque_n_m, settings.friction_n_m, yaw)
+        args.update({getattr(ctl, key): value for key, value in servo.items()})
         if settings.calibration:
             args.update(self.calibrated_weights(settings.calibration, mismatch_seed))
         return args
@@ -170,6 +179,7 @@ class CompiledLoop:
         target = np.asarray(args[self.target_schedule])
         series = {"t": t, "target": target[:len(t)],
                   "position": position, "t_dec": t_dec, "c": c, "command": command,
+                  "i": np.asarray(self.acted.i_term[0]), "d": np.asarray(self.acted.d_term[0]),
                   "spike_i": np.asarray(self.built.spikes.i_),
                   "spike_t": np.asarray(self.built.spikes.t_)}
         shutil.rmtree(self.directory / results, ignore_errors=True)
