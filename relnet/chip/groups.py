@@ -58,9 +58,10 @@ def nominal_parameters(profile, n, overrides=None):
     return {name: np.full(n, float(values[name])) for name in equations.all_parameters()}
 
 
-def neuron_parameters(n, profile, parameters=None, seed=None):
+def neuron_parameters(n, profile, parameters=None, seed=None, blocks=None):
     """Return ``{name: array (n,)}`` of every per-neuron parameter (SI units): the
-    profile's values, replaced by ``parameters`` where given, then the chip's mismatch.
+    profile's values, replaced by ``parameters`` where given, then the chip's mismatch
+    (drawn in ``blocks``, :func:`relnet.chip.mismatch.draw_factors`).
 
     This is what :func:`make_neuron_group` sets; the compiled loop also passes it to an
     already compiled program to change the chip without recompiling.
@@ -70,11 +71,11 @@ def neuron_parameters(n, profile, parameters=None, seed=None):
         if key not in values:
             raise UsageError(f"unknown neuron parameter {key!r}")
         values[key] = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
-    return mismatch.apply(values, mismatch.draw_factors(profile, n, seed))
+    return mismatch.apply(values, mismatch.draw_factors(profile, n, seed, blocks))
 
 
 def make_neuron_group(n, profile, parameters=None, seed=None, name="neurons",
-                      model=None, dt=None, clock=None):
+                      model=None, dt=None, clock=None, blocks=None):
     """Build a NeuronGroup of ``n`` DYNAP-SE neurons.
 
     Parameters
@@ -103,7 +104,7 @@ def make_neuron_group(n, profile, parameters=None, seed=None, name="neurons",
     brian2.NeuronGroup
     """
     model = load_model(model)
-    values = neuron_parameters(n, profile, parameters, seed)
+    values = neuron_parameters(n, profile, parameters, seed, blocks)
     group = NeuronGroup(n, model.full_equations(), threshold=model.threshold,
                         reset=model.reset, refractory="t_refr", method=model.method,
                         namespace=namespace(profile), name=name, dt=dt, clock=clock,

@@ -13,7 +13,7 @@ from scipy.stats import truncnorm
 from relnet.chip.equations import PARAMETERS
 
 
-def draw_factors(profile, n, seed):
+def draw_factors(profile, n, seed, blocks=None):
     """Draw the mismatch factors of ``n`` neurons.
 
     Parameters
@@ -24,12 +24,26 @@ def draw_factors(profile, n, seed):
         Number of neurons.
     seed : int or None
         Seed of the chip. ``None`` means no mismatch (all factors 1).
+    blocks : list of int, optional
+        Sizes (summing to ``n``) of neuron blocks drawn independently: block 0 from the
+        chip's seed, as if it were the whole chip, block ``b`` from ``(seed, b)``. So
+        neurons appended to a network (the controller's I and D populations) leave the
+        others' mismatch, and their calibration, as they were.
 
     Returns
     -------
     dict
         Parameter name -> array of shape ``(n,)`` of multiplicative factors.
     """
+    sizes = list(blocks) if blocks else [n]
+    if sum(sizes) != n:
+        raise ValueError(f"mismatch blocks {sizes} do not add up to {n} neurons")
+    parts = [_draw(profile, size, None if seed is None else
+                   (seed if b == 0 else [seed, b])) for b, size in enumerate(sizes)]
+    return {name: np.concatenate([part[name] for part in parts]) for name in parts[0]}
+
+
+def _draw(profile, n, seed):
     factors = {}
     rng = np.random.default_rng(seed) if seed is not None else None
     cut = profile.mismatch["truncate_at_sigma"]

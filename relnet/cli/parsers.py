@@ -76,9 +76,9 @@ def add_controller(p):
                    help="p (default, the paper's), pi, pd or pid: the I and D terms are "
                    "populations on the chip reading C (docs/pid.md)")
     p.add_argument("--ki", type=float, default=None,
-                   help="integral gain, per unit of the I term (default 20; pi, pid)")
+                   help="integral gain, per unit of the I term (default 5; pi, pid)")
     p.add_argument("--kd", type=float, default=None,
-                   help="derivative gain, per unit of the D term (default 10; pd, pid)")
+                   help="derivative gain, per unit of the D term (default 30; pd, pid)")
     p.add_argument("--terms", default="spiking", metavar="SOURCE",
                    help="spiking (default: the chip's I and D populations) or reference "
                    "(an ideal integral and difference of the decoded c, computed in "

@@ -20,7 +20,7 @@ TERM_SOURCES = ("spiking", "reference")
 #: Rate difference (Hz per neuron, ``_pos`` minus ``_neg``) that stands for one unit of
 #: a spiking term: for I, one unit of c held for about a second (the integrator's
 #: initial slope on the ideal chip, docs/pid.md); for D, c changing by one per second.
-TERM_UNIT_HZ = {"i": 100.0, "d": 60.0}
+TERM_UNIT_HZ = {"i": 100.0, "d": 40.0}
 #: The rate traces' time constant (s): the spiking terms' rates are read over it.
 TERM_TAU_S = 0.1
 #: The reference D term's low-pass (s): the difference of c over one decoder period,
@@ -59,7 +59,7 @@ class TermReader:
     def __init__(self, spikes, slices, terms):
         self.spikes, self.terms = spikes, tuple(terms)
         self.pops = [(term, sign, slices[name]) for term in self.terms
-                     for name, _, sign in TERM_POPULATIONS[term]]
+                     for name, _, sign in TERM_POPULATIONS[term] if sign]
         self.traces = np.zeros(len(self.pops))
         self.read_upto, self.last_t = 0, 0.0
 

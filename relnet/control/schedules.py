@@ -31,6 +31,21 @@ class Step:
 
 
 @dataclass
+class Hold:
+    """A constant target: the loop held at zero error (the integrator's drift)."""
+
+    level: float = 0.5
+    onset_s: float = 0.0
+    kind: str = "hold"
+
+    def __post_init__(self):
+        require_unit_interval(self.level, "hold level")
+
+    def __call__(self, t):
+        return self.level
+
+
+@dataclass
 class DiscretePursuit:
     """The paper's discrete target pursuit: 0.3, 0.85 at 10 s, back to 0.3 at 16 s."""
 
@@ -82,4 +97,6 @@ def make_schedule(kind, **kw):
         return DiscretePursuit()
     if kind == "sine":
         return Sine(period_s=kw.get("period_s", 12.0))
+    if kind == "hold":
+        return Hold(level=kw.get("level", 0.5))
     raise UsageError(f"unknown experiment {kind!r}: step, dtp or sine")

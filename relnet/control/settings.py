@@ -23,8 +23,8 @@ SCALE_DEG_S = 2.25
 #: calibrated dynapse1_mm10 chip 1 at Kp 100 under a 10 deg/s offset, and for PD at
 #: Kp 150); Ki per unit of the I term, Kd per unit of the D term
 #: (relnet.control.controller.TERM_UNIT_HZ).
-DEFAULT_KI = 20.0
-DEFAULT_KD = 10.0
+DEFAULT_KI = 5.0
+DEFAULT_KD = 30.0
 
 #: Simulated seconds a closed-loop trial may run without ``long_run`` (10x the longest
 #: experiment of the paper).
@@ -140,9 +140,10 @@ class LoopSettings(ChipSettings):
             value = getattr(self, name)
             if term not in self.controller:
                 if value:
+                    having = " or ".join(c for c in CONTROLLERS if term in c)
                     raise UsageError(f"--{name} {value:g}: the {self.controller.upper()} "
                                      f"controller has no {term.upper()} term; give "
-                                     f"--controller with {term} in it (pi, pd or pid)")
+                                     f"--controller {having}")
                 setattr(self, name, 0.0)
                 continue
             value = default if value is None else value

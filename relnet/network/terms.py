@@ -34,22 +34,22 @@ from relnet.network.relational import si_parameters
 #: The controllers, by their terms.
 CONTROLLERS = ("p", "pi", "pd", "pid")
 
-#: The two cores' parameter sets. Time constants follow from tau = C Ut / (kappa Itau)
-#: with the profile's capacitances (fast_exc 1.4 pF, sub_inh 2 pF; Ut 25 mV, kappa
-#: 0.7): 15 pA / 255 = 0.059 pA (the smallest step of the bias generator) -> 0.85 s;
-#: 0.36 pA -> 0.20 s.
+#: The cores' parameter sets. Time constants follow from tau = C Ut / (kappa Itau) with
+#: the profile's capacitances (fast_exc 1.4 pF; Ut 25 mV, kappa 0.7): 15 pA / 255 =
+#: 0.059 pA (the smallest step of the bias generator) -> 0.85 s; 0.25 pA -> 0.20 s.
 TERM_PARAMETER_SETS = {
     "integrator": {"Itau_fast_exc": "0.0589 pA", "Iw_fast_exc": "0.5 pA",
                    "Iw_slow_exc": "3 pA"},
-    "derivative": {"Iw_fast_exc": "20 pA", "Itau_sub_inh": "0.36 pA",
-                   "Iw_sub_inh": "1.4 pA"},
+    "error": {"Iw_fast_exc": "100 pA"},
+    "lagged": {"Itau_fast_exc": "0.25 pA", "Iw_fast_exc": "4.4 pA"},
 }
 
 #: The populations each term adds, as (name, parameter set, side: +1 reads d + baseline,
 #: -1 reads baseline - d).
 TERM_POPULATIONS = {
     "i": (("I_pos", "integrator", +1), ("I_neg", "integrator", -1)),
-    "d": (("D_pos", "derivative", +1), ("D_neg", "derivative", -1)),
+    "d": (("E_pos", "error", +1), ("E_neg", "error", -1),
+          ("L_pos", "lagged", -1), ("L_neg", "lagged", +1)),
 }
 
 
@@ -63,8 +63,15 @@ class TermsConfig:
     #: C neuron up to cap, for |d| <= reach); D's neurons take each entry twice (fast
     #: excitation, slow inhibition), so the CAM's 64 entries bound it tighter
     i_drive: tuple = (2, 5, 9)
-    d_drive: tuple = (2, 4, 6)
+    e_entries: int = 3          # C -> each E neuron it reaches
+    #: E neurons per side: E_pos[m] fires while C's bump is at d >= m, so D sees the
+    #: error move within |d| < e_size only (not the step's own jump: no derivative kick)
+    e_size: int = 5
+    l_entries: int = 2          # E neuron -> its slow copy in L
     i_recurrent: int = 1        # I side -> each neuron of its side (slow_exc)
+    i_unlatch: int = 0          # the other C side -> I side (sub_inh), times i_drive
+    i_self: tuple = ()          # (first, last) neuron's self-excitation (slow_exc)
+    i_grade: tuple = (1, 1)     # (first, last) neuron's factor on its C drive
     parameter_sets: dict = field(default_factory=lambda: {
         k: dict(v) for k, v in TERM_PARAMETER_SETS.items()})
 
@@ -105,28 +112,96 @@ def add_terms(netlist, n, config):
     size = config.size
     every = np.arange(size)
     for name, params, side in pops:
-        netlist.populations.append(Population(name, size, "excitatory", params))
-        k, mult = side_drive(n, side, *(config.i_drive if params == "integrator"
-                                        else config.d_drive))
-        pre, post = np.repeat(k, size), np.tile(every, len(k))
-        weights = np.repeat(mult, size).astype(float)
-        # fast_exc on both cores: its time constant is the core's (0.85 s on the
-        # integrator's)
-        netlist.projections.append(Projection("C", name, "fast_exc", pre, post, weights,
-                                              f"C->{name}"))
-        if params == "derivative":
-            netlist.projections.append(Projection("C", name, "sub_inh", pre, post,
-                                                  weights.copy(), f"C->{name} (slow)"))
-        elif config.i_recurrent:
-            self_pre, self_post = (a.ravel() for a in np.meshgrid(every, every, indexing="ij"))
-            netlist.projections.append(Projection(
-                name, name, "slow_exc", self_pre, self_post,
-                np.full(len(self_pre), float(config.i_recurrent)), f"{name} recurrent"))
+        if params == "integrator":
+            netlist.populations.append(Population(name, size, "excitatory", params))
+            _integrator(netlist, name, side, n, config)
+        elif params == "error":
+            netlist.populations.append(Population(name, config.e_size, "excitatory", params))
+            _thermometer(netlist, name, n, config)
+        else:
+            netlist.populations.append(Population(name, config.e_size, "excitatory", params))
+            _lagged(netlist, name, config)
     for key, values in config.parameter_sets.items():
         if any(p[1] == key for p in pops):
             netlist.parameter_sets[key] = si_parameters(values)
     netlist.meta = {**(netlist.meta or {}), "controller": config.controller,
                     "terms": {"size": size, "i_drive": list(config.i_drive),
-                              "d_drive": list(config.d_drive),
-                              "i_recurrent": config.i_recurrent}}
+                              "e_entries": config.e_entries,
+                              "l_entries": config.l_entries,
+                              "i_recurrent": config.i_recurrent,
+                              "i_unlatch": config.i_unlatch, "i_self": list(config.i_self),
+                              "i_grade": list(config.i_grade)}}
     return netlist
+
+
+def _from_c(netlist, name, drive, n, side, synapse, size, label, scale=1, grade=(1, 1)):
+    """C's ``side`` onto every neuron of ``name``; neuron m's entries times
+    ``scale * grade[m]`` (``grade`` from its first to its last value across them)."""
+    k, mult = side_drive(n, side, *drive)
+    per_neuron = np.round(np.linspace(*grade, size))
+    netlist.projections.append(Projection("C", name, synapse, np.repeat(k, size),
+                                          np.tile(np.arange(size), len(k)),
+                                          scale * np.outer(mult, per_neuron).ravel(),
+                                          f"C->{name}{label}"))
+
+
+def _integrator(netlist, name, side, n, config):
+    """One I side: C's side drives it through the core's slow fast_exc (0.85 s), the
+    other side (``i_unlatch``) inhibits it; each neuron excites itself (``i_self``,
+    graded across the side, so they latch one after another) and the side (``i_recurrent``,
+    all-to-all), both membrane-gated (slow_exc)."""
+    size = config.size
+    # fast_exc: its time constant is the core's (0.85 s on the integrator's)
+    _from_c(netlist, name, config.i_drive, n, side, "fast_exc", size, "",
+            grade=config.i_grade)
+    if config.i_unlatch:
+        _from_c(netlist, name, config.i_drive, n, -side, "sub_inh", size, " (unlatch)",
+                config.i_unlatch, config.i_grade)
+    every = np.arange(size)
+    if config.i_self:
+        netlist.projections.append(Projection(
+            name, name, "slow_exc", every, every,
+            np.round(np.linspace(*config.i_self, size)), f"{name} self"))
+    if config.i_recurrent:
+        pre, post = (a.ravel() for a in np.meshgrid(every, every, indexing="ij"))
+        netlist.projections.append(Projection(
+            name, name, "slow_exc", pre, post, np.full(len(pre), float(config.i_recurrent)),
+            f"{name} recurrent"))
+
+
+def _thermometer(netlist, name, n, config):
+    """E_pos (E_neg): neuron m fires while C's bump is at d >= m (d <= -m), m = 0..n-2,
+    so the side's summed rate grows by one neuron's per C neuron the error moves: a rate
+    code of the error over its whole range, within the CAM (at most n entries times
+    ``e_entries`` per neuron)."""
+    side = +1 if name.endswith("_pos") else -1
+    d = np.arange(2 * n - 1) - (n - 1)
+    pre, post = [], []
+    for m in range(config.e_size):
+        k = np.flatnonzero(side * d >= m)
+        pre.append(k)
+        post.append(np.full(len(k), m))
+    pre, post = np.concatenate(pre), np.concatenate(post)
+    netlist.projections.append(Projection("C", name, "fast_exc", pre, post,
+                                          np.full(len(pre), float(config.e_entries)),
+                                          f"C->{name} (thermometer)"))
+
+
+def _lagged(netlist, name, config):
+    """L_pos (L_neg): a copy of E_pos (E_neg), neuron to neuron, through the core's slow
+    excitatory DPI (0.2 s): the error's rate code, lagged."""
+    source = "E" + name[name.index("_"):]
+    m = np.arange(netlist.population(source).size)
+    netlist.projections.append(Projection(source, name, "fast_exc", m, m,
+                                          np.full(len(m), float(config.l_entries)),
+                                          f"{source}->{name} (slow copy)"))
+
+
+def mismatch_blocks(netlist):
+    """The neuron blocks whose mismatch is drawn apart (``draw_factors(blocks=...)``):
+    the relational network, then the I and D neurons appended after it; None without
+    them, so a P network's chip is the one it always was."""
+    added = sum(netlist.population(name).size for term in TERM_POPULATIONS
+                for name, _, _ in TERM_POPULATIONS[term]
+                if any(p.name == name for p in netlist.populations))
+    return [netlist.neurons - added, added] if added else None

@@ -60,3 +60,19 @@ def test_ideal_profile_has_no_mismatch(ideal):
     for name in all_parameters():
         values = np.asarray(getattr(group, name)[:])
         assert np.all(values == values[0])
+
+
+def test_appended_blocks_leave_the_first_neurons_mismatch_as_it_was():
+    """The I and D neurons are drawn apart: the relational network's chip (and so its
+    calibration) is the same with or without them."""
+    import numpy as np
+    from relnet.chip.mismatch import draw_factors
+    from relnet.chip.profiles import load_profile
+    profile = load_profile("dynapse1_mm10")
+    alone = draw_factors(profile, 1106, seed=4)
+    grown = draw_factors(profile, 1138, seed=4, blocks=[1106, 32])
+    for name, values in alone.items():
+        assert np.array_equal(grown[name][:1106], values)
+        assert not np.array_equal(grown[name][1106:], alone[name][:32])
+    assert draw_factors(profile, 10, seed=4, blocks=[10])["Cmem"].tolist() == \
+        draw_factors(profile, 10, seed=4)["Cmem"].tolist()

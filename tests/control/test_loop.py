@@ -235,3 +235,24 @@ def test_p_control_rests_where_the_offset_is_balanced(ideal):
     expected = 10.0 / (100 * SCALE_DEG_S)           # c = a - b, command = Kp c scale
     assert rest[10.0] - rest[0.0] == pytest.approx(expected, abs=0.02)
     assert rest[10.0] - rest[0.0] > 0.02           # and it is there: the P loop keeps it
+
+
+@pytest.mark.slow
+def test_a_load_torque_moves_the_p_loops_rest_by_its_droop_and_reference_pi_removes_it(ideal):
+    """0.1 N m on the finite velocity loop (K_v 1, B 0.06 N m s/rad) is a droop of
+    5.41 deg/s; P rests droop / (Kp scale) off (from the trajectory), and the reference
+    PI on the same decoded error takes at least two thirds of that away."""
+    import math
+    from relnet.control.settings import SCALE_DEG_S
+    rest = {}
+    for name, kw in (("p0", {}), ("p", {"load_torque_n_m": 0.1}),
+                     ("pi", {"load_torque_n_m": 0.1, "controller": "pi", "terms": "reference",
+                             "ki": 20.0})):
+        settings = LoopSettings(kp=100, duration_s=20.0, profile="ideal", seed=5, **kw)
+        result = run_closed_loop(Step(0.3, 0.85, onset_s=1.0), settings, ideal, progress=False)
+        t, b = result.series["t"], result.series["position"]
+        # the reference integral's time constant is Kp / Ki = 5 s
+        rest[name] = float(np.mean(b[t >= 15.0]))
+    droop = math.degrees(0.1 / 1.06)
+    assert rest["p"] - rest["p0"] == pytest.approx(droop / (100 * SCALE_DEG_S), abs=0.01)
+    assert abs(rest["pi"] - rest["p0"]) <= abs(rest["p"] - rest["p0"]) / 3

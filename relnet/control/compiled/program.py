@@ -32,7 +32,7 @@ from relnet.network.builder import build, core_parameters
 from relnet.network.calibration import calibrated
 from relnet.network.chip_settings import placed_netlist
 from relnet.network.relational import RelationalConfig
-from relnet.network.terms import TermsConfig
+from relnet.network.terms import TermsConfig, mismatch_blocks
 
 
 class CompiledLoop:
@@ -108,7 +108,8 @@ class CompiledLoop:
         mismatch_seed = self.profile.mismatch_seed(settings.chip_seed, settings.mismatch)
         values = neuron_parameters(self.built.netlist.neurons, self.profile,
                                    core_parameters(self.built.netlist, self.profile),
-                                   seed=mismatch_seed)
+                                   seed=mismatch_seed,
+                                   blocks=mismatch_blocks(self.built.netlist))
         neurons = self.built.neurons
         args = {getattr(neurons, key): value * (amp if key in equations.PARAMETERS["currents"]
                                                  else farad)

@@ -1,0 +1,81 @@
+"""P, PI, PD and PID, spiking and reference, under each disturbance (docs/pid.md).
+
+Beyond the paper: the I and D terms as populations on the chip (relnet.network.terms),
+against a non-spiking PID on the same decoded error. The step 0.3 -> 0.85 at Kp 100
+without a disturbance, with a 10 deg/s velocity offset, a 0.1 N m load torque and
+0.05 N m of Coulomb friction (each from the onset); P and PD at Kp 150; and the target
+held at 0.5 for 30 s under P and spiking PI (the integrator's drift). 20 s trials on
+calibrated chips (the kept calibrations). Resumable: finished trials are kept.
+Writes OUT/pid/summary.json, figures/pid.png and figures/pid.md.
+
+    python experiments/pid.py [--chips 3] [--trials 1] [--profile dynapse1_mm10]
+"""
+from pathlib import Path
+
+from relnet.storage import strict, write_json_atomic
+from relnet.study.pid_study import DISTURBANCES, KP, KP_PD, rows, run_study
+
+from _common import executor, parse, run
+
+FIGURES = Path(__file__).resolve().parent.parent / "figures"
+
+
+def _table(summary):
+    lines = ["| controller | terms | disturbance | Kp | chip | steady-state error | "
+             "overshoot | rise (s) | RMSE | drift over 30 s |", "|---" * 10 + "|"]
+    for (kind, name, terms, dist, kp, chip), m in sorted(summary.items()):
+        lines.append(f"| {name.upper()} | {terms} | {'held target' if kind == 'hold' else dist}"
+                     f" | {kp:g} | {chip} | {m['sse']:.4f} | {m['overshoot']:.3f} | "
+                     f"{m['rise']:.2f} | {m['rmse']:.4f} | {m.get('drift', float('nan')):.4f} |")
+    return "\n".join(lines)
+
+
+def _figure(summary, path):
+    import matplotlib
+    from matplotlib.figure import Figure
+    matplotlib.rcParams.update({"font.size": 8})
+    fig = Figure(figsize=(7.5, 3.2))
+    axes = fig.subplots(1, 2)
+    names = [("p", "spiking"), ("pi", "spiking"), ("pi", "reference"), ("pd", "spiking"),
+             ("pd", "reference"), ("pid", "spiking"), ("pid", "reference")]
+    for k, (name, terms) in enumerate(names):
+        for j, dist in enumerate(DISTURBANCES):
+            vals = [m["sse"] for (kind, n, t, d, kp, _), m in summary.items()
+                    if kind == "step" and (n, t, d, kp) == (name, terms, dist, KP)]
+            if vals:
+                axes[0].bar(j + 0.11 * k, sum(vals) / len(vals), 0.11,
+                            label=f"{name.upper()} {terms}" if j == 0 else None,
+                            hatch="//" if terms == "reference" else None, color=f"C{k}")
+    axes[0].set_xticks([j + 0.33 for j in range(len(DISTURBANCES))], list(DISTURBANCES))
+    axes[0].set_ylabel(f"steady-state error (Kp {KP:g}, mean over chips)")
+    axes[0].legend(fontsize=6)
+    for k, (name, terms) in enumerate([("p", "spiking"), ("pd", "spiking"),
+                                       ("pd", "reference")]):
+        pts = [(m["rise"], m["overshoot"]) for (kind, n, t, d, kp, _), m in summary.items()
+               if kind == "step" and (n, t, d, kp) == (name, terms, "none", KP_PD)]
+        axes[1].scatter(*zip(*pts), label=f"{name.upper()} {terms}", color=f"C{k}")
+    axes[1].set_xlabel(f"rise time (s), Kp {KP_PD:g}")
+    axes[1].set_ylabel("overshoot (fraction of the step)")
+    axes[1].legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(path, dpi=150)
+
+
+def main():
+    args = parse(__doc__, trials=1, chips=3, engine=False)
+    results = run_study(args.out, chips=args.chips, trials=args.trials, profile=args.profile,
+                        workers=args.workers, executor=executor(args))
+    summary = rows(results, args.out)
+    write_json_atomic(Path(args.out) / "pid" / "summary.json",
+                      strict([{"experiment": g[0], "controller": g[1], "terms": g[2],
+                               "disturbance": g[3], "kp": g[4], "chip": g[5], **m}
+                              for g, m in sorted(summary.items())]))
+    table = _table(summary)
+    print(table)
+    (FIGURES / "pid.md").write_text(f"Made by experiments/pid.py from {args.out}/pid.\n\n"
+                                    + table + "\n")
+    _figure(summary, FIGURES / "pid.png")
+
+
+if __name__ == "__main__":
+    run(main)

@@ -1,0 +1,106 @@
+"""The PI, PD and PID study (experiments/pid.py, docs/pid.md): each controller, spiking
+and reference, under each disturbance, on calibrated chips; and the integrator's drift
+with zero error.
+
+Every trial is a :func:`relnet.study.experiments.trial` stored under
+``OUT/pid/<key>.json`` (resumable); the drift trials hold the target still
+(:class:`~relnet.control.schedules.Hold`) and are measured from the head's trajectory.
+"""
+import math
+
+import numpy as np
+
+from relnet.study.experiments import trial
+from relnet.study.sweep import run_trials
+
+#: The plant's disturbances, as LoopSettings fields (each from the step's onset).
+DISTURBANCES = {"none": {}, "offset": {"disturbance_deg_s": 10.0},
+                "load": {"load_torque_n_m": 0.1}, "friction": {"friction_n_m": 0.05}}
+#: The controllers, as (name, terms); P has no terms to choose.
+CONTROLLERS = (("p", "spiking"), ("pi", "spiking"), ("pd", "spiking"), ("pid", "spiking"),
+               ("pi", "reference"), ("pd", "reference"), ("pid", "reference"))
+#: The gains of each source of terms: the spiking defaults (LoopSettings), and for the
+#: reference those that work on the same decoded c (Kp / Ki = 5 s; Kd 10 halves the
+#: overshoot at Kp 150 on chip 1), since a spiking term's unit is a rate.
+GAINS = {"spiking": {"ki": 5.0, "kd": 30.0}, "reference": {"ki": 20.0, "kd": 10.0}}
+KP = 100.0
+#: The PD line of the issue: P and PD at this Kp, without a disturbance.
+KP_PD = 150.0
+DURATION_S = 20.0
+#: The drift trial: the target held at 0.5 for this long, after a settling second.
+DRIFT_S = 30.0
+
+
+def _settings(name, terms, kp, chip, seed, profile, disturbance):
+    gains = {k: v for k, v in GAINS[terms].items() if k[1] in name}
+    return {"kp": kp, "profile": profile, "seed": 1000 * chip + seed, "chip_seed": chip,
+            "controller": name, "terms": terms, "duration_s": DURATION_S, **gains,
+            "rmse_window_s": DURATION_S - 1.0, **DISTURBANCES[disturbance]}
+
+
+def protocol(chips=3, trials=1, profile="dynapse1_mm10"):
+    """``[(key, kind, settings, schedule)]`` of every trial: the step under each
+    disturbance at Kp 100, the step at Kp 150 without one (P and PD), and the held
+    target (P and PI)."""
+    out = []
+    for chip in range(1, chips + 1):
+        for seed in range(1, trials + 1):
+            tag = f"chip{chip}_trial{seed}"
+            for name, terms in CONTROLLERS:
+                for dist in DISTURBANCES:
+                    out.append((f"step_{name}_{terms}_{dist}_kp{KP:g}_{tag}", "step",
+                                _settings(name, terms, KP, chip, seed, profile, dist), {}))
+                if name in ("p", "pd"):
+                    out.append((f"step_{name}_{terms}_none_kp{KP_PD:g}_{tag}", "step",
+                                _settings(name, terms, KP_PD, chip, seed, profile, "none"),
+                                {}))
+            for name in ("p", "pi"):
+                s = _settings(name, "spiking", KP, chip, seed, profile, "none")
+                s.update(duration_s=DRIFT_S + 1.0, rmse_window_s=DRIFT_S)
+                out.append((f"hold_{name}_spiking_kp{KP:g}_{tag}", "hold", s, {"level": 0.5}))
+    return out
+
+
+def run_study(out_dir, chips=3, trials=1, profile="dynapse1_mm10", workers=1,
+              executor=None, progress=True):
+    """Run (or resume) every trial of :func:`protocol`; return ``{key: summary}``."""
+    from pathlib import Path
+    directory = Path(out_dir) / "pid"
+    tasks = [(key, trial, dict(kind=kind, settings=s, schedule=sch, directory=str(directory),
+                               key=key, save_spikes=False))
+             for key, kind, s, sch in protocol(chips, trials, profile)]
+    return run_trials(tasks, directory, workers=workers, desc="pid", progress=progress,
+                      executor=executor)
+
+
+def drift(directory, key, settle_s=1.0):
+    """The head's largest excursion from where it was at ``settle_s`` (s), over the rest
+    of a held-target trial, and the I term's range there (from ``<key>.npz``)."""
+    data = np.load(f"{directory}/{key}.npz")
+    t, b = data["t"], data["position"]
+    after = t >= settle_s
+    moved = float(np.max(np.abs(b[after] - b[after][0])))
+    i = data["i"][data["t_dec"] >= settle_s] if "i" in data else np.zeros(1)
+    return moved, float(np.ptp(i))
+
+
+def rows(results, out_dir):
+    """One row per (controller, terms, disturbance, Kp) and chip: the measures, and for
+    the held target the drift."""
+    out = {}
+    for key, r in results.items():
+        s = r["settings"]
+        dist = next((d for d, f in DISTURBANCES.items() if f and all(
+            s.get(k) == v for k, v in f.items())), "none")
+        group = (r["experiment"], s["controller"], s["terms"], dist, s["kp"], s["chip_seed"])
+        row = {"sse": r["steady_state_error"], "overshoot": r["overshoot"],
+               "rise": r["rise_time_s"], "rmse": r["rmse"]}
+        if r["experiment"] == "hold":
+            row["drift"], row["i_range"] = drift(f"{out_dir}/pid", key)
+        out.setdefault(group, []).append(row)
+    return {g: {m: _mean([x[m] for x in v]) for m in v[0]} for g, v in out.items()}
+
+
+def _mean(values):
+    ok = [v for v in values if v is not None and math.isfinite(v)]
+    return float(np.mean(ok)) if ok else math.nan

@@ -1,0 +1,92 @@
+"""The controller's terms: the readers of the I and D populations on spikes placed by
+hand, the reference integral and difference, and the command."""
+import math
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from relnet.cli.main import main
+from relnet.control.controller import (REFERENCE_D_TAU_S, TERM_TAU_S, TERM_UNIT_HZ,
+                                       ReferenceTerms, TermReader, pid_command)
+from relnet.control.settings import DEFAULT_KD, DEFAULT_KI, LoopSettings
+from relnet.errors import UsageError
+
+SLICES = {"I_pos": slice(10, 18), "I_neg": slice(18, 26), "E_pos": slice(26, 31),
+          "E_neg": slice(31, 36), "L_pos": slice(36, 41), "L_neg": slice(41, 46)}
+
+
+def test_a_term_is_the_rate_difference_of_its_sides_over_its_unit():
+    spikes = SimpleNamespace(i_=np.array([10, 11, 12, 18, 26, 3]),
+                             t_=np.array([0.9, 0.9, 0.95, 0.95, 0.99, 0.5]))
+    reader = TermReader(spikes, SLICES, ("i", "d"))
+    got = reader.read(1.0)
+    pos = 2 * math.exp(-0.1 / TERM_TAU_S) + math.exp(-0.05 / TERM_TAU_S)
+    neg = math.exp(-0.05 / TERM_TAU_S)
+    assert got["i"] == pytest.approx((pos - neg) / TERM_TAU_S / 8 / TERM_UNIT_HZ["i"])
+    # d = E_pos - E_neg - L_pos + L_neg: one E_pos spike
+    assert got["d"] == pytest.approx(math.exp(-0.01 / TERM_TAU_S) / TERM_TAU_S / 5
+                                     / TERM_UNIT_HZ["d"])
+    # no new spike: the traces decay, and a spike outside the terms never counts
+    later = reader.read(1.1)
+    assert later["i"] == pytest.approx(got["i"] * math.exp(-0.1 / TERM_TAU_S))
+
+
+def test_a_term_not_read_is_zero():
+    spikes = SimpleNamespace(i_=np.array([26, 40]), t_=np.array([0.5, 0.5]))
+    assert TermReader(spikes, SLICES, ("i",)).read(0.6) == {"i": 0.0, "d": 0.0}
+    # an E_pos and an L_pos spike at once cancel
+    assert TermReader(spikes, SLICES, ("d",)).read(0.6)["d"] == pytest.approx(0.0)
+
+
+def test_the_reference_integrates_c_and_follows_its_slope():
+    ref = ReferenceTerms()
+    t = np.arange(0, 3.0001, 0.06)
+    for tt in t:
+        out = ref.read(tt, 0.5 * tt)                 # c ramps at 0.5 per s
+    assert out["i"] == pytest.approx(0.5 * 3.0 ** 2 / 2, rel=0.03)
+    assert out["d"] == pytest.approx(0.5, rel=1e-3)
+    ref.read(3.06, math.nan)                          # C silent: nothing is added
+    assert ref.i == pytest.approx(out["i"])
+    assert REFERENCE_D_TAU_S > 0
+
+
+def test_the_command_adds_the_terms_and_a_silent_c_adds_no_p():
+    assert pid_command(0.1, 0.2, -0.3, (100, 5, 10), 2.0) == pytest.approx(
+        2.0 * (10 + 1 - 3))
+    assert pid_command(math.nan, 0.2, 0.0, (100, 5, 10), 2.0) == pytest.approx(2.0)
+
+
+def test_gains_default_where_the_controller_has_the_term():
+    s = LoopSettings(controller="pid")
+    assert s.gains() == (100.0, DEFAULT_KI, DEFAULT_KD)
+    assert LoopSettings(controller="pd").ki == 0.0
+    assert LoopSettings(controller="pi", ki=3).spiking_terms() == ("i",)
+    assert LoopSettings(controller="pi", terms="reference").spiking_terms() == ()
+    assert LoopSettings(controller="pi", terms="reference").terms_config().controller == "p"
+
+
+@pytest.mark.parametrize("kw, words", [
+    ({"controller": "pdq"}, "one of p, pi, pd, pid"),
+    ({"ki": 2.0}, "--controller pi or pid"),
+    ({"controller": "pi", "kd": 1.0}, "--controller pd or pid"),
+    ({"controller": "pi", "ki": -1.0}, "--ki -1.0"),
+    ({"controller": "pi", "terms": "ideal"}, "--terms 'ideal'"),
+    ({"controller": "pi", "terms": "reference", "engine": "standalone"}, "runtime"),
+    ({"friction_n_m": -0.1}, "--friction"),
+    ({"load_torque_n_m": math.inf}, "--load-torque"),
+])
+def test_bad_controller_settings_are_refused(kw, words):
+    with pytest.raises(UsageError, match=words.replace("(", r"\(")):
+        LoopSettings(**kw)
+
+
+@pytest.mark.parametrize("args, word", [
+    (["--controller", "pdq"], "--controller 'pdq'"),
+    (["--ki", "2"], "--ki 2"),
+    (["--friction", "-1"], "--friction"),
+])
+def test_the_cli_refuses_them_in_one_line_with_exit_2(capsys, args, word):
+    assert main(["run", "step", "--duration", "1", "--quiet", *args]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and word in err
