@@ -1,0 +1,52 @@
+"""The PID study's protocol and its reading of stored trials (no simulation)."""
+import numpy as np
+import pytest
+
+from relnet.control.settings import LoopSettings
+from relnet.study.pid_study import DISTURBANCES, GAINS, drift, protocol, rows
+
+
+def test_the_protocol_covers_every_controller_disturbance_and_chip_once():
+    specs = protocol(chips=3, trials=1)
+    keys = [k for k, _, _, _ in specs]
+    assert len(keys) == len(set(keys)) == 3 * (7 * 4 + 3 + 2)
+    for key, kind, settings, schedule in specs:
+        LoopSettings(**settings)                      # every trial's settings are valid
+        name, terms = settings["controller"], settings["terms"]
+        for gain in ("ki", "kd"):
+            if gain[1] in name:
+                assert settings[gain] == GAINS[terms][gain]
+            else:
+                assert gain not in settings
+        if kind == "hold":
+            assert schedule == {"level": 0.5} and name in ("p", "pi")
+    offsets = [s for _, _, s, _ in specs if s.get("disturbance_deg_s")]
+    assert len(offsets) == 3 * 7 and all(s["disturbance_deg_s"] == 10.0 for s in offsets)
+
+
+def test_drift_is_the_largest_excursion_after_the_settling_second(tmp_path):
+    (tmp_path / "pid").mkdir()
+    t = np.arange(0, 31, 0.02)
+    position = 0.5 + 0.01 * (t > 1.0) * np.sin(t) + 0.2 * (t < 0.5)
+    np.savez(tmp_path / "pid" / "hold_x.npz", t=t, position=position, t_dec=t,
+             i=0.1 * np.cos(t))
+    moved, i_range = drift(tmp_path / "pid", "hold_x")
+    after = position[t >= 1.0]
+    assert moved == pytest.approx(np.max(np.abs(after - after[0])))
+    assert 0.0099 < moved <= 0.01 and i_range == pytest.approx(0.2, abs=1e-3)
+
+
+def test_rows_group_trials_by_controller_disturbance_and_chip():
+    base = {"controller": "pi", "terms": "spiking", "kp": 100.0, "chip_seed": 2}
+    results = {
+        "a": {"experiment": "step", "settings": {**base, "disturbance_deg_s": 10.0},
+              "steady_state_error": 0.01, "overshoot": 0.1, "rise_time_s": 0.9, "rmse": 0.1},
+        "b": {"experiment": "step", "settings": {**base, "disturbance_deg_s": 10.0},
+              "steady_state_error": 0.03, "overshoot": None, "rise_time_s": 0.8, "rmse": 0.2},
+        "c": {"experiment": "step", "settings": dict(base),
+              "steady_state_error": 0.02, "overshoot": 0.2, "rise_time_s": 1.0, "rmse": 0.3}}
+    got = rows(results, "unused")
+    assert got[("step", "pi", "spiking", "offset", 100.0, 2)] == pytest.approx(
+        {"sse": 0.02, "overshoot": 0.1, "rise": 0.85, "rmse": 0.15})
+    assert got[("step", "pi", "spiking", "none", 100.0, 2)]["sse"] == 0.02
+    assert set(DISTURBANCES) == {"none", "offset", "load", "friction"}
