@@ -6,13 +6,15 @@ without a disturbance, with a 10 deg/s velocity offset, a 0.1 N m load torque an
 0.05 N m of Coulomb friction (each from the onset); P and PD at Kp 150; and the target
 held at 0.5 for 30 s under P and spiking PI (the integrator's drift). 20 s trials on
 calibrated chips (the kept calibrations). Resumable: finished trials are kept.
-Writes OUT/pid/summary.json, figures/pid.png and figures/pid.md.
+Writes OUT/pid/summary.json, figures/pid.png, figures/pid.md and figures/pid.sources.json
+(every trial's settings).
 
     python experiments/pid.py [--chips 3] [--trials 1] [--profile dynapse1_mm10]
+                              [--acceptance-only]
 """
 from pathlib import Path
 
-from relnet.storage import strict, write_json_atomic
+from relnet.storage import read_json, strict, write_json_atomic
 from relnet.study.pid_study import DISTURBANCES, KP, KP_PD, rows, run_study
 
 from _common import executor, parse, run
@@ -22,11 +24,13 @@ FIGURES = Path(__file__).resolve().parent.parent / "figures"
 
 def _table(summary):
     lines = ["| controller | terms | disturbance | Kp | chip | steady-state error | "
-             "overshoot | rise (s) | RMSE | drift over 30 s |", "|---" * 10 + "|"]
+             "overshoot | rise (s) | RMSE | largest excursion over 30 s | drift of the 5 s "
+             "mean |", "|---" * 11 + "|"]
     for (kind, name, terms, dist, kp, chip), m in sorted(summary.items()):
         lines.append(f"| {name.upper()} | {terms} | {'held target' if kind == 'hold' else dist}"
                      f" | {kp:g} | {chip} | {m['sse']:.4f} | {m['overshoot']:.3f} | "
-                     f"{m['rise']:.2f} | {m['rmse']:.4f} | {m.get('drift', float('nan')):.4f} |")
+                     f"{m['rise']:.2f} | {m['rmse']:.4f} | {m.get('drift', float('nan')):.4f} | "
+                     f"{m.get('shift', float('nan')):.4f} |")
     return "\n".join(lines)
 
 
@@ -53,7 +57,8 @@ def _figure(summary, path):
                                        ("pd", "reference")]):
         pts = [(m["rise"], m["overshoot"]) for (kind, n, t, d, kp, _), m in summary.items()
                if kind == "step" and (n, t, d, kp) == (name, terms, "none", KP_PD)]
-        axes[1].scatter(*zip(*pts), label=f"{name.upper()} {terms}", color=f"C{k}")
+        if pts:
+            axes[1].scatter(*zip(*pts), label=f"{name.upper()} {terms}", color=f"C{k}")
     axes[1].set_xlabel(f"rise time (s), Kp {KP_PD:g}")
     axes[1].set_ylabel("overshoot (fraction of the step)")
     axes[1].legend(fontsize=6)
@@ -61,10 +66,22 @@ def _figure(summary, path):
     fig.savefig(path, dpi=150)
 
 
+def _only(parser):
+    parser.add_argument("--acceptance-only", action="store_true",
+                        help="only the trials the issue's acceptance reads (P, PI, PD and "
+                        "the held target), for more trials of those")
+
+
 def main():
-    args = parse(__doc__, trials=1, chips=3, engine=False)
+    args = parse(__doc__, trials=1, chips=3, engine=False, extra=_only)
     results = run_study(args.out, chips=args.chips, trials=args.trials, profile=args.profile,
-                        workers=args.workers, executor=executor(args))
+                        workers=args.workers, executor=executor(args),
+                        acceptance_only=args.acceptance_only)
+    # every trial stored there, so a run of more trials of some settings (--acceptance-only)
+    # is averaged in beside the rest
+    stored = {path.stem: read_json(path) for path in sorted((Path(args.out) / "pid").glob("*.json"))
+              if path.name != "summary.json"}
+    results = {**stored, **results}
     summary = rows(results, args.out)
     write_json_atomic(Path(args.out) / "pid" / "summary.json",
                       strict([{"experiment": g[0], "controller": g[1], "terms": g[2],
@@ -72,9 +89,13 @@ def main():
                               for g, m in sorted(summary.items())]))
     table = _table(summary)
     print(table)
-    (FIGURES / "pid.md").write_text(f"Made by experiments/pid.py from {args.out}/pid.\n\n"
-                                    + table + "\n")
+    (FIGURES / "pid.md").write_text(
+        f"Made by `python experiments/pid.py --chips {args.chips} --trials {args.trials} "
+        f"--profile {args.profile}`; one row per chip (mean over trials).\n\n" + table + "\n")
     _figure(summary, FIGURES / "pid.png")
+    write_json_atomic(FIGURES / "pid.sources.json", strict(
+        {"made_by": "experiments/pid.py", "results": str(Path(args.out) / "pid"),
+         "trials": {key: r["settings"] for key, r in sorted(results.items())}}))
 
 
 if __name__ == "__main__":

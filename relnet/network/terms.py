@@ -1,27 +1,30 @@
 """The spiking I and D terms of a PI, PD or PID controller: populations that read C
-and turn its error into the integral and the derivative by the chip's own dynamics.
+and turn its error into the integral and the derivative by the chip's own dynamics
+(docs/pid.md: the design, the numbers, and the designs tried and dropped).
 
-Both read the error push-pull, as a rate: neuron ``k`` of C stands for the signed
-diagonal ``d = k - (n - 1)``; the ``_pos`` population of a term takes it with
-``d + baseline`` CAM entries and the ``_neg`` one with ``baseline - d``, at least 1 and
-at most ``cap``, for ``|d| <= reach`` (the CAM's 64 entries bound the sum). C's bump at d = 0 drives both sides alike, so
-both fire at rest and a side's input is linear in the error across the bump; the
-term's value is the difference of the two sides' rates. Since P reads C's centre of
-mass and ``sum (d + baseline) r_d - sum (baseline - d) r_d = 2 sum d r_d``, the two sides
-balance where P's error is zero, up to their own mismatch.
+Neuron ``k`` of C stands for the signed diagonal ``d = k - (n - 1)``. Each term first
+reads C as a rate:
 
-- **I** (``I_pos``, ``I_neg``, the *integrator* core): the memory is the slowest DPI
-  the chip's bias generator makes (the core's ``fast_exc`` with its leak at the
-  smallest bias step: 0.85 s), stretched by membrane-gated recurrent excitation within
-  each side. It leaks, or, with too much recurrence under mismatch, latches:
-  ``experiments/pid.py`` measures it on each chip.
-- **D** (``D_pos``, ``D_neg``, the *derivative* core): the same spikes reach each
-  neuron through the fast excitatory DPI (10 ms) and through a slow subtractive
-  inhibitory one (0.2 s) of the same weight: the difference is the input's high-pass,
-  so a side fires while its input grows, i.e. ``D_pos`` while the error grows and
-  ``D_neg`` while it shrinks.
+- **I** (``I_pos``, ``I_neg``, the *integrator* core) reads it push-pull: ``I_pos``
+  takes neuron k with ``d + baseline`` CAM entries and ``I_neg`` with ``baseline - d``,
+  at least 1 and at most ``cap``, for ``|d| <= reach`` (:func:`side_drive`). C's bump at
+  d = 0 drives both alike, and ``sum (d + b) r_d - sum (b - d) r_d = 2 sum d r_d``, so
+  the sides balance where P's centre of mass is zero, up to their own mismatch. The
+  memory is the slowest DPI the bias generator makes (the core's ``fast_exc`` with its
+  leak at the smallest bias step: 0.85 s), stretched by membrane-gated recurrent
+  excitation within each side. It leaks, or latches: it is no integrator without a
+  memory the chip's time constants do not give (docs/pid.md).
+  i = (rate(I_pos) - rate(I_neg)) / 100 Hz.
+- **D** reads it as a thermometer: neuron m of ``E_pos`` fires while the bump is at
+  d >= m (``E_neg``: d <= -m), m < ``e_size``, so the sides' summed rates code the error
+  (:func:`_thermometer`). ``L_pos`` and ``L_neg`` copy E neuron to neuron through a
+  slow (0.2 s) excitatory DPI, their gain set so a held error gives E's rate. The
+  derivative is the rate code minus its lagged copy:
+  d = (E_pos - E_neg - L_pos + L_neg) / 40 Hz.
 
-Every weight is a multiplicity; every time constant is a bias of its core.
+Every weight is a multiplicity; every time constant is a bias of its core. The term's
+readout (its populations' signs, :data:`TERM_POPULATIONS`) is the controller's
+(:class:`relnet.control.controller.TermReader`).
 """
 from dataclasses import dataclass, field
 
@@ -44,8 +47,9 @@ TERM_PARAMETER_SETS = {
     "lagged": {"Itau_fast_exc": "0.25 pA", "Iw_fast_exc": "4.4 pA"},
 }
 
-#: The populations each term adds, as (name, parameter set, side: +1 reads d + baseline,
-#: -1 reads baseline - d).
+#: The populations each term adds, as (name, parameter set, sign): the sign the term's
+#: readout gives the population's rate (for I also the side of C it reads: +1 takes
+#: d + baseline, -1 baseline - d).
 TERM_POPULATIONS = {
     "i": (("I_pos", "integrator", +1), ("I_neg", "integrator", -1)),
     "d": (("E_pos", "error", +1), ("E_neg", "error", -1),
@@ -59,9 +63,8 @@ class TermsConfig:
 
     controller: str = "p"
     size: int = 8               # neurons per population
-    #: per term: (CAM entries from C's centre neuron to each side, growing by one per
-    #: C neuron up to cap, for |d| <= reach); D's neurons take each entry twice (fast
-    #: excitation, slow inhibition), so the CAM's 64 entries bound it tighter
+    #: I's push-pull read of C: (CAM entries from C's centre neuron to each side, growing
+    #: by one per C neuron up to cap, for |d| <= reach)
     i_drive: tuple = (2, 5, 9)
     e_entries: int = 3          # C -> each E neuron it reaches
     #: E neurons per side: E_pos[m] fires while C's bump is at d >= m, so D sees the

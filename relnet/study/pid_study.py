@@ -38,10 +38,32 @@ def _settings(name, terms, kp, chip, seed, profile, disturbance):
             "rmse_window_s": DURATION_S - 1.0, **DISTURBANCES[disturbance]}
 
 
-def protocol(chips=3, trials=1, profile="dynapse1_mm10"):
+#: The trials the issue's acceptance reads: P and spiking PI at Kp 100 with and without
+#: the velocity offset, P and spiking PD at Kp 150, and the held target.
+ACCEPTANCE = {("step", "p", "spiking", "none", KP), ("step", "p", "spiking", "offset", KP),
+              ("step", "pi", "spiking", "none", KP), ("step", "pi", "spiking", "offset", KP),
+              ("step", "p", "spiking", "none", KP_PD), ("step", "pd", "spiking", "none", KP_PD),
+              ("hold", "p", "spiking", "none", KP), ("hold", "pi", "spiking", "none", KP)}
+
+
+def protocol(chips=3, trials=1, profile="dynapse1_mm10", acceptance_only=False):
     """``[(key, kind, settings, schedule)]`` of every trial: the step under each
     disturbance at Kp 100, the step at Kp 150 without one (P and PD), and the held
-    target (P and PI)."""
+    target (P and PI); with ``acceptance_only``, the :data:`ACCEPTANCE` ones."""
+    specs = _all_trials(chips, trials, profile)
+    if not acceptance_only:
+        return specs
+    return [spec for spec in specs if _what(spec) in ACCEPTANCE]
+
+
+def _what(spec):
+    key, kind, settings, _ = spec
+    dist = next((d for d, f in DISTURBANCES.items() if f and all(
+        settings.get(k) == v for k, v in f.items())), "none")
+    return kind, settings["controller"], settings["terms"], dist, settings["kp"]
+
+
+def _all_trials(chips, trials, profile):
     out = []
     for chip in range(1, chips + 1):
         for seed in range(1, trials + 1):
@@ -62,26 +84,30 @@ def protocol(chips=3, trials=1, profile="dynapse1_mm10"):
 
 
 def run_study(out_dir, chips=3, trials=1, profile="dynapse1_mm10", workers=1,
-              executor=None, progress=True):
+              executor=None, progress=True, acceptance_only=False):
     """Run (or resume) every trial of :func:`protocol`; return ``{key: summary}``."""
     from pathlib import Path
     directory = Path(out_dir) / "pid"
     tasks = [(key, trial, dict(kind=kind, settings=s, schedule=sch, directory=str(directory),
                                key=key, save_spikes=False))
-             for key, kind, s, sch in protocol(chips, trials, profile)]
+             for key, kind, s, sch in protocol(chips, trials, profile, acceptance_only)]
     return run_trials(tasks, directory, workers=workers, desc="pid", progress=progress,
                       executor=executor)
 
 
-def drift(directory, key, settle_s=1.0):
-    """The head's largest excursion from where it was at ``settle_s`` (s), over the rest
-    of a held-target trial, and the I term's range there (from ``<key>.npz``)."""
+def drift(directory, key, settle_s=1.0, window_s=5.0):
+    """From ``<key>.npz`` of a held-target trial: the head's largest excursion from where
+    it was at ``settle_s`` (s); how far its mean over the last ``window_s`` moved from its
+    mean over the first ``window_s`` after settling (the slow drift, without the P
+    loop's own jitter); and the I term's range."""
     data = np.load(f"{directory}/{key}.npz")
     t, b = data["t"], data["position"]
     after = t >= settle_s
     moved = float(np.max(np.abs(b[after] - b[after][0])))
+    first = b[after & (t < settle_s + window_s)].mean()
+    last = b[t >= t[-1] - window_s].mean()
     i = data["i"][data["t_dec"] >= settle_s] if "i" in data else np.zeros(1)
-    return moved, float(np.ptp(i))
+    return moved, float(abs(last - first)), float(np.ptp(i))
 
 
 def rows(results, out_dir):
@@ -90,13 +116,11 @@ def rows(results, out_dir):
     out = {}
     for key, r in results.items():
         s = r["settings"]
-        dist = next((d for d, f in DISTURBANCES.items() if f and all(
-            s.get(k) == v for k, v in f.items())), "none")
-        group = (r["experiment"], s["controller"], s["terms"], dist, s["kp"], s["chip_seed"])
+        group = (*_what((key, r["experiment"], s, None)), s["chip_seed"])
         row = {"sse": r["steady_state_error"], "overshoot": r["overshoot"],
                "rise": r["rise_time_s"], "rmse": r["rmse"]}
         if r["experiment"] == "hold":
-            row["drift"], row["i_range"] = drift(f"{out_dir}/pid", key)
+            row["drift"], row["shift"], row["i_range"] = drift(f"{out_dir}/pid", key)
         out.setdefault(group, []).append(row)
     return {g: {m: _mean([x[m] for x in v]) for m in v[0]} for g, v in out.items()}
 

@@ -113,7 +113,8 @@ def test_the_populations_integrate_the_error_and_see_it_change():
     hold(0.0, 1.0)
     rest = hold(0.0, 0.5)
     ramp = [hold(e, 0.06) for e in np.linspace(0.02, 0.3, 10)]
-    rising = {k: np.mean([r[k] for r in ramp]) for k in names}
+    # the second half of the ramp: L has fallen behind E by then
+    rising = {k: np.mean([r[k] for r in ramp[5:]]) for k in names}
     up = hold(0.3, 1.4)
     held = hold(0.0, 0.5)
     hold(-0.3, 1.5)

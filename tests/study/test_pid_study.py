@@ -30,9 +30,11 @@ def test_drift_is_the_largest_excursion_after_the_settling_second(tmp_path):
     position = 0.5 + 0.01 * (t > 1.0) * np.sin(t) + 0.2 * (t < 0.5)
     np.savez(tmp_path / "pid" / "hold_x.npz", t=t, position=position, t_dec=t,
              i=0.1 * np.cos(t))
-    moved, i_range = drift(tmp_path / "pid", "hold_x")
+    moved, shift, i_range = drift(tmp_path / "pid", "hold_x")
     after = position[t >= 1.0]
     assert moved == pytest.approx(np.max(np.abs(after - after[0])))
+    first, last = position[(t >= 1.0) & (t < 6.0)].mean(), position[t >= t[-1] - 5].mean()
+    assert shift == pytest.approx(abs(last - first)) and shift < moved
     assert 0.0099 < moved <= 0.01 and i_range == pytest.approx(0.2, abs=1e-3)
 
 
