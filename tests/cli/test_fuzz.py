@@ -130,13 +130,20 @@ def invocations(draw):
 
 def _run(argv, capsys):
     """Exit code and stderr of one invocation; a stand-in reached counts as success."""
+    code, err, _ = _run_with_output(argv, capsys)
+    return code, err
+
+
+def _run_with_output(argv, capsys):
+    """Exit code, stderr and stdout of one invocation."""
     try:
         code = main(argv)
     except Reached:
         code = 0
     except SystemExit as exit_:           # argparse: --help, or a malformed option
         code = exit_.code
-    return code, capsys.readouterr().err
+    captured = capsys.readouterr()
+    return code, captured.err, captured.out
 
 
 def _one_line(code, err, argv):
@@ -210,7 +217,12 @@ def test_a_broken_netlist_is_refused_in_one_line(data, front_door, capsys, tmp_p
     text = data.draw(_mutations(_netlist_text()))
     path = tmp_path / "mine.json"
     path.write_text(text)
-    code, err = _run(["check", "--netlist", str(path)], capsys)
+    code, err, out = _run_with_output(["check", "--netlist", str(path)], capsys)
+    if code == 1 and not err:
+        # a netlist that loads but does not fit: the check's own verdict (exit 1), with
+        # its report on stdout, as documented; not a refusal
+        assert "does NOT fit" in out and "violation" in out, out[:400]
+        return
     _one_line(code, err, ["check", "--netlist", text[:80]])
 
 
