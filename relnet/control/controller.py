@@ -66,6 +66,8 @@ class TermReader:
     def read(self, t, c=None):
         """Advance to time ``t`` (s); return ``{"i": ..., "d": ...}`` (0 for a term not
         read). ``c`` is not needed: the populations read C themselves."""
+        if not self.pops:                 # a P controller: nothing to read
+            return {"i": 0.0, "d": 0.0}
         n_new = len(self.spikes.i_)
         idx = np.asarray(self.spikes.i_[self.read_upto:n_new])
         ts = np.asarray(self.spikes.t_[self.read_upto:n_new])
