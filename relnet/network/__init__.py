@@ -10,6 +10,7 @@ imports from :mod:`relnet.chip` and :mod:`relnet.netlist`.
 - :mod:`~relnet.network.encoding`: Eq. 1 (values -> rates) and Eqs. 2-3 (C -> c)
 - :mod:`~relnet.network.calibration`, :mod:`~relnet.network.calibration_record`: a
   chip trimmed from its spikes, and the trim kept in a file
+- :mod:`~relnet.network.terms`: the I and D populations of a PI, PD or PID controller
 - :mod:`~relnet.network.chip_settings`: what every run on a chip shares, and
   :func:`prepare`, which builds it
 """
