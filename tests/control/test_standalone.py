@@ -237,15 +237,3 @@ def test_a_damaged_compiled_program_is_rebuilt_and_runs_the_same(compiled):
     assert later["position"] == first["position"]
     assert program.stat().st_size > 4096
 
-
-def test_both_engines_agree_on_a_pid_trial_under_every_disturbance(tmp_path):
-    """A PID program (the I and D populations and their readers compiled in), with a
-    velocity offset, a load torque and friction: the runtime loop's trajectory within
-    the tolerance of the P trials above."""
-    pid = {**BASE, "controller": "pid", "disturbance_deg_s": 10.0, "load_torque_n_m": 0.05,
-           "friction_n_m": 0.02}
-    (run,) = _standalone([dict(pid)], tmp_path / "cache")
-    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings(**pid),
-                          load_profile(BASE["profile"]), progress=False)
-    assert np.max(np.abs(np.asarray(run["position"]) - ref.series["position"])) <= 0.02
-    assert np.any(ref.series["i"] != 0) and np.any(ref.series["d"] != 0)

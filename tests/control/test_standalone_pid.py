@@ -1,0 +1,25 @@
+"""The PID program on the standalone engine against the runtime loop (a file of its own,
+so that pytest-xdist runs this compile beside test_standalone.py's, not after them)."""
+import numpy as np
+import pytest
+
+from relnet.chip.profiles import load_profile
+from relnet.control.closed_loop import run_closed_loop
+from relnet.control.schedules import Step
+from relnet.control.settings import LoopSettings
+from test_standalone import BASE, _standalone
+
+pytestmark = [pytest.mark.slow, pytest.mark.standalone]
+
+
+def test_both_engines_agree_on_a_pid_trial_under_every_disturbance(tmp_path):
+    """A PID program (the I and D populations and their readers compiled in), with a
+    velocity offset, a load torque and friction: the runtime loop's trajectory within
+    the tolerance of the P trials above."""
+    pid = {**BASE, "controller": "pid", "disturbance_deg_s": 10.0, "load_torque_n_m": 0.05,
+           "friction_n_m": 0.02}
+    (run,) = _standalone([dict(pid)], tmp_path / "cache")
+    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings(**pid),
+                          load_profile(BASE["profile"]), progress=False)
+    assert np.max(np.abs(np.asarray(run["position"]) - ref.series["position"])) <= 0.02
+    assert np.any(ref.series["i"] != 0) and np.any(ref.series["d"] != 0)
