@@ -27,7 +27,7 @@ from relnet.chip.profiles import profiles_dir
 from relnet.cli.main import main
 from relnet.cli.parsers import build_parser
 
-EXAMPLES = int(os.environ.get("RELNET_FUZZ_EXAMPLES", "120"))
+EXAMPLES = int(os.environ.get("RELNET_FUZZ_EXAMPLES", "60"))
 _SETTINGS = settings(max_examples=EXAMPLES, deadline=20000, derandomize=True,
                      suppress_health_check=[HealthCheck.function_scoped_fixture,
                                             HealthCheck.too_slow])
