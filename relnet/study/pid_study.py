@@ -7,6 +7,7 @@ Every trial is a :func:`relnet.study.experiments.trial` stored under
 (:class:`~relnet.control.schedules.Hold`) and are measured from the head's trajectory.
 """
 import math
+from pathlib import Path
 
 import numpy as np
 
@@ -86,7 +87,6 @@ def _all_trials(chips, trials, profile):
 def run_study(out_dir, chips=3, trials=1, profile="dynapse1_mm10", workers=1,
               executor=None, progress=True, acceptance_only=False):
     """Run (or resume) every trial of :func:`protocol`; return ``{key: summary}``."""
-    from pathlib import Path
     directory = Path(out_dir) / "pid"
     tasks = [(key, trial, dict(kind=kind, settings=s, schedule=sch, directory=str(directory),
                                key=key, save_spikes=False))
