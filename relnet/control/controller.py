@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from relnet.control.plant import PLANT_MODEL
-from relnet.network.terms import TERM_POPULATIONS
+from relnet.network.terms import TERM_POPULATIONS, readout_gains
 
 #: How the I and D terms are computed: by the chip's populations, or from c in Python.
 TERM_SOURCES = ("spiking", "reference")
@@ -42,46 +42,44 @@ def pid_command(c, i, d, gains, scale_deg_s):
 
 
 class TermReader:
-    """The spiking I and D terms from the spikes of their populations: per population
-    an exponential trace of its spikes (time constant :data:`TERM_TAU_S`), read as a
-    rate per neuron; a term is ``(rate(_pos) - rate(_neg)) / TERM_UNIT_HZ``.
+    """The spiking I and D terms from the spikes of their populations: each neuron's
+    exponential trace of its spikes (time constant :data:`TERM_TAU_S`), weighted as in
+    :func:`term_weights` (its population's sign and readout gain, per neuron and
+    :data:`TERM_UNIT_HZ`) and summed; so a term is ``(rate(_pos) - rate(_neg)) /
+    TERM_UNIT_HZ`` with every neuron's rate times its gain.
 
     Parameters
     ----------
     spikes : brian2.SpikeMonitor
         Monitor of the whole chip.
-    slices : dict
-        ``{population: slice}`` of the chip's neurons (``Built.neuron_slices``).
+    netlist : Netlist
+        The chip's netlist (``Built.netlist``): where the terms' neurons are, and their
+        readout gains.
     terms : tuple
         Which of ``"i"`` and ``"d"`` to read.
     """
 
-    def __init__(self, spikes, slices, terms):
+    def __init__(self, spikes, netlist, terms):
         self.spikes, self.terms = spikes, tuple(terms)
-        self.pops = [(term, sign, slices[name]) for term in self.terms
-                     for name, _, sign in TERM_POPULATIONS[term] if sign]
-        self.traces = np.zeros(len(self.pops))
+        self.first, self.stop, self.w_i, self.w_d = (term_weights(netlist, self.terms)
+                                                     if self.terms else (0, 0, None, None))
+        self.traces = np.zeros(self.stop - self.first)
         self.read_upto, self.last_t = 0, 0.0
 
     def read(self, t, c=None):
         """Advance to time ``t`` (s); return ``{"i": ..., "d": ...}`` (0 for a term not
         read). ``c`` is not needed: the populations read C themselves."""
-        if not self.pops:                 # a P controller: nothing to read
+        if not self.terms:                 # a P controller: nothing to read
             return {"i": 0.0, "d": 0.0}
         n_new = len(self.spikes.i_)
         idx = np.asarray(self.spikes.i_[self.read_upto:n_new])
         ts = np.asarray(self.spikes.t_[self.read_upto:n_new])
         self.read_upto = n_new
         self.traces *= math.exp(-(t - self.last_t) / TERM_TAU_S)
-        for k, (_, _, sl) in enumerate(self.pops):
-            mine = (idx >= sl.start) & (idx < sl.stop)
-            self.traces[k] += np.exp(-(t - ts[mine]) / TERM_TAU_S).sum()
+        mine = (idx >= self.first) & (idx < self.stop)
+        np.add.at(self.traces, idx[mine] - self.first, np.exp(-(t - ts[mine]) / TERM_TAU_S))
         self.last_t = t
-        value = {"i": 0.0, "d": 0.0}
-        for k, (term, sign, sl) in enumerate(self.pops):
-            rate = self.traces[k] / TERM_TAU_S / (sl.stop - sl.start)
-            value[term] += sign * rate / TERM_UNIT_HZ[term]
-        return value
+        return {"i": float(self.w_i @ self.traces), "d": float(self.w_d @ self.traces)}
 
 
 class ReferenceTerms:
@@ -147,7 +145,9 @@ tR = t
 
 def term_weights(netlist, terms):
     """``(first, stop, w_i, w_d)``: the chip indices of the I and D neurons (contiguous,
-    appended last) and each one's weight in :data:`TERM_MODEL`."""
+    appended last) and each one's weight on its spike trace, in :class:`TermReader` and
+    :data:`TERM_MODEL`: ``sign * gain / (TERM_TAU_S * size * TERM_UNIT_HZ)``, with its
+    population's sign and its own readout gain (:func:`readout_gains`)."""
     offsets = netlist.offsets()
     names = [(term, name, sign) for term in terms for name, _, sign in TERM_POPULATIONS[term]]
     first = min(offsets[name] for _, name, _ in names)
@@ -156,5 +156,6 @@ def term_weights(netlist, terms):
     for term, name, sign in names:
         size = netlist.population(name).size
         start = offsets[name] - first
-        w[term][start:start + size] = sign / (TERM_TAU_S * size * TERM_UNIT_HZ[term])
+        w[term][start:start + size] = (sign * readout_gains(netlist, name)
+                                       / (TERM_TAU_S * size * TERM_UNIT_HZ[term]))
     return first, stop, w["i"], w["d"]

@@ -54,8 +54,9 @@ def controller_note(settings):
     if name != "p":
         gains = [f"Ki {settings['ki']:g}"] if "i" in name else []
         gains += [f"Kd {settings['kd']:g}"] if "d" in name else []
+        trim = "; D readout trimmed" if settings.get("term_trim") else ""
         parts.append(f"{name.upper()} controller ({', '.join(gains)}; "
-                     f"{settings.get('terms', 'spiking')} terms)")
+                     f"{settings.get('terms', 'spiking')} terms{trim})")
     for key, text in (("disturbance_deg_s", "velocity offset {:g} deg/s"),
                       ("load_torque_n_m", "load torque {:g} N m"),
                       ("friction_n_m", "Coulomb friction {:g} N m")):

@@ -35,7 +35,7 @@ class _Loop:
         self.encoder = Encoder(built, settings.n, settings.rate_max_hz)
         self.decoder = TraceDecoder(built.spikes, built.neuron_slices["C"], settings.tau_s,
                                     rule=settings.trace_rule)
-        self.terms = (TermReader(built.spikes, built.neuron_slices, settings.spiking_terms())
+        self.terms = (TermReader(built.spikes, built.netlist, settings.spiking_terms())
                       if settings.terms == "spiking" else ReferenceTerms())
         self.rec = {"t": [], "target": [], "position": [], "t_dec": [], "c": [],
                     "command": [], "i": [], "d": []}

@@ -17,7 +17,8 @@ from relnet.netlist.placement import place
 from relnet.network.builder import build
 from relnet.network.calibration import calibrated
 from relnet.network.relational import RelationalConfig, relational_netlist
-from relnet.network.terms import TermsConfig, add_terms, check_controller
+from relnet.network.term_trim import load_gains
+from relnet.network.terms import TermsConfig, add_terms, check_controller, with_readout
 from relnet.storage import fields_json
 
 
@@ -52,6 +53,9 @@ class ChipSettings:
     #: the controller's spiking terms (:data:`relnet.network.terms.CONTROLLERS`): "pi",
     #: "pd" and "pid" add the I and D populations to the network
     controller: str = "p"
+    #: a D readout trim file (:mod:`relnet.network.term_trim`); set with the kept
+    #: calibration of a chip whose controller has a D term
+    term_trim: str = None
 
     def __post_init__(self):
         self.seed = require_seed(self.seed, "--seed")
@@ -123,6 +127,15 @@ def with_terms(netlist, profile, terms):
     return out
 
 
+def trim_gains(settings):
+    """The readout gains of ``settings.term_trim``; a UsageError if its controller has
+    no D term to trim."""
+    if "d" not in settings.terms_config().terms():
+        raise UsageError(f"a D readout trim ({settings.term_trim}) needs a controller with "
+                         f"a D term, not {settings.controller!r}")
+    return load_gains(settings.term_trim)
+
+
 def prepare(settings, profile=None, progress=False):
     """Build the network for ``settings`` (placed on its profile; with
     ``settings.calibrate``, calibrated first; with ``settings.calibration``, with that
@@ -139,4 +152,6 @@ def prepare(settings, profile=None, progress=False):
                              progress=progress, path=settings.calibration,
                              measure=settings.calibrate, model=model)
     netlist = with_terms(netlist, profile, settings.terms_config())
+    if settings.term_trim:
+        netlist = with_readout(netlist, trim_gains(settings))
     return build(netlist, profile, seed=mismatch_seed, dt_ms=settings.dt_ms, model=model)

@@ -7,8 +7,13 @@ named by what it depends on: the profile's contents, the neuron model's, the chi
 the network and the time step; an edited profile file is another chip and is
 calibrated anew. Two processes that need the same chip at once measure it once: the
 second waits on a lock and reads what the first wrote.
+
+A network with a spiking D term also keeps its D readout trim beside the calibration
+(:mod:`relnet.network.term_trim`), measured after it on first use and measured again
+whenever the calibration it followed is.
 """
 import fcntl
+import hashlib
 import multiprocessing
 import sys
 import time
@@ -16,12 +21,15 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 from pathlib import Path
 
+from brian2 import seed
+
 from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.errors import UsageError
 from relnet.network.calibration import calibrated
 from relnet.network.calibration_record import Calibration
-from relnet.network.chip_settings import placed_netlist
-from relnet.storage import user_cache
+from relnet.network.chip_settings import placed_netlist, prepare
+from relnet.network.term_trim import lag_gains, measure_rates, trim_record
+from relnet.storage import read_json, user_cache, write_json_atomic
 
 #: Environment variable naming the folder of kept calibrations (default: the user cache).
 CALIBRATION_ENV = "RELNET_CALIBRATION_DIR"
@@ -67,7 +75,8 @@ def with_kept_calibration(settings, profile=None, say=None, fresh_process=False)
     Returns
     -------
     ChipSettings
-        A copy whose ``calibration`` names the kept file.
+        A copy whose ``calibration`` names the kept file (and, with a spiking D term,
+        whose ``term_trim`` names the kept D readout trim).
     """
     profile = profile or settings.chip()
     if not needs_kept(settings, profile):
@@ -75,8 +84,51 @@ def with_kept_calibration(settings, profile=None, say=None, fresh_process=False)
     path = kept_path(settings, profile)
     keep(path, profile, settings.chip_seed, settings.mismatch_seed(profile),
          settings.network().netlist_name(), settings.neuron_model().digest,
-         lambda: _measure(settings, profile, path, fresh_process), say)
-    return replace(settings, calibration=str(path))
+         lambda: _measure(measure_into, settings, profile, path, fresh_process), say)
+    settings = replace(settings, calibration=str(path))
+    if "d" not in settings.terms_config().terms():
+        return settings
+    trim = trim_path(settings, profile)
+    keep_trim(trim, Calibration.file(path),
+              lambda: _measure(measure_trim_into, settings, profile, trim, fresh_process), say)
+    return replace(settings, term_trim=str(trim))
+
+
+def trim_path(settings, profile):
+    """Where the D readout trim of ``settings``' chip and controller is kept: beside its
+    calibration, named by the controller (the D neurons' place, hence their mismatch,
+    depends on whether an I term comes first)."""
+    kept = kept_path(settings, profile)
+    return kept.with_name(f"{kept.name}_{settings.controller}_dtrim.json")
+
+
+def keep_trim(path, calibration_file, measure, say=None):
+    """Make sure the trim file ``path`` follows ``calibration_file``: read it as kept, or
+    (missing, unreadable, or measured after another calibration) call ``measure()`` to
+    write it; under a lock, as :func:`keep`."""
+    say = say or say_on_stderr
+    path = Path(path)
+    with open(path.with_name(path.name + ".lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        digest = file_digest(calibration_file)
+        if path.exists():
+            try:
+                kept = read_json(path, "D readout trim").get("calibration_sha256")
+            except UsageError as err:
+                kept = str(err)
+            if kept == digest:
+                return
+            say(f"{path} followed another calibration; measuring it again")
+            path.unlink()
+        t0 = time.perf_counter()
+        measure()
+        say(f"D readout trimmed on first use in {time.perf_counter() - t0:.0f} s, kept in "
+            f"{path}")
+
+
+def file_digest(path):
+    """The SHA-256 of the file ``path`` (hex)."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
 def keep(path, profile, chip_seed, mismatch_seed, netlist_name, model_digest, measure,
@@ -121,13 +173,13 @@ def unusable(path, profile, chip_seed, netlist_name, model_digest):
     return None
 
 
-def _measure(settings, profile, path, fresh_process):
+def _measure(function, settings, profile, path, fresh_process):
     if fresh_process:
         spawn = multiprocessing.get_context("spawn")
         with ProcessPoolExecutor(1, mp_context=spawn) as pool:
-            pool.submit(measure_into, settings, path).result()
+            pool.submit(function, settings, path).result()
     else:
-        measure_into(settings, path, profile)
+        function(settings, path, profile)
 
 
 def measure_into(settings, path, profile=None):
@@ -136,6 +188,20 @@ def measure_into(settings, path, profile=None):
     calibrated(placed_netlist(profile, settings.network()), profile,
                settings.mismatch_seed(profile), dt_ms=settings.dt_ms, path=Path(path),
                model=settings.neuron_model())
+
+
+def measure_trim_into(settings, path, profile=None):
+    """Measure the D readout trim of ``settings``' calibrated chip (``settings.calibration``
+    names its calibration) and write it to ``path``."""
+    profile = profile or settings.chip()
+    built = prepare(replace(settings, term_trim=None), profile)
+    seed(settings.mismatch_seed(profile))
+    rates, errors = measure_rates(built, settings.n, settings.rate_max_hz)
+    calibration = Calibration.file(settings.calibration)
+    write_json_atomic(path, trim_record(
+        rates, errors, lag_gains(rates), profile=profile.name, chip_seed=settings.chip_seed,
+        controller=settings.controller, calibration=str(calibration),
+        calibration_sha256=file_digest(calibration)))
 
 
 def say_on_stderr(line):

@@ -23,8 +23,11 @@ reads C as a rate:
   d = (E_pos - E_neg - L_pos + L_neg) / 40 Hz.
 
 Every weight is a multiplicity; every time constant is a bias of its core. The term's
-readout (its populations' signs, :data:`TERM_POPULATIONS`) is the controller's
-(:class:`relnet.control.controller.TermReader`).
+readout (its populations' signs, :data:`TERM_POPULATIONS`, and each neuron's readout
+gain, :func:`readout_gains`) is the controller's
+(:class:`relnet.control.controller.TermReader`). On a mismatched chip L's gains are
+trimmed from spikes so that a held error gives L E's rate neuron by neuron
+(:mod:`relnet.network.term_trim`).
 """
 from dataclasses import dataclass, field
 
@@ -113,7 +116,6 @@ def add_terms(netlist, n, config):
     if not pops:
         return netlist
     size = config.size
-    every = np.arange(size)
     for name, params, side in pops:
         if params == "integrator":
             netlist.populations.append(Population(name, size, "excitatory", params))
@@ -198,6 +200,27 @@ def _lagged(netlist, name, config):
     netlist.projections.append(Projection(source, name, "fast_exc", m, m,
                                           np.full(len(m), float(config.l_entries)),
                                           f"{source}->{name} (slow copy)"))
+
+
+def readout_gains(netlist, name):
+    """Each neuron of population ``name``'s gain in its term's readout: 1, unless a trim
+    (:func:`with_readout`) set it."""
+    gains = (netlist.meta or {}).get("readout", {}).get(name)
+    size = netlist.population(name).size
+    return np.ones(size) if gains is None else np.asarray(gains, dtype=float)
+
+
+def with_readout(netlist, gains):
+    """``netlist`` with the readout gains ``{population: [gain per neuron]}`` (in place;
+    returned). A population not named keeps gains of 1."""
+    for name, values in gains.items():
+        size = netlist.population(name).size
+        if len(values) != size:
+            raise UsageError(f"readout gains of {name}: {len(values)} values for its "
+                             f"{size} neurons")
+    netlist.meta = {**(netlist.meta or {}),
+                    "readout": {k: [float(v) for v in vals] for k, vals in gains.items()}}
+    return netlist
 
 
 def mismatch_blocks(netlist):

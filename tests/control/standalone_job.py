@@ -18,6 +18,7 @@ def main(spec):
                                  load_profile(settings.profile), progress=False)
         out.append({"measures": result.measures, "position": result.series["position"].tolist(),
                     "c": [x if x == x else None for x in result.series["c"].tolist()],
+                    "d": result.series["d"].tolist(),
                     "run_wall_s": result.run_wall_s})
     return out
 

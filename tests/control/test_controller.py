@@ -1,6 +1,7 @@
 """The controller's terms: the readers of the I and D populations on spikes placed by
 hand, the reference integral and difference, and the command."""
 import math
+from copy import deepcopy
 from types import SimpleNamespace
 
 import numpy as np
@@ -11,15 +12,20 @@ from relnet.control.controller import (REFERENCE_D_TAU_S, TERM_TAU_S, TERM_UNIT_
                                        ReferenceTerms, TermReader, pid_command)
 from relnet.control.settings import DEFAULT_KD, DEFAULT_KI, LoopSettings
 from relnet.errors import UsageError
+from relnet.netlist.netlist import Netlist, Population
+from relnet.network.terms import readout_gains, with_readout
 
-SLICES = {"I_pos": slice(10, 18), "I_neg": slice(18, 26), "E_pos": slice(26, 31),
-          "E_neg": slice(31, 36), "L_pos": slice(36, 41), "L_neg": slice(41, 46)}
+#: neurons 0-9 are the relational network's; then I_pos 10-17, I_neg 18-25, E_pos
+#: 26-30, E_neg 31-35, L_pos 36-40, L_neg 41-45
+NETLIST = Netlist([Population(name, size, "excitatory") for name, size in (
+    ("C", 10), ("I_pos", 8), ("I_neg", 8), ("E_pos", 5), ("E_neg", 5), ("L_pos", 5),
+    ("L_neg", 5))], [])
 
 
 def test_a_term_is_the_rate_difference_of_its_sides_over_its_unit():
     spikes = SimpleNamespace(i_=np.array([10, 11, 12, 18, 26, 3]),
                              t_=np.array([0.9, 0.9, 0.95, 0.95, 0.99, 0.5]))
-    reader = TermReader(spikes, SLICES, ("i", "d"))
+    reader = TermReader(spikes, NETLIST, ("i", "d"))
     got = reader.read(1.0)
     pos = 2 * math.exp(-0.1 / TERM_TAU_S) + math.exp(-0.05 / TERM_TAU_S)
     neg = math.exp(-0.05 / TERM_TAU_S)
@@ -34,9 +40,20 @@ def test_a_term_is_the_rate_difference_of_its_sides_over_its_unit():
 
 def test_a_term_not_read_is_zero():
     spikes = SimpleNamespace(i_=np.array([26, 40]), t_=np.array([0.5, 0.5]))
-    assert TermReader(spikes, SLICES, ("i",)).read(0.6) == {"i": 0.0, "d": 0.0}
+    assert TermReader(spikes, NETLIST, ("i",)).read(0.6) == {"i": 0.0, "d": 0.0}
     # an E_pos and an L_pos spike at once cancel
-    assert TermReader(spikes, SLICES, ("d",)).read(0.6)["d"] == pytest.approx(0.0)
+    assert TermReader(spikes, NETLIST, ("d",)).read(0.6)["d"] == pytest.approx(0.0)
+
+
+def test_a_neurons_readout_gain_weighs_its_spikes_in_the_term():
+    spikes = SimpleNamespace(i_=np.array([26, 36, 37]), t_=np.array([0.5, 0.5, 0.5]))
+    netlist = with_readout(deepcopy(NETLIST), {"L_pos": [0.5, 2.0, 1.0, 1.0, 1.0]})
+    one = math.exp(-0.1 / TERM_TAU_S) / TERM_TAU_S / 5 / TERM_UNIT_HZ["d"]
+    # E_pos[0] counts 1, L_pos[0] -0.5 and L_pos[1] -2
+    assert TermReader(spikes, netlist, ("d",)).read(0.6)["d"] == pytest.approx(-1.5 * one)
+    assert list(readout_gains(NETLIST, "L_pos")) == [1.0] * 5
+    with pytest.raises(UsageError, match="L_neg: 2 values for its 5 neurons"):
+        with_readout(deepcopy(NETLIST), {"L_neg": [1.0, 1.0]})
 
 
 def test_the_reference_integrates_c_and_follows_its_slope():

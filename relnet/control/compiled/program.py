@@ -8,6 +8,7 @@ them), so a trial that changes only those does not recompile.
 """
 import math
 import hashlib
+from copy import deepcopy
 import os
 import re
 import shutil
@@ -26,13 +27,14 @@ from relnet.control.compiled.cache import Structure, claim_slot
 from relnet.control.compiled.models import (make_controller, make_generators, make_monitors,
                                             make_target_schedule, make_term_readers,
                                             make_traces)
+from relnet.control.controller import term_weights
 from relnet.control.plant import YawParameters, servo_values
 from relnet.errors import SimulationError, UsageError
 from relnet.network.builder import build, core_parameters
 from relnet.network.calibration import calibrated
-from relnet.network.chip_settings import placed_netlist
+from relnet.network.chip_settings import placed_netlist, trim_gains
 from relnet.network.relational import RelationalConfig
-from relnet.network.terms import TermsConfig, mismatch_blocks
+from relnet.network.terms import TermsConfig, mismatch_blocks, with_readout
 
 
 class CompiledLoop:
@@ -87,9 +89,9 @@ class CompiledLoop:
         traces = make_traces(s, self.built.views["C"], self.controller)
         self.sensed, self.acted = make_monitors(s, self.controller)
         self.built.network.add(self.controller, traces, self.sensed, self.acted)
-        readers = make_term_readers(s, self.built, self.controller)
-        if readers is not None:
-            self.built.network.add(readers)
+        self.readers = make_term_readers(s, self.built, self.controller)
+        if self.readers is not None:
+            self.built.network.add(self.readers)
         # values given on the command line replace the build's from here on
         self.device.apply_run_args()
         seed_name = self.device.get_array_name(self.controller.variables["noise_seed"])
@@ -138,6 +140,9 @@ class CompiledLoop:
         args.update({getattr(ctl, key): value for key, value in servo.items()})
         if settings.calibration:
             args.update(self.calibrated_weights(settings.calibration, mismatch_seed))
+        if settings.term_trim:
+            trimmed = with_readout(deepcopy(self.netlist), trim_gains(settings))
+            args[self.readers.w_d] = term_weights(trimmed, TermsConfig(s.controller).terms())[3]
         return args
 
     def calibrated_weights(self, path, chip_seed):

@@ -1,0 +1,94 @@
+"""The D term's readout trim: L's gain per neuron, measured from spikes on one chip.
+
+The spiking D term is E minus its lagged copy L (:mod:`relnet.network.terms`); for a
+held error it is zero only if each L neuron fires at its E neuron's rate. A 4.4 pA copy
+does that on the ideal chip; under mismatch each pair has its own ratio (on dynapse1_mm10
+chips 2 and 3, L_neg fires 20-60 % above E_neg), and a held error then reads as a D
+term of up to 2.8 units: an extra, wrong-signed P gain that runs PD into the stop
+(docs/pid.md). The CAM's whole entries are too coarse to trim that on the chip, so the
+host's readout is trimmed instead, as a decoder is calibrated on the hardware:
+
+1. Hold the error ``e = a - b`` at each of :data:`LEVELS` (both signs): the encoder
+   drives A and B, nothing else changes.
+2. After :data:`SETTLE_S`, count every E and L neuron's spikes for :data:`COUNT_S`.
+3. L neuron m's readout gain is E[m]'s total count over L[m]'s, over the levels where
+   both fire (above :data:`ACTIVE_HZ`); 1 for a neuron that never does.
+
+The trim is kept beside the chip's calibration (:mod:`relnet.network.kept_calibration`)
+and set on the netlist with :func:`relnet.network.terms.with_readout`.
+"""
+import numpy as np
+from brian2 import second
+
+from relnet.errors import UsageError
+from relnet.network.encoding import Encoder
+from relnet.storage import read_json
+
+#: The held errors, each with both signs: E's thermometer reaches 1.5, 3 and 4.5 of its
+#: 5 neurons per side (one C neuron is 1/15 of e).
+LEVELS = (0.1, 0.2, 0.3)
+#: Seconds for L's 0.2 s synapse to settle at a new level, then to count spikes.
+SETTLE_S, COUNT_S = 1.5, 2.0
+#: A neuron counts at a level only above this rate (Hz).
+ACTIVE_HZ = 5.0
+#: The trimmed populations, each with the E population it copies.
+TRIMMED = {"L_pos": "E_pos", "L_neg": "E_neg"}
+
+
+def measure_rates(built, n, rate_max_hz, levels=LEVELS, settle_s=SETTLE_S, count_s=COUNT_S):
+    """Hold each error of ``levels`` (both signs) on the built network ``built`` and
+    return ``{population: rates}`` (Hz; one row per held error, one column per neuron)
+    for the E and L populations, and the errors held."""
+    encoder = Encoder(built, n, rate_max_hz)
+    errors = [sign * e for e in levels for sign in (+1, -1)]
+    names = [*TRIMMED, *TRIMMED.values()]
+    rates = {name: [] for name in names}
+    for e in errors:
+        encoder.set(0.5 + e / 2, 0.5 - e / 2)
+        encoder.apply()
+        built.network.run(settle_s * second)
+        start = len(built.spikes.i_)
+        built.network.run(count_s * second)
+        idx = np.asarray(built.spikes.i_[start:])
+        for name in names:
+            sl = built.neuron_slices[name]
+            mine = idx[(idx >= sl.start) & (idx < sl.stop)] - sl.start
+            rates[name].append(np.bincount(mine, minlength=sl.stop - sl.start) / count_s)
+    return {name: np.array(rows) for name, rows in rates.items()}, errors
+
+
+def lag_gains(rates, active_hz=ACTIVE_HZ):
+    """``{L population: gain per neuron}`` from :func:`measure_rates`' rates: E[m]'s
+    summed rate over L[m]'s, over the held errors where both exceed ``active_hz``."""
+    gains = {}
+    for lagged, source in TRIMMED.items():
+        e, lag = np.asarray(rates[source]), np.asarray(rates[lagged])
+        both = (e > active_hz) & (lag > active_hz)
+        total_e, total_l = (e * both).sum(axis=0), (lag * both).sum(axis=0)
+        gains[lagged] = np.where(both.any(axis=0), total_e / np.where(total_l > 0, total_l, 1),
+                                 1.0)
+    return gains
+
+
+def trim_record(rates, errors, gains, **about):
+    """The JSON record of a trim: what it is for (``about``: the chip, the calibration it
+    follows), the gains, and the rates they were measured from."""
+    return {"kind": "relnet D readout trim", **about,
+            "gains": {k: [float(x) for x in v] for k, v in gains.items()},
+            "errors": [float(e) for e in errors],
+            "rates_hz": {k: np.asarray(v).round(2).tolist() for k, v in rates.items()}}
+
+
+def load_gains(path):
+    """The gains of the trim file ``path``; a UsageError naming the file and the key if
+    it is not one."""
+    data = read_json(path, "D readout trim")
+    gains = data.get("gains")
+    if not isinstance(gains, dict) or set(gains) != set(TRIMMED):
+        raise UsageError(f"{path}: 'gains' must name {', '.join(TRIMMED)}")
+    for name, values in gains.items():
+        if not (isinstance(values, list) and values and all(
+                isinstance(v, (int, float)) and 0 < v < float("inf") for v in values)):
+            raise UsageError(f"{path}: gains of {name} must be positive numbers, one per "
+                             f"neuron")
+    return {name: [float(v) for v in values] for name, values in gains.items()}

@@ -1,0 +1,88 @@
+"""The D readout trim (relnet.network.term_trim): L's gains from E's and L's spikes, kept
+beside the chip's calibration."""
+import json
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from brian2 import seed
+
+from relnet.control.settings import OpenLoopSettings
+from relnet.errors import UsageError
+from relnet.network import kept_calibration
+from relnet.network.chip_settings import prepare
+from relnet.network.term_trim import TRIMMED, lag_gains, load_gains, measure_rates
+
+
+def test_a_gain_is_es_rate_over_ls_where_both_fire():
+    rates = {"E_pos": [[100, 50, 0], [80, 3, 0]], "L_pos": [[125, 25, 0], [100, 40, 9]],
+             "E_neg": [[10, 12, 10]], "L_neg": [[20, 6, 4]]}
+    gains = lag_gains(rates, active_hz=5.0)
+    # neuron 0: (100 + 80) / (125 + 100); neuron 1 only where E fires (50 / 25);
+    # neuron 2's E never fires: 1
+    assert gains["L_pos"] == pytest.approx([0.8, 2.0, 1.0])
+    assert gains["L_neg"] == pytest.approx([0.5, 2.0, 1.0])
+
+
+def test_a_trim_file_that_is_not_one_is_refused_naming_file_and_key(tmp_path):
+    path = tmp_path / "trim.json"
+    for bad, said in (({"gains": {"L_pos": [1.0]}}, "'gains' must name L_pos, L_neg"),
+                      ({"gains": {"L_pos": [1.0], "L_neg": [-1.0]}}, "gains of L_neg"),
+                      ({"gains": {"L_pos": [1.0], "L_neg": "x"}}, "gains of L_neg")):
+        path.write_text(json.dumps(bad))
+        with pytest.raises(UsageError, match=f"{path}: {said}"):
+            load_gains(path)
+    path.write_text(json.dumps({"gains": {"L_pos": [1.0] * 5, "L_neg": [0.5] * 5}}))
+    assert load_gains(path)["L_neg"] == [0.5] * 5
+    with pytest.raises(UsageError, match="needs a controller with a D term, not 'pi'"):
+        prepare(OpenLoopSettings(controller="pi", raw=True, term_trim=str(path)))
+
+
+def test_a_trim_is_kept_and_measured_again_after_a_new_calibration(tmp_path):
+    calibration, trim = tmp_path / "chip.npz", tmp_path / "chip_pd_dtrim.json"
+    calibration.write_bytes(b"one calibration")
+    measured = []
+
+    def measure():
+        measured.append(1)
+        trim.write_text(json.dumps({"calibration_sha256": kept_calibration.file_digest(
+            calibration)}))
+    said = []
+    kept_calibration.keep_trim(trim, calibration, measure, said.append)
+    kept_calibration.keep_trim(trim, calibration, measure, said.append)
+    assert len(measured) == 1 and "trimmed on first use" in said[0]
+    calibration.write_bytes(b"another calibration")
+    kept_calibration.keep_trim(trim, calibration, measure, said.append)
+    assert len(measured) == 2 and "followed another calibration" in said[1]
+
+
+def test_a_trim_is_named_by_its_controller(dynapse1):
+    pd, pid = (kept_calibration.trim_path(OpenLoopSettings(controller=c), dynapse1)
+               for c in ("pd", "pid"))
+    assert pd != pid and pd.parent == kept_calibration.kept_path(
+        OpenLoopSettings(), dynapse1).parent
+
+
+def _held_d(rates, gains):
+    """The D term's sum (Hz) per held error: E_pos - E_neg - g L_pos + g L_neg."""
+    return (np.sum(rates["E_pos"], 1) - np.sum(rates["E_neg"], 1)
+            - rates["L_pos"] @ gains["L_pos"] + rates["L_neg"] @ gains["L_neg"])
+
+
+@pytest.mark.slow
+def test_the_trim_brings_a_held_errors_d_term_toward_zero_on_a_mismatched_chip():
+    """Gains measured under one noise seed; the residual D term of held errors under
+    another, from spikes: the trim at least halves it."""
+    settings = OpenLoopSettings(profile="dynapse1_mm10", raw=True, chip_seed=3,
+                                controller="pd")
+    runs = []
+    for noise in (1, 2):
+        built = prepare(replace(settings, seed=noise))
+        seed(noise)
+        runs.append(measure_rates(built, settings.n, settings.rate_max_hz, levels=(0.2,),
+                                  settle_s=1.0, count_s=2.0)[0])
+    gains = lag_gains(runs[0])
+    ones = {name: np.ones(len(gains[name])) for name in TRIMMED}
+    before, after = np.abs(_held_d(runs[1], ones)), np.abs(_held_d(runs[1], gains))
+    assert before.max() > 20          # this chip's L is off by over 20 Hz at a held error
+    assert after.sum() < 0.5 * before.sum()
