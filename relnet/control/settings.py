@@ -20,8 +20,8 @@ from relnet.network.terms import CONTROLLERS, TermsConfig
 SCALE_DEG_S = 2.25
 
 #: The I and D gains when --ki / --kd are not given (docs/pid.md: chosen on the
-#: calibrated dynapse1_mm10 chip 1 at Kp 100 under a 10 deg/s offset, and for PD at
-#: Kp 150); Ki per unit of the I term, Kd per unit of the D term
+#: calibrated dynapse1_mm10 chips at the default Kp 100, Ki under a 10 deg/s offset;
+#: at Kp 150, Kd 45 does better); Ki per unit of the I term, Kd per unit of the D term
 #: (relnet.control.controller.TERM_UNIT_HZ).
 DEFAULT_KI = 5.0
 DEFAULT_KD = 30.0

@@ -11,8 +11,11 @@ imports from :mod:`relnet.chip` and :mod:`relnet.netlist`.
 - :mod:`~relnet.network.calibration`, :mod:`~relnet.network.calibration_record`: a
   chip trimmed from its spikes, and the trim kept in a file
 - :mod:`~relnet.network.terms`: the I and D populations of a PI, PD or PID controller
+- :mod:`~relnet.network.term_trim`: the D term's readout trimmed from spikes
 - :mod:`~relnet.network.chip_settings`: what every run on a chip shares, and
   :func:`prepare`, which builds it
+- :mod:`~relnet.network.kept_calibration`: a chip's calibration (and D trim) measured
+  on first use and kept
 """
 from relnet.lazy import exports
 

@@ -14,11 +14,12 @@ whenever the calibration it followed is.
 """
 import fcntl
 import hashlib
+import json
 import multiprocessing
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import replace
+from dataclasses import asdict, replace
 from pathlib import Path
 
 from brian2 import seed
@@ -28,7 +29,7 @@ from relnet.errors import UsageError
 from relnet.network.calibration import calibrated
 from relnet.network.calibration_record import Calibration
 from relnet.network.chip_settings import placed_netlist, prepare
-from relnet.network.term_trim import lag_gains, measure_rates, trim_record
+from relnet.network.term_trim import PROTOCOL, lag_gains, measure_rates, trim_record
 from relnet.storage import read_json, user_cache, write_json_atomic
 
 #: Environment variable naming the folder of kept calibrations (default: the user cache).
@@ -97,9 +98,14 @@ def with_kept_calibration(settings, profile=None, say=None, fresh_process=False)
 def trim_path(settings, profile):
     """Where the D readout trim of ``settings``' chip and controller is kept: beside its
     calibration, named by the controller (the D neurons' place, hence their mismatch,
-    depends on whether an I term comes first)."""
+    depends on whether an I term comes first), by the terms' shape and biases (an
+    edited :class:`~relnet.network.terms.TermsConfig` is another network) and by how
+    the trim is measured (:data:`~relnet.network.term_trim.PROTOCOL`)."""
     kept = kept_path(settings, profile)
-    return kept.with_name(f"{kept.name}_{settings.controller}_dtrim.json")
+    shape = json.dumps([asdict(settings.terms_config()), PROTOCOL], sort_keys=True,
+                       default=str)
+    digest = hashlib.sha256(shape.encode()).hexdigest()[:8]
+    return kept.with_name(f"{kept.name}_{settings.controller}-{digest}_dtrim.json")
 
 
 def keep_trim(path, calibration_file, measure, say=None):

@@ -8,8 +8,9 @@ term of up to 2.8 units: an extra, wrong-signed P gain that runs PD into the sto
 (docs/pid.md). The CAM's whole entries are too coarse to trim that on the chip, so the
 host's readout is trimmed instead, as a decoder is calibrated on the hardware:
 
-1. Hold the error ``e = a - b`` at each of :data:`LEVELS` (both signs): the encoder
-   drives A and B, nothing else changes.
+1. Hold the error ``e = a - b`` at 0.1, 0.2, ... (:data:`LEVEL_STEP`; both signs) until
+   every E neuron fires (:func:`trim_levels`): the encoder drives A and B, nothing else
+   changes.
 2. After :data:`SETTLE_S`, count every E and L neuron's spikes for :data:`COUNT_S`.
 3. L neuron m's readout gain is E[m]'s total count over L[m]'s, over the levels where
    both fire (above :data:`ACTIVE_HZ`); 1 for a neuron that never does.
@@ -17,6 +18,8 @@ host's readout is trimmed instead, as a decoder is calibrated on the hardware:
 The trim is kept beside the chip's calibration (:mod:`relnet.network.kept_calibration`)
 and set on the netlist with :func:`relnet.network.terms.with_readout`.
 """
+import math
+
 import numpy as np
 from brian2 import second
 
@@ -24,21 +27,33 @@ from relnet.errors import UsageError
 from relnet.network.encoding import Encoder
 from relnet.storage import read_json
 
-#: The held errors, each with both signs: E's thermometer reaches 1.5, 3 and 4.5 of its
-#: 5 neurons per side (one C neuron is 1/15 of e).
-LEVELS = (0.1, 0.2, 0.3)
+#: The step between held errors (each held with both signs): with n = 16 one C neuron
+#: is 1/15 of e, so E's thermometer moves by 1.5 neurons from one to the next.
+LEVEL_STEP = 0.1
 #: Seconds for L's 0.2 s synapse to settle at a new level, then to count spikes.
 SETTLE_S, COUNT_S = 1.5, 2.0
 #: A neuron counts at a level only above this rate (Hz).
 ACTIVE_HZ = 5.0
+#: How a trim is measured: a kept trim measured otherwise is measured again.
+PROTOCOL = {"level_step": LEVEL_STEP, "settle_s": SETTLE_S, "count_s": COUNT_S,
+            "active_hz": ACTIVE_HZ, "levels": "up to E's last neuron"}
 #: The trimmed populations, each with the E population it copies.
 TRIMMED = {"L_pos": "E_pos", "L_neg": "E_neg"}
 
 
-def measure_rates(built, n, rate_max_hz, levels=LEVELS, settle_s=SETTLE_S, count_s=COUNT_S):
-    """Hold each error of ``levels`` (both signs) on the built network ``built`` and
-    return ``{population: rates}`` (Hz; one row per held error, one column per neuron)
-    for the E and L populations, and the errors held."""
+def trim_levels(netlist, n):
+    """The held errors (one sign): multiples of :data:`LEVEL_STEP` up to the first at
+    which E's last neuron fires (C's bump at d >= its index, one C neuron 1/(n - 1))."""
+    top = (netlist.population("E_pos").size - 0.5) / (n - 1)
+    return tuple(round(LEVEL_STEP * k, 10)
+                 for k in range(1, math.ceil(top / LEVEL_STEP - 1e-9) + 1))
+
+
+def measure_rates(built, n, rate_max_hz, levels=None, settle_s=SETTLE_S, count_s=COUNT_S):
+    """Hold each error of ``levels`` (default :func:`trim_levels`; both signs) on the
+    built network ``built`` and return ``{population: rates}`` (Hz; one row per held
+    error, one column per neuron) for the E and L populations, and the errors held."""
+    levels = levels or trim_levels(built.netlist, n)
     encoder = Encoder(built, n, rate_max_hz)
     errors = [sign * e for e in levels for sign in (+1, -1)]
     names = [*TRIMMED, *TRIMMED.values()]

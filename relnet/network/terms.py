@@ -71,10 +71,14 @@ class TermsConfig:
     i_drive: tuple = (2, 5, 9)
     e_entries: int = 3          # C -> each E neuron it reaches
     #: E neurons per side: E_pos[m] fires while C's bump is at d >= m, so D sees the
-    #: error move within |d| < e_size only (not the step's own jump: no derivative kick)
-    e_size: int = 5
+    #: error move within |d| < e_size (8: |e| < 0.53, the whole approach of the 0.55
+    #: step; 5 left chips 2 and 3 at 0.55-0.63 of P's overshoot, docs/pid.md)
+    e_size: int = 8
     l_entries: int = 2          # E neuron -> its slow copy in L
     i_recurrent: int = 1        # I side -> each neuron of its side (slow_exc)
+    #: every I neuron, of both sides, -> every I neuron (sub_inh): inhibition shared by
+    #: the sides holds their sum and leaves their difference alone
+    i_inhibit: int = 0
     i_unlatch: int = 0          # the other C side -> I side (sub_inh), times i_drive
     i_self: tuple = ()          # (first, last) neuron's self-excitation (slow_exc)
     i_grade: tuple = (1, 1)     # (first, last) neuron's factor on its C drive
@@ -134,6 +138,7 @@ def add_terms(netlist, n, config):
                               "e_entries": config.e_entries,
                               "l_entries": config.l_entries,
                               "i_recurrent": config.i_recurrent,
+                              "i_inhibit": config.i_inhibit,
                               "i_unlatch": config.i_unlatch, "i_self": list(config.i_self),
                               "i_grade": list(config.i_grade)}}
     return netlist
@@ -167,11 +172,15 @@ def _integrator(netlist, name, side, n, config):
         netlist.projections.append(Projection(
             name, name, "slow_exc", every, every,
             np.round(np.linspace(*config.i_self, size)), f"{name} self"))
+    pre, post = (a.ravel() for a in np.meshgrid(every, every, indexing="ij"))
     if config.i_recurrent:
-        pre, post = (a.ravel() for a in np.meshgrid(every, every, indexing="ij"))
         netlist.projections.append(Projection(
             name, name, "slow_exc", pre, post, np.full(len(pre), float(config.i_recurrent)),
             f"{name} recurrent"))
+    for source in ("I_pos", "I_neg") if config.i_inhibit else ():
+        netlist.projections.append(Projection(
+            source, name, "sub_inh", pre, post, np.full(len(pre), float(config.i_inhibit)),
+            f"{source}->{name} (shared inhibition)"))
 
 
 def _thermometer(netlist, name, n, config):

@@ -21,12 +21,14 @@ DISTURBANCES = {"none": {}, "offset": {"disturbance_deg_s": 10.0},
 CONTROLLERS = (("p", "spiking"), ("pi", "spiking"), ("pd", "spiking"), ("pid", "spiking"),
                ("pi", "reference"), ("pd", "reference"), ("pid", "reference"))
 #: The gains of each source of terms: the spiking defaults (LoopSettings), and for the
-#: reference those that work on the same decoded c (Kp / Ki = 5 s; Kd 10 halves the
-#: overshoot at Kp 150 on chip 1), since a spiking term's unit is a rate.
-GAINS = {"spiking": {"ki": 5.0, "kd": 30.0}, "reference": {"ki": 20.0, "kd": 10.0}}
+#: reference those that work on the same decoded c (Kp / Ki = 5 s; Kd 20, the best of
+#: 5-30 at Kp 150 on chips 1-3), since a spiking term's unit is a rate.
+GAINS = {"spiking": {"ki": 5.0, "kd": 30.0}, "reference": {"ki": 20.0, "kd": 20.0}}
 KP = 100.0
-#: The PD line of the issue: P and PD at this Kp, without a disturbance.
+#: The PD line of the issue: P and PD at this Kp, without a disturbance; the spiking D
+#: there with :data:`KD_PD` (the best of 30-60 on chips 1-3, docs/pid.md).
 KP_PD = 150.0
+KD_PD = 45.0
 DURATION_S = 20.0
 #: The drift trial: the target held at 0.5 for this long, after a settling second.
 DRIFT_S = 30.0
@@ -34,6 +36,8 @@ DRIFT_S = 30.0
 
 def _settings(name, terms, kp, chip, seed, profile, disturbance):
     gains = {k: v for k, v in GAINS[terms].items() if k[1] in name}
+    if terms == "spiking" and kp == KP_PD and "kd" in gains:
+        gains["kd"] = KD_PD
     return {"kp": kp, "profile": profile, "seed": 1000 * chip + seed, "chip_seed": chip,
             "controller": name, "terms": terms, "duration_s": DURATION_S, **gains,
             "rmse_window_s": DURATION_S - 1.0, **DISTURBANCES[disturbance]}

@@ -9,6 +9,7 @@ from relnet.chip.profiles import load_profile
 from relnet.control.closed_loop import run_closed_loop
 from relnet.control.schedules import Step
 from relnet.control.settings import LoopSettings
+from relnet.network.terms import TermsConfig
 from test_standalone import BASE, _standalone
 
 pytestmark = [pytest.mark.slow, pytest.mark.standalone]
@@ -20,8 +21,9 @@ def test_both_engines_agree_on_a_pid_trial_under_every_disturbance(tmp_path):
     the tolerance of the P trials above; with a D readout trim, which both apply alike
     (the D terms they read agree, and differ from the untrimmed one's)."""
     trim = tmp_path / "trim.json"
-    trim.write_text(json.dumps({"gains": {"L_pos": [0.5, 1.5, 0.5, 1.5, 0.5],
-                                          "L_neg": [1.5, 0.5, 1.5, 0.5, 1.5]}}))
+    size = TermsConfig().e_size
+    trim.write_text(json.dumps({"gains": {"L_pos": [0.5, 1.5] * (size // 2),
+                                          "L_neg": [1.5, 0.5] * (size // 2)}}))
     pid = {**BASE, "controller": "pid", "disturbance_deg_s": 10.0, "load_torque_n_m": 0.05,
            "friction_n_m": 0.02, "term_trim": str(trim)}
     (run,) = _standalone([dict(pid)], tmp_path / "cache")

@@ -2,6 +2,7 @@
 beside the chip's calibration."""
 import json
 from dataclasses import replace
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -11,7 +12,9 @@ from relnet.control.settings import OpenLoopSettings
 from relnet.errors import UsageError
 from relnet.network import kept_calibration
 from relnet.network.chip_settings import prepare
-from relnet.network.term_trim import TRIMMED, lag_gains, load_gains, measure_rates
+from relnet.network.term_trim import (TRIMMED, lag_gains, load_gains, measure_rates,
+                                     trim_levels)
+from relnet.network.terms import TERM_PARAMETER_SETS
 
 
 def test_a_gain_is_es_rate_over_ls_where_both_fire():
@@ -22,6 +25,13 @@ def test_a_gain_is_es_rate_over_ls_where_both_fire():
     # neuron 2's E never fires: 1
     assert gains["L_pos"] == pytest.approx([0.8, 2.0, 1.0])
     assert gains["L_neg"] == pytest.approx([0.5, 2.0, 1.0])
+
+
+def test_the_held_errors_reach_every_e_neuron():
+    netlist = SimpleNamespace(population=lambda name: SimpleNamespace(size=5))
+    assert trim_levels(netlist, 16) == (0.1, 0.2, 0.3)       # E[4] fires from d = 4
+    netlist = SimpleNamespace(population=lambda name: SimpleNamespace(size=8))
+    assert trim_levels(netlist, 16) == (0.1, 0.2, 0.3, 0.4, 0.5)
 
 
 def test_a_trim_file_that_is_not_one_is_refused_naming_file_and_key(tmp_path):
@@ -56,11 +66,14 @@ def test_a_trim_is_kept_and_measured_again_after_a_new_calibration(tmp_path):
     assert len(measured) == 2 and "followed another calibration" in said[1]
 
 
-def test_a_trim_is_named_by_its_controller(dynapse1):
+def test_a_trim_is_named_by_its_controller_and_the_terms_shape(dynapse1, monkeypatch):
     pd, pid = (kept_calibration.trim_path(OpenLoopSettings(controller=c), dynapse1)
                for c in ("pd", "pid"))
     assert pd != pid and pd.parent == kept_calibration.kept_path(
         OpenLoopSettings(), dynapse1).parent
+    assert kept_calibration.trim_path(OpenLoopSettings(controller="pd"), dynapse1) == pd
+    monkeypatch.setitem(TERM_PARAMETER_SETS["lagged"], "Iw_fast_exc", "5 pA")
+    assert kept_calibration.trim_path(OpenLoopSettings(controller="pd"), dynapse1) != pd
 
 
 def _held_d(rates, gains):

@@ -44,7 +44,7 @@ def test_a_controller_adds_its_populations_and_keeps_the_netlist_name(controller
     assert names[len(base.populations):] == added
     assert net.name == base.name                  # a calibration of it still applies
     for name in added:
-        assert net.population(name).size == (8 if name.startswith("I") else 5)
+        assert net.population(name).size == (8 if name.startswith("I") else TermsConfig().e_size)
 
 
 def test_the_relational_network_keeps_its_cores_with_the_terms():
@@ -63,7 +63,7 @@ def test_relnet_check_places_and_reports_the_pid_populations(capsys):
     assert main(["check", "--controller", "pid", "--json"]) == 0
     report = json.loads(capsys.readouterr().out)
     assert report["ok"] and report["violations"] == []
-    assert report["neurons"] == 1106 + 2 * 8 + 4 * 5
+    assert report["neurons"] == 1106 + 2 * 8 + 4 * TermsConfig().e_size
     assert report["max_fan_in"] <= 64
 
 
@@ -80,8 +80,10 @@ def test_the_e_layer_is_a_thermometer_of_c():
     for m in range(5):
         assert sorted(proj.pre_idx[proj.post_idx == m] - 15) == list(range(m, 16))
     assert set(proj.multiplicity) == {3.0}
+    assert sorted(set(proj.post_idx)) == list(range(TermsConfig().e_size))
     copy = next(p for p in net.projections if p.post == "L_neg")
-    assert copy.pre == "E_neg" and list(copy.pre_idx) == list(copy.post_idx) == list(range(5))
+    assert copy.pre == "E_neg" and list(copy.pre_idx) == list(copy.post_idx) == list(
+        range(TermsConfig().e_size))
 
 
 def _rates(built, names, seconds):
@@ -124,7 +126,9 @@ def test_the_populations_integrate_the_error_and_see_it_change():
     assert diff["up"] > diff["rest"] + 30
     assert diff["held"] > diff["rest"] + 30       # it remembers
     assert diff["down"] < diff["rest"] - 30
-    d = {k: v["E_pos"] - v["E_neg"] - v["L_pos"] + v["L_neg"] for k, v in
+    # the D term's summed rates (Hz): each population's mean rate times its size
+    size = TermsConfig().e_size
+    d = {k: size * (v["E_pos"] - v["E_neg"] - v["L_pos"] + v["L_neg"]) for k, v in
          (("rising", rising), ("up", up))}
-    assert d["rising"] > 8, rising
+    assert d["rising"] > 40, rising
     assert abs(d["up"]) < d["rising"] / 2, up

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from relnet.control.settings import LoopSettings
-from relnet.study.pid_study import DISTURBANCES, GAINS, drift, protocol, rows
+from relnet.study.pid_study import DISTURBANCES, GAINS, KD_PD, KP_PD, drift, protocol, rows
 
 
 def test_the_protocol_covers_every_controller_disturbance_and_chip_once():
@@ -15,7 +15,9 @@ def test_the_protocol_covers_every_controller_disturbance_and_chip_once():
         name, terms = settings["controller"], settings["terms"]
         for gain in ("ki", "kd"):
             if gain[1] in name:
-                assert settings[gain] == GAINS[terms][gain]
+                # the spiking D at Kp 150 has its own Kd
+                at_kp_pd = gain == "kd" and terms == "spiking" and settings["kp"] == KP_PD
+                assert settings[gain] == (KD_PD if at_kp_pd else GAINS[terms][gain])
             else:
                 assert gain not in settings
         if kind == "hold":
