@@ -123,6 +123,7 @@ def keep_trim(path, calibration_file, measure, say=None):
             except UsageError as err:
                 kept = str(err)
             if kept == digest:
+                say(f"D readout trimmed as kept in {path}")
                 return
             say(f"{path} followed another calibration; measuring it again")
             path.unlink()

@@ -61,9 +61,10 @@ def test_a_trim_is_kept_and_measured_again_after_a_new_calibration(tmp_path):
     kept_calibration.keep_trim(trim, calibration, measure, said.append)
     kept_calibration.keep_trim(trim, calibration, measure, said.append)
     assert len(measured) == 1 and "trimmed on first use" in said[0]
+    assert said[1] == f"D readout trimmed as kept in {trim}"
     calibration.write_bytes(b"another calibration")
     kept_calibration.keep_trim(trim, calibration, measure, said.append)
-    assert len(measured) == 2 and "followed another calibration" in said[1]
+    assert len(measured) == 2 and "followed another calibration" in said[2]
 
 
 def test_a_trim_is_named_by_its_controller_and_the_terms_shape(dynapse1, monkeypatch):
