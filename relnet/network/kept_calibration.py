@@ -14,12 +14,11 @@ whenever the calibration it followed is.
 """
 import fcntl
 import hashlib
-import json
 import multiprocessing
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import asdict, replace
+from dataclasses import replace
 from pathlib import Path
 
 from brian2 import seed
@@ -102,9 +101,7 @@ def trim_path(settings, profile):
     edited :class:`~relnet.network.terms.TermsConfig` is another network) and by how
     the trim is measured (:data:`~relnet.network.term_trim.PROTOCOL`)."""
     kept = kept_path(settings, profile)
-    shape = json.dumps([asdict(settings.terms_config()), PROTOCOL], sort_keys=True,
-                       default=str)
-    digest = hashlib.sha256(shape.encode()).hexdigest()[:8]
+    digest = settings.terms_config().digest(PROTOCOL)
     return kept.with_name(f"{kept.name}_{settings.controller}-{digest}_dtrim.json")
 
 

@@ -29,7 +29,9 @@ gain, :func:`readout_gains`) is the controller's
 trimmed from spikes so that a held error gives L E's rate neuron by neuron
 (:mod:`relnet.network.term_trim`).
 """
-from dataclasses import dataclass, field
+import hashlib
+import json
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
@@ -95,6 +97,13 @@ class TermsConfig:
     def populations(self):
         """``[(name, parameter set, side)]`` of every population added."""
         return [pop for term in self.terms() for pop in TERM_POPULATIONS[term]]
+
+    def digest(self, *more):
+        """A short hex digest of every field (shape and biases), and of ``more``
+        (JSON-able): it names what depends on these populations (a kept D trim, a
+        stored trial)."""
+        text = json.dumps([asdict(self), *more], sort_keys=True, default=str)
+        return hashlib.sha256(text.encode()).hexdigest()[:8]
 
 
 def check_controller(name):

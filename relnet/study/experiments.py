@@ -35,15 +35,18 @@ PAPER = {"step_rmse_kp": {50: 0.0228, 100: 0.0237, 150: 0.0311},
          "rise_tau": {0.005: 0.54, 0.75: 0.66, 5.0: 0.80}}
 
 
-def trial(kind, settings, schedule, directory, key, save_spikes=True):
+def trial(kind, settings, schedule, directory, key, save_spikes=True, made_with=None):
     """Run one trial, store its npz, return its JSON-able summary (module-level, so a
-    process pool or a dask cluster can run it)."""
+    process pool or a dask cluster can run it). ``made_with`` (JSON-able) is recorded
+    in the summary as given: what the trial depends on beyond its settings, so that
+    :func:`relnet.study.sweep.run_trials` runs it again when that changes."""
     settings = LoopSettings(**{k: tuple(v) if isinstance(v, list) else v
                                for k, v in settings.items()})
     sched = make_schedule(kind, **schedule)
     result = run_closed_loop(sched, settings, load_profile(settings.profile), progress=False)
     save_trial_arrays(result, Path(directory) / f"{key}.npz", save_spikes)
-    return {"key": key, "experiment": kind, **result.to_json()}
+    made = {} if made_with is None else {"made_with": made_with}
+    return {"key": key, "experiment": kind, **result.to_json(), **made}
 
 
 def save_trial_arrays(result, path, save_spikes=True):

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from relnet.network.terms import TermsConfig
 from relnet.study.experiments import trial
 from relnet.study.sweep import run_trials
 
@@ -93,10 +94,18 @@ def run_study(out_dir, chips=3, trials=1, profile="dynapse1_mm10", workers=1,
     """Run (or resume) every trial of :func:`protocol`; return ``{key: summary}``."""
     directory = Path(out_dir) / "pid"
     tasks = [(key, trial, dict(kind=kind, settings=s, schedule=sch, directory=str(directory),
-                               key=key, save_spikes=False))
+                               key=key, save_spikes=False, **_made_with(s)))
              for key, kind, s, sch in protocol(chips, trials, profile, acceptance_only)]
     return run_trials(tasks, directory, workers=workers, desc="pid", progress=progress,
                       executor=executor)
+
+
+def _made_with(settings):
+    """A spiking term's trial depends on its populations' shape and biases, which its
+    settings do not hold: it records their digest, and is run again when they change."""
+    if settings["terms"] != "spiking" or settings["controller"] == "p":
+        return {}
+    return {"made_with": {"terms": TermsConfig(settings["controller"]).digest()}}
 
 
 def drift(directory, key, settle_s=1.0, window_s=5.0):

@@ -40,8 +40,14 @@ def load_result(directory, key):
 
 def _current(result, kwargs):
     """``result``, unless it was made with other settings than its trial's now (a
-    default that changed since, an edited protocol): then None, so it is run again."""
-    if result is None or "settings" not in kwargs or "settings" not in result:
+    default that changed since, an edited protocol), or other than its trial's
+    ``made_with`` (what the settings do not hold, e.g. the I and D populations' shape):
+    then None, so it is run again."""
+    if result is None:
+        return None
+    if "made_with" in kwargs and result.get("made_with") != kwargs["made_with"]:
+        return None
+    if "settings" not in kwargs or "settings" not in result:
         return result
     stored = result["settings"]
     same = all(k in stored and stored[k] == (list(v) if isinstance(v, tuple) else v)

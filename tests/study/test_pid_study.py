@@ -3,7 +3,9 @@ import numpy as np
 import pytest
 
 from relnet.control.settings import LoopSettings
-from relnet.study.pid_study import DISTURBANCES, GAINS, KD_PD, KP_PD, drift, protocol, rows
+from relnet.network.terms import TERM_PARAMETER_SETS
+from relnet.study.pid_study import (DISTURBANCES, GAINS, KD_PD, KP_PD, _made_with, drift,
+                                    protocol, rows)
 
 
 def test_the_protocol_covers_every_controller_disturbance_and_chip_once():
@@ -24,6 +26,15 @@ def test_the_protocol_covers_every_controller_disturbance_and_chip_once():
             assert schedule == {"level": 0.5} and name in ("p", "pi")
     offsets = [s for _, _, s, _ in specs if s.get("disturbance_deg_s")]
     assert len(offsets) == 3 * 7 and all(s["disturbance_deg_s"] == 10.0 for s in offsets)
+
+
+def test_a_spiking_terms_trial_records_the_populations_it_was_made_with(monkeypatch):
+    pd = {"terms": "spiking", "controller": "pd"}
+    first = _made_with(pd)["made_with"]["terms"]
+    assert _made_with({"terms": "spiking", "controller": "p"}) == {}
+    assert _made_with({"terms": "reference", "controller": "pd"}) == {}
+    monkeypatch.setitem(TERM_PARAMETER_SETS["lagged"], "Iw_fast_exc", "5 pA")
+    assert _made_with(pd)["made_with"]["terms"] != first
 
 
 def test_drift_is_the_largest_excursion_after_the_settling_second(tmp_path):

@@ -47,6 +47,25 @@ def test_a_result_made_with_other_settings_is_run_again(tmp_path):
     assert result["t"]["settings"]["trace_rule"] == "paper"
 
 
+def made(x, made_with=None):
+    CALLS.append(x)
+    return {"x": x, "made_with": made_with}
+
+
+def test_a_result_made_with_something_else_is_run_again(tmp_path):
+    CALLS.clear()
+    first = [("t", made, {"x": 1, "made_with": {"terms": "aaaa"}})]
+    run_trials(first, tmp_path, progress=False)
+    run_trials(first, tmp_path, progress=False)       # the same: resumed
+    assert CALLS == [1]
+    run_trials([("t", made, {"x": 1, "made_with": {"terms": "bbbb"}})], tmp_path,
+               progress=False)
+    assert CALLS == [1, 1]
+    # a trial that names nothing it was made with takes what is stored
+    assert run_trials([("t", made, {"x": 1})], tmp_path, progress=False)["t"][
+        "made_with"] == {"terms": "bbbb"} and CALLS == [1, 1]
+
+
 def test_parallel_pool_gives_the_same_results(tmp_path):
     trials = [(f"t{x}", square, {"x": x}) for x in range(4)]
     serial = run_trials(trials, tmp_path / "a", workers=1, progress=False)
