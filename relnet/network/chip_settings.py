@@ -127,13 +127,15 @@ def with_terms(netlist, profile, terms):
     return out
 
 
-def trim_gains(settings):
-    """The readout gains of ``settings.term_trim``; a UsageError if its controller has
-    no D term to trim."""
+def with_trim(netlist, settings):
+    """``netlist`` (in place) with the readout gains of ``settings.term_trim``, if any;
+    a UsageError if its controller has no D term to trim."""
+    if not settings.term_trim:
+        return netlist
     if "d" not in settings.terms_config().terms():
         raise UsageError(f"a D readout trim ({settings.term_trim}) needs a controller with "
                          f"a D term, not {settings.controller!r}")
-    return load_gains(settings.term_trim)
+    return with_readout(netlist, load_gains(settings.term_trim))
 
 
 def prepare(settings, profile=None, progress=False):
@@ -151,7 +153,5 @@ def prepare(settings, profile=None, progress=False):
         netlist = calibrated(netlist, profile, mismatch_seed, dt_ms=settings.dt_ms,
                              progress=progress, path=settings.calibration,
                              measure=settings.calibrate, model=model)
-    netlist = with_terms(netlist, profile, settings.terms_config())
-    if settings.term_trim:
-        netlist = with_readout(netlist, trim_gains(settings))
+    netlist = with_trim(with_terms(netlist, profile, settings.terms_config()), settings)
     return build(netlist, profile, seed=mismatch_seed, dt_ms=settings.dt_ms, model=model)

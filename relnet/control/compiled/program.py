@@ -32,9 +32,9 @@ from relnet.control.plant import YawParameters, servo_values
 from relnet.errors import SimulationError, UsageError
 from relnet.network.builder import build, core_parameters
 from relnet.network.calibration import calibrated
-from relnet.network.chip_settings import placed_netlist, trim_gains
+from relnet.network.chip_settings import placed_netlist, with_trim
 from relnet.network.relational import RelationalConfig
-from relnet.network.terms import TermsConfig, mismatch_blocks, with_readout
+from relnet.network.terms import TermsConfig, mismatch_blocks
 
 
 class CompiledLoop:
@@ -141,7 +141,7 @@ class CompiledLoop:
         if settings.calibration:
             args.update(self.calibrated_weights(settings.calibration, mismatch_seed))
         if settings.term_trim:
-            trimmed = with_readout(deepcopy(self.netlist), trim_gains(settings))
+            trimmed = with_trim(deepcopy(self.netlist), settings)
             args[self.readers.w_d] = term_weights(trimmed, TermsConfig(s.controller).terms())[3]
         return args
 
