@@ -3,8 +3,10 @@ import argparse
 import sys
 from pathlib import Path
 
-from relnet.chip.profiles import DEFAULT_PROFILE
+from relnet.control.settings import LoopSettings
 from relnet.errors import RelnetError
+from relnet.params import add_params, settings_from
+from relnet.study.sweep import SweepOptions
 
 
 def run(main):
@@ -24,36 +26,26 @@ def run(main):
 
 
 def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False, controller=False):
-    """The scripts' shared options; ``extra(parser)`` adds a script's own. A script
+    """The scripts' shared options, built from the declarations of the sweep
+    (:class:`~relnet.study.sweep.SweepOptions`) and of the run
+    (:class:`~relnet.control.settings.LoopSettings`), so that scripts and ``relnet``
+    share flags, defaults and checks; ``extra(parser)`` adds a script's own. A script
     without Poisson-noise trials passes ``trials=None``, one that runs the runtime engine
     only ``engine=False``, one that can calibrate its chips ``calibrate=True``: it then
     has no option it would ignore; a closed-loop script passes ``controller=True`` for
     ``--controller``, ``--ki``, ``--kd`` and ``--terms`` (read them with
     :func:`controller_of`)."""
     parser = argparse.ArgumentParser(description=doc.strip().splitlines()[0])
-    if trials is not None:
-        parser.add_argument("--trials", type=int, default=trials,
-                            help="Poisson-noise trials per setting")
-    parser.add_argument("--chips", type=int, default=chips, help="mismatch seeds (chips)")
-    parser.add_argument("--profile", default=DEFAULT_PROFILE,
-                        help=f"chip: a shipped profile or a .toml file (default {DEFAULT_PROFILE})")
-    parser.add_argument("--workers", type=int, default=2)
-    parser.add_argument("--out", default="results")
-    if engine:
-        parser.add_argument("--engine", default="runtime", choices=("runtime", "standalone"),
-                            help="runtime (reference) or standalone (compiled loop)")
-
+    sweep = ["chips", "workers", "out", "scheduler"] + (["trials"] if trials is not None else [])
+    add_params(parser, SweepOptions, only=sweep, defaults={"trials": trials, "chips": chips})
+    run_options = ["profile"] + (["engine"] if engine else []) + (
+        ["controller", "ki", "kd", "terms"] if controller else [])
+    add_params(parser, LoopSettings, only=run_options)
     if calibrate:
         parser.add_argument("--calibrate", action="store_true",
                             help="calibrate each chip first (the default: relnet calibrate, "
                             "on the runtime engine), kept in OUT/calibrations/ and reused")
-        parser.add_argument("--raw", action="store_true",
-                            help="run the chips uncalibrated, as they come")
-    parser.add_argument("--scheduler", metavar="ADDRESS",
-                        help="dask.distributed scheduler to run the trials on")
-    if controller:
-        from relnet.cli.parsers import add_controller
-        add_controller(parser)
+        add_params(parser, LoopSettings, only=["raw"])
     if extra is not None:
         extra(parser)
     args = parser.parse_args()
@@ -61,6 +53,7 @@ def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False, cont
         if args.raw and args.calibrate:
             parser.error("--raw and --calibrate: choose one")
         args.calibrate = not args.raw
+    args.workers = settings_from(SweepOptions, args).workers
     return args
 
 

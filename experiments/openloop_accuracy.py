@@ -10,11 +10,16 @@ several chips (mismatch seeds). One JSON per run under results/openloop_accuracy
 rerun skips finished runs. Prints the table as Markdown. With --calibrate, the same on
 chips calibrated first (relnet.network.calibration), each variant calibrated as built.
 
-    python experiments/openloop_accuracy.py [--points 16] [--seeds 3] [--workers 2] [--calibrate]
+    python experiments/openloop_accuracy.py [--points 16] [--seeds 3] [--calibrate]
+                                            [--figures DIR]
 """
 import argparse
+from pathlib import Path
 
+from relnet.params import add_params, settings_from
+from relnet.storage import require_writable
 from relnet.study.figures import fig_ablation
+from relnet.study.sweep import SweepOptions
 from relnet.study.openloop_studies import run_ablation
 
 from _common import run
@@ -24,18 +29,21 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=16)
     parser.add_argument("--seeds", type=int, default=3)
-    parser.add_argument("--workers", type=int, default=2)
-    parser.add_argument("--out", default="results")
-    parser.add_argument("--figures", default="figures")
+    add_params(parser, SweepOptions, only=("workers", "out"))
+    parser.add_argument("--figures", metavar="DIR", help="where the table and figure go "
+                        "(default OUT/figures; --figures figures replaces the published)")
     parser.add_argument("--calibrate", action="store_true",
                         help="calibrate each variant on each chip first (relnet calibrate), "
                         "kept in OUT/calibrations/; the table goes to ablation_calibrated.md")
     args = parser.parse_args()
-    run_ablation(args.out, seeds=args.seeds, points=args.points, workers=args.workers,
+    sweep = settings_from(SweepOptions, args)
+    figures = Path(args.figures) if args.figures else Path(args.out) / "figures"
+    require_writable(figures, "--figures")
+    run_ablation(args.out, seeds=args.seeds, points=args.points, workers=sweep.workers,
                  calibrate=args.calibrate)
-    fig_ablation(args.out, args.figures, calibrated=args.calibrate)
+    fig_ablation(args.out, figures, calibrated=args.calibrate)
     name = "ablation_calibrated" if args.calibrate else "ablation"
-    print(open(f"{args.figures}/{name}.md").read())
+    print((figures / f"{name}.md").read_text())
 
 
 if __name__ == "__main__":

@@ -6,21 +6,19 @@ without a disturbance, with a 10 deg/s velocity offset, a 0.1 N m load torque an
 0.05 N m of Coulomb friction (each from the onset); P and PD at Kp 150; and the target
 held at 0.5 for 30 s under P and spiking PI (the integrator's drift). 20 s trials on
 calibrated chips (the kept calibrations). Resumable: finished trials are kept.
-Writes OUT/pid/summary.json, figures/pid.png, figures/pid.md and figures/pid.sources.json
-(every trial's settings).
+Writes OUT/pid/summary.json, and FIGURES/pid.png, FIGURES/pid.md and
+FIGURES/pid.sources.json (every trial's settings); FIGURES is OUT/figures unless
+--figures says (--figures figures replaces the published three-chip table).
 
     python experiments/pid.py [--chips 3] [--trials 1] [--profile dynapse1_mm10]
-                              [--acceptance-only]
+                              [--figures DIR] [--core-trials]
 """
 from pathlib import Path
 
-from relnet.storage import read_json, strict, write_json_atomic
+from relnet.storage import read_json, require_writable, strict, write_json_atomic
 from relnet.study.pid_study import DISTURBANCES, KP, KP_PD, rows, run_study
 
 from _common import executor, parse, run
-
-FIGURES = Path(__file__).resolve().parent.parent / "figures"
-
 
 def _table(summary):
     lines = ["| controller | terms | disturbance | Kp | chip | steady-state error | "
@@ -66,17 +64,22 @@ def _figure(summary, path):
     fig.savefig(path, dpi=150)
 
 
-def _only(parser):
-    parser.add_argument("--acceptance-only", action="store_true",
-                        help="only the trials the issue's acceptance reads (P, PI, PD and "
-                        "the held target), for more trials of those")
+def _options(parser):
+    parser.add_argument("--core-trials", "--acceptance-only", dest="core_trials",
+                        action="store_true", help="only the trials the study's headline "
+                        "lines read (P, PI, PD and the held target), for more trials of "
+                        "those (--acceptance-only: the former spelling)")
+    parser.add_argument("--figures", metavar="DIR", help="where the table and figure go "
+                        "(default OUT/figures)")
 
 
 def main():
-    args = parse(__doc__, trials=1, chips=3, engine=False, extra=_only)
+    args = parse(__doc__, trials=1, chips=3, engine=False, extra=_options)
+    figures = Path(args.figures) if args.figures else Path(args.out) / "figures"
+    require_writable(figures, "--figures")
     results = run_study(args.out, chips=args.chips, trials=args.trials, profile=args.profile,
                         workers=args.workers, executor=executor(args),
-                        acceptance_only=args.acceptance_only)
+                        acceptance_only=args.core_trials)
     # every trial stored there, so a run of more trials of some settings (--acceptance-only)
     # is averaged in beside the rest
     stored = {path.stem: read_json(path) for path in sorted((Path(args.out) / "pid").glob("*.json"))
@@ -89,11 +92,12 @@ def main():
                               for g, m in sorted(summary.items())]))
     table = _table(summary)
     print(table)
-    (FIGURES / "pid.md").write_text(
+    figures.mkdir(parents=True, exist_ok=True)
+    (figures / "pid.md").write_text(
         f"Made by `python experiments/pid.py --chips {args.chips} --trials {args.trials} "
         f"--profile {args.profile}`; one row per chip (mean over trials).\n\n" + table + "\n")
-    _figure(summary, FIGURES / "pid.png")
-    write_json_atomic(FIGURES / "pid.sources.json", strict(
+    _figure(summary, figures / "pid.png")
+    write_json_atomic(figures / "pid.sources.json", strict(
         {"made_by": "experiments/pid.py", "results": str(Path(args.out) / "pid"),
          "trials": {key: r["settings"] for key, r in sorted(results.items())}}))
 

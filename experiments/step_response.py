@@ -11,30 +11,30 @@ Where the paper is ambiguous (docs/loop-dynamics.md: a 0.55 step cannot give its
     python experiments/step_response.py [--trials 3] [--chips 1] [--profile dynapse1_mm10]
         [--engine standalone] [--raw] [--from 0.3 --to 0.469] [--rmse-window 40]
 """
+from relnet.control.schedules import Step
+from relnet.control.settings import LoopSettings
+from relnet.params import add_params
 from relnet.study.experiments import run_experiment, summarise
 
 from _common import controller_of, executor, parse, print_table, run
 
 
 def _reading(parser):
-    parser.add_argument("--from", dest="start", type=float, default=0.3,
-                        help="target before the step (default 0.3, the paper's)")
-    parser.add_argument("--to", dest="end", type=float, default=0.85,
-                        help="target after the step (default 0.85, the paper's)")
-    parser.add_argument("--rmse-window", type=float, default=40.0, metavar="S",
-                        help="RMSE over the S seconds after the step (default 40)")
+    add_params(parser, Step, only=("start", "end"))
+    add_params(parser, LoopSettings, only=("rmse_window_s",))
 
 
 def main():
     args = parse(__doc__, calibrate=True, controller=True, extra=_reading)
-    paper = (args.start, args.end) == (0.3, 0.85)
+    paper = (args.start, args.end) == (Step.start, Step.end)
     results = run_experiment("step", args.out, trials=args.trials, chips=args.chips,
                              profile=args.profile, workers=args.workers,
                              executor=executor(args), engine=args.engine,
                              calibrate=args.calibrate, controller=controller_of(args),
                              step=None if paper else (args.start, args.end),
-                             rmse_window_s=None if args.rmse_window == 40.0
-                             else args.rmse_window)
+                             rmse_window_s=None
+                             if args.rmse_window_s == LoopSettings.rmse_window_s
+                             else args.rmse_window_s)
     print_table(summarise(results))
 
 

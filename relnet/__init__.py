@@ -54,7 +54,7 @@ _EXPORTS = {
     "RelationalConfig": "relnet.network.relational",
     "build": "relnet.network.builder",
     "calibrate": "relnet.network.calibration",
-    "prepare": "relnet.network.chip_settings",
+    "prepare": "relnet.network.prepare",
     "relational_netlist": "relnet.network.relational",
 }
 __all__ = list(_EXPORTS)

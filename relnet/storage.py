@@ -16,6 +16,23 @@ import numpy as np
 from relnet.errors import StorageError, UsageError
 
 
+def require_writable(folder, flag):
+    """Make sure ``folder`` (made if missing) can take files, before any work: a file in
+    its place, a file among its parents, a read-only or virtual file system (``/proc``)
+    is a UsageError naming ``flag`` and the path. Returns the folder as a Path."""
+    path = Path(folder)
+    if path.exists() and not path.is_dir():
+        raise UsageError(f"{flag} {folder}: is a file; give a folder to write into")
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        with tempfile.NamedTemporaryFile(dir=path, prefix=".relnet-probe-"):
+            pass
+    except OSError as err:
+        reason = err.strerror or type(err).__name__
+        raise UsageError(f"{flag} {folder}: cannot write there ({reason})") from None
+    return path
+
+
 def write_json_atomic(path, data):
     """Write ``data`` as JSON to ``path`` via a temporary file and a rename, so a reader
     never sees half a file and an interrupted write leaves the old one."""

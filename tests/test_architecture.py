@@ -11,7 +11,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = ROOT / "relnet"
 #: the order of the rooms; a module may import from its own room and those before it
-FLOW = ["errors", "storage", "chip", "netlist", "network", "control", "study", "cli"]
+FLOW = ["errors", "params", "storage", "chip", "netlist", "network", "control", "study", "cli"]
 
 
 def _room(module):
@@ -57,6 +57,19 @@ def test_imports_run_down_the_data_flow_and_none_hides_in_a_function():
                 upward.append(f"{module} ({FLOW[mine]}) imports {imported} ({FLOW[theirs]})")
     assert not upward, "\n".join(upward)
     assert not hidden, "\n".join(hidden)
+
+
+def test_nothing_outside_the_command_line_imports_it():
+    """The library, the experiment scripts and the figure scripts build their options
+    from the declarations (relnet.params), not from relnet.cli."""
+    users = []
+    for folder in (PACKAGE, ROOT / "experiments", ROOT / "figures"):
+        for path in sorted(folder.rglob("*.py")):
+            if PACKAGE / "cli" in path.parents:
+                continue
+            users += [f"{path.relative_to(ROOT)} imports {name}"
+                      for name, _ in _imports(path) if name.split(".")[:2] == ["relnet", "cli"]]
+    assert not users, "\n".join(users)
 
 
 def test_every_subpackage_states_its_place_and_exports_names():

@@ -5,11 +5,19 @@ from relnet.errors import UsageError
 from relnet.study.bench import run_bench, table
 
 
+#: Simulated seconds per measurement without --duration.
+BENCH_DURATION_S = 5.0
+
+
 def run(args):
-    duration = 1.0 if args.quick else require_positive(args.duration, "--duration")
+    if args.quick and args.duration is not None:
+        raise UsageError(f"--duration {args.duration:g} with --quick: --quick runs 1 s; "
+                         f"give one or the other")
+    duration = 1.0 if args.quick else require_positive(
+        BENCH_DURATION_S if args.duration is None else args.duration, "--duration")
     say = None if args.json else (lambda text: print(f"  measuring: {text} ...", flush=True))
     if args.repeat < 1:
         raise UsageError(f"--repeat {args.repeat}: must be at least 1")
-    r = run_bench(duration, quick=args.quick, progress=say, dt_ms=time_step(args.dt),
+    r = run_bench(duration, quick=args.quick, progress=say, dt_ms=time_step(args.dt_ms),
                   repeats=args.repeat)
     return report(args, r, table(r))

@@ -5,7 +5,7 @@ from relnet.chip.quantities import require_positive, require_seed
 from relnet.cli.options import network_config, report, time_step
 from relnet.network.calibration import CalibrationSettings, calibrate
 from relnet.network.calibration_record import Calibration
-from relnet.network.chip_settings import placed_netlist
+from relnet.network.prepare import placed_netlist
 
 
 def run(args):
@@ -14,9 +14,8 @@ def run(args):
     cfg = CalibrationSettings(duration_s=require_positive(args.duration, "--duration"),
                               input_layer=args.input_layer)
     net = placed_netlist(profile, network_config(args))
-    seed = profile.mismatch_seed(require_seed(args.chip_seed, "--chip-seed"),
-                                 not args.no_mismatch)
-    result = calibrate(net, profile, seed, cfg, dt_ms=time_step(args.dt),
+    seed = profile.mismatch_seed(require_seed(args.chip_seed, "--chip"), args.mismatch)
+    result = calibrate(net, profile, seed, cfg, dt_ms=time_step(args.dt_ms),
                        progress=not args.quiet, model=model)
     if args.save:
         result.save(args.save)

@@ -5,7 +5,7 @@ from relnet.errors import PlacementError, UsageError
 from relnet.netlist import netlist as nl
 from relnet.netlist.checker import Report, check
 from relnet.netlist.placement import place
-from relnet.network.chip_settings import placed_netlist
+from relnet.network.prepare import placed_netlist
 from relnet.network.relational import relational_netlist
 from relnet.network.terms import TermsConfig, add_terms, check_controller
 

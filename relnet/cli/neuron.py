@@ -7,7 +7,7 @@ from relnet.cli.options import report, time_step
 
 
 def run(args):
-    dt = time_step(args.dt)
+    dt = time_step(args.dt_ms)
     profile = load_profile(args.profile)
     model = load_model(args.model)
     overrides = parse_overrides(args.set, profile)

@@ -3,21 +3,19 @@ import time
 from pathlib import Path
 
 from relnet.chip.profiles import load_profile
-from relnet.cli.options import workers
 from relnet.control.settings import LoopSettings
-from relnet.errors import UsageError
+from relnet.params import settings_from
 from relnet.study import experiments, figures, openloop_studies
-from relnet.study.sweep import cluster_executor
+from relnet.study.sweep import SweepOptions, cluster_executor
 from relnet.study.trials import CONSISTENT_STEP
 
 
 def run(args):
     load_profile(args.profile)
     LoopSettings(engine=args.engine)        # a bad --engine fails before any work
-    pool = workers(args.workers)
+    sweep = settings_from(SweepOptions, args)
+    pool = sweep.workers
     trials = 1 if args.quick else 3
-    if args.chips < 1:
-        raise UsageError(f"--chips {args.chips}: at least 1")
     out = Path(args.figures) if args.figures else Path(args.results) / "figures"
     t0 = time.perf_counter()
     if not args.figures_only:

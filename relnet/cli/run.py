@@ -1,64 +1,61 @@
 """``relnet run openloop|step|dtp|sine``: one experiment, printed and optionally saved."""
-import os
 from pathlib import Path
 
-from relnet.chip.quantities import require_positive
-from relnet.cli.options import network_config, report, time_step
+from relnet.chip.quantities import require_unit_interval
+from relnet.cli.options import report
+from relnet.cli.parsers import SCHEDULE_PREFIX
 from relnet.control import openloop
 from relnet.control.closed_loop import run_closed_loop
-from relnet.control.schedules import DURATIONS, make_schedule
+from relnet.control.schedules import Sine, Step, make_schedule
 from relnet.control.settings import LoopSettings, OpenLoopSettings
 from relnet.errors import UsageError
+from relnet.params import settings_from
 from relnet.network.calibration_record import Calibration
-from relnet.storage import strict, write_json_atomic
+from relnet.storage import require_writable, strict, write_json_atomic
 from relnet.study.experiments import save_trial_arrays
+
+
+#: The most pairs an open-loop run holds: 1 s each, this is a day of simulated time.
+MAX_PAIRS = 86400
 
 
 def _points(args, n):
     if (args.a is not None or args.b is not None) and (args.grid or args.random):
         raise UsageError("--a/--b cannot be combined with --grid or --random")
     if args.grid is not None:
+        if args.grid ** 2 > MAX_PAIRS:
+            raise UsageError(f"--grid {args.grid}: at most {int(MAX_PAIRS ** 0.5)} (a grid "
+                             f"of {MAX_PAIRS} pairs)")
         return openloop.grid_points(args.grid, n)
     if args.random is not None:
+        if args.random > MAX_PAIRS:
+            raise UsageError(f"--random {args.random}: at most {MAX_PAIRS} pairs")
         return openloop.random_points(args.random, args.seed)
     if args.a is None or args.b is None:
         raise UsageError("give --a A --b B, --grid N or --random K")
-    return [(args.a, args.b)]
+    return [(require_unit_interval(args.a, "--a"), require_unit_interval(args.b, "--b"))]
 
 
 def _save_folder(path):
-    """``--save DIR``: a folder (made if missing), not a file, and writable."""
-    if path is None:
-        return None
-    folder = Path(path)
-    if folder.exists() and not folder.is_dir():
-        raise UsageError(f"--save {path}: is a file; give a folder to write the results into")
-    parent = folder if folder.exists() else next(p for p in folder.parents if p.exists())
-    if not os.access(parent, os.W_OK):
-        raise UsageError(f"--save {path}: {parent} is not writable")
-    return path
+    """``--save DIR``: a folder (made if missing) that takes files, or None."""
+    return None if path is None else require_writable(path, "--save")
 
 
-def _chip(args, cfg):
-    """The chip and network options every run shares, as ChipSettings fields."""
-    if args.raw and (args.calibrate or args.calibration):
+def _check_calibration(settings):
+    """A calibration file named to be read is one (before anything is built)."""
+    if settings.raw and (settings.calibrate or settings.calibration):
         raise UsageError("--raw runs the chip uncalibrated: it cannot be combined with "
                          "--calibrate or --calibration")
-    if args.calibration and (Calibration.file(args.calibration).exists()
-                             or not args.calibrate):
-        Calibration.load(args.calibration)      # is it one? (before anything is built)
-    return dict(profile=args.profile, mismatch=not args.no_mismatch, seed=args.seed,
-                chip_seed=args.chip_seed, dt_ms=time_step(args.dt), n=cfg.n,
-                without=cfg.without, calibrate=args.calibrate,
-                calibration=args.calibration, raw=args.raw, model=args.model)
+    if settings.calibration and (Calibration.file(settings.calibration).exists()
+                                 or not settings.calibrate):
+        Calibration.load(settings.calibration)
+    return settings
 
 
 def run_openloop(args):
     _save_folder(args.save)
-    cfg = network_config(args)
-    points = _points(args, cfg.n)
-    settings = OpenLoopSettings(hold_s=require_positive(args.hold, "--hold"),
-                                tau_s=require_positive(args.tau, "--tau"), **_chip(args, cfg))
+    settings = _check_calibration(settings_from(OpenLoopSettings, args))
+    points = _points(args, settings.n)
     profile = settings.chip()
     result = openloop.run_openloop(points, settings, profile, progress=not args.quiet)
     if args.save:
@@ -69,25 +66,16 @@ def run_openloop(args):
 
 def _schedule(args):
     if args.kind == "step":
-        return make_schedule("step", start=args.start, end=args.end)
+        return settings_from(Step, args, prefix=SCHEDULE_PREFIX)
     if args.kind == "sine":
-        return make_schedule("sine", period_s=require_positive(args.period, "--period"))
+        return settings_from(Sine, args, prefix=SCHEDULE_PREFIX)
     return make_schedule("dtp")
 
 
 def run_closed(args):
     _save_folder(args.save)
-    cfg = network_config(args)
     schedule = _schedule(args)
-    duration = DURATIONS[args.kind] if args.duration is None else args.duration
-    settings = LoopSettings(kp=args.kp, tau_s=args.tau, duration_s=duration,
-                            engine=args.engine, trace_rule=args.trace_rule,
-                            rmse_window_s=args.rmse_window, long_run=args.long_run,
-                            disturbance_deg_s=args.disturbance,
-                            disturbance_from_s=args.disturbance_from,
-                            load_torque_n_m=args.load_torque, friction_n_m=args.friction,
-                            ki=args.ki, kd=args.kd, terms=args.terms,
-                            controller=args.controller, **_chip(args, cfg))
+    settings = _check_calibration(settings_from(LoopSettings, args))
     profile = settings.chip()
     result = run_closed_loop(schedule, settings, profile, progress=not args.quiet)
     data = {"experiment": args.kind, **result.to_json()}

@@ -21,7 +21,7 @@ def run_closed_loop(schedule, settings, profile=None, plant=None, progress=True,
     progress : bool
         Show a progress bar.
     built : Built, optional
-        A network from :func:`relnet.network.chip_settings.prepare`, used fresh (it must
+        A network from :func:`relnet.network.prepare.prepare`, used fresh (it must
         not have run yet). Runtime engine only.
 
     With ``settings.engine == "standalone"`` the loop runs as a compiled program

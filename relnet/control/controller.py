@@ -12,10 +12,9 @@ import math
 import numpy as np
 
 from relnet.control.plant import PLANT_MODEL
+from relnet.control.settings import TERM_SOURCES
 from relnet.network.terms import TERM_POPULATIONS, readout_gains
 
-#: How the I and D terms are computed: by the chip's populations, or from c in Python.
-TERM_SOURCES = ("spiking", "reference")
 
 #: Rate difference (Hz per neuron, ``_pos`` minus ``_neg``) that stands for one unit of
 #: a spiking term: for I, one unit of c held for about a second (the integrator's

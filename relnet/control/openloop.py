@@ -13,7 +13,7 @@ from relnet.chip.quantities import require_unit_interval
 from relnet.control.progress import progress_report
 from relnet.control.results import calibration_note
 from relnet.errors import UsageError
-from relnet.network.chip_settings import prepare
+from relnet.network.prepare import prepare
 from relnet.network.kept_calibration import with_kept_calibration
 from relnet.network.encoding import Encoder, TraceDecoder, neuron_value
 from relnet.storage import save_npz_atomic, write_json_atomic
@@ -87,7 +87,7 @@ def run_openloop(points, settings, profile=None, progress=True, built=None):
     progress : bool
         Show a progress bar.
     built : Built, optional
-        A network from :func:`relnet.network.chip_settings.prepare` to reuse (it is run
+        A network from :func:`relnet.network.prepare.prepare` to reuse (it is run
         on from where it is).
 
     Returns

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import pymunk
 from brian2 import Hz, NeuronGroup, second
 
+from relnet.control.yaw import YawParameters
 from relnet.errors import SimulationError, UsageError
 
 
@@ -39,31 +40,6 @@ class Plant(ABC):
     def state(self):
         """Return a dict of the plant's state for the results (angle, velocity, ...)."""
         return {}
-
-
-@dataclass(frozen=True)
-class YawParameters:
-    """The iCub head yaw joint (sources in docs/loop.md)."""
-
-    limit_deg: float = 55.0          # iCub simulator (real robots: 45-50)
-    velocity_limit_deg_s: float = 100.0
-    inertia_kg_m2: float = 0.0064    # head link about the neck-yaw axis (icub-models URDF)
-    damping_n_m_s: float = 0.06      # joint damping (icub-models URDF)
-    torque_cap_n_m: float = 1000.0   # ODE motor max force in the iCub simulator
-    physics_dt_s: float = 0.01       # the simulator's physics step
-    #: the joint's velocity loop under a load torque or Coulomb friction: torque
-    #: K_v (omega_cmd - omega). The simulator's ideal motor (1000 N m) rejects any load
-    #: below its cap; a real joint's velocity loop droops by tau / K_v. With
-    #: 1 N m s/rad the head settles in I / K_v = 6.4 ms, within one physics step.
-    servo_gain_n_m_s: float = 1.0
-
-    def normalise(self, angle_deg):
-        """Angle (deg) -> normalised position in [0, 1]."""
-        return (angle_deg + self.limit_deg) / (2 * self.limit_deg)
-
-    def angle(self, position):
-        """Normalised position -> angle (deg)."""
-        return position * 2 * self.limit_deg - self.limit_deg
 
 
 class PymunkYaw(Plant):

@@ -22,7 +22,7 @@ from relnet.control.plant import PymunkYaw
 from relnet.control.progress import progress_report
 from relnet.control.results import LoopResult
 from relnet.errors import SimulationError
-from relnet.network.chip_settings import prepare
+from relnet.network.prepare import prepare
 from relnet.network.encoding import Encoder, TraceDecoder
 from relnet.storage import fields_json
 

@@ -6,23 +6,28 @@ import numpy as np
 
 from relnet.chip.quantities import require_unit_interval
 from relnet.errors import UsageError
+from relnet.params import check_declared, param
 
 #: Simulated seconds of each experiment: the step's RMSE window is the 40 s after onset.
 DURATIONS = {"step": 41.0, "dtp": 26.0, "sine": 36.0}
+#: The latest onset (and the longest period) a schedule may have: a trial's longest run.
+MAX_ONSET_S = 3600.0
 
 
 @dataclass
 class Step:
     """``start`` until ``onset_s``, then ``end``."""
 
-    start: float = 0.3
-    end: float = 0.85
-    onset_s: float = 1.0
+    start: float = param(0.3, "--from", "target before the step (the paper's 0.3)",
+                         low=0.0, high=1.0, metavar="A0")
+    end: float = param(0.85, "--to", "target after the step (the paper's 0.85)",
+                       low=0.0, high=1.0, metavar="A1")
+    onset_s: float = param(1.0, "--onset", "when the target steps", unit="s", low=0.0,
+                           high=MAX_ONSET_S, metavar="S")
     kind: str = "step"
 
     def __post_init__(self):
-        require_unit_interval(self.start, "--from")
-        require_unit_interval(self.end, "--to")
+        check_declared(self)
         if self.start == self.end:
             raise UsageError(f"--from and --to are both {self.start}: no step")
 
@@ -72,15 +77,15 @@ class DiscretePursuit:
 class Sine:
     """``centre + amplitude * sin(2 pi t / period)``."""
 
-    period_s: float = 12.0
+    period_s: float = param(12.0, "--period", "period of the target", unit="s",
+                            low=0.0, low_open=True, high=MAX_ONSET_S, metavar="S")
     centre: float = 0.5
     amplitude: float = 0.3
     onset_s: float = 0.0
     kind: str = "sine"
 
     def __post_init__(self):
-        if not (math.isfinite(self.period_s) and self.period_s > 0):
-            raise UsageError(f"--period {self.period_s!r}: must be a finite number > 0")
+        check_declared(self)
         require_unit_interval(self.centre - self.amplitude, "sine minimum")
         require_unit_interval(self.centre + self.amplitude, "sine maximum")
 

@@ -3,28 +3,32 @@
 import math
 from dataclasses import dataclass
 
-from relnet.chip.quantities import require_positive, require_unit_interval
-from relnet.control.controller import TERM_SOURCES
-from relnet.control.plant import YawParameters
+from relnet.control.yaw import YawParameters
 from relnet.errors import UsageError
 from relnet.network.chip_settings import ChipSettings
-from relnet.network.encoding import check_trace_rule
+from relnet.network.encoding import TRACE_RULES
 from relnet.network.terms import CONTROLLERS, TermsConfig
+from relnet.params import param
 
 #: deg/s of joint velocity per unit of Kp * c: the one free scale of the reproduction.
 #: The paper multiplies the decoded error by Kp without units. It was fitted once, on
 #: the calibrated dynapse1_mm10 chip 1 with the literal trace (the defaults), so that
 #: Kp = 50 at tau = 0.75 s gives the paper's rise time of 1.92 s, and is left alone for
-#: every other setting (docs/loop-dynamics.md; 2.3 before, fitted on the uncalibrated
-#: chip with the exponential trace).
+#: every other setting (docs/loop-dynamics.md).
 SCALE_DEG_S = 2.25
 
-#: The I and D gains when --ki / --kd are not given (docs/pid.md: chosen on the
-#: calibrated dynapse1_mm10 chips at the default Kp 100, Ki under a 10 deg/s offset;
-#: at Kp 150, Kd 45 does better); Ki per unit of the I term, Kd per unit of the D term
-#: (relnet.control.controller.TERM_UNIT_HZ).
-DEFAULT_KI = 5.0
-DEFAULT_KD = 30.0
+#: The I and D gains when --ki / --kd are not given, by the source of the terms. The
+#: spiking ones were chosen on the calibrated dynapse1_mm10 chips at the default Kp 100
+#: (Ki under a 10 deg/s offset; at Kp 150, Kd 45 does better), per unit of the I and D
+#: terms (relnet.control.controller.TERM_UNIT_HZ); the reference ones work on the same
+#: decoded c (Kp / Ki = 5 s; Kd 20, the best of 5-30 at Kp 150 on chips 1-3), since a
+#: spiking term's unit is a rate (docs/pid.md).
+TERM_GAINS = {"spiking": {"ki": 5.0, "kd": 30.0}, "reference": {"ki": 20.0, "kd": 20.0}}
+DEFAULT_KI = TERM_GAINS["spiking"]["ki"]
+DEFAULT_KD = TERM_GAINS["spiking"]["kd"]
+
+#: How the I and D terms are computed: by the chip's populations, or from c in Python.
+TERM_SOURCES = ("spiking", "reference")
 
 #: Simulated seconds a closed-loop trial may run without ``long_run`` (10x the longest
 #: experiment of the paper).
@@ -35,54 +39,93 @@ MAX_DURATION_S = 3600.0
 #: with the network into one program; :mod:`relnet.control.compiled`).
 ENGINES = ("runtime", "standalone")
 
+_VELOCITY_LIMIT = YawParameters().velocity_limit_deg_s
+_TORQUE_CAP = YawParameters().torque_cap_n_m
+_POSITIVE = dict(low=0.0, low_open=True)
+
 
 @dataclass
 class OpenLoopSettings(ChipSettings):
     """An open-loop run: each (a, b) held for ``hold_s``, C decoded with trace ``tau_s``."""
 
-    hold_s: float = 1.0
-    tau_s: float = 0.1             # decoder trace time constant
-
-    def __post_init__(self):
-        super().__post_init__()
-        for name in ("hold_s", "tau_s"):
-            require_positive(getattr(self, name), name)
+    hold_s: float = param(1.0, "--hold", "seconds each pair is held", unit="s",
+                          metavar="S", high=MAX_DURATION_S, **_POSITIVE)
+    tau_s: float = param(0.1, "--tau", "decoder trace time constant", unit="s",
+                         metavar="S", high=MAX_DURATION_S, **_POSITIVE)
 
 
 @dataclass
 class LoopSettings(ChipSettings):
     """A closed-loop trial: the controller's gains, the decoder, the plant's
-    disturbances and the run. ``controller`` (of :class:`ChipSettings`) names the
-    terms; ``ki`` and ``kd`` default to :data:`DEFAULT_KI` and :data:`DEFAULT_KD` where
-    it has them and must be left out where it has not."""
+    disturbances and the run, each declared once (:func:`relnet.params.param`).
+    ``controller`` (of :class:`ChipSettings`) names the terms; ``ki`` and ``kd``
+    default to :data:`TERM_GAINS` of ``terms`` where it has them and must be left out
+    where it has not."""
 
-    kp: float = 100.0
-    tau_s: float = 0.75
-    duration_s: float = 41.0
-    scale_deg_s: float = SCALE_DEG_S
-    start: float = None              # initial plant position (default: the first target)
-    engine: str = "runtime"          # or "standalone": the loop as one compiled program
+    controller: str = param("p", "--controller", "p (the paper's), pi, pd or pid: the I "
+                            "and D terms are populations on the chip reading C "
+                            "(docs/pid.md)", kind=str, choices=CONTROLLERS, metavar="NAME")
+    term_trim: str = param(None, "--d-trim", "the D readout trim in FILE (default: the "
+                           "one kept beside the chip's calibration)", kind=str,
+                           optional=True, metavar="FILE")
+    kp: float = param(100.0, "--kp", "proportional gain", **_POSITIVE)
+    tau_s: float = param(0.75, "--tau", "decoder trace time constant", unit="s",
+                         metavar="S", high=MAX_DURATION_S, **_POSITIVE)
+    duration_s: float = param(41.0, "--duration", "simulated seconds", unit="s",
+                              metavar="S", **_POSITIVE)
+    scale_deg_s: float = param(SCALE_DEG_S, "--scale", "joint velocity per unit of Kp c, "
+                               "the reproduction's one free scale", unit="deg/s",
+                               metavar="DEG_S", **_POSITIVE)
+    start: float = param(None, "--head-start", "initial head position, normalised (default:"
+                         " the first target)", low=0.0, high=1.0, optional=True,
+                         metavar="B0")
+    engine: str = param("runtime", "--engine", "runtime (Python loop with the pymunk "
+                        "plant, the reference) or standalone (the whole loop compiled by "
+                        "Brian2's cpp_standalone; compiles once, about 20 s, then runs "
+                        "several times faster)", kind=str, choices=ENGINES, metavar="ENGINE")
     #: "paper": Eq. 2 read literally (the default: its lag is 0.3 s where the exponential
     #: trace's is 0.5 s, docs/loop-dynamics.md), or "exponential" (encoding.TRACE_RULES)
-    trace_rule: str = "paper"
+    trace_rule: str = param("paper", "--trace-rule", "how C's traces decay: paper (Eq. 2 "
+                            "read literally: each read decays a trace by the time since "
+                            "its neuron's last spike) or exponential (a trace that jumps at "
+                            "each spike and decays with tau)", kind=str,
+                            choices=TRACE_RULES, metavar="RULE")
     #: the RMSE is taken over this long after the schedule's onset (the paper: 40 s
     #: after the step; its numbers fit another reading, docs/loop-dynamics.md)
-    rmse_window_s: float = 40.0
-    long_run: bool = False           # allow more than MAX_DURATION_S simulated
+    rmse_window_s: float = param(40.0, "--rmse-window", "the RMSE is over the S seconds "
+                                 "after the onset (the paper's for the step)", unit="s",
+                                 metavar="S", **_POSITIVE)
+    long_run: bool = param(False, "--long-run", f"allow a --duration above "
+                           f"{MAX_DURATION_S:g} s simulated", kind=bool)
     #: a velocity offset (deg/s) added to the command from ``disturbance_from_s`` on
     #: (default: the schedule's onset), as a motor offset would (docs/loop.md)
-    disturbance_deg_s: float = 0.0
-    disturbance_from_s: float = None
+    disturbance_deg_s: float = param(0.0, "--disturbance", "a velocity offset added to "
+                                     "the command, as a motor offset would, from "
+                                     "--disturbance-from on (0: none)", unit="deg/s",
+                                     low=-_VELOCITY_LIMIT, high=_VELOCITY_LIMIT,
+                                     metavar="DEG_S")
+    disturbance_from_s: float = param(None, "--disturbance-from", "when the disturbance "
+                                      "or load starts (s; default: the schedule's onset)",
+                                      unit="s", low=0.0, optional=True, metavar="S")
     #: a constant torque on the head (N m) from the same time on, and the joint's
     #: Coulomb friction (N m); either makes the motor a finite velocity loop
     #: (relnet.control.plant.PymunkYaw)
-    load_torque_n_m: float = 0.0
-    friction_n_m: float = 0.0
-    ki: float = None
-    kd: float = None
+    load_torque_n_m: float = param(0.0, "--load-torque", "a constant torque on the head "
+                                   "(+ towards +yaw) from --disturbance-from on; the motor "
+                                   "becomes a finite velocity loop (0: none)", unit="N m",
+                                   low=-_TORQUE_CAP, high=_TORQUE_CAP, metavar="N_M")
+    friction_n_m: float = param(0.0, "--friction", "the joint's Coulomb friction (0: none)",
+                                unit="N m", low=0.0, high=_TORQUE_CAP, metavar="N_M")
+    ki: float = param(None, "--ki", "integral gain, per unit of the I term (default 5 "
+                      "spiking, 20 reference; pi, pid)", low=0.0, optional=True)
+    kd: float = param(None, "--kd", "derivative gain, per unit of the D term (default 30 "
+                      "spiking, 20 reference; pd, pid)", low=0.0, optional=True)
     #: the I and D terms from the chip's populations ("spiking") or computed from c
-    #: ("reference", runtime engine; relnet.control.controller.TERM_SOURCES)
-    terms: str = "spiking"
+    #: ("reference", runtime engine; TERM_SOURCES)
+    terms: str = param("spiking", "--terms", "spiking (the chip's I and D populations) or "
+                       "reference (an ideal integral and difference of the decoded c, "
+                       "computed in Python: what the spiking terms cost; runtime engine)",
+                       kind=str, choices=TERM_SOURCES, metavar="SOURCE")
 
     def disturbance_onset(self, schedule):
         """When the disturbance (velocity offset, load) starts (s):
@@ -93,29 +136,16 @@ class LoopSettings(ChipSettings):
 
     def __post_init__(self):
         super().__post_init__()
-        if self.engine not in ENGINES:
-            raise UsageError(f"--engine {self.engine!r}: one of {', '.join(ENGINES)}")
         if self.calibrate and self.engine != "runtime" and not self.calibration:
             raise UsageError("--calibrate needs --engine runtime: the calibration runs "
                              "Brian2's runtime device; for the compiled loop calibrate "
                              "first (relnet calibrate --save FILE) and give --calibration "
                              "FILE")
-        check_trace_rule(self.trace_rule)
-        flags = {"kp": "--kp", "tau_s": "--tau", "duration_s": "--duration",
-                 "rmse_window_s": "--rmse-window"}
-        for name in ("kp", "tau_s", "duration_s", "scale_deg_s", "rmse_window_s"):
-            require_positive(getattr(self, name), flags.get(name, name))
-        if self.start is not None:
-            require_unit_interval(self.start, "start")
-        limit = YawParameters().velocity_limit_deg_s
-        if not (math.isfinite(self.disturbance_deg_s) and abs(self.disturbance_deg_s) <= limit):
-            raise UsageError(f"--disturbance {self.disturbance_deg_s!r}: a velocity offset "
-                             f"from -{limit:g} to {limit:g} deg/s")
-        self._check_plant()
+        if self.disturbance_from_s is not None and not (self.disturbance_deg_s
+                                                        or self.load_torque_n_m):
+            raise UsageError(f"--disturbance-from {self.disturbance_from_s:g}: there is no "
+                             f"disturbance to start; give --disturbance or --load-torque")
         self._resolve_gains()
-        if self.disturbance_from_s is not None and not (
-                math.isfinite(self.disturbance_from_s) and self.disturbance_from_s >= 0):
-            raise UsageError(f"--disturbance-from {self.disturbance_from_s!r}: a time >= 0 s")
         # a trial shorter than one read of the decoder measures nothing; one much longer
         # than any experiment is more likely a slip of the keyboard than a plan
         if self.duration_s < self.decode_period_s:
@@ -126,17 +156,14 @@ class LoopSettings(ChipSettings):
                              f"s simulated (each takes about 0.35 s of wall time); give "
                              f"--long-run to go beyond")
 
-    def _check_plant(self):
-        cap = YawParameters().torque_cap_n_m
-        for name, flag, low in (("load_torque_n_m", "--load-torque", -cap),
-                                ("friction_n_m", "--friction", 0.0)):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and low <= value <= cap):
-                raise UsageError(f"{flag} {value!r}: a torque from {low:g} to {cap:g} N m "
-                                 f"(the motor's cap)")
-
     def _resolve_gains(self):
-        for name, term, default in (("ki", "i", DEFAULT_KI), ("kd", "d", DEFAULT_KD)):
+        if self.terms == "reference" and self.controller == "p":
+            raise UsageError("--terms reference: the P controller has no I or D term to "
+                             "take from the reference; give --controller pi, pd or pid")
+        if self.terms == "reference" and self.engine != "runtime":
+            raise UsageError("--terms reference needs --engine runtime: the reference "
+                             "terms are computed in Python")
+        for name, term in (("ki", "i"), ("kd", "d")):
             value = getattr(self, name)
             if term not in self.controller:
                 if value:
@@ -145,16 +172,8 @@ class LoopSettings(ChipSettings):
                                      f"controller has no {term.upper()} term; give "
                                      f"--controller {having}")
                 setattr(self, name, 0.0)
-                continue
-            value = default if value is None else value
-            if not (math.isfinite(value) and value >= 0):
-                raise UsageError(f"--{name} {value!r}: a gain >= 0")
-            setattr(self, name, float(value))
-        if self.terms not in TERM_SOURCES:
-            raise UsageError(f"--terms {self.terms!r}: one of {', '.join(TERM_SOURCES)}")
-        if self.terms == "reference" and self.engine != "runtime":
-            raise UsageError("--terms reference needs --engine runtime: the reference "
-                             "terms are computed in Python")
+            elif value is None:
+                setattr(self, name, TERM_GAINS[self.terms][name])
 
     def terms_config(self):
         """The I and D populations: none where the terms are the reference's."""

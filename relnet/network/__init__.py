@@ -12,8 +12,9 @@ imports from :mod:`relnet.chip` and :mod:`relnet.netlist`.
   chip trimmed from its spikes, and the trim kept in a file
 - :mod:`~relnet.network.terms`: the I and D populations of a PI, PD or PID controller
 - :mod:`~relnet.network.term_trim`: the D term's readout trimmed from spikes
-- :mod:`~relnet.network.chip_settings`: what every run on a chip shares, and
-  :func:`prepare`, which builds it
+- :mod:`~relnet.network.chip_settings`: what every run on a chip shares, each a
+  declared parameter
+- :mod:`~relnet.network.prepare`: those settings built into a network
 - :mod:`~relnet.network.kept_calibration`: a chip's calibration (and D trim) measured
   on first use and kept
 """
@@ -27,8 +28,8 @@ _EXPORTS = {
     "calibrated": "relnet.network.calibration",
     "Calibration": "relnet.network.calibration_record",
     "ChipSettings": "relnet.network.chip_settings",
-    "placed_netlist": "relnet.network.chip_settings",
-    "prepare": "relnet.network.chip_settings",
+    "placed_netlist": "relnet.network.prepare",
+    "prepare": "relnet.network.prepare",
     "Encoder": "relnet.network.encoding",
     "TraceDecoder": "relnet.network.encoding",
     "gaussian_rates": "relnet.network.encoding",

@@ -27,7 +27,7 @@ from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.errors import UsageError
 from relnet.network.calibration import calibrated
 from relnet.network.calibration_record import Calibration
-from relnet.network.chip_settings import placed_netlist, prepare
+from relnet.network.prepare import neuron_model, placed_netlist, prepare
 from relnet.network.term_trim import PROTOCOL, lag_gains, measure_rates, trim_record
 from relnet.storage import read_json, user_cache, write_json_atomic
 
@@ -50,7 +50,7 @@ def needs_kept(settings, profile):
 
 def kept_path(settings, profile):
     """Where the calibration of ``settings``' chip is kept (without suffix)."""
-    model = settings.neuron_model()
+    model = neuron_model(settings)
     dt = "" if float(settings.dt_ms) == DEFAULT_DT_MS else f"_dt{float(settings.dt_ms):g}"
     name = (f"{profile.name}-{profile.digest[:10]}-{model.digest[:8]}_chip{settings.chip_seed}"
             f"_{settings.network().netlist_name()}{dt}")
@@ -79,29 +79,43 @@ def with_kept_calibration(settings, profile=None, say=None, fresh_process=False)
         whose ``term_trim`` names the kept D readout trim).
     """
     profile = profile or settings.chip()
-    if not needs_kept(settings, profile):
-        return settings
-    path = kept_path(settings, profile)
-    keep(path, profile, settings.chip_seed, settings.mismatch_seed(profile),
-         settings.network().netlist_name(), settings.neuron_model().digest,
-         lambda: _measure(measure_into, settings, profile, path, fresh_process), say)
-    settings = replace(settings, calibration=str(path))
-    if "d" not in settings.terms_config().terms():
+    if needs_kept(settings, profile):
+        path = kept_path(settings, profile)
+        keep(path, profile, settings.chip_seed, settings.mismatch_seed(profile),
+             settings.network().netlist_name(), neuron_model(settings).digest,
+             lambda: _measure(measure_into, settings, profile, path, fresh_process), say)
+        settings = replace(settings, calibration=str(path))
+    return with_kept_trim(settings, profile, say, fresh_process)
+
+
+def with_kept_trim(settings, profile, say=None, fresh_process=False):
+    """``settings`` whose controller has a spiking D term, run on a calibration file
+    (kept or given) and no trim of their own, with the D readout trim that follows that
+    calibration, measured on first use and kept (:func:`keep_trim`); others unchanged."""
+    calibration = settings.calibration and Calibration.file(settings.calibration)
+    if (settings.term_trim or not calibration or not calibration.exists()
+            or "d" not in settings.terms_config().terms()):
         return settings
     trim = trim_path(settings, profile)
-    keep_trim(trim, Calibration.file(path),
+    keep_trim(trim, calibration,
               lambda: _measure(measure_trim_into, settings, profile, trim, fresh_process), say)
     return replace(settings, term_trim=str(trim))
 
 
 def trim_path(settings, profile):
     """Where the D readout trim of ``settings``' chip and controller is kept: beside its
-    calibration, named by the controller (the D neurons' place, hence their mismatch,
-    depends on whether an I term comes first), by the terms' shape and biases (an
-    edited :class:`~relnet.network.terms.TermsConfig` is another network) and by how
-    the trim is measured (:data:`~relnet.network.term_trim.PROTOCOL`)."""
-    kept = kept_path(settings, profile)
+    kept calibration, or, for a calibration file of the user's, in the folder of kept
+    calibrations under that file's digest; named by the controller (the D neurons'
+    place, hence their mismatch, depends on whether an I term comes first), by the
+    terms' shape and biases (an edited :class:`~relnet.network.terms.TermsConfig` is
+    another network) and by how the trim is measured
+    (:data:`~relnet.network.term_trim.PROTOCOL`)."""
     digest = settings.terms_config().digest(PROTOCOL)
+    kept = kept_path(settings, profile)
+    given = settings.calibration and Calibration.file(settings.calibration)
+    if given and given != Calibration.file(kept):
+        kept = calibration_dir() / f"calibration-{file_digest(given)[:16]}"
+        kept.parent.mkdir(parents=True, exist_ok=True)
     return kept.with_name(f"{kept.name}_{settings.controller}-{digest}_dtrim.json")
 
 
@@ -124,6 +138,7 @@ def keep_trim(path, calibration_file, measure, say=None):
                 return
             say(f"{path} followed another calibration; measuring it again")
             path.unlink()
+        say("trimming the D readout from spikes on held errors (first use, 20-40 s) ...")
         t0 = time.perf_counter()
         measure()
         say(f"D readout trimmed on first use in {time.perf_counter() - t0:.0f} s, kept in "
@@ -156,6 +171,8 @@ def keep(path, profile, chip_seed, mismatch_seed, netlist_name, model_digest, me
             say(f"chip {chip_seed} of {profile.name}: calibrated as kept in {kept} (--raw "
                 f"runs it uncalibrated)")
             return
+        say(f"chip {chip_seed} of {profile.name}: calibrating from its spikes on first use "
+            f"(about a minute) ...")
         t0 = time.perf_counter()
         measure()
         say(f"chip {chip_seed} of {profile.name}: calibrated on first use in "
@@ -191,7 +208,7 @@ def measure_into(settings, path, profile=None):
     profile = profile or settings.chip()
     calibrated(placed_netlist(profile, settings.network()), profile,
                settings.mismatch_seed(profile), dt_ms=settings.dt_ms, path=Path(path),
-               model=settings.neuron_model())
+               model=neuron_model(settings))
 
 
 def measure_trim_into(settings, path, profile=None):

@@ -20,7 +20,7 @@ from relnet.chip.profiles import DEFAULT_PROFILE, load_profile
 from relnet.control.closed_loop import run_closed_loop
 from relnet.control.schedules import Step
 from relnet.control.settings import LoopSettings
-from relnet.network.chip_settings import prepare
+from relnet.network.prepare import prepare
 from relnet.network.encoding import gaussian_rates
 from relnet.study.sweep import run_trials
 

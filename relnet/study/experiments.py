@@ -17,7 +17,7 @@ from relnet.control.closed_loop import run_closed_loop
 from relnet.control.schedules import DURATIONS, Step, make_schedule
 from relnet.control.settings import LoopSettings
 from relnet.network.calibration import calibrated
-from relnet.network.chip_settings import placed_netlist
+from relnet.network.prepare import placed_netlist
 from relnet.network.kept_calibration import keep
 from relnet.storage import save_npz_atomic
 from relnet.study.sweep import run_trials

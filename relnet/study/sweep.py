@@ -11,12 +11,43 @@ import sys
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager
+from dataclasses import dataclass
 from pathlib import Path
 
 from tqdm import tqdm
 
 from relnet.errors import SimulationError, UsageError
+from relnet.params import check_declared, param
 from relnet.storage import read_json, write_json_atomic
+
+#: The most processes, chips and trials per setting a sweep takes: more is a slip.
+MAX_WORKERS = 256
+MAX_CHIPS = 64
+MAX_TRIALS = 100
+
+
+@dataclass
+class SweepOptions:
+    """How a sweep of trials runs: how many of them, where, on how many processes
+    (the options of ``relnet reproduce`` and of the experiment scripts)."""
+
+    trials: int = param(3, "--trials", "Poisson-noise trials per setting", kind=int,
+                        low=1, high=MAX_TRIALS)
+    chips: int = param(1, "--chips", "chips (mismatch seeds 1..N) of the closed-loop "
+                       "experiments, each calibrated (the published figures: 3)",
+                       kind=int, low=1, high=MAX_CHIPS)
+    workers: int = param(None, "--workers", "parallel processes (default: one per core)",
+                         kind=int, low=1, high=MAX_WORKERS, optional=True)
+    out: str = param("results", "--out", "the results folder", kind=str, metavar="DIR")
+    scheduler: str = param(None, "--scheduler", "run the trials on a dask.distributed "
+                           "cluster (e.g. tcp://10.0.0.5:8786) instead of local "
+                           "processes; needs pip install 'relnet[cluster]'", kind=str,
+                           optional=True, metavar="ADDRESS")
+
+    def __post_init__(self):
+        check_declared(self)
+        if self.workers is None:
+            self.workers = max(1, os.cpu_count() or 1)
 
 
 def result_path(directory, key):

@@ -121,6 +121,6 @@ def test_every_runs_on_the_networks_clock_at_its_period(dynapse1):
 def test_a_dt_that_does_not_divide_the_periods_is_refused_before_building(settings):
     from relnet.control.settings import LoopSettings, OpenLoopSettings
     make = LoopSettings if settings == "loop" else OpenLoopSettings
-    with pytest.raises(UsageError, match="encode_period_s 0.02 s .* 0.3 ms"):
+    with pytest.raises(UsageError, match="--encode-period 0.02 s .* 0.3 ms"):
         make(dt_ms=0.3)
     assert make(dt_ms=0.025).dt_ms == 0.025

@@ -9,6 +9,7 @@ import time
 
 import pytest
 
+from relnet.chip.model import load_model
 from relnet.chip.profiles import load_profile, profiles_dir
 from relnet.cli.main import main
 from relnet.control.compiled import cache
@@ -51,8 +52,8 @@ def test_the_program_depends_on_the_profile_contents_not_its_name(tmp_path):
     other = load_profile(str(edited))
     assert other.name == shipped.name and other.digest != shipped.digest
     settings = LoopSettings(profile="ideal", duration_s=1.0)
-    a = cache.Structure.of(settings, shipped)
-    b = cache.Structure.of(settings, other)
+    a = cache.Structure.of(settings, shipped, load_model(None))
+    b = cache.Structure.of(settings, other, load_model(None))
     assert a != b and a.key() != b.key()
     # a comment or the description alone is the same chip
     same = tmp_path / "same.toml"

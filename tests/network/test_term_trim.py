@@ -11,7 +11,7 @@ from brian2 import seed
 from relnet.control.settings import OpenLoopSettings
 from relnet.errors import UsageError
 from relnet.network import kept_calibration
-from relnet.network.chip_settings import prepare
+from relnet.network.prepare import prepare
 from relnet.network.term_trim import (TRIMMED, lag_gains, load_gains, measure_rates,
                                      trim_levels)
 from relnet.network.terms import TERM_PARAMETER_SETS
@@ -60,11 +60,13 @@ def test_a_trim_is_kept_and_measured_again_after_a_new_calibration(tmp_path):
     said = []
     kept_calibration.keep_trim(trim, calibration, measure, said.append)
     kept_calibration.keep_trim(trim, calibration, measure, said.append)
-    assert len(measured) == 1 and "trimmed on first use" in said[0]
-    assert said[1] == f"D readout trimmed as kept in {trim}"
+    # said before the measurement starts, and when it is done
+    assert len(measured) == 1 and "trimming the D readout" in said[0]
+    assert "trimmed on first use" in said[1]
+    assert said[2] == f"D readout trimmed as kept in {trim}"
     calibration.write_bytes(b"another calibration")
     kept_calibration.keep_trim(trim, calibration, measure, said.append)
-    assert len(measured) == 2 and "followed another calibration" in said[2]
+    assert len(measured) == 2 and "followed another calibration" in said[3]
 
 
 def test_a_trim_is_named_by_its_controller_and_the_terms_shape(dynapse1, monkeypatch):

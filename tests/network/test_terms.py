@@ -8,7 +8,7 @@ from brian2 import second, seed
 
 from relnet.cli.main import main
 from relnet.errors import UsageError
-from relnet.network.chip_settings import placed_netlist, prepare
+from relnet.network.prepare import placed_netlist, prepare
 from relnet.network.encoding import Encoder
 from relnet.network.relational import relational_netlist
 from relnet.network.terms import TermsConfig, add_terms, side_drive

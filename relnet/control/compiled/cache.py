@@ -45,13 +45,15 @@ class Structure:
     controller: str = "p"
 
     @classmethod
-    def of(cls, settings, profile):
+    def of(cls, settings, profile, model):
+        """The structure of ``settings`` on ``profile`` under the neuron ``model``
+        (a :class:`~relnet.chip.model.NeuronModel`)."""
         return cls(n=settings.n, without=tuple(sorted(settings.without)),
                    dt_ms=float(settings.dt_ms), duration_s=float(settings.duration_s),
                    encode_period_s=float(settings.encode_period_s),
                    decode_period_s=float(settings.decode_period_s), profile=profile.name,
                    trace_rule=settings.trace_rule, profile_digest=profile.digest,
-                   model_digest=settings.neuron_model().digest,
+                   model_digest=model.digest,
                    controller=settings.terms_config().controller)
 
     def key(self):

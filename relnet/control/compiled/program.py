@@ -32,7 +32,7 @@ from relnet.control.plant import YawParameters, servo_values
 from relnet.errors import SimulationError, UsageError
 from relnet.network.builder import build, core_parameters
 from relnet.network.calibration import calibrated
-from relnet.network.chip_settings import placed_netlist, with_trim
+from relnet.network.prepare import neuron_model, placed_netlist, with_trim
 from relnet.network.relational import RelationalConfig
 from relnet.network.terms import TermsConfig, mismatch_blocks
 
@@ -51,8 +51,8 @@ class CompiledLoop:
     """
 
     def __init__(self, settings, profile, directory=None):
-        self.structure = Structure.of(settings, profile)
-        self.profile, self.model = profile, settings.neuron_model()
+        self.profile, self.model = profile, neuron_model(settings)
+        self.structure = Structure.of(settings, profile, self.model)
         self.directory, self.lock = Path(directory) if directory else None, None
         self.runs, self.build_s = 0, 0.0
         self.device = None
@@ -104,8 +104,8 @@ class CompiledLoop:
     def run_args(self, schedule, settings):
         """The program's arguments for one trial (see :meth:`run`)."""
         s = self.structure
-        if Structure.of(settings, self.profile) != s:
-            raise UsageError(f"settings {Structure.of(settings, self.profile)} do not "
+        if Structure.of(settings, self.profile, self.model) != s:
+            raise UsageError(f"settings {Structure.of(settings, self.profile, self.model)} do not "
                              f"match the compiled program's {s}")
         mismatch_seed = self.profile.mismatch_seed(settings.chip_seed, settings.mismatch)
         values = neuron_parameters(self.built.netlist.neurons, self.profile,

@@ -12,6 +12,7 @@ from relnet.control.plant import YawParameters
 from relnet.control.results import LoopResult
 from relnet.network.calibration import Calibration
 from relnet.storage import fields_json
+from relnet.network.prepare import neuron_model
 
 #: This process's compiled loop (Brian2 has one cpp_standalone device per process).
 _CURRENT = {}
@@ -20,7 +21,7 @@ _CURRENT = {}
 def compiled_loop(settings, profile, progress=False):
     """This process's compiled program for ``settings``' structure (building it if this
     is the first trial of that structure here; the compiler only redoes what changed)."""
-    structure = Structure.of(settings, profile)
+    structure = Structure.of(settings, profile, neuron_model(settings))
     loop = _CURRENT.get("loop")
     if loop is None or loop.structure != structure:
         if progress:
@@ -51,7 +52,7 @@ def run_compiled(schedule, settings, profile, progress=True):
             profile.name, settings.mismatch_seed(profile),
             settings.network().netlist_name(),
             where=str(Calibration.file(settings.calibration)), digest=profile.digest,
-            model_digest=settings.neuron_model().digest)
+            model_digest=neuron_model(settings).digest)
     fresh = _CURRENT.get("loop")
     loop = compiled_loop(settings, profile, progress=progress)
     build_s = loop.build_s if loop is not fresh else 0.0

@@ -1,0 +1,159 @@
+"""Each run parameter is declared once (relnet.params): the command line's options, the
+experiment scripts' and the settings' checks are all built from the declaration."""
+import argparse
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from relnet.cli.parsers import SCHEDULE_PREFIX, SCHEDULES, build_parser
+from relnet.control.schedules import DURATIONS, Step
+from relnet.control.settings import TERM_GAINS, LoopSettings, OpenLoopSettings
+from relnet.errors import UsageError
+from relnet.params import Param, declaration, declared, settings_from
+
+ROOT = Path(__file__).resolve().parents[1]
+#: Options that set no run parameter: what a command prints and writes.
+OUTPUT = {"save", "quiet", "json", "help"}
+#: The open loop's own choice of pairs (not settings: the points it holds).
+POINTS = {"a", "b", "grid", "random"}
+
+
+def _subparser(parser, *path):
+    for name in path:
+        sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+        parser = sub.choices[name]
+    return parser
+
+
+def _options(parser):
+    return {a.dest: a for a in parser._actions if a.option_strings}
+
+
+@pytest.mark.parametrize("kind", ["openloop", "step", "dtp", "sine"])
+def test_every_settings_field_has_one_option_with_its_default_and_every_option_a_field(kind):
+    parser = _subparser(build_parser(), "run", kind)
+    options = _options(parser)
+    settings = OpenLoopSettings if kind == "openloop" else LoopSettings
+    schedule = SCHEDULES.get(kind)
+    expected = {name: default for name, _, default in declared(settings)}
+    if kind != "openloop":
+        expected["duration_s"] = DURATIONS[kind]       # each experiment's own length
+    if schedule is not None:
+        expected.update({SCHEDULE_PREFIX + name: default
+                         for name, _, default in declared(schedule)})
+    for dest, default in expected.items():
+        assert dest in options, f"{kind}: no option sets {dest}"
+        action = options[dest]
+        assert action.default == default, (kind, dest, action.default, default)
+    strings = [s for a in parser._actions for s in a.option_strings]
+    assert len(strings) == len(set(strings))
+    stray = set(options) - set(expected) - OUTPUT - (POINTS if kind == "openloop" else set())
+    assert not stray, f"{kind}: options that map to no field: {sorted(stray)}"
+
+
+def test_each_option_is_the_declared_flag_and_its_help_says_the_default():
+    parser = _subparser(build_parser(), "run", "step")
+    options = _options(parser)
+    for name, p, default in declared(LoopSettings):
+        assert options[name].option_strings[0] == p.flag
+        if p.kind in (int, float) and default is not None and name != "duration_s":
+            assert f"default {default:g}" in options[name].help, name
+
+
+@pytest.mark.parametrize("name, value, said", [
+    ("kp", -1.0, "--kp -1.0: a number > 0"),
+    ("dt_ms", 2.0, "--dt 2.0: a number above 0, at most 1 ms"),
+    ("seed", 2 ** 40, "--seed 1099511627776: a whole number from 0 to 4294967295"),
+    ("n", 2.5, "--n 2.5: a whole number from 3 to 64"),
+    ("tau_s", float("nan"), "--tau nan"),
+    ("engine", "gpu", "--engine 'gpu': one of runtime, standalone"),
+    ("without", "twin,bogus", "--without bogus: unknown; one of twin"),
+    ("disturbance_deg_s", 150.0, "--disturbance 150.0: a number from -100 to 100 deg/s"),
+    ("friction_n_m", -0.1, "--friction -0.1: a number from 0 to 1000 N m"),
+    ("chip_seed", -1, "--chip -1"),
+])
+def test_a_value_out_of_its_declared_range_is_refused_naming_the_flag(name, value, said):
+    with pytest.raises(UsageError) as err:
+        LoopSettings(**{name: value})
+    assert str(err.value).startswith(said)
+
+
+def test_the_declaration_coerces_and_a_check_reads_like_its_help():
+    p = Param("--x", "a thing", kind=int, low=1, high=3)
+    assert p.check(2.0) == 2 and isinstance(p.check(2.0), int)
+    for bad in (True, 2.5, "2", None, 4, 0):
+        with pytest.raises(UsageError, match="--x"):
+            p.check(bad)
+    assert Param("--y", "optional", optional=True).check(None) is None
+    assert Param("--w", "list", kind=tuple, choices=("u", "v")).check(" u, v ") == ("u", "v")
+
+
+def _parsed(*argv):
+    return build_parser().parse_args(["run", "step", *argv])
+
+
+def test_the_chip_is_its_own_option_independent_of_the_noise_seed():
+    assert settings_from(LoopSettings, _parsed("--seed", "2")).chip_seed == 1
+    chip2 = settings_from(LoopSettings, _parsed("--seed", "2", "--chip", "2"))
+    assert (chip2.seed, chip2.chip_seed) == (2, 2)
+    # the former spelling still names the chip
+    assert settings_from(LoopSettings, _parsed("--chip-seed", "3")).chip_seed == 3
+
+
+def test_the_reference_terms_have_their_own_gains():
+    spiking = settings_from(LoopSettings, _parsed("--controller", "pid"))
+    reference = settings_from(LoopSettings, _parsed("--controller", "pid", "--terms",
+                                                    "reference"))
+    assert (spiking.ki, spiking.kd) == (TERM_GAINS["spiking"]["ki"],
+                                        TERM_GAINS["spiking"]["kd"])
+    assert (reference.ki, reference.kd) == (TERM_GAINS["reference"]["ki"],
+                                            TERM_GAINS["reference"]["kd"])
+    assert reference.ki != spiking.ki
+
+
+@pytest.mark.parametrize("argv, said", [
+    (("--disturbance-from", "3"), "--disturbance-from 3: there is no disturbance"),
+    (("--terms", "reference"), "--terms reference: the P controller has no I or D"),
+    (("--ki", "3"), "--ki 3: the P controller has no I term"),
+])
+def test_an_option_that_would_do_nothing_is_refused(argv, said):
+    with pytest.raises(UsageError, match=said):
+        settings_from(LoopSettings, _parsed(*argv))
+
+
+def test_a_schedule_is_read_from_its_declared_options():
+    step = settings_from(Step, _parsed("--from", "0.2", "--to", "0.6", "--onset", "2"),
+                         prefix=SCHEDULE_PREFIX)
+    assert (step.start, step.end, step.onset_s) == (0.2, 0.6, 2.0)
+    assert declaration(Step, "start").flag == "--from"
+
+
+def test_the_scripts_share_the_command_lines_defaults():
+    """An experiment script's --workers, --engine and --profile are the CLI's."""
+    code = ("import sys; sys.argv = ['step_response.py']; sys.path.insert(0, 'experiments')\n"
+            "import os, json, _common\n"
+            "a = _common.parse(open('experiments/step_response.py').read().split('\"\"\"')[1],"
+            " calibrate=True, controller=True)\n"
+            "print(json.dumps([a.workers, a.engine, a.profile, a.chips, a.trials, "
+            "os.cpu_count()]))")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
+                         text=True, check=True)
+    workers, engine, profile, chips, trials, cores = json.loads(out.stdout)
+    assert workers == max(1, cores or 1)
+    assert (engine, profile) == (LoopSettings.engine, LoopSettings.profile)
+    assert (chips, trials) == (1, 3)
+
+
+@pytest.mark.slow
+def test_run_step_with_another_noise_seed_runs_chip_1_and_chip_2_when_asked(tmp_path):
+    def chip_of(*argv):
+        out = subprocess.run(
+            [str(Path(sys.executable).with_name("relnet")), "run", "step", "--duration", "0.3",
+             "--raw", "--quiet", "--json", *argv], cwd=tmp_path, capture_output=True,
+            text=True, check=True)
+        return json.loads(out.stdout)["settings"]
+    assert chip_of("--seed", "2")["chip_seed"] == 1
+    assert chip_of("--seed", "2", "--chip", "2")["chip_seed"] == 2
