@@ -2,14 +2,19 @@
 
 Every result file of relnet goes through here: a write goes to a temporary name in the
 same folder and is renamed into place, so a reader (or a rerun that resumes) never sees
-a torn file and an interrupted write leaves the old one.
+a torn file and an interrupted write leaves the old one. A file measured once and kept
+(a chip's calibration, its D readout trim) is made through :func:`keep`: one lock, one
+staleness check, one measurement, and a line said before and after.
 """
+import fcntl
 import json
 import math
 import os
 import tempfile
-from dataclasses import fields
+import time
+from dataclasses import dataclass, fields
 from pathlib import Path
+from typing import Callable, Optional, Tuple
 
 import numpy as np
 
@@ -131,3 +136,62 @@ def strict(value):
 def dumps_strict(value):
     """One line of strict JSON for ``value`` (see :func:`strict`)."""
     return json.dumps(strict(value), allow_nan=False)
+
+
+@dataclass(frozen=True)
+class KeptFile:
+    """A file measured on first use and kept, and how to say what was done with it.
+
+    Attributes
+    ----------
+    path : Path
+        The file whose presence marks it made.
+    subject, verb : str
+        What it is and what measuring it does, for the lines said: ``"chip 1 of
+        dynapse1_mm10"`` and ``"calibrated"`` say "chip 1 of dynapse1_mm10: calibrated
+        as kept in ...".
+    doing : str
+        Said before a measurement starts: what it does and how long it takes.
+    stale : callable
+        Why the file present cannot serve (a phrase), or None.
+    measure : callable
+        Writes ``path`` (and its ``companions``).
+    companions : tuple of Path
+        Files removed with it when it is stale.
+    hint : str
+        Appended to the lines that say it was used.
+    """
+
+    path: Path
+    subject: str
+    verb: str
+    doing: str
+    stale: Callable[[], Optional[str]]
+    measure: Callable[[], None]
+    companions: Tuple[Path, ...] = ()
+    hint: str = ""
+
+
+def keep(kept: KeptFile, say: Callable[[str], None]) -> Path:
+    """Make sure ``kept.path`` is there and sound: read it as kept, or (missing, or
+    stale: removed and said) measure it, saying so before and after. Under a lock
+    beside the file, so two processes that need the same file at once measure it once:
+    the second waits and reads what the first wrote. Returns the path."""
+    path = Path(kept.path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path.with_name(path.name + ".lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        why = kept.stale() if path.exists() else None
+        if why:
+            say(f"{path} {why}; measuring it again")
+            for old in (path, *kept.companions):
+                Path(old).unlink(missing_ok=True)
+        if path.exists():
+            say(f"{kept.subject}: {kept.verb} as kept in {path}{kept.hint}")
+            return path
+        say(f"{kept.subject}: {kept.doing} on first use ...")
+        t0 = time.perf_counter()
+        kept.measure()
+        say(f"{kept.subject}: {kept.verb} on first use in {time.perf_counter() - t0:.0f} s, "
+            f"kept in {path}{kept.hint}")
+    return path

@@ -45,9 +45,10 @@ def run_closed_loop(schedule, settings, profile=None, plant=None, progress=True,
         if plant is not None or built is not None:
             raise UsageError("the standalone engine compiles its own plant and network; "
                              "a Python plant or a prebuilt network needs --engine runtime")
-        settings = with_kept_calibration(settings, profile, fresh_process=True)
+        settings = with_kept_calibration(settings, profile, fresh_process=True,
+                                         progress=progress)
         return run_compiled(schedule, settings, profile, progress=progress)
     if built is None:
-        settings = with_kept_calibration(settings, profile)
+        settings = with_kept_calibration(settings, profile, progress=progress)
     return run_runtime(schedule, settings, profile, plant=plant, progress=progress,
                        built=built)

@@ -104,7 +104,7 @@ def run_openloop(points, settings, profile=None, progress=True, built=None):
     require_runtime("the open-loop run")
     profile = profile or settings.chip()
     if built is None:
-        settings = with_kept_calibration(settings, profile)
+        settings = with_kept_calibration(settings, profile, progress=progress)
     t_build = time.perf_counter()
     built = built or prepare(settings, profile, progress=progress)
     # after the build: a calibration there draws Poisson spikes of its own

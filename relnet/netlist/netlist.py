@@ -98,6 +98,20 @@ class Netlist:
         """Number of input generators."""
         return sum(p.size for p in self.populations if p.kind == "input")
 
+    def mismatch_blocks(self):
+        """The sizes of the neuron blocks whose mismatch is drawn apart, in netlist order
+        (``meta["mismatch_blocks"]``, set by whoever appends neurons to a network whose
+        chip must stay the one it was), or None: one draw for every neuron."""
+        blocks = (self.meta or {}).get("mismatch_blocks")
+        if blocks is None:
+            return None
+        if (not isinstance(blocks, list) or not all(isinstance(b, int) and b > 0
+                                                    for b in blocks)
+                or sum(blocks) != self.neurons):
+            raise NetlistError(f"meta.mismatch_blocks {blocks!r}: positive whole numbers "
+                               f"that add up to the netlist's {self.neurons} neurons")
+        return list(blocks)
+
     def offsets(self):
         """Return ``{population: first index}`` in the concatenation of chip neurons
         (netlist order; inputs get their own numbering among generators)."""

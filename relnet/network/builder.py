@@ -15,7 +15,6 @@ from relnet.chip import equations
 from relnet.chip.codegen import code_object_class
 from relnet.chip.groups import make_neuron_group, make_synapses
 from relnet.chip.quantities import require_whole_steps
-from relnet.network.terms import mismatch_blocks
 
 #: Re-exported: the time step lives beside the integration method it goes with.
 DEFAULT_DT_MS = equations.DEFAULT_DT_MS
@@ -115,7 +114,7 @@ def build(netlist, profile, seed=None, dt_ms=DEFAULT_DT_MS, name="relnet", input
                      for p in chip_pops}
     neurons = make_neuron_group(n_neurons, profile, core_parameters(netlist, profile),
                                 seed=seed, name=f"{name}_chip", clock=clock, model=model,
-                                blocks=mismatch_blocks(netlist))
+                                blocks=netlist.mismatch_blocks())
     if inputs is None:
         inputs = PoissonGroup(max(n_inputs, 1), rates=0 * Hz, name=f"{name}_generators",
                               clock=clock, codeobj_class=code_object_class())

@@ -12,11 +12,10 @@ A network with a spiking D term also keeps its D readout trim beside the calibra
 (:mod:`relnet.network.term_trim`), measured after it on first use and measured again
 whenever the calibration it followed is.
 """
-import fcntl
+import functools
 import hashlib
 import multiprocessing
 import sys
-import time
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 from pathlib import Path
@@ -29,7 +28,8 @@ from relnet.network.calibration import calibrated
 from relnet.network.calibration_record import Calibration
 from relnet.network.prepare import neuron_model, placed_netlist, prepare
 from relnet.network.term_trim import PROTOCOL, lag_gains, measure_rates, trim_record
-from relnet.storage import read_json, user_cache, write_json_atomic
+from relnet.storage import KeptFile, read_json, user_cache, write_json_atomic
+from relnet.storage import keep as keep_file
 
 #: Environment variable naming the folder of kept calibrations (default: the user cache).
 CALIBRATION_ENV = "RELNET_CALIBRATION_DIR"
@@ -48,16 +48,24 @@ def needs_kept(settings, profile):
                 or settings.mismatch_seed(profile) is None)
 
 
+def kept_name(profile, model_digest, chip_seed, netlist_name, dt_ms=DEFAULT_DT_MS):
+    """The name (without suffix) of a kept calibration, in the user cache and in an
+    experiment's ``RESULTS/calibrations/`` alike: the profile's name and content digest,
+    the neuron model's digest, the chip, the network and the time step."""
+    dt = "" if float(dt_ms) == DEFAULT_DT_MS else f"_dt{float(dt_ms):g}"
+    return (f"{profile.name}-{profile.digest[:10]}-{model_digest[:8]}_chip{chip_seed}"
+            f"_{netlist_name}{dt}")
+
+
 def kept_path(settings, profile):
     """Where the calibration of ``settings``' chip is kept (without suffix)."""
-    model = neuron_model(settings)
-    dt = "" if float(settings.dt_ms) == DEFAULT_DT_MS else f"_dt{float(settings.dt_ms):g}"
-    name = (f"{profile.name}-{profile.digest[:10]}-{model.digest[:8]}_chip{settings.chip_seed}"
-            f"_{settings.network().netlist_name()}{dt}")
-    return calibration_dir() / name
+    return calibration_dir() / kept_name(profile, neuron_model(settings).digest,
+                                         settings.chip_seed,
+                                         settings.network().netlist_name(), settings.dt_ms)
 
 
-def with_kept_calibration(settings, profile=None, say=None, fresh_process=False):
+def with_kept_calibration(settings, profile=None, say=None, fresh_process=False,
+                          progress=False):
     """``settings`` with the kept calibration of their chip, made here if missing.
 
     Parameters
@@ -71,6 +79,8 @@ def with_kept_calibration(settings, profile=None, say=None, fresh_process=False)
     fresh_process : bool
         Measure in a new process (needed before a compiled run: Brian2's runtime
         device must not have run in the process that compiles).
+    progress : bool
+        Show a progress bar while a calibration is measured on first use.
 
     Returns
     -------
@@ -83,7 +93,8 @@ def with_kept_calibration(settings, profile=None, say=None, fresh_process=False)
         path = kept_path(settings, profile)
         keep(path, profile, settings.chip_seed, settings.mismatch_seed(profile),
              settings.network().netlist_name(), neuron_model(settings).digest,
-             lambda: _measure(measure_into, settings, profile, path, fresh_process), say)
+             lambda: _measure(functools.partial(measure_into, progress=progress), settings,
+                              profile, path, fresh_process), say)
         settings = replace(settings, calibration=str(path))
     return with_kept_trim(settings, profile, say, fresh_process)
 
@@ -122,27 +133,17 @@ def trim_path(settings, profile):
 def keep_trim(path, calibration_file, measure, say=None):
     """Make sure the trim file ``path`` follows ``calibration_file``: read it as kept, or
     (missing, unreadable, or measured after another calibration) call ``measure()`` to
-    write it; under a lock, as :func:`keep`."""
-    say = say or say_on_stderr
-    path = Path(path)
-    with open(path.with_name(path.name + ".lock"), "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        digest = file_digest(calibration_file)
-        if path.exists():
-            try:
-                kept = read_json(path, "D readout trim").get("calibration_sha256")
-            except UsageError as err:
-                kept = str(err)
-            if kept == digest:
-                say(f"D readout trimmed as kept in {path}")
-                return
-            say(f"{path} followed another calibration; measuring it again")
-            path.unlink()
-        say("trimming the D readout from spikes on held errors (first use, 20-40 s) ...")
-        t0 = time.perf_counter()
-        measure()
-        say(f"D readout trimmed on first use in {time.perf_counter() - t0:.0f} s, kept in "
-            f"{path}")
+    write it (:func:`relnet.storage.keep`)."""
+    digest = file_digest(calibration_file)
+
+    def stale():
+        try:
+            followed = read_json(path, "D readout trim").get("calibration_sha256")
+        except UsageError as err:
+            return f"is unreadable ({err})"
+        return None if followed == digest else "followed another calibration"
+    keep_file(KeptFile(Path(path), "D readout", "trimmed", "trimming it from spikes on "
+                       "held errors (20-40 s)", stale, measure), say or say_on_stderr)
 
 
 def file_digest(path):
@@ -154,29 +155,17 @@ def keep(path, profile, chip_seed, mismatch_seed, netlist_name, model_digest, me
          say=None):
     """Make sure the calibration file ``path`` serves this chip and network: read it as
     kept, or (missing, unreadable, or another chip's, profile contents', model's or
-    network's) call ``measure()`` to write it; one line on stderr (or to ``say``) says
-    which. Under a lock beside the file, so two processes that need the same chip at
-    once measure it once: the second waits and reads what the first wrote."""
-    say = say or say_on_stderr
+    network's) call ``measure()`` to write it (:func:`relnet.storage.keep`); one line on
+    stderr (or to ``say``) says which."""
     kept = Calibration.file(path)
-    kept.parent.mkdir(parents=True, exist_ok=True)
-    with open(kept.with_name(kept.name + ".lock"), "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        stale = unusable(path, profile, mismatch_seed, netlist_name, model_digest)
-        if stale:
-            say(f"{kept} cannot serve this chip ({stale}); measuring it again")
-            for old in (kept, kept.with_suffix(".json")):
-                old.unlink(missing_ok=True)
-        if kept.exists():
-            say(f"chip {chip_seed} of {profile.name}: calibrated as kept in {kept} (--raw "
-                f"runs it uncalibrated)")
-            return
-        say(f"chip {chip_seed} of {profile.name}: calibrating from its spikes on first use "
-            f"(about a minute) ...")
-        t0 = time.perf_counter()
-        measure()
-        say(f"chip {chip_seed} of {profile.name}: calibrated on first use in "
-            f"{time.perf_counter() - t0:.0f} s, kept in {kept} (--raw runs it uncalibrated)")
+
+    def stale():
+        why = unusable(path, profile, mismatch_seed, netlist_name, model_digest)
+        return why and f"cannot serve this chip ({why})"
+    keep_file(KeptFile(kept, f"chip {chip_seed} of {profile.name}", "calibrated",
+                       "calibrating it from its spikes (about a minute)", stale, measure,
+                       companions=(kept.with_suffix(".json"),),
+                       hint=" (--raw runs it uncalibrated)"), say or say_on_stderr)
 
 
 def unusable(path, profile, chip_seed, netlist_name, model_digest):
@@ -203,12 +192,12 @@ def _measure(function, settings, profile, path, fresh_process):
         function(settings, path, profile)
 
 
-def measure_into(settings, path, profile=None):
+def measure_into(settings, path, profile=None, progress=False):
     """Measure the calibration of ``settings``' chip and write it to ``path``."""
     profile = profile or settings.chip()
     calibrated(placed_netlist(profile, settings.network()), profile,
                settings.mismatch_seed(profile), dt_ms=settings.dt_ms, path=Path(path),
-               model=neuron_model(settings))
+               model=neuron_model(settings), progress=progress)
 
 
 def measure_trim_into(settings, path, profile=None):

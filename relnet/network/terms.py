@@ -129,6 +129,7 @@ def add_terms(netlist, n, config):
     if not pops:
         return netlist
     size = config.size
+    before = netlist.neurons
     for name, params, side in pops:
         if params == "integrator":
             netlist.populations.append(Population(name, size, "excitatory", params))
@@ -149,7 +150,10 @@ def add_terms(netlist, n, config):
                               "i_recurrent": config.i_recurrent,
                               "i_inhibit": config.i_inhibit,
                               "i_unlatch": config.i_unlatch, "i_self": list(config.i_self),
-                              "i_grade": list(config.i_grade)}}
+                              "i_grade": list(config.i_grade)},
+                    # the I and D neurons' mismatch is drawn apart, so the relational
+                    # network's chip is the one it was without them
+                    "mismatch_blocks": [before, netlist.neurons - before]}
     return netlist
 
 
@@ -239,13 +243,3 @@ def with_readout(netlist, gains):
     netlist.meta = {**(netlist.meta or {}),
                     "readout": {k: [float(v) for v in vals] for k, vals in gains.items()}}
     return netlist
-
-
-def mismatch_blocks(netlist):
-    """The neuron blocks whose mismatch is drawn apart (``draw_factors(blocks=...)``):
-    the relational network, then the I and D neurons appended after it; None without
-    them, so a P network's chip is the one it always was."""
-    added = sum(netlist.population(name).size for term in TERM_POPULATIONS
-                for name, _, _ in TERM_POPULATIONS[term]
-                if any(p.name == name for p in netlist.populations))
-    return [netlist.neurons - added, added] if added else None

@@ -18,7 +18,8 @@ from relnet.control.schedules import DURATIONS, Step, make_schedule
 from relnet.control.settings import LoopSettings
 from relnet.network.calibration import calibrated
 from relnet.network.prepare import placed_netlist
-from relnet.network.kept_calibration import keep
+from relnet.network.relational import RelationalConfig
+from relnet.network.kept_calibration import keep, kept_name
 from relnet.storage import save_npz_atomic
 from relnet.study.sweep import run_trials
 
@@ -160,10 +161,12 @@ def calibration_file(out_dir, profile, chip_seed, dt_ms=None, without=()):
     """Where the experiments under ``out_dir`` keep chip ``chip_seed``'s calibration
     (of the network without the counter-measures ``without``): measured once, then read
     by every trial (and by a rerun), so that a figure's chip can be traced to the
-    weights it ran with."""
-    dt = "" if dt_ms is None or float(dt_ms) == DEFAULT_DT_MS else f"_dt{float(dt_ms):g}"
-    ablated = "".join(f"_without_{x}" for x in sorted(without))
-    return Path(out_dir) / "calibrations" / f"{profile}_chip{chip_seed}{ablated}{dt}"
+    weights it ran with; named as the user cache names it
+    (:func:`~relnet.network.kept_calibration.kept_name`)."""
+    network = RelationalConfig(without=tuple(sorted(without))).netlist_name()
+    name = kept_name(load_profile(profile), load_model(None).digest, chip_seed, network,
+                     DEFAULT_DT_MS if dt_ms is None else dt_ms)
+    return Path(out_dir) / "calibrations" / name
 
 
 def measure_calibrations(profile, files, progress=True):

@@ -15,6 +15,7 @@ from relnet.network import calibration
 from relnet.network.builder import build
 from relnet.network.calibration_record import Calibration
 from relnet.network.relational import RelationalConfig, relational_netlist
+from relnet.study.experiments import calibration_file
 
 N = 6                # a small network: 36 hidden neurons per copy
 CHIP = 1
@@ -195,10 +196,13 @@ def test_calibrated_trials_sit_beside_the_others():
     files = {}
     for _, s, _ in kept:
         files.setdefault(s["chip_seed"], set()).add(s["calibration"])
-    assert files[1] == {f"out/calibrations/{DEFAULT_PROFILE}_chip1"}
-    assert files[2] == {f"out/calibrations/{DEFAULT_PROFILE}_chip2"}
+    assert files[1] == {str(calibration_file("out", DEFAULT_PROFILE, 1))}
+    assert files[2] == {str(calibration_file("out", DEFAULT_PROFILE, 2))}
+    assert str(calibration_file("out", DEFAULT_PROFILE, 1)).startswith(
+        f"out/calibrations/{DEFAULT_PROFILE}-")
     assert protocol("step", trials=1, calibrate=True, out_dir="out", dt_ms=0.05)[0][1][
-        "calibration"] == f"out/calibrations/{DEFAULT_PROFILE}_chip1_dt0.05"
+        "calibration"] == str(calibration_file("out", DEFAULT_PROFILE, 1, 0.05))
+    assert str(calibration_file("out", DEFAULT_PROFILE, 1, 0.05)).endswith("_dt0.05")
     assert all(LoopSettings(**s).calibration for _, s, _ in kept)
 
 

@@ -61,9 +61,9 @@ def test_a_trim_is_kept_and_measured_again_after_a_new_calibration(tmp_path):
     kept_calibration.keep_trim(trim, calibration, measure, said.append)
     kept_calibration.keep_trim(trim, calibration, measure, said.append)
     # said before the measurement starts, and when it is done
-    assert len(measured) == 1 and "trimming the D readout" in said[0]
+    assert len(measured) == 1 and said[0].startswith("D readout: trimming it from spikes")
     assert "trimmed on first use" in said[1]
-    assert said[2] == f"D readout trimmed as kept in {trim}"
+    assert said[2] == f"D readout: trimmed as kept in {trim}"
     calibration.write_bytes(b"another calibration")
     kept_calibration.keep_trim(trim, calibration, measure, said.append)
     assert len(measured) == 2 and "followed another calibration" in said[3]

@@ -6,6 +6,7 @@ import pytest
 
 from relnet.cli.main import main
 from relnet.study import experiments, figures, openloop_studies
+from relnet.study.experiments import calibration_file
 
 EXPECTED = ["connectivity", "tuning_curves", "raster_dtp", "raster_sine", "step_kp",
             "step_tau", "dtp_kp", "sine_trajectories", "rmse_vs_kp", "rmse_vs_tau",
@@ -78,8 +79,11 @@ def test_a_calibrated_ablation_keeps_a_calibration_per_variant_and_its_own_table
     assert len(results) == 6
     assert all(k.endswith("_calibrated") and r["calibrate"] for k, r in results.items())
     kept = sorted(p.name for p in (tmp_path / "calibrations").glob("*.npz"))
-    assert kept == sorted(["ideal_chip1.npz"] + [f"ideal_chip1_without_{v}.npz" for v in
-                                                 openloop_studies.ABLATION_VARIANTS[1:]])
+    # one file per variant, named as the user cache names a kept calibration
+    assert kept == sorted(f"{calibration_file(tmp_path, 'ideal', 1, without=v).name}.npz"
+                          for v in [()] + [(v,) for v in
+                                           openloop_studies.ABLATION_VARIANTS[1:]])
+    assert all(k.startswith("ideal-") and "_chip1_relational_n16" in k for k in kept)
     out = tmp_path / "figures"
     figures.fig_ablation(tmp_path, out, calibrated=True)
     assert "without hprime" in (out / "ablation_calibrated.md").read_text()

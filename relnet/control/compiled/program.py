@@ -34,7 +34,7 @@ from relnet.network.builder import build, core_parameters
 from relnet.network.calibration import calibrated
 from relnet.network.prepare import neuron_model, placed_netlist, with_trim
 from relnet.network.relational import RelationalConfig
-from relnet.network.terms import TermsConfig, mismatch_blocks
+from relnet.network.terms import TermsConfig
 
 
 class CompiledLoop:
@@ -111,7 +111,7 @@ class CompiledLoop:
         values = neuron_parameters(self.built.netlist.neurons, self.profile,
                                    core_parameters(self.built.netlist, self.profile),
                                    seed=mismatch_seed,
-                                   blocks=mismatch_blocks(self.built.netlist))
+                                   blocks=self.built.netlist.mismatch_blocks())
         neurons = self.built.neurons
         args = {getattr(neurons, key): value * (amp if key in equations.PARAMETERS["currents"]
                                                  else farad)
