@@ -10,6 +10,7 @@ On the ideal chip and on calibrated chips of the profile (--chips), several Pois
 seeds each (--trials). Resumable; a table per loop is printed and kept beside the trials.
 
     python experiments/latency.py [--trials 3] [--chips 3] [--profile dynapse1_mm10]
+                                  [--kp 50] [--trace-rule paper|exponential]
 """
 from pathlib import Path
 
@@ -17,10 +18,18 @@ import numpy as np
 from _common import executor, parse, run
 
 from relnet.chip.profiles import load_profile
+from relnet.control.settings import LoopSettings
+from relnet.params import add_params
 from relnet.storage import write_json_atomic
 from relnet.study.experiments import calibration_file, measure_calibrations, warm_cache
 from relnet.study.latency import closed_loop_trial, openloop_trial
 from relnet.study.sweep import run_trials
+
+
+def _options(parser):
+    parser.add_argument("--kp", type=float, default=50.0,
+                        help="the closed loop's gain (default 50)")
+    add_params(parser, LoopSettings, only=("trace_rule",))
 
 
 def _trials(args):
@@ -34,7 +43,10 @@ def _trials(args):
             common = dict(profile=profile, chip_seed=chip, seed=1000 * chip + seed,
                           calibration=kept)
             out.append((f"open_{tag}", openloop_trial, common))
-            out.append((f"closed_{tag}", closed_loop_trial, dict(common, kp=args.kp)))
+            closed = dict(common, kp=args.kp, trace_rule=args.trace_rule)
+            # the literal trace is the default; another rule's trials sit beside them
+            suffix = "" if args.trace_rule == LoopSettings.trace_rule else f"_{args.trace_rule}"
+            out.append((f"closed_{tag}{suffix}", closed_loop_trial, closed))
     return out
 
 
@@ -65,8 +77,7 @@ def table(results, loop):
 
 
 def main():
-    args = parse(__doc__, trials=3, chips=3, engine=False,
-                 extra=lambda p: p.add_argument("--kp", type=float, default=50.0))
+    args = parse(__doc__, trials=3, chips=3, engine=False, extra=_options)
     trials = _trials(args)
     measure_calibrations(load_profile(args.profile), {
         (kw["calibration"], kw["chip_seed"], None) for _, _, kw in trials if kw["calibration"]})

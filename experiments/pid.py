@@ -1,6 +1,6 @@
 """P, PI, PD and PID, spiking and reference, under each disturbance (docs/pid.md).
 
-Beyond the paper: the I and D terms as populations on the chip (relnet.network.terms),
+Beyond the paper: the I and D terms as populations on the chip (relnet.pid.terms),
 against a non-spiking PID on the same decoded error. The step 0.3 -> 0.85 at Kp 100
 without a disturbance, with a 10 deg/s velocity offset, a 0.1 N m load torque and
 0.05 N m of Coulomb friction (each from the onset); P and PD at Kp 150; and the target
@@ -16,7 +16,7 @@ FIGURES/pid.sources.json (every trial's settings); FIGURES is OUT/figures unless
 from pathlib import Path
 
 from relnet.storage import read_json, require_writable, strict, write_json_atomic
-from relnet.study.pid_study import DISTURBANCES, KP, KP_PD, rows, run_study
+from relnet.pid.study import DISTURBANCES, KP, KP_PD, rows, run_study
 
 from _common import executor, parse, run
 

@@ -10,7 +10,12 @@ rooms before it:
              calibration                                             (relnet.network)
     control  plant, schedules, P controller, open and closed loops   (relnet.control)
     study    experiments, sweeps, figures, bench                     (relnet.study)
+    pid      beyond the paper: spiking I and D terms, an extension
+             the core finds by name and does not import              (relnet.pid)
     cli      the ``relnet`` command                                  (relnet.cli)
+
+Below them, ``relnet.errors``, ``relnet.params`` (each run parameter declared once) and
+``relnet.storage`` (atomic results, kept files) serve every room.
 
 The names a notebook starts from are here::
 

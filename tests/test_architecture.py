@@ -11,7 +11,8 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = ROOT / "relnet"
 #: the order of the rooms; a module may import from its own room and those before it
-FLOW = ["errors", "params", "storage", "chip", "netlist", "network", "control", "study", "cli"]
+FLOW = ["errors", "params", "storage", "chip", "netlist", "network", "control", "study", "pid",
+        "cli"]
 
 
 def _room(module):
@@ -72,9 +73,32 @@ def test_nothing_outside_the_command_line_imports_it():
     assert not users, "\n".join(users)
 
 
+def test_the_core_does_not_import_the_pid_extension():
+    """The builder, the chip settings and every other module of the core find the PID
+    terms by name (relnet.network.extensions), never by import."""
+    core = ("chip", "netlist", "network", "control", "study")
+    users = [f"{module} imports {name}" for module, path in _modules()
+             if _room(module) is not None and FLOW[_room(module)] in core
+             for name, _ in _imports(path) if name.startswith("relnet.pid")]
+    assert not users, "\n".join(users)
+
+
+@pytest.mark.slow
+def test_the_p_loop_builds_and_runs_without_the_extension():
+    code = ("import sys, relnet\n"
+            "r = relnet.run_closed_loop(relnet.Step(0.3, 0.85, onset_s=0.1), "
+            "relnet.LoopSettings(profile='ideal', duration_s=0.3), progress=False)\n"
+            "assert len(r.series['c']) > 0\n"
+            "print(sorted(m for m in sys.modules if m.startswith('relnet.pid')))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         cwd=ROOT / "tests")
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert out.stdout.strip().splitlines()[-1] == "[]"
+
+
 def test_every_subpackage_states_its_place_and_exports_names():
     import importlib
-    for room in ("chip", "netlist", "network", "control", "study"):
+    for room in ("chip", "netlist", "network", "control", "study", "pid"):
         package = importlib.import_module(f"relnet.{room}")
         assert package.__doc__ and "data flow" in package.__doc__, room
         assert len(package.__all__) >= 3, room

@@ -7,7 +7,8 @@ from relnet.netlist.checker import Report, check
 from relnet.netlist.placement import place
 from relnet.network.prepare import placed_netlist
 from relnet.network.relational import relational_netlist
-from relnet.network.terms import TermsConfig, add_terms, check_controller
+from relnet.network.extensions import check_controller
+from relnet.pid.terms import TermsConfig, add_terms
 
 
 def run_check(args):

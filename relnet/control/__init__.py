@@ -13,8 +13,8 @@ A closed-loop trial is a contract between three parts, as in Cleo: the network
   Brian2 twin
 - :mod:`~relnet.control.schedules`: step, discrete target pursuit, sine
 - :mod:`~relnet.control.settings`: open- and closed-loop settings
-- :mod:`~relnet.control.controller`: the command (P, PI, PD, PID), the readers of the
-  spiking I and D terms, and the reference terms on c
+- :mod:`~relnet.control.controller`: the command ``scale (Kp c + Ki i + Kd d)``; the
+  I and D terms come from an extension (:mod:`relnet.pid`)
 - :mod:`~relnet.control.measures`: rise time, overshoot, RMSE, ... from trajectories
 - :mod:`~relnet.control.reduced`: the loop with the network replaced by a lag and noise
 - :mod:`~relnet.control.openloop`, :mod:`~relnet.control.runtime_loop`,

@@ -1,30 +1,15 @@
 """The controller: ``scale * (Kp c + Ki i + Kd d)`` as the joint's velocity command, in
 Python for the runtime loop and as Brian2 code for the compiled one.
 
-``c`` is the decoded error (Eqs. 2-3). ``i`` and ``d`` come either from the chip's I
-and D populations (:mod:`relnet.network.terms`; ``terms="spiking"``), read as rates by
-:class:`TermReader`, or from ``c`` itself by :class:`ReferenceTerms` (``terms="reference"``:
-an ideal integral and a filtered difference), the non-spiking PID on the same decoded
-error that shows what the spiking terms cost.
+``c`` is the decoded error (Eqs. 2-3). The paper's controller is P: ``i`` and ``d`` are
+zero (:class:`NoTerms`). A controller with I and D terms comes from an extension
+(:mod:`relnet.network.extensions`; the PID terms are :mod:`relnet.pid`), which feeds
+them into the same command.
 """
 import math
 
-import numpy as np
 
 from relnet.control.plant import PLANT_MODEL
-from relnet.control.settings import TERM_SOURCES
-from relnet.network.terms import TERM_POPULATIONS, readout_gains
-
-
-#: Rate difference (Hz per neuron, ``_pos`` minus ``_neg``) that stands for one unit of
-#: a spiking term: for I, one unit of c held for about a second (the integrator's
-#: initial slope on the ideal chip, docs/pid.md); for D, c changing by one per second.
-TERM_UNIT_HZ = {"i": 100.0, "d": 40.0}
-#: The rate traces' time constant (s): the spiking terms' rates are read over it.
-TERM_TAU_S = 0.1
-#: The reference D term's low-pass (s): the difference of c over one decoder period,
-#: smoothed as the spiking term's rate trace smooths its spikes.
-REFERENCE_D_TAU_S = TERM_TAU_S
 
 
 def p_command(c, kp, scale_deg_s):
@@ -40,68 +25,12 @@ def pid_command(c, i, d, gains, scale_deg_s):
     return p_command(c, kp, scale_deg_s) + scale_deg_s * (ki * i + kd * d)
 
 
-class TermReader:
-    """The spiking I and D terms from the spikes of their populations: each neuron's
-    exponential trace of its spikes (time constant :data:`TERM_TAU_S`), weighted as in
-    :func:`term_weights` (its population's sign and readout gain, per neuron and
-    :data:`TERM_UNIT_HZ`) and summed; so a term is ``(rate(_pos) - rate(_neg)) /
-    TERM_UNIT_HZ`` with every neuron's rate times its gain.
-
-    Parameters
-    ----------
-    spikes : brian2.SpikeMonitor
-        Monitor of the whole chip.
-    netlist : Netlist
-        The chip's netlist (``Built.netlist``): where the terms' neurons are, and their
-        readout gains.
-    terms : tuple
-        Which of ``"i"`` and ``"d"`` to read.
-    """
-
-    def __init__(self, spikes, netlist, terms):
-        self.spikes, self.terms = spikes, tuple(terms)
-        self.first, self.stop, self.w_i, self.w_d = (term_weights(netlist, self.terms)
-                                                     if self.terms else (0, 0, None, None))
-        self.traces = np.zeros(self.stop - self.first)
-        self.read_upto, self.last_t = 0, 0.0
-
-    def read(self, t, c=None):
-        """Advance to time ``t`` (s); return ``{"i": ..., "d": ...}`` (0 for a term not
-        read). ``c`` is not needed: the populations read C themselves."""
-        if not self.terms:                 # a P controller: nothing to read
-            return {"i": 0.0, "d": 0.0}
-        n_new = len(self.spikes.i_)
-        idx = np.asarray(self.spikes.i_[self.read_upto:n_new])
-        ts = np.asarray(self.spikes.t_[self.read_upto:n_new])
-        self.read_upto = n_new
-        self.traces *= math.exp(-(t - self.last_t) / TERM_TAU_S)
-        mine = (idx >= self.first) & (idx < self.stop)
-        np.add.at(self.traces, idx[mine] - self.first, np.exp(-(t - ts[mine]) / TERM_TAU_S))
-        self.last_t = t
-        return {"i": float(self.w_i @ self.traces), "d": float(self.w_d @ self.traces)}
-
-
-class ReferenceTerms:
-    """The non-spiking I and D terms on the decoded ``c``: ``i`` its integral (a silent
-    C adds nothing), ``d`` its difference over one read, low-passed with
-    :data:`REFERENCE_D_TAU_S`."""
-
-    def __init__(self):
-        self.i = self.d = 0.0
-        self.last_c, self.last_t = None, None
+class NoTerms:
+    """The P controller's I and D terms: none."""
 
     def read(self, t, c):
-        """Take in ``c`` (nan: C silent) at time ``t`` (s); return ``{"i", "d"}``."""
-        if self.last_t is not None and math.isfinite(c):
-            dt = t - self.last_t
-            self.i += c * dt
-            if self.last_c is not None and dt > 0:
-                slope = (c - self.last_c) / dt
-                self.d += (slope - self.d) * (1 - math.exp(-dt / REFERENCE_D_TAU_S))
-        if math.isfinite(c):
-            self.last_c = c
-        self.last_t = t
-        return {"i": self.i, "d": self.d}
+        """``{"i": 0, "d": 0}`` at any time."""
+        return {"i": 0.0, "d": 0.0}
 
 
 #: The controller: the plant's state plus the decoder's sums and the P command.
@@ -125,36 +54,3 @@ silent = int(den <= 0)
 c = (2 * num / (den + silent) / c_span - 1) * (1 - silent)
 command = (kp * c + ki * i_term + kd * d_term) * scale
 """
-#: The twin of :class:`TermReader`: one synapse per I or D neuron onto the controller,
-#: holding that neuron's spike trace ``R`` (at its last spike ``tR``), summed into the
-#: terms with the weight ``sign / (TERM_TAU_S * size * TERM_UNIT_HZ)`` of its term.
-TERM_MODEL = """
-w_i : 1 (constant)
-w_d : 1 (constant)
-R : 1
-tR : second
-i_term_post = w_i * R * exp(-(t - tR) / tau_terms) : 1 (summed)
-d_term_post = w_d * R * exp(-(t - tR) / tau_terms) : 1 (summed)
-"""
-TERM_ON_PRE = """
-R = R * exp(-(t - tR) / tau_terms) + 1
-tR = t
-"""
-
-
-def term_weights(netlist, terms):
-    """``(first, stop, w_i, w_d)``: the chip indices of the I and D neurons (contiguous,
-    appended last) and each one's weight on its spike trace, in :class:`TermReader` and
-    :data:`TERM_MODEL`: ``sign * gain / (TERM_TAU_S * size * TERM_UNIT_HZ)``, with its
-    population's sign and its own readout gain (:func:`readout_gains`)."""
-    offsets = netlist.offsets()
-    names = [(term, name, sign) for term in terms for name, _, sign in TERM_POPULATIONS[term]]
-    first = min(offsets[name] for _, name, _ in names)
-    stop = max(offsets[name] + netlist.population(name).size for _, name, _ in names)
-    w = {"i": np.zeros(stop - first), "d": np.zeros(stop - first)}
-    for term, name, sign in names:
-        size = netlist.population(name).size
-        start = offsets[name] - first
-        w[term][start:start + size] = (sign * readout_gains(netlist, name)
-                                       / (TERM_TAU_S * size * TERM_UNIT_HZ[term]))
-    return first, stop, w["i"], w["d"]

@@ -16,14 +16,15 @@ from brian2 import seed as brian_seed
 from tqdm import tqdm
 
 from relnet.chip.device import require_runtime
-from relnet.control.controller import ReferenceTerms, TermReader, pid_command
+from relnet.control.controller import NoTerms, pid_command
 from relnet.control.measures import measure
 from relnet.control.plant import PymunkYaw
 from relnet.control.progress import progress_report
 from relnet.control.results import LoopResult
 from relnet.errors import SimulationError
-from relnet.network.prepare import prepare
 from relnet.network.encoding import Encoder, TraceDecoder
+from relnet.network.extensions import extension
+from relnet.network.prepare import prepare
 from relnet.storage import fields_json
 
 
@@ -35,8 +36,9 @@ class _Loop:
         self.encoder = Encoder(built, settings.n, settings.rate_max_hz)
         self.decoder = TraceDecoder(built.spikes, built.neuron_slices["C"], settings.tau_s,
                                     rule=settings.trace_rule)
-        self.terms = (TermReader(built.spikes, built.netlist, settings.spiking_terms())
-                      if settings.terms == "spiking" else ReferenceTerms())
+        provider = extension(settings.controller)
+        self.terms = (NoTerms() if provider is None
+                      else provider.runtime_terms(settings, built))
         self.rec = {"t": [], "target": [], "position": [], "t_dec": [], "c": [],
                     "command": [], "i": [], "d": []}
         self.plant_t = 0.0

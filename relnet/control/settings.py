@@ -7,7 +7,7 @@ from relnet.control.yaw import YawParameters
 from relnet.errors import UsageError
 from relnet.network.chip_settings import ChipSettings
 from relnet.network.encoding import TRACE_RULES
-from relnet.network.terms import CONTROLLERS, TermsConfig
+from relnet.network.extensions import P, controllers, extension
 from relnet.params import param
 
 #: deg/s of joint velocity per unit of Kp * c: the one free scale of the reproduction.
@@ -64,7 +64,7 @@ class LoopSettings(ChipSettings):
 
     controller: str = param("p", "--controller", "p (the paper's), pi, pd or pid: the I "
                             "and D terms are populations on the chip reading C "
-                            "(docs/pid.md)", kind=str, choices=CONTROLLERS, metavar="NAME")
+                            "(docs/pid.md)", kind=str, choices=controllers(), metavar="NAME")
     term_trim: str = param(None, "--d-trim", "the D readout trim in FILE (default: the "
                            "one kept beside the chip's calibration)", kind=str,
                            optional=True, metavar="FILE")
@@ -146,6 +146,10 @@ class LoopSettings(ChipSettings):
             raise UsageError(f"--disturbance-from {self.disturbance_from_s:g}: there is no "
                              f"disturbance to start; give --disturbance or --load-torque")
         self._resolve_gains()
+        if self.term_trim and "d" not in self.spiking_terms():
+            raise UsageError(f"--d-trim {self.term_trim}: a D readout trim needs a "
+                             f"controller with a spiking D term (pd or pid), not "
+                             f"{self.controller!r}")
         # a trial shorter than one read of the decoder measures nothing; one much longer
         # than any experiment is more likely a slip of the keyboard than a plan
         if self.duration_s < self.decode_period_s:
@@ -167,7 +171,7 @@ class LoopSettings(ChipSettings):
             value = getattr(self, name)
             if term not in self.controller:
                 if value:
-                    having = " or ".join(c for c in CONTROLLERS if term in c)
+                    having = " or ".join(c for c in controllers() if term in c)
                     raise UsageError(f"--{name} {value:g}: the {self.controller.upper()} "
                                      f"controller has no {term.upper()} term; give "
                                      f"--controller {having}")
@@ -175,9 +179,26 @@ class LoopSettings(ChipSettings):
             elif value is None:
                 setattr(self, name, TERM_GAINS[self.terms][name])
 
-    def terms_config(self):
-        """The I and D populations: none where the terms are the reference's."""
-        return TermsConfig(controller=self.controller if self.terms == "spiking" else "p")
+    def chip_controller(self) -> str:
+        """The controller whose populations the chip holds: ``controller`` with spiking
+        terms; P with the reference's (computed off the chip)."""
+        return self.controller if self.terms == "spiking" else P
+
+    def with_controller(self, netlist, profile):
+        """``netlist`` with the populations of :meth:`chip_controller` (and their
+        trim), from the extension that provides it; unchanged for P."""
+        provider = extension(self.chip_controller())
+        if provider is None:
+            return netlist
+        return provider.populations(netlist, profile, self.chip_controller(), self.term_trim)
+
+    def with_kept(self, profile, say=None, fresh_process=False):
+        """These settings with what :meth:`chip_controller`'s extension keeps beside
+        the chip's calibration (the PID terms: the D readout trim)."""
+        provider = extension(self.chip_controller())
+        if provider is None:
+            return self
+        return provider.kept(self, profile, say, fresh_process)
 
     def gains(self):
         """``(kp, ki, kd)``."""

@@ -10,13 +10,13 @@ imports from :mod:`relnet.chip` and :mod:`relnet.netlist`.
 - :mod:`~relnet.network.encoding`: Eq. 1 (values -> rates) and Eqs. 2-3 (C -> c)
 - :mod:`~relnet.network.calibration`, :mod:`~relnet.network.calibration_record`: a
   chip trimmed from its spikes, and the trim kept in a file
-- :mod:`~relnet.network.terms`: the I and D populations of a PI, PD or PID controller
-- :mod:`~relnet.network.term_trim`: the D term's readout trimmed from spikes
+- :mod:`~relnet.network.extensions`: controllers beyond P, found by name in the
+  packages that provide them (the PID terms: :mod:`relnet.pid`)
 - :mod:`~relnet.network.chip_settings`: what every run on a chip shares, each a
   declared parameter
 - :mod:`~relnet.network.prepare`: those settings built into a network
-- :mod:`~relnet.network.kept_calibration`: a chip's calibration (and D trim) measured
-  on first use and kept
+- :mod:`~relnet.network.kept_calibration`: a chip's calibration measured on first use
+  and kept
 """
 from relnet.lazy import exports
 

@@ -12,7 +12,6 @@ from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.chip.profiles import DEFAULT_PROFILE, load_profile
 from relnet.chip.quantities import SEED_RANGE, require_whole_steps
 from relnet.network.relational import COUNTER_MEASURES, MAX_N, RelationalConfig
-from relnet.network.terms import TermsConfig, check_controller
 from relnet.params import check_declared, flag_of, param
 from relnet.storage import fields_json
 
@@ -74,14 +73,8 @@ class ChipSettings:
                           "DERIVED, or a shipped model (rockpool: DynapSim's membrane); "
                           "default relnet.chip.equations", kind=object, optional=True,
                           metavar="FILE|NAME")
-    #: the controller and the D readout trim: declared as parameters by the closed
-    #: loop's settings (:class:`relnet.control.settings.LoopSettings`), which use them
-    controller: str = "p"
-    term_trim: str = None
-
     def __post_init__(self):
         check_declared(self)
-        check_controller(self.controller)
         # the encoder and decoder run every so many steps of the network's clock
         for name in ("encode_period_s", "decode_period_s"):
             require_whole_steps(getattr(self, name), self.dt_ms, flag_of(self, name))
@@ -96,9 +89,16 @@ class ChipSettings:
         """The :class:`RelationalConfig` of ``n`` and ``without``."""
         return RelationalConfig(n=self.n, without=tuple(self.without))
 
-    def terms_config(self):
-        """The I and D populations the network holds (:class:`TermsConfig`)."""
-        return TermsConfig(controller=self.controller)
+    def with_controller(self, netlist, profile):
+        """``netlist`` with what the run's controller adds to the chip: nothing here (the
+        closed loop's settings add an extension's populations,
+        :meth:`relnet.control.settings.LoopSettings.with_controller`)."""
+        return netlist
+
+    def with_kept(self, profile, say=None, fresh_process=False):
+        """These settings with what their controller keeps beside the chip's
+        calibration: nothing here."""
+        return self
 
     def mismatch_seed(self, profile=None):
         """The seed of this chip's mismatch (``None``: a chip without mismatch)."""

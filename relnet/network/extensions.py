@@ -24,8 +24,10 @@ class ControllerExtension(Protocol):
     """What a package provides for its controllers (each method gets the run's
     settings, whose ``controller`` names one of them)."""
 
-    def populations(self, netlist: Any, profile: Any, settings: Any) -> Any:
-        """The netlist with the controller's populations (and their trims) added."""
+    def populations(self, netlist: Any, profile: Any, controller: str,
+                    trim: Optional[str] = None) -> Any:
+        """The netlist with the controller's populations added and placed (and the
+        trim in file ``trim`` applied)."""
 
     def kept(self, settings: Any, profile: Any, say: Any, fresh_process: bool) -> Any:
         """The settings with what the controller keeps beside a chip's calibration."""
@@ -37,7 +39,7 @@ class ControllerExtension(Protocol):
         """The Brian2 objects that feed the compiled controller's ``i_term``/``d_term``."""
 
     def compiled_arguments(self, readers: Any, netlist: Any, settings: Any) -> Dict:
-        """Run arguments of those objects for one trial."""
+        """Run arguments of those objects for one trial (``netlist``: the program's)."""
 
 
 @lru_cache(maxsize=1)

@@ -8,9 +8,9 @@ the network and the time step; an edited profile file is another chip and is
 calibrated anew. Two processes that need the same chip at once measure it once: the
 second waits on a lock and reads what the first wrote.
 
-A network with a spiking D term also keeps its D readout trim beside the calibration
-(:mod:`relnet.network.term_trim`), measured after it on first use and measured again
-whenever the calibration it followed is.
+A controller from an extension (:mod:`relnet.network.extensions`) may keep files of its
+own that follow the calibration (the PID terms' D readout trim, :mod:`relnet.pid`): the
+settings ask it for them (``with_kept``) once the calibration is known.
 """
 import functools
 import hashlib
@@ -20,15 +20,12 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 from pathlib import Path
 
-from brian2 import seed
-
 from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.errors import UsageError
 from relnet.network.calibration import calibrated
 from relnet.network.calibration_record import Calibration
-from relnet.network.prepare import neuron_model, placed_netlist, prepare
-from relnet.network.term_trim import PROTOCOL, lag_gains, measure_rates, trim_record
-from relnet.storage import KeptFile, read_json, user_cache, write_json_atomic
+from relnet.network.prepare import neuron_model, placed_netlist
+from relnet.storage import KeptFile, user_cache
 from relnet.storage import keep as keep_file
 
 #: Environment variable naming the folder of kept calibrations (default: the user cache).
@@ -85,65 +82,18 @@ def with_kept_calibration(settings, profile=None, say=None, fresh_process=False,
     Returns
     -------
     ChipSettings
-        A copy whose ``calibration`` names the kept file (and, with a spiking D term,
-        whose ``term_trim`` names the kept D readout trim).
+        A copy whose ``calibration`` names the kept file (and, with an extension's
+        controller, with what that extension keeps beside it).
     """
     profile = profile or settings.chip()
     if needs_kept(settings, profile):
         path = kept_path(settings, profile)
         keep(path, profile, settings.chip_seed, settings.mismatch_seed(profile),
              settings.network().netlist_name(), neuron_model(settings).digest,
-             lambda: _measure(functools.partial(measure_into, progress=progress), settings,
+             lambda: measure_file(functools.partial(measure_into, progress=progress), settings,
                               profile, path, fresh_process), say)
         settings = replace(settings, calibration=str(path))
-    return with_kept_trim(settings, profile, say, fresh_process)
-
-
-def with_kept_trim(settings, profile, say=None, fresh_process=False):
-    """``settings`` whose controller has a spiking D term, run on a calibration file
-    (kept or given) and no trim of their own, with the D readout trim that follows that
-    calibration, measured on first use and kept (:func:`keep_trim`); others unchanged."""
-    calibration = settings.calibration and Calibration.file(settings.calibration)
-    if (settings.term_trim or not calibration or not calibration.exists()
-            or "d" not in settings.terms_config().terms()):
-        return settings
-    trim = trim_path(settings, profile)
-    keep_trim(trim, calibration,
-              lambda: _measure(measure_trim_into, settings, profile, trim, fresh_process), say)
-    return replace(settings, term_trim=str(trim))
-
-
-def trim_path(settings, profile):
-    """Where the D readout trim of ``settings``' chip and controller is kept: beside its
-    kept calibration, or, for a calibration file of the user's, in the folder of kept
-    calibrations under that file's digest; named by the controller (the D neurons'
-    place, hence their mismatch, depends on whether an I term comes first), by the
-    terms' shape and biases (an edited :class:`~relnet.network.terms.TermsConfig` is
-    another network) and by how the trim is measured
-    (:data:`~relnet.network.term_trim.PROTOCOL`)."""
-    digest = settings.terms_config().digest(PROTOCOL)
-    kept = kept_path(settings, profile)
-    given = settings.calibration and Calibration.file(settings.calibration)
-    if given and given != Calibration.file(kept):
-        kept = calibration_dir() / f"calibration-{file_digest(given)[:16]}"
-        kept.parent.mkdir(parents=True, exist_ok=True)
-    return kept.with_name(f"{kept.name}_{settings.controller}-{digest}_dtrim.json")
-
-
-def keep_trim(path, calibration_file, measure, say=None):
-    """Make sure the trim file ``path`` follows ``calibration_file``: read it as kept, or
-    (missing, unreadable, or measured after another calibration) call ``measure()`` to
-    write it (:func:`relnet.storage.keep`)."""
-    digest = file_digest(calibration_file)
-
-    def stale():
-        try:
-            followed = read_json(path, "D readout trim").get("calibration_sha256")
-        except UsageError as err:
-            return f"is unreadable ({err})"
-        return None if followed == digest else "followed another calibration"
-    keep_file(KeptFile(Path(path), "D readout", "trimmed", "trimming it from spikes on "
-                       "held errors (20-40 s)", stale, measure), say or say_on_stderr)
+    return settings.with_kept(profile, say, fresh_process)
 
 
 def file_digest(path):
@@ -183,7 +133,9 @@ def unusable(path, profile, chip_seed, netlist_name, model_digest):
     return None
 
 
-def _measure(function, settings, profile, path, fresh_process):
+def measure_file(function, settings, profile, path, fresh_process):
+    """``function(settings, path, profile)``, here or (``fresh_process``) in a new
+    interpreter, whose Brian2 device is its own."""
     if fresh_process:
         spawn = multiprocessing.get_context("spawn")
         with ProcessPoolExecutor(1, mp_context=spawn) as pool:
@@ -198,20 +150,6 @@ def measure_into(settings, path, profile=None, progress=False):
     calibrated(placed_netlist(profile, settings.network()), profile,
                settings.mismatch_seed(profile), dt_ms=settings.dt_ms, path=Path(path),
                model=neuron_model(settings), progress=progress)
-
-
-def measure_trim_into(settings, path, profile=None):
-    """Measure the D readout trim of ``settings``' calibrated chip (``settings.calibration``
-    names its calibration) and write it to ``path``."""
-    profile = profile or settings.chip()
-    built = prepare(replace(settings, term_trim=None), profile)
-    seed(settings.mismatch_seed(profile))
-    rates, errors = measure_rates(built, settings.n, settings.rate_max_hz)
-    calibration = Calibration.file(settings.calibration)
-    write_json_atomic(path, trim_record(
-        rates, errors, lag_gains(rates), profile=profile.name, chip_seed=settings.chip_seed,
-        controller=settings.controller, calibration=str(calibration),
-        calibration_sha256=file_digest(calibration)))
 
 
 def say_on_stderr(line):

@@ -12,7 +12,6 @@ command line (:mod:`relnet.cli`) sits above it.
 - :mod:`~relnet.study.latency`: how long each stage takes to follow a step, from spikes
 - :mod:`~relnet.study.figures`: every figure and table, traced to its results
 - :mod:`~relnet.study.bench`: ``relnet bench``
-- :mod:`~relnet.study.pid_study`: P, PI, PD and PID under disturbances (beyond the paper)
 """
 from relnet.lazy import exports
 

@@ -5,6 +5,9 @@ Each trial is a ``(key, function, kwargs)``; its result (a JSON-able dict) is wr
 file exists, so an interrupted sweep resumes where it stopped.
 """
 import fcntl
+import hashlib
+import inspect
+import json
 import multiprocessing
 import os
 import sys
@@ -18,7 +21,7 @@ from tqdm import tqdm
 
 from relnet.errors import SimulationError, UsageError
 from relnet.params import check_declared, param
-from relnet.storage import read_json, write_json_atomic
+from relnet.storage import read_json, strict, write_json_atomic
 
 #: The most processes, chips and trials per setting a sweep takes: more is a slip.
 MAX_WORKERS = 256
@@ -69,12 +72,31 @@ def load_result(directory, key):
         return None
 
 
-def _current(result, kwargs):
-    """``result``, unless it was made with other settings than its trial's now (a
-    default that changed since, an edited protocol), or other than its trial's
-    ``made_with`` (what the settings do not hold, e.g. the I and D populations' shape):
-    then None, so it is run again."""
+#: What a trial's arguments hold that is not what it computes: where it writes.
+_PLACES = ("directory", "key")
+
+
+def spec_digest(fn, kwargs):
+    """The digest of a trial's spec: the function it runs and every argument it gets,
+    its defaults included, as canonical JSON (so an edited protocol, a changed default
+    of the trial function or another option of a script makes another spec)."""
+    bound = inspect.signature(fn).bind(**kwargs)
+    bound.apply_defaults()
+    arguments = {k: v for k, v in bound.arguments.items() if k not in _PLACES}
+    text = json.dumps(strict({"function": f"{fn.__module__}.{fn.__qualname__}",
+                              "arguments": arguments}), sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _current(result, fn, kwargs):
+    """``result``, unless it was made from another spec than its trial's now (its
+    ``spec_digest``), with other settings than its trial's (a default that changed
+    since, an edited protocol), or other than its trial's ``made_with`` (what the
+    settings do not hold, e.g. the I and D populations' shape): then None, so it is run
+    again."""
     if result is None:
+        return None
+    if "spec_digest" in result and result["spec_digest"] != spec_digest(fn, kwargs):
         return None
     if "made_with" in kwargs and result.get("made_with") != kwargs["made_with"]:
         return None
@@ -112,14 +134,15 @@ def run_trials(trials, directory, workers=1, desc="trials", progress=True, execu
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     with _only_sweep_on(directory):
-        results = {key: _current(load_result(directory, key), kw) for key, _, kw in trials}
+        results = {key: _current(load_result(directory, key), fn, kw) for key, fn, kw in trials}
         todo = [(k, f, kw) for k, f, kw in trials if results[k] is None]
         bar = tqdm(total=len(trials), initial=len(trials) - len(todo), desc=desc,
                    unit="trial", disable=not progress)
         try:
             if workers <= 1 and executor is None and not fresh_processes:
                 for key, fn, kwargs in todo:
-                    results[key] = _finish(directory, key, fn(**kwargs))
+                    results[key] = _finish(directory, key, fn(**kwargs),
+                                           spec_digest(fn, kwargs))
                     bar.update()
             elif todo:
                 if executor is None and before_pool is not None:
@@ -135,11 +158,12 @@ def _run_pool(todo, directory, results, bar, executor, workers, fresh_processes)
     context = multiprocessing.get_context("spawn") if fresh_processes else None
     pool = executor or ProcessPoolExecutor(max_workers=max(1, workers), mp_context=context)
     try:
-        futures = {pool.submit(fn, **kwargs): key for key, fn, kwargs in todo}
+        futures = {pool.submit(fn, **kwargs): (key, spec_digest(fn, kwargs))
+                   for key, fn, kwargs in todo}
         for future in as_completed(futures):
-            key = futures[future]
+            key, digest = futures[future]
             try:
-                results[key] = _finish(directory, key, future.result())
+                results[key] = _finish(directory, key, future.result(), digest)
             except BrokenProcessPool:
                 done = sum(r is not None for r in results.values())
                 raise SimulationError(
@@ -200,6 +224,8 @@ def prepare_dask_workers(client):
     client.run(_import_brian2)
 
 
-def _finish(directory, key, result):
+def _finish(directory, key, result, digest):
+    """Store ``result`` with the digest of the spec it was made from."""
+    result = {**result, "spec_digest": digest}
     write_json_atomic(result_path(directory, key), result)
     return result

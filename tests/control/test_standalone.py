@@ -207,9 +207,10 @@ def test_a_standalone_sweep_stores_its_trials_beside_the_runtime_ones(tmp_path, 
     (key, summary), = calibrated.items()
     assert key.endswith("_standalone_calibrated")
     assert "chip 1 of dynapse1_mm10: calibrated on first use" in capsys.readouterr().err
-    kept = tmp_path / "calibrations" / "dynapse1_mm10_chip1"
+    kept = experiments.calibration_file(tmp_path, "dynapse1_mm10", 1)
+    assert kept.parent == tmp_path / "calibrations"
     assert summary["settings"]["calibration"] == str(kept)
-    assert (tmp_path / "calibrations" / "dynapse1_mm10_chip1.npz").exists()
+    assert kept.with_suffix(".npz").exists()
 
 
 def test_a_velocity_offset_runs_compiled_as_on_the_runtime_engine(compiled):

@@ -9,7 +9,7 @@ from relnet.chip.profiles import load_profile
 from relnet.control.closed_loop import run_closed_loop
 from relnet.control.schedules import Step
 from relnet.control.settings import LoopSettings
-from relnet.network.terms import TermsConfig
+from relnet.pid.terms import TermsConfig
 from test_standalone import BASE, _standalone
 
 pytestmark = [pytest.mark.slow, pytest.mark.standalone]

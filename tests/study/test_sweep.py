@@ -3,13 +3,15 @@ import json
 
 import pytest
 
-from relnet.study.sweep import prepare_dask_workers, run_trials
+from relnet.study.sweep import prepare_dask_workers, run_trials, spec_digest
 
 CALLS = []
+#: the trial at which square() is interrupted (a Ctrl-C from outside, not an argument)
+STOP_AT = [None]
 
 
-def square(x, stop_at=None):
-    if x == stop_at:
+def square(x):
+    if x == STOP_AT[0]:
         raise KeyboardInterrupt
     CALLS.append(x)
     return {"x": x, "y": x * x}
@@ -17,17 +19,52 @@ def square(x, stop_at=None):
 
 def test_interrupted_sweep_resumes_without_redoing(tmp_path):
     CALLS.clear()
-    trials = [(f"t{x}", square, {"x": x, "stop_at": 2}) for x in range(4)]
-    with pytest.raises(KeyboardInterrupt):
-        run_trials(trials, tmp_path, workers=1, progress=False)
+    trials = [(f"t{x}", square, {"x": x}) for x in range(4)]
+    STOP_AT[0] = 2
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            run_trials(trials, tmp_path, workers=1, progress=False)
+    finally:
+        STOP_AT[0] = None
     assert CALLS == [0, 1]
     assert sorted(p.name for p in tmp_path.glob("*.json")) == ["t0.json", "t1.json"]
     assert not list(tmp_path.glob(".*tmp"))           # no half-written file
-    trials = [(f"t{x}", square, {"x": x}) for x in range(4)]
     results = run_trials(trials, tmp_path, workers=1, progress=False)
     assert CALLS == [0, 1, 2, 3]                      # 0 and 1 were not redone
-    assert results["t3"] == {"x": 3, "y": 9}
-    assert json.loads((tmp_path / "t0.json").read_text()) == {"x": 0, "y": 0}
+    assert {k: results["t3"][k] for k in ("x", "y")} == {"x": 3, "y": 9}
+    stored = json.loads((tmp_path / "t0.json").read_text())
+    assert stored == {"x": 0, "y": 0, "spec_digest": spec_digest(square, {"x": 0})}
+
+
+def cube(x, power=3):
+    CALLS.append(x)
+    return {"x": x, "y": x ** power}
+
+
+def test_a_result_made_from_another_spec_is_run_again(tmp_path, monkeypatch):
+    """Another argument, or another default of the trial function, is another spec: the
+    stored result is not reused (a trial without settings, as the latency study's)."""
+    CALLS.clear()
+    run_trials([("t", cube, {"x": 2})], tmp_path, progress=False)
+    run_trials([("t", cube, {"x": 2})], tmp_path, progress=False)
+    assert CALLS == [2]                               # the same spec: reused
+    assert run_trials([("t", cube, {"x": 2, "power": 2})], tmp_path,
+                      progress=False)["t"]["y"] == 4
+    assert CALLS == [2, 2]
+    run_trials([("t", cube, {"x": 2})], tmp_path, progress=False)
+    assert CALLS == [2, 2, 2]
+    monkeypatch.setattr(cube, "__defaults__", (4,))   # the function's default changed
+    assert run_trials([("t", cube, {"x": 2})], tmp_path, progress=False)["t"]["y"] == 16
+    assert CALLS == [2, 2, 2, 2]
+
+
+def placed(x, directory=None, key=None):
+    return {"x": x}
+
+
+def test_where_a_trial_writes_is_not_part_of_its_spec():
+    assert spec_digest(placed, {"x": 1, "directory": "a", "key": "k"}) == spec_digest(
+        placed, {"x": 1, "directory": "b", "key": "j"}) != spec_digest(placed, {"x": 2})
 
 
 def recorded(settings):
@@ -61,9 +98,9 @@ def test_a_result_made_with_something_else_is_run_again(tmp_path):
     run_trials([("t", made, {"x": 1, "made_with": {"terms": "bbbb"}})], tmp_path,
                progress=False)
     assert CALLS == [1, 1]
-    # a trial that names nothing it was made with takes what is stored
+    # a trial that names nothing it was made with is another spec: run again
     assert run_trials([("t", made, {"x": 1})], tmp_path, progress=False)["t"][
-        "made_with"] == {"terms": "bbbb"} and CALLS == [1, 1]
+        "made_with"] is None and CALLS == [1, 1, 1]
 
 
 def test_parallel_pool_gives_the_same_results(tmp_path):

@@ -41,7 +41,7 @@ class Structure:
     #: model file is another program
     profile_digest: str = ""
     model_digest: str = ""
-    #: the I and D populations the program holds (relnet.network.terms.CONTROLLERS)
+    #: the controller whose populations the program holds (relnet.network.extensions)
     controller: str = "p"
 
     @classmethod
@@ -54,7 +54,7 @@ class Structure:
                    decode_period_s=float(settings.decode_period_s), profile=profile.name,
                    trace_rule=settings.trace_rule, profile_digest=profile.digest,
                    model_digest=model.digest,
-                   controller=settings.terms_config().controller)
+                   controller=settings.chip_controller())
 
     def key(self):
         fields = dict(self.__dict__)

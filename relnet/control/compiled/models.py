@@ -24,8 +24,7 @@ the runtime decoder sees; they count at the next read.)
 import numpy as np
 from brian2 import NeuronGroup, StateMonitor, Synapses, TimedArray, linked_var, ms, second
 
-from relnet.control.controller import (CONTROLLER_MODEL, DECODE, TERM_MODEL, TERM_ON_PRE,
-                                      TERM_TAU_S, term_weights)
+from relnet.control.controller import CONTROLLER_MODEL, DECODE
 from relnet.control.plant import PLANT_STEP, YawParameters, plant_namespace
 from relnet.network.encoding import (ENCODE, GENERATOR_MODEL, GENERATOR_THRESHOLD,
                                      PAPER_TRACE_MODEL, PAPER_TRACE_ON_PRE, PAPER_TRACE_READ, SIGMA,
@@ -100,18 +99,3 @@ def make_monitors(structure, controller):
                          dt=structure.decode_period_s * second, when="end", order=1,
                          name="acted")
     return sensed, acted
-
-
-def make_term_readers(structure, built, controller):
-    """One synapse per I or D neuron onto the controller (:data:`TERM_MODEL`), or None
-    for a P controller."""
-    terms = tuple(t for t in ("i", "d") if t in structure.controller)
-    if not terms:
-        return None
-    first, stop, w_i, w_d = term_weights(built.netlist, terms)
-    readers = Synapses(built.neurons[first:stop], controller, model=TERM_MODEL,
-                       on_pre=TERM_ON_PRE, dt=structure.dt_ms * ms, name="term_readers",
-                       namespace={"tau_terms": TERM_TAU_S * second})
-    readers.connect(j="0")
-    readers.w_i, readers.w_d = w_i, w_d
-    return readers

@@ -8,7 +8,6 @@ them), so a trial that changes only those does not recompile.
 """
 import math
 import hashlib
-from copy import deepcopy
 import os
 import re
 import shutil
@@ -25,16 +24,15 @@ from relnet.chip.device import standalone_device
 from relnet.chip.groups import derived_values, neuron_parameters
 from relnet.control.compiled.cache import Structure, claim_slot
 from relnet.control.compiled.models import (make_controller, make_generators, make_monitors,
-                                            make_target_schedule, make_term_readers,
+                                            make_target_schedule,
                                             make_traces)
-from relnet.control.controller import term_weights
 from relnet.control.plant import YawParameters, servo_values
 from relnet.errors import SimulationError, UsageError
 from relnet.network.builder import build, core_parameters
 from relnet.network.calibration import calibrated
-from relnet.network.prepare import neuron_model, placed_netlist, with_trim
+from relnet.network.extensions import extension
+from relnet.network.prepare import neuron_model, placed_netlist
 from relnet.network.relational import RelationalConfig
-from relnet.network.terms import TermsConfig
 
 
 class CompiledLoop:
@@ -79,7 +77,10 @@ class CompiledLoop:
 
     def _create(self):
         s, yaw = self.structure, YawParameters()
-        self.netlist = placed_netlist(self.profile, _config(s), TermsConfig(s.controller))
+        self.netlist = placed_netlist(self.profile, _config(s))
+        self.terms = extension(s.controller)
+        if self.terms is not None:
+            self.netlist = self.terms.populations(self.netlist, self.profile, s.controller)
         self.controller = make_controller(s, yaw)
         self.target_schedule = make_target_schedule(s)
         self.generators = make_generators(s, self.netlist, self.controller,
@@ -89,7 +90,8 @@ class CompiledLoop:
         traces = make_traces(s, self.built.views["C"], self.controller)
         self.sensed, self.acted = make_monitors(s, self.controller)
         self.built.network.add(self.controller, traces, self.sensed, self.acted)
-        self.readers = make_term_readers(s, self.built, self.controller)
+        self.readers = (None if self.terms is None
+                        else self.terms.compiled_terms(s, self.built, self.controller))
         if self.readers is not None:
             self.built.network.add(self.readers)
         # values given on the command line replace the build's from here on
@@ -140,9 +142,8 @@ class CompiledLoop:
         args.update({getattr(ctl, key): value for key, value in servo.items()})
         if settings.calibration:
             args.update(self.calibrated_weights(settings.calibration, mismatch_seed))
-        if settings.term_trim:
-            trimmed = with_trim(deepcopy(self.netlist), settings)
-            args[self.readers.w_d] = term_weights(trimmed, TermsConfig(s.controller).terms())[3]
+        if self.terms is not None:
+            args.update(self.terms.compiled_arguments(self.readers, self.netlist, settings))
         return args
 
     def calibrated_weights(self, path, chip_seed):

@@ -7,11 +7,13 @@ import pytest
 from brian2 import second, seed
 
 from relnet.cli.main import main
+from relnet.control.settings import LoopSettings
 from relnet.errors import UsageError
 from relnet.network.prepare import placed_netlist, prepare
 from relnet.network.encoding import Encoder
 from relnet.network.relational import relational_netlist
-from relnet.network.terms import TermsConfig, add_terms, side_drive
+from relnet.pid.extension import with_terms
+from relnet.pid.terms import TermsConfig, add_terms, side_drive
 from relnet.chip.profiles import load_profile
 
 
@@ -50,7 +52,7 @@ def test_a_controller_adds_its_populations_and_keeps_the_netlist_name(controller
 def test_the_relational_network_keeps_its_cores_with_the_terms():
     profile = load_profile("dynapse1_mm10")
     p = placed_netlist(profile)
-    pid = placed_netlist(profile, terms=TermsConfig(controller="pid"))
+    pid = with_terms(placed_netlist(profile), profile, TermsConfig(controller="pid"))
     for name, entries in p.placement.items():
         assert pid.placement[name] == entries
     cores = {(e.chip, e.core) for name in ("I_pos", "I_neg", *D_POPS)
@@ -101,8 +103,7 @@ def test_the_populations_integrate_the_error_and_see_it_change():
     I sides' rate difference up and keeps it there after the error is gone; a negative
     one brings it down; while the error grows, E (C read as a rate) leads its lagged
     copy L, and once it is held they agree."""
-    from relnet.control.settings import OpenLoopSettings
-    built = prepare(OpenLoopSettings(profile="ideal", raw=True, controller="pid"))
+    built = prepare(LoopSettings(profile="ideal", raw=True, controller="pid"))
     seed(3)
     encoder = Encoder(built, 16, 250.0)
     names = ["I_pos", "I_neg", *D_POPS]

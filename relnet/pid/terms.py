@@ -27,7 +27,7 @@ readout (its populations' signs, :data:`TERM_POPULATIONS`, and each neuron's rea
 gain, :func:`readout_gains`) is the controller's
 (:class:`relnet.control.controller.TermReader`). On a mismatched chip L's gains are
 trimmed from spikes so that a held error gives L E's rate neuron by neuron
-(:mod:`relnet.network.term_trim`).
+(:mod:`relnet.pid.term_trim`).
 """
 import hashlib
 import json

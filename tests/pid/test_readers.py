@@ -8,12 +8,13 @@ import numpy as np
 import pytest
 
 from relnet.cli.main import main
-from relnet.control.controller import (REFERENCE_D_TAU_S, TERM_TAU_S, TERM_UNIT_HZ,
-                                       ReferenceTerms, TermReader, pid_command)
+from relnet.control.controller import pid_command
+from relnet.pid.readers import (REFERENCE_D_TAU_S, TERM_TAU_S, TERM_UNIT_HZ, ReferenceTerms,
+                                TermReader)
 from relnet.control.settings import DEFAULT_KD, DEFAULT_KI, LoopSettings
 from relnet.errors import UsageError
 from relnet.netlist.netlist import Netlist, Population
-from relnet.network.terms import readout_gains, with_readout
+from relnet.pid.terms import readout_gains, with_readout
 
 #: neurons 0-9 are the relational network's; then I_pos 10-17, I_neg 18-25, E_pos
 #: 26-30, E_neg 31-35, L_pos 36-40, L_neg 41-45
@@ -80,11 +81,12 @@ def test_gains_default_where_the_controller_has_the_term():
     assert LoopSettings(controller="pd").ki == 0.0
     assert LoopSettings(controller="pi", ki=3).spiking_terms() == ("i",)
     assert LoopSettings(controller="pi", terms="reference").spiking_terms() == ()
-    assert LoopSettings(controller="pi", terms="reference").terms_config().controller == "p"
+    assert LoopSettings(controller="pi", terms="reference").chip_controller() == "p"
+    assert LoopSettings(controller="pid").chip_controller() == "pid"
 
 
 @pytest.mark.parametrize("kw, words", [
-    ({"controller": "pdq"}, "one of p, pi, pd, pid"),
+    ({"controller": "pdq"}, "one of p, pd, pi, pid"),
     ({"ki": 2.0}, "--controller pi or pid"),
     ({"controller": "pi", "kd": 1.0}, "--controller pd or pid"),
     ({"controller": "pi", "ki": -1.0}, "--ki -1.0"),

@@ -1,4 +1,4 @@
-"""The D readout trim (relnet.network.term_trim): L's gains from E's and L's spikes, kept
+"""The D readout trim (relnet.pid.term_trim): L's gains from E's and L's spikes, kept
 beside the chip's calibration."""
 import json
 from dataclasses import replace
@@ -8,13 +8,16 @@ import numpy as np
 import pytest
 from brian2 import seed
 
-from relnet.control.settings import OpenLoopSettings
+from relnet.control.settings import LoopSettings, OpenLoopSettings
 from relnet.errors import UsageError
 from relnet.network import kept_calibration
 from relnet.network.prepare import prepare
-from relnet.network.term_trim import (TRIMMED, lag_gains, load_gains, measure_rates,
+from relnet.network.relational import relational_netlist
+from relnet.pid import kept_trim
+from relnet.pid.extension import with_trim
+from relnet.pid.term_trim import (TRIMMED, lag_gains, load_gains, measure_rates,
                                      trim_levels)
-from relnet.network.terms import TERM_PARAMETER_SETS
+from relnet.pid.terms import TERM_PARAMETER_SETS
 
 
 def test_a_gain_is_es_rate_over_ls_where_both_fire():
@@ -44,8 +47,10 @@ def test_a_trim_file_that_is_not_one_is_refused_naming_file_and_key(tmp_path):
             load_gains(path)
     path.write_text(json.dumps({"gains": {"L_pos": [1.0] * 5, "L_neg": [0.5] * 5}}))
     assert load_gains(path)["L_neg"] == [0.5] * 5
+    with pytest.raises(UsageError, match="needs a controller with a spiking D term"):
+        LoopSettings(controller="pi", raw=True, term_trim=str(path))
     with pytest.raises(UsageError, match="needs a controller with a D term, not 'pi'"):
-        prepare(OpenLoopSettings(controller="pi", raw=True, term_trim=str(path)))
+        with_trim(relational_netlist(), "pi", str(path))
 
 
 def test_a_trim_is_kept_and_measured_again_after_a_new_calibration(tmp_path):
@@ -58,25 +63,25 @@ def test_a_trim_is_kept_and_measured_again_after_a_new_calibration(tmp_path):
         trim.write_text(json.dumps({"calibration_sha256": kept_calibration.file_digest(
             calibration)}))
     said = []
-    kept_calibration.keep_trim(trim, calibration, measure, said.append)
-    kept_calibration.keep_trim(trim, calibration, measure, said.append)
+    kept_trim.keep_trim(trim, calibration, measure, said.append)
+    kept_trim.keep_trim(trim, calibration, measure, said.append)
     # said before the measurement starts, and when it is done
     assert len(measured) == 1 and said[0].startswith("D readout: trimming it from spikes")
     assert "trimmed on first use" in said[1]
     assert said[2] == f"D readout: trimmed as kept in {trim}"
     calibration.write_bytes(b"another calibration")
-    kept_calibration.keep_trim(trim, calibration, measure, said.append)
+    kept_trim.keep_trim(trim, calibration, measure, said.append)
     assert len(measured) == 2 and "followed another calibration" in said[3]
 
 
 def test_a_trim_is_named_by_its_controller_and_the_terms_shape(dynapse1, monkeypatch):
-    pd, pid = (kept_calibration.trim_path(OpenLoopSettings(controller=c), dynapse1)
+    pd, pid = (kept_trim.trim_path(LoopSettings(controller=c), dynapse1)
                for c in ("pd", "pid"))
     assert pd != pid and pd.parent == kept_calibration.kept_path(
         OpenLoopSettings(), dynapse1).parent
-    assert kept_calibration.trim_path(OpenLoopSettings(controller="pd"), dynapse1) == pd
+    assert kept_trim.trim_path(LoopSettings(controller="pd"), dynapse1) == pd
     monkeypatch.setitem(TERM_PARAMETER_SETS["lagged"], "Iw_fast_exc", "5 pA")
-    assert kept_calibration.trim_path(OpenLoopSettings(controller="pd"), dynapse1) != pd
+    assert kept_trim.trim_path(LoopSettings(controller="pd"), dynapse1) != pd
 
 
 def _held_d(rates, gains):
@@ -89,8 +94,8 @@ def _held_d(rates, gains):
 def test_the_trim_brings_a_held_errors_d_term_toward_zero_on_a_mismatched_chip():
     """Gains measured under one noise seed; the residual D term of held errors under
     another, from spikes: the trim at least halves it."""
-    settings = OpenLoopSettings(profile="dynapse1_mm10", raw=True, chip_seed=3,
-                                controller="pd")
+    settings = LoopSettings(profile="dynapse1_mm10", raw=True, chip_seed=3,
+                            controller="pd")
     runs = []
     for noise in (1, 2):
         built = prepare(replace(settings, seed=noise))
@@ -102,3 +107,35 @@ def test_the_trim_brings_a_held_errors_d_term_toward_zero_on_a_mismatched_chip()
     before, after = np.abs(_held_d(runs[1], ones)), np.abs(_held_d(runs[1], gains))
     assert before.max() > 20          # this chip's L is off by over 20 Hz at a held error
     assert after.sum() < 0.5 * before.sum()
+
+
+@pytest.mark.slow
+def test_a_pd_run_given_its_calibration_file_gets_its_d_trim(tmp_path, monkeypatch, capsys):
+    """The trim follows any calibration a run is given, not only the kept one: the run
+    header and the JSON name it."""
+    import functools
+
+    from relnet.chip.profiles import load_profile
+    from relnet.cli.main import main
+    from relnet.network import calibration
+    from relnet.network.prepare import placed_netlist
+    monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
+        calibration.CalibrationSettings, duration_s=0.05, settle_s=0.02, max_per_input=2))
+    monkeypatch.setattr(kept_trim, "measure_rates", functools.partial(
+        measure_rates, levels=(0.3,), settle_s=0.2, count_s=0.3))
+    profile = load_profile("dynapse1_mm10")
+    given = tmp_path / "my_chip1"
+    calibration.calibrated(placed_netlist(profile), profile, profile.mismatch_seed(1),
+                           path=given)
+    capsys.readouterr()
+    argv = ["run", "step", "--controller", "pd", "--calibration", str(given),
+            "--duration", "0.3", "--quiet"]
+    assert main(argv + ["--json"]) == 0
+    out = capsys.readouterr()
+    trim = json.loads(out.out)["settings"]["term_trim"]
+    assert trim and json.loads(open(trim).read())["calibration_sha256"] == \
+        kept_calibration.file_digest(calibration.Calibration.file(given))
+    assert "D readout: trimmed on first use" in out.err
+    assert main(argv) == 0
+    out = capsys.readouterr()
+    assert "D readout trimmed" in out.out and "trimmed as kept" in out.err

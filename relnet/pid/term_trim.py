@@ -1,6 +1,6 @@
 """The D term's readout trim: L's gain per neuron, measured from spikes on one chip.
 
-The spiking D term is E minus its lagged copy L (:mod:`relnet.network.terms`); for a
+The spiking D term is E minus its lagged copy L (:mod:`relnet.pid.terms`); for a
 held error it is zero only if each L neuron fires at its E neuron's rate. A 4.4 pA copy
 does that on the ideal chip; under mismatch each pair has its own ratio (on dynapse1_mm10
 chips 2 and 3, L_neg fires 20-60 % above E_neg), and a held error then reads as a D
@@ -16,7 +16,7 @@ host's readout is trimmed instead, as a decoder is calibrated on the hardware:
    both fire (above :data:`ACTIVE_HZ`); 1 for a neuron that never does.
 
 The trim is kept beside the chip's calibration (:mod:`relnet.network.kept_calibration`)
-and set on the netlist with :func:`relnet.network.terms.with_readout`.
+and set on the netlist with :func:`relnet.pid.terms.with_readout`.
 """
 import math
 

@@ -3,8 +3,8 @@ import numpy as np
 import pytest
 
 from relnet.control.settings import LoopSettings
-from relnet.network.terms import TERM_PARAMETER_SETS
-from relnet.study.pid_study import (DISTURBANCES, GAINS, KD_PD, KP_PD, _made_with, drift,
+from relnet.pid.terms import TERM_PARAMETER_SETS
+from relnet.pid.study import (DISTURBANCES, GAINS, KD_PD, KP_PD, _made_with, drift,
                                     protocol, rows)
 
 

@@ -11,7 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
-from relnet.network.terms import TermsConfig
+from relnet.control.settings import TERM_GAINS
+from relnet.pid.terms import TermsConfig
 from relnet.study.experiments import trial
 from relnet.study.sweep import run_trials
 
@@ -21,10 +22,8 @@ DISTURBANCES = {"none": {}, "offset": {"disturbance_deg_s": 10.0},
 #: The controllers, as (name, terms); P has no terms to choose.
 CONTROLLERS = (("p", "spiking"), ("pi", "spiking"), ("pd", "spiking"), ("pid", "spiking"),
                ("pi", "reference"), ("pd", "reference"), ("pid", "reference"))
-#: The gains of each source of terms: the spiking defaults (LoopSettings), and for the
-#: reference those that work on the same decoded c (Kp / Ki = 5 s; Kd 20, the best of
-#: 5-30 at Kp 150 on chips 1-3), since a spiking term's unit is a rate.
-GAINS = {"spiking": {"ki": 5.0, "kd": 30.0}, "reference": {"ki": 20.0, "kd": 20.0}}
+#: The gains of each source of terms: the settings' defaults (TERM_GAINS).
+GAINS = TERM_GAINS
 KP = 100.0
 #: The PD line of the issue: P and PD at this Kp, without a disturbance; the spiking D
 #: there with :data:`KD_PD` (the best of 30-60 on chips 1-3, docs/pid.md).

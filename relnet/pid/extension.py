@@ -1,0 +1,65 @@
+"""The PI, PD and PID controllers as the core sees them: one object that adds their
+populations to a chip, keeps their D trim, and reads their terms in both engines
+(:class:`relnet.network.extensions.ControllerExtension`), declared under the
+``relnet.controllers`` entry points in setup.cfg."""
+from copy import deepcopy
+from typing import Dict, Optional
+
+from relnet.errors import UsageError
+from relnet.netlist.placement import place
+from relnet.pid.kept_trim import with_kept_trim
+from relnet.pid.readers import ReferenceTerms, TermReader, make_term_readers, term_weights
+from relnet.pid.term_trim import load_gains
+from relnet.pid.terms import TermsConfig, add_terms, with_readout
+
+
+def with_terms(netlist, profile, terms):
+    """``netlist`` (the relational network, perhaps calibrated) with the populations of
+    ``terms`` (a :class:`TermsConfig`) added and placed again; the relational part keeps
+    its cores, being placed first."""
+    if not terms.populations():
+        return netlist
+    out = add_terms(deepcopy(netlist), netlist.meta["n"], terms)
+    out.placement = place(out, profile)
+    return out
+
+
+def with_trim(netlist, controller, trim):
+    """``netlist`` (in place) with the readout gains of the trim file ``trim``, if any;
+    a UsageError if ``controller`` has no D term to trim."""
+    if not trim:
+        return netlist
+    if "d" not in TermsConfig(controller).terms():
+        raise UsageError(f"a D readout trim ({trim}) needs a controller with a D term, "
+                         f"not {controller!r}")
+    return with_readout(netlist, load_gains(trim))
+
+
+class PIDTerms:
+    """The spiking I and D populations (:mod:`relnet.pid.terms`), their trim and their
+    readers; and the reference terms computed from ``c``."""
+
+    def populations(self, netlist, profile, controller: str, trim: Optional[str] = None):
+        return with_trim(with_terms(netlist, profile, TermsConfig(controller)), controller,
+                         trim)
+
+    def kept(self, settings, profile, say=None, fresh_process=False):
+        return with_kept_trim(settings, profile, say, fresh_process)
+
+    def runtime_terms(self, settings, built):
+        if settings.terms == "reference":
+            return ReferenceTerms()
+        return TermReader(built.spikes, built.netlist, settings.spiking_terms())
+
+    def compiled_terms(self, structure, built, controller):
+        return make_term_readers(structure, built, controller)
+
+    def compiled_arguments(self, readers, netlist, settings) -> Dict:
+        if not settings.term_trim or readers is None:
+            return {}
+        trimmed = with_trim(deepcopy(netlist), settings.controller, settings.term_trim)
+        return {readers.w_d: term_weights(trimmed, settings.spiking_terms())[3]}
+
+
+#: The object the entry points name.
+EXTENSION = PIDTerms()

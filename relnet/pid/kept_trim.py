@@ -1,0 +1,80 @@
+"""The PID terms' D readout trim, kept beside the chip's calibration: measured from
+spikes on first use (:mod:`relnet.pid.term_trim`), measured again whenever the
+calibration it followed changes, and named by the controller, the terms' shape and the
+measuring protocol (:func:`relnet.storage.keep` does the keeping).
+"""
+from dataclasses import replace
+from pathlib import Path
+
+from brian2 import seed
+
+from relnet.errors import UsageError
+from relnet.network.calibration_record import Calibration
+from relnet.network.kept_calibration import (calibration_dir, file_digest, kept_path, measure_file,
+                                             say_on_stderr)
+from relnet.network.prepare import prepare
+from relnet.pid.term_trim import PROTOCOL, lag_gains, measure_rates, trim_record
+from relnet.pid.terms import TermsConfig
+from relnet.storage import KeptFile, read_json, write_json_atomic
+from relnet.storage import keep as keep_file
+
+
+def with_kept_trim(settings, profile, say=None, fresh_process=False):
+    """``settings`` whose controller has a spiking D term, run on a calibration file
+    (kept or given) and no trim of their own, with the D readout trim that follows that
+    calibration, measured on first use and kept (:func:`keep_trim`); others unchanged."""
+    calibration = settings.calibration and Calibration.file(settings.calibration)
+    if (settings.term_trim or not calibration or not calibration.exists()
+            or "d" not in TermsConfig(settings.controller).terms()):
+        return settings
+    trim = trim_path(settings, profile)
+    keep_trim(trim, calibration,
+              lambda: measure_file(measure_trim_into, settings, profile, trim, fresh_process), say)
+    return replace(settings, term_trim=str(trim))
+
+
+def trim_path(settings, profile):
+    """Where the D readout trim of ``settings``' chip and controller is kept: beside its
+    kept calibration, or, for a calibration file of the user's, in the folder of kept
+    calibrations under that file's digest; named by the controller (the D neurons'
+    place, hence their mismatch, depends on whether an I term comes first), by the
+    terms' shape and biases (an edited :class:`~relnet.pid.terms.TermsConfig` is
+    another network) and by how the trim is measured
+    (:data:`~relnet.pid.term_trim.PROTOCOL`)."""
+    digest = TermsConfig(settings.controller).digest(PROTOCOL)
+    kept = kept_path(settings, profile)
+    given = settings.calibration and Calibration.file(settings.calibration)
+    if given and given != Calibration.file(kept):
+        kept = calibration_dir() / f"calibration-{file_digest(given)[:16]}"
+        kept.parent.mkdir(parents=True, exist_ok=True)
+    return kept.with_name(f"{kept.name}_{settings.controller}-{digest}_dtrim.json")
+
+
+def keep_trim(path, calibration_file, measure, say=None):
+    """Make sure the trim file ``path`` follows ``calibration_file``: read it as kept, or
+    (missing, unreadable, or measured after another calibration) call ``measure()`` to
+    write it (:func:`relnet.storage.keep`)."""
+    digest = file_digest(calibration_file)
+
+    def stale():
+        try:
+            followed = read_json(path, "D readout trim").get("calibration_sha256")
+        except UsageError as err:
+            return f"is unreadable ({err})"
+        return None if followed == digest else "followed another calibration"
+    keep_file(KeptFile(Path(path), "D readout", "trimmed", "trimming it from spikes on "
+                       "held errors (20-40 s)", stale, measure), say or say_on_stderr)
+
+
+def measure_trim_into(settings, path, profile=None):
+    """Measure the D readout trim of ``settings``' calibrated chip (``settings.calibration``
+    names its calibration) and write it to ``path``."""
+    profile = profile or settings.chip()
+    built = prepare(replace(settings, term_trim=None), profile)
+    seed(settings.mismatch_seed(profile))
+    rates, errors = measure_rates(built, settings.n, settings.rate_max_hz)
+    calibration = Calibration.file(settings.calibration)
+    write_json_atomic(path, trim_record(
+        rates, errors, lag_gains(rates), profile=profile.name, chip_seed=settings.chip_seed,
+        controller=settings.controller, calibration=str(calibration),
+        calibration_sha256=file_digest(calibration)))
