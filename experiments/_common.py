@@ -45,7 +45,8 @@ def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False, cont
         parser.add_argument("--calibrate", action="store_true",
                             help="calibrate each chip first (the default: relnet calibrate, "
                             "on the runtime engine), kept in OUT/calibrations/ and reused")
-        add_params(parser, LoopSettings, only=["raw"])
+        parser.add_argument("--raw", action="store_true",
+                            help="run the chips uncalibrated, as they come")
     if extra is not None:
         extra(parser)
     args = parser.parse_args()

@@ -43,6 +43,8 @@ class Param:
         A ``bool`` set off by its flag (``--no-mismatch`` sets ``mismatch`` False).
     metavar : str, optional
         The value's name in ``--help``.
+    shorthands : tuple of (flag, value, help)
+        Flags that set the field to one value (``--raw`` for ``--calibration raw``).
     """
 
     flag: str
@@ -57,6 +59,7 @@ class Param:
     negate: bool = False
     metavar: Optional[str] = None
     aliases: Tuple[str, ...] = ()
+    shorthands: Tuple[Tuple[str, Any, str], ...] = ()
 
     def range_text(self) -> str:
         """The allowed values, as a message says them."""
@@ -190,8 +193,12 @@ def _add_option(parser, dest, p: Param, default):
         parser.add_argument(*names, dest=dest, action=action, help=helped)
         return
     kind = p.kind if p.kind in (int, float) else str
-    parser.add_argument(*names, dest=dest, type=kind, default=default, help=helped,
-                        metavar=p.metavar)
+    # a shorthand and the flag it stands for set one field: one of them, not both
+    where = parser.add_mutually_exclusive_group() if p.shorthands else parser
+    where.add_argument(*names, dest=dest, type=kind, default=default, help=helped,
+                       metavar=p.metavar)
+    for flag, value, text in p.shorthands:
+        where.add_argument(flag, dest=dest, action="store_const", const=value, help=text)
 
 
 def settings_from(cls: Any, args: argparse.Namespace, prefix: str = "", **fixed: Any) -> Any:

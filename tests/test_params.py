@@ -19,6 +19,8 @@ ROOT = Path(__file__).resolve().parents[1]
 OUTPUT = {"save", "quiet", "json", "help"}
 #: The open loop's own choice of pairs (not settings: the points it holds).
 POINTS = {"a", "b", "grid", "random"}
+#: ``--calibrate``: measure the calibration now, into ``--calibration FILE`` if given.
+MEASURE_NOW = {"calibrate"}
 
 
 def _subparser(parser, *path):
@@ -29,7 +31,13 @@ def _subparser(parser, *path):
 
 
 def _options(parser):
-    return {a.dest: a for a in parser._actions if a.option_strings}
+    """``{dest: the action of its declared flag}`` (a shorthand, such as ``--raw`` for
+    ``--calibration raw``, sets the same dest and is not counted apart)."""
+    options = {}
+    for a in parser._actions:
+        if a.option_strings and type(a) is not argparse._StoreConstAction:
+            options.setdefault(a.dest, a)
+    return options
 
 
 @pytest.mark.parametrize("kind", ["openloop", "step", "dtp", "sine"])
@@ -50,7 +58,8 @@ def test_every_settings_field_has_one_option_with_its_default_and_every_option_a
         assert action.default == default, (kind, dest, action.default, default)
     strings = [s for a in parser._actions for s in a.option_strings]
     assert len(strings) == len(set(strings))
-    stray = set(options) - set(expected) - OUTPUT - (POINTS if kind == "openloop" else set())
+    stray = (set(options) - set(expected) - OUTPUT - MEASURE_NOW
+             - (POINTS if kind == "openloop" else set()))
     assert not stray, f"{kind}: options that map to no field: {sorted(stray)}"
 
 
@@ -93,6 +102,13 @@ def test_the_declaration_coerces_and_a_check_reads_like_its_help():
 
 def _parsed(*argv):
     return build_parser().parse_args(["run", "step", *argv])
+
+
+def test_a_shorthand_sets_its_field_and_excludes_the_flag():
+    assert _parsed("--raw").calibration == "raw"
+    assert _parsed().calibration == LoopSettings.calibration == "auto"
+    with pytest.raises(SystemExit):
+        _parsed("--raw", "--calibration", "somewhere")
 
 
 def test_the_chip_is_its_own_option_independent_of_the_noise_seed():

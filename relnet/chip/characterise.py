@@ -116,8 +116,9 @@ def fi_curve(profile, overrides=None, dt_ms=DEFAULT_DT_MS, currents=None, durati
     return np.bincount(counted, minlength=len(currents)) / duration_s
 
 
-def characterise(profile, overrides=None, dt_ms=DEFAULT_DT_MS, currents=None, duration_s=1.0,
-                 model=None):
+def characterise(profile: "Profile", overrides: "dict | None" = None,
+                 dt_ms: float = DEFAULT_DT_MS, currents: "list | None" = None,
+                 duration_s: float = 1.0, model: object = None) -> "Characterisation":
     """Run every measurement of ``relnet neuron`` in one network (one compile), on the
     shipped equations or on ``model`` (anything :func:`relnet.chip.model.load_model`
     takes).

@@ -74,8 +74,10 @@ def neuron_parameters(n, profile, parameters=None, seed=None, blocks=None):
     return mismatch.apply(values, mismatch.draw_factors(profile, n, seed, blocks))
 
 
-def make_neuron_group(n, profile, parameters=None, seed=None, name="neurons",
-                      model=None, dt=None, clock=None, blocks=None):
+def make_neuron_group(n: int, profile: "Profile", parameters: "dict | None" = None,
+                      seed: "int | None" = None, name: str = "neurons", model: object = None,
+                      dt: object = None, clock: object = None,
+                      blocks: "list | None" = None) -> "NeuronGroup":
     """Build a NeuronGroup of ``n`` DYNAP-SE neurons.
 
     Parameters

@@ -73,7 +73,7 @@ def shipped_models():
     return sorted(p.stem for p in SHIPPED_DIR.glob("*.py") if not p.stem.startswith("_"))
 
 
-def load_model(model=None):
+def load_model(model: object = None) -> "NeuronModel":
     """The :class:`NeuronModel` of ``model``.
 
     Parameters

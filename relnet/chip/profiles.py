@@ -138,12 +138,12 @@ def profiles_dir():
         return Path(__file__).resolve().parents[2] / "hardware_profiles"
 
 
-def available_profiles():
+def available_profiles() -> list:
     """Return the names of the shipped profiles, sorted."""
     return sorted(p.name[:-5] for p in profiles_dir().iterdir() if p.name.endswith(".toml"))
 
 
-def load_profile(name_or_path):
+def load_profile(name_or_path: "str | Path") -> "Profile":
     """Load and validate a profile by shipped name (``"dynapse1"``) or file path.
 
     Parameters

@@ -38,6 +38,9 @@ def add_network(p):
 
 def add_run_common(p):
     """The options of every ``relnet run`` experiment that set no run parameter."""
+    p.add_argument("--calibrate", action="store_true", help="measure the chip's "
+                   "calibration now: alone, the same as --calibration fresh; with "
+                   "--calibration FILE, measured into FILE unless it is there")
     p.add_argument("--save", metavar="DIR", help="write spikes, decoded values and "
                    "parameters (JSON + npz) into DIR")
     p.add_argument("--quiet", action="store_true", help="no progress bar")

@@ -127,7 +127,10 @@ def add_reproduce(sub):
     p.add_argument("--figures-only", action="store_true", help="simulate nothing, redraw")
     add_profile(p)
     add_params(p, SweepOptions, only=("chips", "workers", "scheduler"))
-    add_params(p, LoopSettings, only=("engine", "raw"))
+    add_params(p, LoopSettings, only=("engine",))
+    p.add_argument("--raw", action="store_true", help="run the closed-loop experiments on "
+                   "the chips as they come (by default a mismatched chip is calibrated "
+                   "first, kept in RESULTS/calibrations/)")
     p.set_defaults(handler="relnet.cli.reproduce:run")
 
 

@@ -11,6 +11,8 @@ from relnet.control.settings import LoopSettings, OpenLoopSettings
 from relnet.errors import UsageError
 from relnet.params import settings_from
 from relnet.network.calibration_record import Calibration
+from relnet.network.chip_settings import AUTO, FRESH, RAW
+from relnet.network.kept_calibration import keep_calibration
 from relnet.storage import require_writable, strict, write_json_atomic
 from relnet.study.experiments import save_trial_arrays
 
@@ -41,20 +43,32 @@ def _save_folder(path):
     return None if path is None else require_writable(path, "--save")
 
 
-def _check_calibration(settings):
-    """A calibration file named to be read is one (before anything is built)."""
-    if settings.raw and (settings.calibrate or settings.calibration):
+def _calibration_of(args):
+    """``--calibration`` as the settings take it, from it and ``--calibrate``: alone,
+    ``fresh``; with a FILE, that file, measured into it first if it is not there."""
+    if not args.calibrate:
+        return args.calibration
+    if args.calibration == RAW:
         raise UsageError("--raw runs the chip uncalibrated: it cannot be combined with "
-                         "--calibrate or --calibration")
-    if settings.calibration and (Calibration.file(settings.calibration).exists()
-                                 or not settings.calibrate):
-        Calibration.load(settings.calibration)
+                         "--calibrate")
+    return FRESH if args.calibration in (AUTO, FRESH) else args.calibration
+
+
+def _settings(cls, args):
+    """The run's settings; a calibration file named to be read is one, and one named to
+    be made with ``--calibrate`` is measured now, before anything else is built."""
+    settings = settings_from(cls, args, calibration=_calibration_of(args))
+    path = settings.calibration_file()
+    if path and args.calibrate and not Calibration.file(path).exists():
+        keep_calibration(settings, path, progress=not args.quiet)
+    elif path:
+        Calibration.load(path)
     return settings
 
 
 def run_openloop(args):
     _save_folder(args.save)
-    settings = _check_calibration(settings_from(OpenLoopSettings, args))
+    settings = _settings(OpenLoopSettings, args)
     points = _points(args, settings.n)
     profile = settings.chip()
     result = openloop.run_openloop(points, settings, profile, progress=not args.quiet)
@@ -75,7 +89,7 @@ def _schedule(args):
 def run_closed(args):
     _save_folder(args.save)
     schedule = _schedule(args)
-    settings = _check_calibration(settings_from(LoopSettings, args))
+    settings = _settings(LoopSettings, args)
     profile = settings.chip()
     result = run_closed_loop(schedule, settings, profile, progress=not args.quiet)
     data = {"experiment": args.kind, **result.to_json()}

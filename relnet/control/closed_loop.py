@@ -5,7 +5,9 @@ from relnet.errors import UsageError
 from relnet.network.kept_calibration import with_kept_calibration
 
 
-def run_closed_loop(schedule, settings, profile=None, plant=None, progress=True, built=None):
+def run_closed_loop(schedule: "Step | DiscretePursuit | Sine", settings: "LoopSettings",
+                    profile: "Profile | None" = None, plant: "Plant | None" = None,
+                    progress: bool = True, built: "Built | None" = None) -> "LoopResult":
     """Run one closed-loop trial.
 
     Parameters
@@ -29,7 +31,7 @@ def run_closed_loop(schedule, settings, profile=None, plant=None, progress=True,
     network; the process's Brian2 device is the runtime one again afterwards.
     A mismatched chip with no calibration asked for is calibrated on first use and kept
     (:func:`~relnet.network.kept_calibration.with_kept_calibration`), unless
-    ``settings.raw``; the result's settings name the file.
+    ``settings.calibration`` is ``auto``; the result's settings name the file.
 
     Returns
     -------

@@ -74,7 +74,8 @@ def random_points(k, seed):
     return [(float(a), float(b)) for a, b in rng.uniform(0, 1, size=(k, 2))]
 
 
-def run_openloop(points, settings, profile=None, progress=True, built=None):
+def run_openloop(points: list, settings: "OpenLoopSettings", profile: "Profile | None" = None,
+                 progress: bool = True, built: "Built | None" = None) -> "OpenLoopResult":
     """Hold each (a, b) of ``points`` for ``hold_s`` and decode C.
 
     Parameters

@@ -1,6 +1,8 @@
 """What a closed-loop trial returns, whichever engine ran it."""
 from dataclasses import dataclass, field
 
+from relnet.network.chip_settings import AUTO, FRESH, RAW
+
 
 @dataclass
 class LoopResult:
@@ -65,9 +67,17 @@ def controller_note(settings):
     return "; ".join(parts)
 
 
+def is_calibrated(settings):
+    """Whether a recorded run's chip was calibrated (``settings`` as recorded): from a
+    file or measured fresh (in records of earlier versions: ``calibrate``, or a file)."""
+    value = settings.get("calibration")
+    return bool(settings.get("calibrate")) or value not in (None, AUTO, RAW)
+
+
 def calibration_note(settings):
     """A run header's note on the chip's calibration (``settings`` as recorded)."""
-    if settings.get("calibration"):
-        return f", calibrated ({settings['calibration']})"
-    return ", calibrated" if settings.get("calibrate") else ""
+    value = settings.get("calibration")
+    if is_calibrated(settings) and value not in (None, FRESH):
+        return f", calibrated ({value})"
+    return ", calibrated" if is_calibrated(settings) else ""
 

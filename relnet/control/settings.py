@@ -5,7 +5,7 @@ from dataclasses import dataclass
 
 from relnet.control.yaw import YawParameters
 from relnet.errors import UsageError
-from relnet.network.chip_settings import ChipSettings
+from relnet.network.chip_settings import FRESH, ChipSettings
 from relnet.network.encoding import TRACE_RULES
 from relnet.network.extensions import P, controllers, extension
 from relnet.params import param
@@ -127,7 +127,7 @@ class LoopSettings(ChipSettings):
                        "computed in Python: what the spiking terms cost; runtime engine)",
                        kind=str, choices=TERM_SOURCES, metavar="SOURCE")
 
-    def disturbance_onset(self, schedule):
+    def disturbance_onset(self, schedule: object) -> float:
         """When the disturbance (velocity offset, load) starts (s):
         ``disturbance_from_s``, or the schedule's onset; infinity without one."""
         if not (self.disturbance_deg_s or self.load_torque_n_m):
@@ -136,11 +136,11 @@ class LoopSettings(ChipSettings):
 
     def __post_init__(self):
         super().__post_init__()
-        if self.calibrate and self.engine != "runtime" and not self.calibration:
-            raise UsageError("--calibrate needs --engine runtime: the calibration runs "
-                             "Brian2's runtime device; for the compiled loop calibrate "
-                             "first (relnet calibrate --save FILE) and give --calibration "
-                             "FILE")
+        if self.calibration == FRESH and self.engine != "runtime":
+            raise UsageError("--calibration fresh needs --engine runtime: the calibration "
+                             "runs Brian2's runtime device; for the compiled loop use the "
+                             "kept one (auto) or calibrate first (relnet calibrate --save "
+                             "FILE) and give --calibration FILE")
         if self.disturbance_from_s is not None and not (self.disturbance_deg_s
                                                         or self.load_torque_n_m):
             raise UsageError(f"--disturbance-from {self.disturbance_from_s:g}: there is no "
@@ -184,7 +184,7 @@ class LoopSettings(ChipSettings):
         terms; P with the reference's (computed off the chip)."""
         return self.controller if self.terms == "spiking" else P
 
-    def with_controller(self, netlist, profile):
+    def with_controller(self, netlist: "Netlist", profile: "Profile") -> "Netlist":
         """``netlist`` with the populations of :meth:`chip_controller` (and their
         trim), from the extension that provides it; unchanged for P."""
         provider = extension(self.chip_controller())
@@ -192,7 +192,8 @@ class LoopSettings(ChipSettings):
             return netlist
         return provider.populations(netlist, profile, self.chip_controller(), self.term_trim)
 
-    def with_kept(self, profile, say=None, fresh_process=False):
+    def with_kept(self, profile: "Profile", say: object = None,
+                  fresh_process: bool = False) -> "LoopSettings":
         """These settings with what :meth:`chip_controller`'s extension keeps beside
         the chip's calibration (the PID terms: the D readout trim)."""
         provider = extension(self.chip_controller())
@@ -200,11 +201,11 @@ class LoopSettings(ChipSettings):
             return self
         return provider.kept(self, profile, say, fresh_process)
 
-    def gains(self):
+    def gains(self) -> tuple:
         """``(kp, ki, kd)``."""
         return self.kp, self.ki, self.kd
 
-    def spiking_terms(self):
+    def spiking_terms(self) -> tuple:
         """The terms the chip's populations compute: a subset of ``("i", "d")``."""
         if self.terms != "spiking":
             return ()

@@ -172,7 +172,7 @@ def expressible(profile, multiplicity):
     return integral & np.isin(m, sorted(sums))
 
 
-def check(netlist, placement, profile):
+def check(netlist: "Netlist", placement: dict, profile: "Profile") -> "Report":
     """Check a placed netlist against a profile; collect every violation.
 
     Parameters

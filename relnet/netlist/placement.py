@@ -97,7 +97,7 @@ class _Board:
             self.dest.setdefault(source, set()).add(dest_chip)
 
 
-def place(netlist, profile):
+def place(netlist: "Netlist", profile: "Profile") -> dict:
     """Return a placement of ``netlist`` on ``profile``'s board.
 
     Returns

@@ -79,8 +79,9 @@ def core_parameters(netlist, profile):
     return values
 
 
-def build(netlist, profile, seed=None, dt_ms=DEFAULT_DT_MS, name="relnet", inputs=None,
-          model=None):
+def build(netlist: "Netlist", profile: "Profile", seed: "int | None" = None,
+          dt_ms: float = DEFAULT_DT_MS, name: str = "relnet", inputs: object = None,
+          model: object = None) -> "Built":
     """Build the Brian2 network of ``netlist`` on ``profile``.
 
     Parameters

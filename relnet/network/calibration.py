@@ -139,8 +139,9 @@ class _Bench:
         return spiked / cfg.duration_s
 
 
-def calibrate(netlist, profile, chip_seed, settings=None, dt_ms=None, progress=True,
-              model=None):
+def calibrate(netlist: "Netlist", profile: "Profile", chip_seed: "int | None",
+              settings: "CalibrationSettings | None" = None, dt_ms: "float | None" = None,
+              progress: bool = True, model: object = None) -> "Calibration":
     """Calibrate the hidden layer of ``netlist`` on the chip ``(profile, chip_seed)``.
 
     Parameters

@@ -91,7 +91,7 @@ class Calibration:
                 raise UsageError(
                     f"{where}: {key} is {mine!r}, this run's is {theirs!r}; a calibration "
                     f"belongs to one chip and one network (make this one's with relnet "
-                    f"calibrate --save FILE and the run's --profile, --chip-seed, --n, "
+                    f"calibrate --save FILE and the run's --profile, --chip, --n, "
                     f"--without)")
 
     def summary(self):

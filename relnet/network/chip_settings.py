@@ -7,13 +7,20 @@ network. This module imports no simulator, so that the command line builds its o
 from these declarations at once.
 """
 from dataclasses import dataclass
+from typing import Optional
 
 from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.chip.profiles import DEFAULT_PROFILE, load_profile
 from relnet.chip.quantities import SEED_RANGE, require_whole_steps
 from relnet.network.relational import COUNTER_MEASURES, MAX_N, RelationalConfig
+from relnet.errors import UsageError
 from relnet.params import check_declared, flag_of, param
 from relnet.storage import fields_json
+
+
+#: The calibration modes (any other value of ``calibration`` names a file).
+AUTO, RAW, FRESH = "auto", "raw", "fresh"
+CALIBRATION_MODES = (AUTO, RAW, FRESH)
 
 
 @dataclass
@@ -23,12 +30,12 @@ class ChipSettings:
     Each field is declared once (:func:`relnet.params.param`): its default, unit, range,
     help and the flag that sets it, from which the command line is built. ``seed`` is
     the Poisson noise (trials differ in it), ``chip_seed`` the chip (its device
-    mismatch), independent of each other. ``calibrate`` trims the hidden layer's
-    weights from spikes first (:mod:`relnet.network.calibration`); ``calibration`` is a
-    file holding such a trim (with ``calibrate``: written there if missing, read back if
-    there). With neither, a run on a mismatched chip uses its calibration kept in the
-    user cache, measured on first use (:mod:`relnet.network.kept_calibration`), unless
-    ``raw``.
+    mismatch), independent of each other. ``calibration`` says how the chip is
+    calibrated (its hidden layer's weights trimmed from spikes,
+    :mod:`relnet.network.calibration`): ``"auto"``, from a kept calibration of this chip,
+    measured on first use (:mod:`relnet.network.kept_calibration`; a chip without
+    mismatch as it is); ``"raw"``, as it comes; ``"fresh"``, measured now and not kept;
+    or the name of a calibration file.
     """
 
     profile: str = param(DEFAULT_PROFILE, "--profile", "hardware profile: a shipped "
@@ -55,17 +62,12 @@ class ChipSettings:
     decode_period_s: float = param(0.06, "--decode-period", "C's traces are read every so "
                                    "often", unit="s", low=0.0, low_open=True, high=1.0,
                                    metavar="S")
-    calibrate: bool = param(False, "--calibrate", "calibrate the chip first: trim each "
-                            "hidden neuron's input weights from its spikes (relnet "
-                            "calibrate; runtime engine) and do not keep it. Without it "
-                            "(and without --raw or --calibration) a mismatched chip is "
-                            "calibrated on first use and kept in the user cache", kind=bool)
-    calibration: str = param(None, "--calibration", "run on the chip as calibrated in "
-                             "FILE (made by relnet calibrate --save FILE); with "
-                             "--calibrate, measure and write FILE unless it exists",
-                             kind=str, optional=True, metavar="FILE")
-    raw: bool = param(False, "--raw", "run the chip uncalibrated, as it comes (no "
-                      "calibration on first use)", kind=bool)
+    calibration: str = param(AUTO, "--calibration", "how the chip is calibrated: auto (a "
+                             "mismatched chip from its spikes on first use, then kept in "
+                             "the user cache), raw (as it comes), fresh (measured now, not "
+                             "kept; runtime engine) or FILE (made by relnet calibrate "
+                             "--save FILE)", kind=str, metavar="MODE|FILE",
+                             shorthands=(("--raw", RAW, "the same as --calibration raw"),))
     #: the neuron's equations: ``None`` (:mod:`relnet.chip.equations`), a user's file, or
     #: anything :func:`relnet.chip.model.load_model` takes
     model: object = param(None, "--model", "the neuron's equations from FILE, a Python "
@@ -75,36 +77,44 @@ class ChipSettings:
                           metavar="FILE|NAME")
     def __post_init__(self):
         check_declared(self)
+        if not self.calibration.strip():
+            raise UsageError("--calibration '': auto, raw, fresh or a calibration file")
         # the encoder and decoder run every so many steps of the network's clock
         for name in ("encode_period_s", "decode_period_s"):
             require_whole_steps(getattr(self, name), self.dt_ms, flag_of(self, name))
 
-    def chip(self):
+    def calibration_file(self) -> Optional[str]:
+        """The calibration file the run reads, or None (``auto`` before it is resolved,
+        ``raw``, ``fresh``)."""
+        return None if self.calibration in CALIBRATION_MODES else self.calibration
+
+    def chip(self) -> "Profile":
         """The profile, loaded once per settings object."""
         if getattr(self, "_profile", None) is None:
             object.__setattr__(self, "_profile", load_profile(self.profile))
         return self._profile
 
-    def network(self):
+    def network(self) -> RelationalConfig:
         """The :class:`RelationalConfig` of ``n`` and ``without``."""
         return RelationalConfig(n=self.n, without=tuple(self.without))
 
-    def with_controller(self, netlist, profile):
+    def with_controller(self, netlist: "Netlist", profile: "Profile") -> "Netlist":
         """``netlist`` with what the run's controller adds to the chip: nothing here (the
         closed loop's settings add an extension's populations,
         :meth:`relnet.control.settings.LoopSettings.with_controller`)."""
         return netlist
 
-    def with_kept(self, profile, say=None, fresh_process=False):
+    def with_kept(self, profile: "Profile", say: object = None,
+                  fresh_process: bool = False) -> "ChipSettings":
         """These settings with what their controller keeps beside the chip's
         calibration: nothing here."""
         return self
 
-    def mismatch_seed(self, profile=None):
+    def mismatch_seed(self, profile: "Profile | None" = None) -> "int | None":
         """The seed of this chip's mismatch (``None``: a chip without mismatch)."""
         return (profile or self.chip()).mismatch_seed(self.chip_seed, self.mismatch)
 
-    def to_json(self):
+    def to_json(self) -> dict:
         """Every field, tuples as lists; a model given as an object is named by its
         source and digest."""
         if self.model is None or isinstance(self.model, str):

@@ -1,7 +1,7 @@
 """A chip calibrated once, on first use, and kept: how a DYNAP-SE user runs a chip.
 
-With no calibration asked for (``calibrate``, ``calibration``) and ``raw`` off, a run on
-a mismatched chip uses the calibration kept for that chip in the user cache
+With ``calibration="auto"`` (the default), a run on a mismatched chip uses the
+calibration kept for that chip in the user cache
 (:func:`calibration_dir`), measuring it first if there is none. A kept calibration is
 named by what it depends on: the profile's contents, the neuron model's, the chip seed,
 the network and the time step; an edited profile file is another chip and is
@@ -24,6 +24,7 @@ from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.errors import UsageError
 from relnet.network.calibration import calibrated
 from relnet.network.calibration_record import Calibration
+from relnet.network.chip_settings import AUTO
 from relnet.network.prepare import neuron_model, placed_netlist
 from relnet.storage import KeptFile, user_cache
 from relnet.storage import keep as keep_file
@@ -39,10 +40,9 @@ def calibration_dir():
 
 
 def needs_kept(settings, profile):
-    """True when ``settings`` run a mismatched chip with no calibration asked for and
-    without ``raw``: the run uses (and if need be makes) the kept calibration."""
-    return not (settings.raw or settings.calibrate or settings.calibration
-                or settings.mismatch_seed(profile) is None)
+    """True when ``settings`` run a mismatched chip with ``calibration="auto"``: the run
+    uses (and if need be makes) the kept calibration."""
+    return settings.calibration == AUTO and settings.mismatch_seed(profile) is not None
 
 
 def kept_name(profile, model_digest, chip_seed, netlist_name, dt_ms=DEFAULT_DT_MS):
@@ -88,12 +88,20 @@ def with_kept_calibration(settings, profile=None, say=None, fresh_process=False,
     profile = profile or settings.chip()
     if needs_kept(settings, profile):
         path = kept_path(settings, profile)
-        keep(path, profile, settings.chip_seed, settings.mismatch_seed(profile),
-             settings.network().netlist_name(), neuron_model(settings).digest,
-             lambda: measure_file(functools.partial(measure_into, progress=progress), settings,
-                              profile, path, fresh_process), say)
+        keep_calibration(settings, path, profile, say, fresh_process, progress)
         settings = replace(settings, calibration=str(path))
     return settings.with_kept(profile, say, fresh_process)
+
+
+def keep_calibration(settings, path, profile=None, say=None, fresh_process=False,
+                     progress=False):
+    """Make sure the file ``path`` holds the calibration of ``settings``' chip and
+    network: read as kept, or measured now (:func:`keep`)."""
+    profile = profile or settings.chip()
+    keep(path, profile, settings.chip_seed, settings.mismatch_seed(profile),
+         settings.network().netlist_name(), neuron_model(settings).digest,
+         lambda: measure_file(functools.partial(measure_into, progress=progress), settings,
+                              profile, path, fresh_process), say)
 
 
 def file_digest(path):

@@ -6,10 +6,11 @@ from relnet.chip.model import load_model
 from relnet.netlist.placement import place
 from relnet.network.builder import build
 from relnet.network.calibration import calibrated
+from relnet.network.chip_settings import FRESH
 from relnet.network.relational import relational_netlist
 
 
-def neuron_model(settings):
+def neuron_model(settings: "ChipSettings") -> "NeuronModel":
     """The :class:`~relnet.chip.model.NeuronModel` of ``settings.model``, loaded once per
     settings object (the settings themselves import no simulator)."""
     if getattr(settings, "_model", None) is None:
@@ -17,7 +18,7 @@ def neuron_model(settings):
     return settings._model
 
 
-def placed_netlist(profile, config=None):
+def placed_netlist(profile: "Profile", config: "RelationalConfig | None" = None) -> "Netlist":
     """The relational network of ``config`` (default: the paper's), placed on
     ``profile``."""
     netlist = relational_netlist(config)
@@ -25,10 +26,12 @@ def placed_netlist(profile, config=None):
     return netlist
 
 
-def prepare(settings, profile=None, progress=False):
-    """Build the network for ``settings`` (placed on its profile; with
-    ``settings.calibrate``, calibrated first; with ``settings.calibration``, with that
-    file's calibration).
+def prepare(settings: "ChipSettings", profile: "Profile | None" = None,
+            progress: bool = False) -> "Built":
+    """Build the network for ``settings``: placed on its profile, calibrated as
+    ``settings.calibration`` says (``fresh``: measured first; a file: that file's
+    calibration; ``raw``, and ``auto`` not yet resolved to a kept file by
+    :func:`relnet.network.kept_calibration.with_kept_calibration`: as it comes).
 
     Brian2's random state is left as the calibration left it: seed it after this.
     """
@@ -36,9 +39,10 @@ def prepare(settings, profile=None, progress=False):
     model = neuron_model(settings)
     netlist = placed_netlist(profile, settings.network())
     mismatch_seed = settings.mismatch_seed(profile)
-    if settings.calibrate or settings.calibration:
+    fresh = settings.calibration == FRESH
+    if fresh or settings.calibration_file():
         netlist = calibrated(netlist, profile, mismatch_seed, dt_ms=settings.dt_ms,
-                             progress=progress, path=settings.calibration,
-                             measure=settings.calibrate, model=model)
+                             progress=progress, path=settings.calibration_file(),
+                             measure=fresh, model=model)
     netlist = settings.with_controller(netlist, profile)
     return build(netlist, profile, seed=mismatch_seed, dt_ms=settings.dt_ms, model=model)

@@ -115,7 +115,7 @@ def direction_clusters(n, small_error=0.25):
             "D_p": np.flatnonzero((d > 0) & (d <= small)), "D_pp": np.flatnonzero(d > small)}
 
 
-def relational_netlist(config=None):
+def relational_netlist(config: "RelationalConfig | None" = None) -> Netlist:
     """Build the netlist of the relational network.
 
     Parameters

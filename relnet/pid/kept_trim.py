@@ -23,7 +23,7 @@ def with_kept_trim(settings, profile, say=None, fresh_process=False):
     """``settings`` whose controller has a spiking D term, run on a calibration file
     (kept or given) and no trim of their own, with the D readout trim that follows that
     calibration, measured on first use and kept (:func:`keep_trim`); others unchanged."""
-    calibration = settings.calibration and Calibration.file(settings.calibration)
+    calibration = settings.calibration_file() and Calibration.file(settings.calibration_file())
     if (settings.term_trim or not calibration or not calibration.exists()
             or "d" not in TermsConfig(settings.controller).terms()):
         return settings
@@ -43,7 +43,7 @@ def trim_path(settings, profile):
     (:data:`~relnet.pid.term_trim.PROTOCOL`)."""
     digest = TermsConfig(settings.controller).digest(PROTOCOL)
     kept = kept_path(settings, profile)
-    given = settings.calibration and Calibration.file(settings.calibration)
+    given = settings.calibration_file() and Calibration.file(settings.calibration_file())
     if given and given != Calibration.file(kept):
         kept = calibration_dir() / f"calibration-{file_digest(given)[:16]}"
         kept.parent.mkdir(parents=True, exist_ok=True)
@@ -73,7 +73,7 @@ def measure_trim_into(settings, path, profile=None):
     built = prepare(replace(settings, term_trim=None), profile)
     seed(settings.mismatch_seed(profile))
     rates, errors = measure_rates(built, settings.n, settings.rate_max_hz)
-    calibration = Calibration.file(settings.calibration)
+    calibration = Calibration.file(settings.calibration_file())
     write_json_atomic(path, trim_record(
         rates, errors, lag_gains(rates), profile=profile.name, chip_seed=settings.chip_seed,
         controller=settings.controller, calibration=str(calibration),

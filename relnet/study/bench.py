@@ -43,7 +43,7 @@ def cpu_name():
 
 def _bare_network(profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS):
     # the bench times the chip as it comes: a calibration changes weights, not the cost
-    settings = LoopSettings(profile=profile_name, dt_ms=dt_ms, raw=True)
+    settings = LoopSettings(profile=profile_name, dt_ms=dt_ms, calibration="raw")
     built = prepare(settings, load_profile(profile_name))
     rates = np.zeros(len(built.inputs))
     rates[built.input_slices["A_in"]] = gaussian_rates(0.6, 16)
@@ -71,12 +71,13 @@ def rtf_closed_loop(duration_s, profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS,
     profile = load_profile(profile_name)
     # a first short loop loads the compiled code, which the measured one then reuses
     warm = LoopSettings(kp=100, tau_s=0.75, duration_s=0.1, profile=profile_name, dt_ms=dt_ms,
-                        raw=True)
+                        calibration="raw")
     run_closed_loop(Step(0.3, 0.85, onset_s=0.05), warm, profile, progress=False)
     runs = []
     for seed in range(1, repeats + 1):
         settings = LoopSettings(kp=100, tau_s=0.75, duration_s=duration_s,
-                                profile=profile_name, dt_ms=dt_ms, seed=seed, raw=True)
+                                profile=profile_name, dt_ms=dt_ms, seed=seed, chip_seed=seed,
+                                calibration="raw")
         result = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings, profile,
                                  progress=False)
         runs.append(result.run_wall_s / duration_s)
@@ -140,7 +141,7 @@ out = {{}}
 for name, kp, tau, seed in (("first", 100, 0.75, 1), ("second", 150, 0.3, 2)):
     settings = LoopSettings(kp=kp, tau_s=tau, duration_s={duration_s}, profile={profile_name!r},
                             seed=seed, chip_seed=seed, engine="standalone", dt_ms={dt_ms!r},
-                            raw=True)
+                            calibration="raw")
     tick = time.perf_counter()
     r = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings, profile, progress=False)
     out[name] = {{"wall_s": time.perf_counter() - tick, "build_s": r.measures["build_s"],
@@ -179,7 +180,7 @@ print(json.dumps({{"cold_start_s": time.perf_counter() - tick}}))
 
 def _bench_trial(seed, duration_s, dt_ms=DEFAULT_DT_MS):
     settings = LoopSettings(kp=100, duration_s=duration_s, profile=BENCH_PROFILE, seed=seed,
-                            dt_ms=dt_ms, raw=True)
+                            chip_seed=seed, dt_ms=dt_ms, calibration="raw")
     result = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings,
                              load_profile(BENCH_PROFILE), progress=False)
     return {"rmse": result.measures["rmse"]}

@@ -17,6 +17,7 @@ from relnet.control.closed_loop import run_closed_loop
 from relnet.control.schedules import DURATIONS, Step, make_schedule
 from relnet.control.settings import LoopSettings
 from relnet.network.calibration import calibrated
+from relnet.network.chip_settings import CALIBRATION_MODES, FRESH, RAW
 from relnet.network.prepare import placed_netlist
 from relnet.network.relational import RelationalConfig
 from relnet.network.kept_calibration import keep, kept_name
@@ -105,7 +106,7 @@ def protocol(kind, trials=3, chips=1, profile=DEFAULT_PROFILE, kp_values=None,
                 settings = {**controller, "kp": kp, "tau_s": tau,
                             "duration_s": duration_s or DURATIONS[kind],
                             "profile": profile, "seed": 1000 * chip + seed, "chip_seed": chip,
-                            "engine": engine, "calibrate": calibrate, "raw": not calibrate,
+                            "engine": engine, "calibration": FRESH if calibrate else RAW,
                             "trace_rule": trace_rule or LoopSettings.trace_rule,
                             "scale_deg_s": LoopSettings.scale_deg_s}
                 if dt_ms is not None:
@@ -197,7 +198,7 @@ def run_experiment(kind, out_dir, trials=3, chips=1, profile=DEFAULT_PROFILE, wo
     directory = Path(out_dir) / kind
     specs = protocol(kind, trials, chips, profile, engine=engine, out_dir=out_dir, **kw)
     kept = {(s["calibration"], s["chip_seed"], s.get("dt_ms")) for _, s, _ in specs
-            if s.get("calibration")}
+            if s["calibration"] not in CALIBRATION_MODES}
     if kept:
         measure_calibrations(chip, kept, progress)
     tasks = [(key, trial, dict(kind=kind, settings=s, schedule=sch, directory=str(directory),

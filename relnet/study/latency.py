@@ -24,6 +24,7 @@ from relnet.control.closed_loop import run_closed_loop
 from relnet.control.openloop import run_openloop
 from relnet.control.schedules import Step
 from relnet.control.settings import LoopSettings, OpenLoopSettings
+from relnet.network.chip_settings import AUTO
 from relnet.network.encoding import TraceDecoder, neuron_value
 
 #: Stages whose value is read from spikes, in the order of the data flow.
@@ -152,8 +153,7 @@ def openloop_trial(profile, chip_seed, seed, a0=0.3, a1=0.85, b=0.3, hold_s=2.0,
     """A step of a (``a0 -> a1``, b held at ``b``) in open loop: each stage's and each
     decoder's t50 and t90 (module-level, so that a pool can run it)."""
     settings = OpenLoopSettings(profile=profile, seed=seed, chip_seed=chip_seed,
-                                hold_s=hold_s, calibrate=calibration is not None,
-                                calibration=calibration)
+                                hold_s=hold_s, calibration=calibration or AUTO)
     result = run_openloop([(a0, b), (a1, b)], settings, progress=False)
     built = result.series["built"]
     t_spk, i_spk = np.asarray(built.spikes.t_), np.asarray(built.spikes.i_)
@@ -178,7 +178,7 @@ def closed_loop_trial(profile, chip_seed, seed, kp=50.0, tau_s=0.75, a0=0.3, a1=
     the ``after_s`` after the step, and each one's t50 from the step."""
     settings = LoopSettings(kp=kp, tau_s=tau_s, duration_s=onset_s + after_s,
                             profile=profile, seed=seed, chip_seed=chip_seed,
-                            calibrate=calibration is not None, calibration=calibration,
+                            calibration=calibration or AUTO,
                             trace_rule=trace_rule)
     result = run_closed_loop(Step(a0, a1, onset_s=onset_s), settings, progress=False)
     s, built = result.series, result.series["built"]

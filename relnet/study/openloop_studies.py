@@ -12,6 +12,8 @@ from relnet.control.measures import zero_crossing
 from relnet.control.openloop import grid_points, random_points, run_openloop
 from relnet.control.schedules import Step
 from relnet.control.settings import LoopSettings, OpenLoopSettings
+from relnet.network.chip_settings import FRESH, RAW
+from relnet.network.kept_calibration import keep_calibration
 from relnet.study.experiments import calibration_file, warm_cache
 from relnet.study.sweep import run_trials
 
@@ -23,17 +25,18 @@ def ablation_trial(profile, without, seed, points, hold_s=1.0, grid=None, dt_ms=
     """Open-loop decode error of ``points`` random pairs (or of the ``grid x grid``
     neuron-centred pairs) on chip ``seed`` (module-level so that a pool can run it);
     with ``calibration`` (a file, measured there if missing), on the calibrated chip."""
-    settings = OpenLoopSettings(profile=profile, seed=seed, hold_s=hold_s,
+    settings = OpenLoopSettings(profile=profile, seed=seed, chip_seed=seed, hold_s=hold_s,
                                 without=tuple(without),
                                 dt_ms=DEFAULT_DT_MS if dt_ms is None else float(dt_ms),
-                                calibrate=calibration is not None, calibration=calibration,
-                                raw=calibration is None)
+                                calibration=RAW if calibration is None else calibration)
+    if calibration is not None:
+        keep_calibration(settings, calibration)
     pairs = grid_points(grid) if grid else random_points(points, 1000 + seed)
     result = run_openloop(pairs, settings, load_profile(profile), progress=False)
     return {"profile": profile, "without": list(without), "seed": seed,
             "rmse": result.rmse, "max_abs_err": result.max_abs_err,
             "latency_s": result.latency_s, "points": result.points,
-            "calibrate": settings.calibrate, "settings": result.settings}
+            "calibrate": calibration is not None, "settings": result.settings}
 
 
 def fixed_point_trial(profile, chip_seed, target=0.85, half_width=0.15, points=11,
@@ -50,22 +53,23 @@ def fixed_point_trial(profile, chip_seed, target=0.85, half_width=0.15, points=1
     the file ``calibration`` if given, or read from it if it is there).
     """
     dt = DEFAULT_DT_MS if dt_ms is None else float(dt_ms)
+    mode = (calibration or FRESH) if calibrate else (calibration or RAW)
+    if calibrate and calibration:
+        keep_calibration(OpenLoopSettings(profile=profile, chip_seed=chip_seed, dt_ms=dt),
+                         calibration)
     chip = load_profile(profile)
     b = np.linspace(target - half_width, target + half_width, points)
     b = b[(b >= 0) & (b <= 1)]
     swept = run_openloop([(target, float(v)) for v in b],
                          OpenLoopSettings(profile=profile, chip_seed=chip_seed, seed=seed,
                                           hold_s=hold_s, tau_s=tau_s, dt_ms=dt,
-                                          calibrate=calibrate, calibration=calibration,
-                                          raw=not (calibrate or calibration)),
+                                          calibration=mode),
                          chip, progress=False)
     c = [row[2] for row in swept.points]
     rest = zero_crossing(b, c)
     loop = run_closed_loop(Step(0.3, target, onset_s=1.0),
                            LoopSettings(kp=kp, tau_s=tau_s, profile=profile, seed=seed,
-                                        chip_seed=chip_seed, dt_ms=dt, calibrate=calibrate,
-                                        calibration=calibration,
-                                        raw=not (calibrate or calibration)),
+                                        chip_seed=chip_seed, dt_ms=dt, calibration=mode),
                            chip, progress=False)
     tail = loop.series["t"] >= loop.series["t"][-1] - 5.0
     return {"profile": profile, "chip_seed": chip_seed, "target": target, "b": b.tolist(),

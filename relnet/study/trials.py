@@ -4,6 +4,7 @@ import math
 from numbers import Real
 from pathlib import Path
 
+from relnet.control.results import is_calibrated
 from relnet.errors import RelnetError, UsageError
 from relnet.storage import read_json
 
@@ -81,7 +82,7 @@ def _number(x):
 
 def _calibrated(trial):
     """True for a trial on a calibrated chip (measured for it, or read from a file)."""
-    return bool(trial["settings"].get("calibrate") or trial["settings"].get("calibration"))
+    return is_calibrated(trial["settings"])
 
 
 def _reading(trial, step):

@@ -18,7 +18,7 @@ pytestmark = [pytest.mark.slow, pytest.mark.standalone]
 
 JOB = Path(__file__).with_name("standalone_job.py")
 BASE = {"kp": 100.0, "tau_s": 0.75, "duration_s": 2.0, "profile": "dynapse1_mm10",
-        "seed": 3, "chip_seed": 2, "raw": True}
+        "seed": 3, "chip_seed": 2, "calibration": "raw"}
 
 
 def _standalone(runs, cache, **env):
@@ -84,7 +84,7 @@ def test_a_chip_is_calibrated_on_first_use_before_a_compiled_run(compiled, tmp_p
     keeps it, and follows the runtime loop that reads it back."""
     from relnet.network import calibration, kept_calibration
     kept = tmp_path / "kept"
-    settings = {**BASE, "raw": False}
+    settings = {**BASE, "calibration": "auto"}
     cache, (nominal, _, _) = compiled
     (run,) = _standalone([dict(settings)], cache, RELNET_CALIBRATION_DIR=str(kept))
     assert len(list(kept.glob("*.npz"))) == 1

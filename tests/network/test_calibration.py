@@ -14,6 +14,7 @@ from relnet.netlist.placement import place
 from relnet.network import calibration
 from relnet.network.builder import build
 from relnet.network.calibration_record import Calibration
+from relnet.network.kept_calibration import keep_calibration
 from relnet.network.relational import RelationalConfig, relational_netlist
 from relnet.study.experiments import calibration_file
 
@@ -123,11 +124,11 @@ def test_calibration_is_repeatable_and_round_trips(tmp_path, dynapse1, calibrate
 
 @pytest.mark.slow
 def test_openloop_with_calibrate_records_it_and_is_seeded(dynapse1):
-    settings = OpenLoopSettings(n=N, hold_s=0.3, calibrate=True, seed=3, chip_seed=CHIP)
+    settings = OpenLoopSettings(n=N, hold_s=0.3, calibration="fresh", seed=3, chip_seed=CHIP)
     points = [(0.8, 0.2), (0.2, 0.6)]
     first = run_openloop(points, settings, dynapse1, progress=False)
     second = run_openloop(points, settings, dynapse1, progress=False)   # reuses it
-    assert first.settings["calibrate"] is True
+    assert first.settings["calibration"] == "fresh"
     assert first.points == second.points
 
 
@@ -136,21 +137,20 @@ def test_a_kept_calibration_file_is_read_back_not_measured_again(tmp_path, dynap
                                                                  monkeypatch):
     kept = tmp_path / "calibrations" / "chip1"
     points = [(0.8, 0.2), (0.2, 0.6)]
-    measured = run_openloop(points, OpenLoopSettings(n=N, hold_s=0.3, calibrate=True,
-                                                     calibration=str(kept), seed=3,
-                                                     chip_seed=CHIP),
-                            dynapse1, progress=False)
+    settings = OpenLoopSettings(n=N, hold_s=0.3, calibration=str(kept), seed=3,
+                                chip_seed=CHIP)
+    keep_calibration(settings, kept, dynapse1)           # measured into the file
+    measured = run_openloop(points, settings, dynapse1, progress=False)
     assert (tmp_path / "calibrations" / "chip1.npz").exists()
 
     def no_measuring(*args, **kwargs):
         raise AssertionError("the calibration was measured again")
     monkeypatch.setattr(calibration, "calibrate", no_measuring)
     monkeypatch.setattr(calibration, "_DONE", {})
-    for calibrate in (True, False):          # kept and reused, or only read
-        read = run_openloop(points, OpenLoopSettings(n=N, hold_s=0.3, calibrate=calibrate,
-                                                     calibration=str(kept), seed=3,
-                                                     chip_seed=CHIP),
-                            dynapse1, progress=False)
+    for keep in (True, False):               # kept and reused, or only read
+        if keep:
+            keep_calibration(settings, kept, dynapse1)
+        read = run_openloop(points, settings, dynapse1, progress=False)
         assert read.points == measured.points
         assert read.settings["calibration"] == str(kept)
     other_chip = OpenLoopSettings(n=N, hold_s=0.3, calibration=str(kept), chip_seed=CHIP + 1)
@@ -185,12 +185,12 @@ def test_calibrated_trials_sit_beside_the_others():
     plain = protocol("step", trials=1, calibrate=False)
     calibrated = protocol("step", trials=1)          # a mismatched chip: calibrated
     assert [k + "_calibrated" for k, _, _ in plain] == [k for k, _, _ in calibrated]
-    assert all(LoopSettings(**s).calibrate for _, s, _ in calibrated)
-    assert not any(LoopSettings(**s).calibrate for _, s, _ in plain)
-    assert all(LoopSettings(**s).raw for _, s, _ in plain)
+    assert all(LoopSettings(**s).calibration == "fresh" for _, s, _ in calibrated)
+    assert all(LoopSettings(**s).calibration == "raw" for _, s, _ in plain)
     # a chip without mismatch has nothing to calibrate: its keys say nothing of it
     ideal = protocol("step", trials=1, profile="ideal")
-    assert not any(k.endswith("_calibrated") or s["calibrate"] for k, s, _ in ideal)
+    assert not any(k.endswith("_calibrated") or s["calibration"] != "raw"
+                   for k, s, _ in ideal)
     # under an output directory each chip's trials share one calibration file
     kept = protocol("step", trials=2, chips=2, calibrate=True, out_dir="out")
     files = {}
@@ -220,8 +220,8 @@ def test_calibrated_chip_holds_the_step_in_the_5_percent_band():
     tails = {}
     for calibrate in (False, True):
         settings = LoopSettings(kp=100, tau_s=0.75, duration_s=16.0, profile=chip.name,
-                                seed=1001, chip_seed=1, calibrate=calibrate,
-                                raw=not calibrate)
+                                seed=1001, chip_seed=1,
+                                calibration="fresh" if calibrate else "raw")
         result = run_closed_loop(Step(0.3, end, onset_s=1.0), settings, chip, progress=False)
         t, position = result.series["t"], result.series["position"]
         tails[calibrate] = np.abs(position[t >= 11.0] - end)

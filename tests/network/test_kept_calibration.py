@@ -26,7 +26,8 @@ def test_only_a_mismatched_chip_with_no_calibration_asked_for_is_calibrated(dyna
     assert kept_calibration.needs_kept(plain, dynapse1)
     assert not kept_calibration.needs_kept(plain, ideal)
     assert not kept_calibration.needs_kept(OpenLoopSettings(n=N, mismatch=False), dynapse1)
-    for asked in (dict(raw=True), dict(calibrate=True), dict(calibration="file")):
+    for asked in (dict(calibration="raw"), dict(calibration="fresh"),
+                  dict(calibration="file")):
         assert not kept_calibration.needs_kept(OpenLoopSettings(n=N, **asked), dynapse1)
     assert kept_calibration.with_kept_calibration(plain, ideal) is plain
 
@@ -53,7 +54,7 @@ def test_a_mismatched_chip_is_calibrated_on_first_use_then_read_back(dynapse1, k
     said = capsys.readouterr().err
     path = kept_calibration.kept_path(settings, dynapse1)
     assert "calibrated on first use" in said and str(Calibration.file(path)) in said
-    assert first.settings["calibration"] == str(path) and not first.settings["raw"]
+    assert first.settings["calibration"] == str(path)
     assert Calibration.file(path).exists()
 
     def no_measuring(*args, **kwargs):
@@ -67,22 +68,25 @@ def test_a_mismatched_chip_is_calibrated_on_first_use_then_read_back(dynapse1, k
     by_hand = run_openloop(POINTS, dataclasses.replace(settings, calibration=str(path)),
                            dynapse1, progress=False)
     assert by_hand.points == first.points
-    raw = run_openloop(POINTS, dataclasses.replace(settings, raw=True), dynapse1,
+    raw = run_openloop(POINTS, dataclasses.replace(settings, calibration="raw"), dynapse1,
                        progress=False)
-    assert raw.settings["calibration"] is None and "calibrat" not in capsys.readouterr().err
+    assert raw.settings["calibration"] == "raw" and "calibrat" not in capsys.readouterr().err
     assert raw.points != first.points
 
 
 def test_cli_raw_excludes_calibration_options(capsys):
-    for given in (["--calibrate"], ["--calibration", "somewhere"]):
-        assert main(["run", "step", "--raw", "--duration", "1", *given]) == 2
-        err = capsys.readouterr().err.strip().splitlines()
-        assert len(err) == 1 and "--raw" in err[0]
+    assert main(["run", "step", "--raw", "--duration", "1", "--calibrate"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--raw" in err[0]
+    with pytest.raises(SystemExit) as stop:          # argparse's own one-line refusal
+        main(["run", "step", "--raw", "--duration", "1", "--calibration", "somewhere"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert stop.value.code == 2 and len(err) == 1 and "--raw" in err[0]
 
 
 def test_the_defaults_are_the_retuned_loop():
     s = LoopSettings()
-    assert s.trace_rule == "paper" and not s.raw
+    assert s.trace_rule == "paper" and s.calibration == "auto"
 
 
 @pytest.mark.slow

@@ -48,7 +48,7 @@ def test_a_trim_file_that_is_not_one_is_refused_naming_file_and_key(tmp_path):
     path.write_text(json.dumps({"gains": {"L_pos": [1.0] * 5, "L_neg": [0.5] * 5}}))
     assert load_gains(path)["L_neg"] == [0.5] * 5
     with pytest.raises(UsageError, match="needs a controller with a spiking D term"):
-        LoopSettings(controller="pi", raw=True, term_trim=str(path))
+        LoopSettings(controller="pi", calibration="raw", term_trim=str(path))
     with pytest.raises(UsageError, match="needs a controller with a D term, not 'pi'"):
         with_trim(relational_netlist(), "pi", str(path))
 
@@ -94,7 +94,7 @@ def _held_d(rates, gains):
 def test_the_trim_brings_a_held_errors_d_term_toward_zero_on_a_mismatched_chip():
     """Gains measured under one noise seed; the residual D term of held errors under
     another, from spikes: the trim at least halves it."""
-    settings = LoopSettings(profile="dynapse1_mm10", raw=True, chip_seed=3,
+    settings = LoopSettings(profile="dynapse1_mm10", calibration="raw", chip_seed=3,
                             controller="pd")
     runs = []
     for noise in (1, 2):

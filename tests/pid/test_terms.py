@@ -103,7 +103,7 @@ def test_the_populations_integrate_the_error_and_see_it_change():
     I sides' rate difference up and keeps it there after the error is gone; a negative
     one brings it down; while the error grows, E (C read as a rate) leads its lagged
     copy L, and once it is held they agree."""
-    built = prepare(LoopSettings(profile="ideal", raw=True, controller="pid"))
+    built = prepare(LoopSettings(profile="ideal", calibration="raw", controller="pid"))
     seed(3)
     encoder = Encoder(built, 16, 250.0)
     names = ["I_pos", "I_neg", *D_POPS]

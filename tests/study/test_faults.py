@@ -124,8 +124,9 @@ def test_the_sweep_lock_refuses_while_held(tmp_path):
         with pytest.raises(UsageError, match="process 4242"):
             run_trials([("t", logged, {"x": 1, "log": str(tmp_path / "log")})], folder,
                        progress=False)
-    assert run_trials([("t", logged, {"x": 1, "log": str(tmp_path / "log")})], folder,
-                      progress=False) == {"t": {"x": 1}}
+    got = run_trials([("t", logged, {"x": 1, "log": str(tmp_path / "log")})], folder,
+                     progress=False)
+    assert got["t"]["x"] == 1
 
 
 def test_a_damaged_compiled_program_is_dropped_and_said(tmp_path, capsys):

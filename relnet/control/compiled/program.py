@@ -140,8 +140,8 @@ class CompiledLoop:
         })
         servo = servo_values(settings.load_torque_n_m, settings.friction_n_m, yaw)
         args.update({getattr(ctl, key): value for key, value in servo.items()})
-        if settings.calibration:
-            args.update(self.calibrated_weights(settings.calibration, mismatch_seed))
+        if settings.calibration_file():
+            args.update(self.calibrated_weights(settings.calibration_file(), mismatch_seed))
         if self.terms is not None:
             args.update(self.terms.compiled_arguments(self.readers, self.netlist, settings))
         return args

@@ -46,12 +46,12 @@ def run_compiled(schedule, settings, profile, progress=True):
         time spent generating and compiling it in this call (0 when it was reused).
     """
     wall0 = time.perf_counter()
-    if settings.calibration:
+    if settings.calibration_file():
         # a wrong or missing file fails here, not after minutes of compiling
-        Calibration.load(settings.calibration).require_chip(
+        Calibration.load(settings.calibration_file()).require_chip(
             profile.name, settings.mismatch_seed(profile),
             settings.network().netlist_name(),
-            where=str(Calibration.file(settings.calibration)), digest=profile.digest,
+            where=str(Calibration.file(settings.calibration_file())), digest=profile.digest,
             model_digest=neuron_model(settings).digest)
     fresh = _CURRENT.get("loop")
     loop = compiled_loop(settings, profile, progress=progress)
