@@ -6,6 +6,8 @@ from pathlib import Path
 from relnet.control.settings import LoopSettings
 from relnet.errors import RelnetError
 from relnet.params import add_params, settings_from
+from relnet.study.experiments import run_experiment
+from relnet.study.specs import Protocol
 from relnet.study.sweep import SweepOptions
 
 
@@ -77,5 +79,22 @@ def print_table(table):
 
 
 def controller_of(args):
-    """The controller options of :func:`parse` as ``protocol(controller=...)`` takes them."""
+    """The controller options of :func:`parse` as ``Protocol(controller=...)`` takes them."""
     return {"controller": args.controller, "ki": args.ki, "kd": args.kd, "terms": args.terms}
+
+
+def protocol_of(args, kind, **fields):
+    """The :class:`~relnet.study.specs.Protocol` of experiment ``kind`` under the
+    options of :func:`parse` (those the script has), with ``fields`` on top."""
+    given = {name: getattr(args, name) for name in ("trials", "chips", "profile", "engine",
+                                                    "calibrate") if hasattr(args, name)}
+    if hasattr(args, "controller"):
+        given["controller"] = controller_of(args)
+    return Protocol(kind=kind, **{**given, **fields})
+
+
+def run_protocol(args, protocol, out=None):
+    """Run (or resume) ``protocol`` under ``out`` (default ``--out``) with the scripts'
+    workers and scheduler."""
+    return run_experiment(protocol, out or args.out, workers=args.workers,
+                          executor=executor(args))

@@ -9,17 +9,14 @@ tau = 0.75 s and for tau in {0.005, 0.75, 5} s at Kp = 150. Several trials per s
     python experiments/discrete_pursuit.py [--trials 3] [--chips 1] [--profile dynapse1_mm10]
         [--engine standalone] [--raw]
 """
-from relnet.study.experiments import run_experiment, summarise
+from relnet.study.experiments import summarise
 
-from _common import controller_of, executor, parse, print_table, run
+from _common import parse, print_table, protocol_of, run, run_protocol
 
 
 def main():
     args = parse(__doc__, calibrate=True, controller=True)
-    results = run_experiment("dtp", args.out, trials=args.trials, chips=args.chips,
-                             profile=args.profile, workers=args.workers,
-                             executor=executor(args), engine=args.engine,
-                             calibrate=args.calibrate, controller=controller_of(args))
+    results = run_protocol(args, protocol_of(args, "dtp"))
     print_table(summarise(results))
 
 

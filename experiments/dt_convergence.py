@@ -18,11 +18,10 @@ from relnet.chip.quantities import require_positive
 from relnet.network.builder import DEFAULT_DT_MS
 from relnet.storage import write_json_atomic
 from relnet.study.compare import compare_samples, print_comparison
-from relnet.study.experiments import run_experiment
 from relnet.study.openloop_studies import ablation_trial
 from relnet.study.sweep import run_trials
 
-from _common import executor, parse, run
+from _common import executor, parse, protocol_of, run, run_protocol
 
 
 def _options(parser):
@@ -33,13 +32,14 @@ def _options(parser):
 def main():
     args = parse(__doc__, trials=10, chips=3, extra=_options)
     other = require_positive(args.other_dt, "--other-dt")
-    out, pool = Path(args.out), dict(workers=args.workers, executor=executor(args))
+    out = Path(args.out)
     steps = (DEFAULT_DT_MS, other)
     labels = tuple(f"dt {dt:g} ms" for dt in steps)
     where = {DEFAULT_DT_MS: out, other: out / "dt_convergence" / f"dt{other:g}"}
-    step = {dt: run_experiment("step", where[dt], trials=args.trials, profile=args.profile,
-                               engine=args.engine, kp_values=(100.0,), tau_values=(),
-                               dt_ms=None if dt == DEFAULT_DT_MS else dt, **pool)
+    step = {dt: run_protocol(args, protocol_of(args, "step", chips=1, kp_values=(100.0,),
+                                               tau_values=(),
+                                               dt_ms=None if dt == DEFAULT_DT_MS else dt),
+                             where[dt])
             for dt in steps}
     rows = compare_samples(step[DEFAULT_DT_MS], step[other], labels)
 
@@ -50,7 +50,8 @@ def main():
     tasks = [(key(dt, seed), ablation_trial,
               dict(profile=args.profile, without=[], seed=seed, points=0, grid=8, dt_ms=dt))
              for dt in steps for seed in chips]
-    grid = run_trials(tasks, out / "dt_convergence" / "openloop", desc="open-loop grid", **pool)
+    grid = run_trials(tasks, out / "dt_convergence" / "openloop", desc="open-loop grid",
+                      workers=args.workers, executor=executor(args))
     openloop = {}
     for dt, label in zip(steps, labels):
         rmse = [grid[key(dt, seed)]["rmse"] for seed in chips]

@@ -12,17 +12,14 @@ from pathlib import Path
 
 from relnet.storage import write_json_atomic
 from relnet.study.compare import compare_engines, print_comparison
-from relnet.study.experiments import run_experiment
 
-from _common import executor, parse, run
+from _common import parse, protocol_of, run, run_protocol
 
 
 def main():
     args = parse(__doc__, trials=10)
-    results = {engine: run_experiment("step", args.out, trials=args.trials, chips=args.chips,
-                                      profile=args.profile, workers=args.workers,
-                                      executor=executor(args), engine=engine,
-                                      kp_values=(100.0,), tau_values=())
+    results = {engine: run_protocol(args, protocol_of(args, "step", engine=engine,
+                                                      kp_values=(100.0,), tau_values=()))
                for engine in ("runtime", "standalone")}
     rows = compare_engines(results["runtime"], results["standalone"])
     write_json_atomic(Path(args.out) / "engine_validation.json",

@@ -17,6 +17,7 @@ from relnet.chip.profiles import load_profile
 from relnet.storage import write_json_atomic
 from relnet.study.experiments import calibration_file, warm_cache
 from relnet.study.openloop_studies import fixed_point_trial
+from relnet.study.specs import FixedPointTrial
 from relnet.study.sweep import run_trials
 
 from _common import executor, parse, run
@@ -27,10 +28,10 @@ def main():
     args = parse(__doc__, trials=None, chips=5, engine=False, calibrate=True)
     profile = load_profile(args.profile)           # a bad name fails here, in one line
     tag = "_calibrated" if args.calibrate else ""
-    trials = [(f"{args.profile}_chip{chip}{tag}", fixed_point_trial,
-               dict(profile=args.profile, chip_seed=chip, calibrate=args.calibrate,
-                    calibration=str(calibration_file(args.out, args.profile, chip))
-                    if args.calibrate else None))
+    trials = [(f"{args.profile}_chip{chip}{tag}", fixed_point_trial, dict(
+        spec=FixedPointTrial(profile=args.profile, chip_seed=chip, calibrate=args.calibrate,
+                             calibration=str(calibration_file(args.out, args.profile, chip))
+                             if args.calibrate else None)))
               for chip in range(1, args.chips + 1)]
     results = run_trials(trials, Path(args.out) / "fixed_point", workers=args.workers,
                          desc="fixed point", executor=executor(args), before_pool=warm_cache)

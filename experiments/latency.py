@@ -12,6 +12,7 @@ seeds each (--trials). Resumable; a table per loop is printed and kept beside th
     python experiments/latency.py [--trials 3] [--chips 3] [--profile dynapse1_mm10]
                                   [--kp 50] [--trace-rule paper|exponential]
 """
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -23,6 +24,7 @@ from relnet.params import add_params
 from relnet.storage import write_json_atomic
 from relnet.study.experiments import calibration_file, measure_calibrations, warm_cache
 from relnet.study.latency import closed_loop_trial, openloop_trial
+from relnet.study.specs import LatencyTrial
 from relnet.study.sweep import run_trials
 
 
@@ -40,13 +42,13 @@ def _trials(args):
     for profile, chip, kept in chips:
         for seed in range(1, args.trials + 1):
             tag = f"{profile}_chip{chip}_seed{seed}" + ("_calibrated" if kept else "")
-            common = dict(profile=profile, chip_seed=chip, seed=1000 * chip + seed,
-                          calibration=kept)
-            out.append((f"open_{tag}", openloop_trial, common))
-            closed = dict(common, kp=args.kp, trace_rule=args.trace_rule)
+            spec = LatencyTrial(profile=profile, chip_seed=chip, seed=1000 * chip + seed,
+                                calibration=kept)
+            out.append((f"open_{tag}", openloop_trial, {"spec": spec}))
             # the literal trace is the default; another rule's trials sit beside them
             suffix = "" if args.trace_rule == LoopSettings.trace_rule else f"_{args.trace_rule}"
-            out.append((f"closed_{tag}{suffix}", closed_loop_trial, closed))
+            closed = replace(spec, kp=args.kp, trace_rule=args.trace_rule)
+            out.append((f"closed_{tag}{suffix}", closed_loop_trial, {"spec": closed}))
     return out
 
 
@@ -80,7 +82,8 @@ def main():
     args = parse(__doc__, trials=3, chips=3, engine=False, extra=_options)
     trials = _trials(args)
     measure_calibrations(load_profile(args.profile), {
-        (kw["calibration"], kw["chip_seed"], None) for _, _, kw in trials if kw["calibration"]})
+        (kw["spec"].calibration, kw["spec"].chip_seed, None) for _, _, kw in trials
+        if kw["spec"].calibration})
     results = run_trials(trials, Path(args.out) / "latency", workers=args.workers,
                          desc="latency", executor=executor(args), before_pool=warm_cache)
     tables = {loop: table(results, loop) for loop in ("open", "closed")}

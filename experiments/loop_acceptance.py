@@ -15,11 +15,10 @@ import math
 from pathlib import Path
 
 import numpy as np
-from _common import executor, parse, run
+from _common import parse, protocol_of, run, run_protocol
 
 from relnet.control.reduced import rmse_floor
 from relnet.storage import write_json_atomic
-from relnet.study.experiments import run_experiment
 from relnet.study.trials import CONSISTENT_STEP, PAPERS_STEP
 
 STOP = 1.0          # the +55 deg stop, normalised
@@ -59,14 +58,11 @@ def _mean_rows(rows):
 
 def main():
     args = parse(__doc__, trials=3, chips=3, calibrate=True)
-    common = dict(trials=args.trials, chips=args.chips, profile=args.profile,
-                  workers=args.workers, executor=executor(args), engine=args.engine,
-                  calibrate=args.calibrate)
     rows = []
     for kind, step in (("step", PAPERS_STEP), ("step", CONSISTENT_STEP), ("dtp", PAPERS_STEP),
                        ("sine", PAPERS_STEP)):
         other = None if step == PAPERS_STEP else step
-        results = run_experiment(kind, args.out, step=other, **common)
+        results = run_protocol(args, protocol_of(args, kind, step=other))
         rows += [_row(k, r, args.out, step) for k, r in results.items()]
     table = _mean_rows(rows)
     write_json_atomic(Path(args.out) / "loop_acceptance.json",

@@ -79,8 +79,8 @@ def main():
     require_writable(figures, "--figures")
     results = run_study(args.out, chips=args.chips, trials=args.trials, profile=args.profile,
                         workers=args.workers, executor=executor(args),
-                        acceptance_only=args.core_trials)
-    # every trial stored there, so a run of more trials of some settings (--acceptance-only)
+                        core_only=args.core_trials)
+    # every trial stored there, so a run of more trials of some settings (--core-trials)
     # is averaged in beside the rest
     stored = {path.stem: read_json(path) for path in sorted((Path(args.out) / "pid").glob("*.json"))
               if path.name != "summary.json"}

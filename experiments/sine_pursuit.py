@@ -7,17 +7,14 @@ Kp in {50, 100, 150} at tau = 0.75 s. Resumable: finished trials are kept.
     python experiments/sine_pursuit.py [--trials 3] [--chips 1] [--profile dynapse1_mm10]
         [--engine standalone] [--raw]
 """
-from relnet.study.experiments import run_experiment, summarise
+from relnet.study.experiments import summarise
 
-from _common import controller_of, executor, parse, print_table, run
+from _common import parse, print_table, protocol_of, run, run_protocol
 
 
 def main():
     args = parse(__doc__, calibrate=True, controller=True)
-    results = run_experiment("sine", args.out, trials=args.trials, chips=args.chips,
-                             profile=args.profile, workers=args.workers,
-                             executor=executor(args), engine=args.engine,
-                             calibrate=args.calibrate, controller=controller_of(args))
+    results = run_protocol(args, protocol_of(args, "sine"))
     print_table(summarise(results))
 
 

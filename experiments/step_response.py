@@ -14,9 +14,9 @@ Where the paper is ambiguous (docs/loop-dynamics.md: a 0.55 step cannot give its
 from relnet.control.schedules import Step
 from relnet.control.settings import LoopSettings
 from relnet.params import add_params
-from relnet.study.experiments import run_experiment, summarise
+from relnet.study.experiments import summarise
 
-from _common import controller_of, executor, parse, print_table, run
+from _common import parse, print_table, protocol_of, run, run_protocol
 
 
 def _reading(parser):
@@ -27,14 +27,9 @@ def _reading(parser):
 def main():
     args = parse(__doc__, calibrate=True, controller=True, extra=_reading)
     paper = (args.start, args.end) == (Step.start, Step.end)
-    results = run_experiment("step", args.out, trials=args.trials, chips=args.chips,
-                             profile=args.profile, workers=args.workers,
-                             executor=executor(args), engine=args.engine,
-                             calibrate=args.calibrate, controller=controller_of(args),
-                             step=None if paper else (args.start, args.end),
-                             rmse_window_s=None
-                             if args.rmse_window_s == LoopSettings.rmse_window_s
-                             else args.rmse_window_s)
+    window = None if args.rmse_window_s == LoopSettings.rmse_window_s else args.rmse_window_s
+    results = run_protocol(args, protocol_of(args, "step", rmse_window_s=window,
+                                             step=None if paper else (args.start, args.end)))
     print_table(summarise(results))
 
 

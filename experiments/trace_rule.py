@@ -15,19 +15,16 @@ Resumable; either engine; chips calibrated unless --raw.
 from pathlib import Path
 
 from relnet.storage import write_json_atomic
-from relnet.study.experiments import PAPER, run_experiment, summarise
+from relnet.study.experiments import PAPER, summarise
 
-from _common import executor, parse, run
+from _common import parse, protocol_of, run, run_protocol
 
 
 def main():
     args = parse(__doc__, calibrate=True)
     out = Path(args.out)
-    common = dict(trials=args.trials, chips=args.chips, profile=args.profile,
-                  workers=args.workers, executor=executor(args), engine=args.engine,
-                  calibrate=args.calibrate)
     tables = {rule: {(r["kp"], r["tau_s"]): r for r in summarise(
-        run_experiment("step", where, trace_rule=rule, **common))}
+        run_protocol(args, protocol_of(args, "step", trace_rule=rule), where))}
         for rule, where in (("paper", out), ("exponential", out / "trace_rule_exponential"))}
     label = {"exponential": "exponential", "paper": "literal"}
     rows = []

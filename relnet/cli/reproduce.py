@@ -6,6 +6,7 @@ from relnet.chip.profiles import load_profile
 from relnet.control.settings import LoopSettings
 from relnet.params import settings_from
 from relnet.study import experiments, figures, openloop_studies
+from relnet.study.specs import Protocol
 from relnet.study.sweep import SweepOptions, cluster_executor
 from relnet.study.trials import CONSISTENT_STEP
 
@@ -23,10 +24,9 @@ def run(args):
         # the step protocol under both readings (docs/loop-dynamics.md), then the pursuits
         for kind, step in (("step", None), ("step", CONSISTENT_STEP), ("dtp", None),
                            ("sine", None)):
-            experiments.run_experiment(kind, args.results, trials=trials, chips=args.chips,
-                                       profile=args.profile, workers=pool,
-                                       executor=executor, engine=args.engine,
-                                       calibrate=not args.raw, step=step)
+            protocol = Protocol(kind, trials=trials, chips=sweep.chips, profile=args.profile,
+                                engine=args.engine, calibrate=not args.raw, step=step)
+            experiments.run_experiment(protocol, args.results, workers=pool, executor=executor)
         openloop_studies.run_ablation(args.results, seeds=1 if args.quick else 3,
                                       points=8 if args.quick else 16, workers=pool,
                                       executor=executor)

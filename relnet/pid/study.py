@@ -13,7 +13,8 @@ import numpy as np
 
 from relnet.control.settings import TERM_GAINS
 from relnet.pid.terms import TermsConfig
-from relnet.study.experiments import trial
+from relnet.study.experiments import task
+from relnet.study.specs import TrialSpec
 from relnet.study.sweep import run_trials
 
 #: The plant's disturbances, as LoopSettings fields (each from the step's onset).
@@ -43,26 +44,25 @@ def _settings(name, terms, kp, chip, seed, profile, disturbance):
             "rmse_window_s": DURATION_S - 1.0, **DISTURBANCES[disturbance]}
 
 
-#: The trials the issue's acceptance reads: P and spiking PI at Kp 100 with and without
-#: the velocity offset, P and spiking PD at Kp 150, and the held target.
-ACCEPTANCE = {("step", "p", "spiking", "none", KP), ("step", "p", "spiking", "offset", KP),
+#: The trials the study's headline lines read: P and spiking PI at Kp 100 with and
+#: without the velocity offset, P and spiking PD at Kp 150, and the held target.
+CORE_TRIALS = {("step", "p", "spiking", "none", KP), ("step", "p", "spiking", "offset", KP),
               ("step", "pi", "spiking", "none", KP), ("step", "pi", "spiking", "offset", KP),
               ("step", "p", "spiking", "none", KP_PD), ("step", "pd", "spiking", "none", KP_PD),
               ("hold", "p", "spiking", "none", KP), ("hold", "pi", "spiking", "none", KP)}
 
 
-def protocol(chips=3, trials=1, profile="dynapse1_mm10", acceptance_only=False):
-    """``[(key, kind, settings, schedule)]`` of every trial: the step under each
+def protocol(chips=3, trials=1, profile="dynapse1_mm10", core_only=False):
+    """Every trial (:class:`~relnet.study.specs.TrialSpec`): the step under each
     disturbance at Kp 100, the step at Kp 150 without one (P and PD), and the held
-    target (P and PI); with ``acceptance_only``, the :data:`ACCEPTANCE` ones."""
+    target (P and PI); with ``core_only``, the :data:`CORE_TRIALS` ones."""
     specs = _all_trials(chips, trials, profile)
-    if not acceptance_only:
+    if not core_only:
         return specs
-    return [spec for spec in specs if _what(spec) in ACCEPTANCE]
+    return [spec for spec in specs if _what(spec.kind, spec.settings) in CORE_TRIALS]
 
 
-def _what(spec):
-    key, kind, settings, _ = spec
+def _what(kind, settings):
     dist = next((d for d, f in DISTURBANCES.items() if f and all(
         settings.get(k) == v for k, v in f.items())), "none")
     return kind, settings["controller"], settings["terms"], dist, settings["kp"]
@@ -75,26 +75,26 @@ def _all_trials(chips, trials, profile):
             tag = f"chip{chip}_trial{seed}"
             for name, terms in CONTROLLERS:
                 for dist in DISTURBANCES:
-                    out.append((f"step_{name}_{terms}_{dist}_kp{KP:g}_{tag}", "step",
-                                _settings(name, terms, KP, chip, seed, profile, dist), {}))
+                    out.append(TrialSpec(f"step_{name}_{terms}_{dist}_kp{KP:g}_{tag}", "step",
+                                         _settings(name, terms, KP, chip, seed, profile, dist)))
                 if name in ("p", "pd"):
-                    out.append((f"step_{name}_{terms}_none_kp{KP_PD:g}_{tag}", "step",
-                                _settings(name, terms, KP_PD, chip, seed, profile, "none"),
-                                {}))
+                    out.append(TrialSpec(f"step_{name}_{terms}_none_kp{KP_PD:g}_{tag}", "step",
+                                         _settings(name, terms, KP_PD, chip, seed, profile,
+                                                   "none")))
             for name in ("p", "pi"):
                 s = _settings(name, "spiking", KP, chip, seed, profile, "none")
                 s.update(duration_s=DRIFT_S + 1.0, rmse_window_s=DRIFT_S)
-                out.append((f"hold_{name}_spiking_kp{KP:g}_{tag}", "hold", s, {"level": 0.5}))
+                out.append(TrialSpec(f"hold_{name}_spiking_kp{KP:g}_{tag}", "hold", s,
+                                     {"level": 0.5}))
     return out
 
 
 def run_study(out_dir, chips=3, trials=1, profile="dynapse1_mm10", workers=1,
-              executor=None, progress=True, acceptance_only=False):
+              executor=None, progress=True, core_only=False):
     """Run (or resume) every trial of :func:`protocol`; return ``{key: summary}``."""
     directory = Path(out_dir) / "pid"
-    tasks = [(key, trial, dict(kind=kind, settings=s, schedule=sch, directory=str(directory),
-                               key=key, save_spikes=False, **_made_with(s)))
-             for key, kind, s, sch in protocol(chips, trials, profile, acceptance_only)]
+    tasks = [task(spec, directory, save_spikes=False, **_made_with(spec.settings))
+             for spec in protocol(chips, trials, profile, core_only)]
     return run_trials(tasks, directory, workers=workers, desc="pid", progress=progress,
                       executor=executor)
 
@@ -128,7 +128,7 @@ def rows(results, out_dir):
     out = {}
     for key, r in results.items():
         s = r["settings"]
-        group = (*_what((key, r["experiment"], s, None)), s["chip_seed"])
+        group = (*_what(r["experiment"], s), s["chip_seed"])
         row = {"sse": r["steady_state_error"], "overshoot": r["overshoot"],
                "rise": r["rise_time_s"], "rmse": r["rmse"]}
         if r["experiment"] == "hold":

@@ -7,26 +7,27 @@ is written last, so its presence marks a finished trial and a rerun skips it.
 """
 import math
 from pathlib import Path
+from typing import Any, Dict, List, Optional
 
 import numpy as np
 
 from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.chip.model import load_model
-from relnet.chip.profiles import DEFAULT_PROFILE, load_profile
+from relnet.chip.profiles import load_profile
 from relnet.control.closed_loop import run_closed_loop
 from relnet.control.schedules import DURATIONS, Step, make_schedule
 from relnet.control.settings import LoopSettings
 from relnet.network.calibration import calibrated
 from relnet.network.chip_settings import CALIBRATION_MODES, FRESH, RAW
+from relnet.network.kept_calibration import keep, kept_name
 from relnet.network.prepare import placed_netlist
 from relnet.network.relational import RelationalConfig
-from relnet.network.kept_calibration import keep, kept_name
 from relnet.storage import save_npz_atomic
+from relnet.study.specs import Protocol, TrialSpec
 from relnet.study.sweep import run_trials
 
-#: The paper's settings: Kp sweep at tau = 0.75 s, tau sweep at Kp = 150.
-KP_SWEEP = (50.0, 100.0, 150.0)
-TAU_SWEEP = (0.005, 0.75, 5.0)
+#: The paper's settings: Kp sweep at tau = 0.75 s (KP_SWEEP), tau sweep at Kp = 150
+#: (TAU_SWEEP; both in relnet.study.specs).
 KP_FOR_TAU = 150.0
 TAU_FOR_KP = 0.75
 #: Paper values, for the tables.
@@ -37,18 +38,26 @@ PAPER = {"step_rmse_kp": {50: 0.0228, 100: 0.0237, 150: 0.0311},
          "rise_tau": {0.005: 0.54, 0.75: 0.66, 5.0: 0.80}}
 
 
-def trial(kind, settings, schedule, directory, key, save_spikes=True, made_with=None):
-    """Run one trial, store its npz, return its JSON-able summary (module-level, so a
-    process pool or a dask cluster can run it). ``made_with`` (JSON-able) is recorded
-    in the summary as given: what the trial depends on beyond its settings, so that
-    :func:`relnet.study.sweep.run_trials` runs it again when that changes."""
+def trial(spec: TrialSpec, directory: str, save_spikes: bool = True,
+          made_with: Optional[dict] = None) -> dict:
+    """Run the trial ``spec``, store its npz under ``directory``, return its JSON-able
+    summary (module-level, so a process pool or a dask cluster can run it).
+    ``made_with`` (JSON-able) is recorded in the summary as given: what the trial
+    depends on beyond its settings, so that :func:`relnet.study.sweep.run_trials` runs it
+    again when that changes."""
     settings = LoopSettings(**{k: tuple(v) if isinstance(v, list) else v
-                               for k, v in settings.items()})
-    sched = make_schedule(kind, **schedule)
+                               for k, v in spec.settings.items()})
+    sched = make_schedule(spec.kind, **spec.schedule)
     result = run_closed_loop(sched, settings, load_profile(settings.profile), progress=False)
-    save_trial_arrays(result, Path(directory) / f"{key}.npz", save_spikes)
+    save_trial_arrays(result, Path(directory) / f"{spec.key}.npz", save_spikes)
     made = {} if made_with is None else {"made_with": made_with}
-    return {"key": key, "experiment": kind, **result.to_json(), **made}
+    return {"key": spec.key, "experiment": spec.kind, **result.to_json(), **made}
+
+
+def task(spec: TrialSpec, directory: Path, **options) -> tuple:
+    """``(key, trial, arguments)``: ``spec`` as :func:`relnet.study.sweep.run_trials`
+    runs it."""
+    return spec.key, trial, dict(spec=spec, directory=str(directory), **options)
 
 
 def save_trial_arrays(result, path, save_spikes=True):
@@ -70,55 +79,51 @@ def save_trial_arrays(result, path, save_spikes=True):
     save_npz_atomic(path, **arrays)
 
 
-def protocol(kind, trials=3, chips=1, profile=DEFAULT_PROFILE, kp_values=None,
-             tau_values=None, duration_s=None, engine="runtime", dt_ms=None, trace_rule=None,
-             calibrate=True, out_dir=None, step=None, rmse_window_s=None, controller=None):
-    """The (key, settings, schedule) of every trial of an experiment, in the paper's
-    settings: the Kp sweep at tau 0.75 s and the tau sweep at Kp 150 (sine: Kp sweep).
-    A standalone engine's trials carry ``_standalone`` in their key, so the two engines'
-    results sit side by side, and so do calibrated chips' (``_calibrated``): a chip with
-    mismatch is calibrated unless ``calibrate`` is off (a raw chip). ``dt_ms`` and
-    ``trace_rule`` (default: the library's) are recorded in the settings, not in the
-    key: such trials belong in another directory (a result whose recorded settings differ
-    from its trial's is run again, :func:`relnet.study.sweep.run_trials`). Calibrated
-    trials under ``out_dir`` keep their chip's calibration in :func:`calibration_file`.
-    Another reading of the step protocol (``step=(start, end)``, ``rmse_window_s``) is marked in the key
-    (``_from0.3_to0.5``, ``_rmse10s``); the figures draw the paper's reading only.
-    ``controller`` (LoopSettings fields: ``controller``, ``ki``, ``kd``, ``terms``) runs
-    another controller than P, marked in the key (``_pid_ki20_kd10``)."""
-    controller = _controller_fields(controller)
-    kp_values = KP_SWEEP if kp_values is None else kp_values
-    tau_values = TAU_SWEEP if tau_values is None else tau_values
-    calibrate = bool(calibrate) and load_profile(profile).has_mismatch
-    combos = [(kp, TAU_FOR_KP) for kp in kp_values]
-    if kind != "sine":
-        combos += [(KP_FOR_TAU, tau) for tau in tau_values if (KP_FOR_TAU, tau) not in combos]
+def protocol(p: Protocol, out_dir: Optional[str] = None) -> List[TrialSpec]:
+    """Every trial of the experiment ``p``, in the paper's settings unless it says
+    otherwise. A standalone engine's trials carry ``_standalone`` in their key, so the
+    two engines' results sit side by side, and so do calibrated chips' (``_calibrated``);
+    another reading of the step protocol is marked too (``_from0.3_to0.5``,
+    ``_rmse10s``), and another controller (``_pid_ki20_kd10``). ``dt_ms`` and
+    ``trace_rule`` are recorded in the settings, not in the key: such trials belong in
+    another directory. Calibrated trials under ``out_dir`` read their chip's calibration
+    from :func:`calibration_file`."""
+    controller = _controller_fields(p.controller)
+    calibrate = bool(p.calibrate) and load_profile(p.profile).has_mismatch
+    combos = [(kp, TAU_FOR_KP) for kp in p.kp_values]
+    if p.kind != "sine":
+        combos += [(KP_FOR_TAU, tau) for tau in p.tau_values if (KP_FOR_TAU, tau) not in combos]
+    suffix = (("" if p.engine == "runtime" else f"_{p.engine}")
+              + ("_calibrated" if calibrate else "")
+              + _reading_suffix(p.step, p.rmse_window_s) + _controller_suffix(controller))
     out = []
-    for chip in range(1, chips + 1):
+    for chip in range(1, p.chips + 1):
         for kp, tau in combos:
-            for seed in range(1, trials + 1):
-                key = f"{kind}_{profile}_kp{kp:g}_tau{tau:g}_chip{chip}_trial{seed}"
-                if engine != "runtime":
-                    key += f"_{engine}"
-                if calibrate:
-                    key += "_calibrated"
-                key += _reading_suffix(step, rmse_window_s) + _controller_suffix(controller)
-                settings = {**controller, "kp": kp, "tau_s": tau,
-                            "duration_s": duration_s or DURATIONS[kind],
-                            "profile": profile, "seed": 1000 * chip + seed, "chip_seed": chip,
-                            "engine": engine, "calibration": FRESH if calibrate else RAW,
-                            "trace_rule": trace_rule or LoopSettings.trace_rule,
-                            "scale_deg_s": LoopSettings.scale_deg_s}
-                if dt_ms is not None:
-                    settings["dt_ms"] = float(dt_ms)
-                if calibrate and out_dir is not None:
-                    settings["calibration"] = str(calibration_file(out_dir, profile, chip,
-                                                                   dt_ms))
-                if rmse_window_s is not None:
-                    settings["rmse_window_s"] = float(rmse_window_s)
-                schedule = {"start": step[0], "end": step[1]} if step else {}
-                out.append((key, settings, schedule))
+            for seed in range(1, p.trials + 1):
+                key = f"{p.kind}_{p.profile}_kp{kp:g}_tau{tau:g}_chip{chip}_trial{seed}"
+                out.append(TrialSpec(key + suffix, p.kind,
+                                     _settings(p, controller, calibrate, out_dir,
+                                               (kp, tau, chip, seed)),
+                                     {"start": p.step[0], "end": p.step[1]} if p.step else {}))
     return out
+
+
+def _settings(p, controller, calibrate, out_dir, point):
+    """One trial's settings: ``point`` is (kp, tau, chip, seed)."""
+    kp, tau, chip, seed = point
+    settings = {**controller, "kp": kp, "tau_s": tau,
+                "duration_s": p.duration_s or DURATIONS[p.kind],
+                "profile": p.profile, "seed": 1000 * chip + seed, "chip_seed": chip,
+                "engine": p.engine, "calibration": FRESH if calibrate else RAW,
+                "trace_rule": p.trace_rule or LoopSettings.trace_rule,
+                "scale_deg_s": LoopSettings.scale_deg_s}
+    if p.dt_ms is not None:
+        settings["dt_ms"] = float(p.dt_ms)
+    if calibrate and out_dir is not None:
+        settings["calibration"] = str(calibration_file(out_dir, p.profile, chip, p.dt_ms))
+    if p.rmse_window_s is not None:
+        settings["rmse_window_s"] = float(p.rmse_window_s)
+    return settings
 
 
 def _controller_fields(controller):
@@ -186,29 +191,27 @@ def measure_calibrations(profile, files, progress=True):
                                 dt_ms=DEFAULT_DT_MS if dt is None else dt))
 
 
-def run_experiment(kind, out_dir, trials=3, chips=1, profile=DEFAULT_PROFILE, workers=1,
-                   executor=None, progress=True, engine="runtime", **kw):
-    """Run (or resume) every trial of ``kind`` on ``engine``; return ``{key: summary}``.
+def run_experiment(p: Protocol, out_dir: str, workers: int = 1, executor: Any = None,
+                   progress: bool = True) -> Dict[str, dict]:
+    """Run (or resume) every trial of ``p`` on its engine; return ``{key: summary}``.
 
     Under the standalone engine each worker process compiles the loop once (into its own
     cache slot, kept for later runs) and runs every further trial without recompiling.
     """
-    chip = load_profile(profile)        # fail before starting a pool on a bad profile
-    LoopSettings(engine=engine)         # and on a bad engine
-    directory = Path(out_dir) / kind
-    specs = protocol(kind, trials, chips, profile, engine=engine, out_dir=out_dir, **kw)
-    kept = {(s["calibration"], s["chip_seed"], s.get("dt_ms")) for _, s, _ in specs
-            if s["calibration"] not in CALIBRATION_MODES}
+    chip = load_profile(p.profile)      # fail before starting a pool on a bad profile
+    LoopSettings(engine=p.engine)       # and on a bad engine
+    directory = Path(out_dir) / p.kind
+    specs = protocol(p, out_dir)
+    kept = {(s.settings["calibration"], s.settings["chip_seed"], s.settings.get("dt_ms"))
+            for s in specs if s.settings["calibration"] not in CALIBRATION_MODES}
     if kept:
         measure_calibrations(chip, kept, progress)
-    tasks = [(key, trial, dict(kind=kind, settings=s, schedule=sch, directory=str(directory),
-                                key=key)) for key, s, sch in specs]
     # a compiled program needs a fresh process (Brian2 picks its device once per
     # process) and no warm Cython cache
-    return run_trials(tasks, directory, workers=workers, desc=f"{kind} ({engine})",
-                      progress=progress, executor=executor,
-                      before_pool=warm_cache if engine == "runtime" else None,
-                      fresh_processes=engine != "runtime")
+    return run_trials([task(s, directory) for s in specs], directory, workers=workers,
+                      desc=f"{p.kind} ({p.engine})", progress=progress, executor=executor,
+                      before_pool=warm_cache if p.engine == "runtime" else None,
+                      fresh_processes=p.engine != "runtime")
 
 
 def _recorded_controller(settings):

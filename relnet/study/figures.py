@@ -10,6 +10,7 @@ import functools
 import hashlib
 import json
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 from matplotlib import rc_context
@@ -18,7 +19,8 @@ from matplotlib.figure import Figure
 from relnet.network.encoding import gaussian_rates
 from relnet.network.relational import direction_clusters, relational_netlist
 from relnet.storage import write_json_atomic
-from relnet.study.experiments import KP_FOR_TAU, KP_SWEEP, PAPER, TAU_FOR_KP, TAU_SWEEP, summarise
+from relnet.study.experiments import KP_FOR_TAU, PAPER, TAU_FOR_KP, summarise
+from relnet.study.specs import KP_SWEEP, TAU_SWEEP
 from relnet.study.tables import rise_time_tables
 from relnet.study.trials import MissingResults, load_trials, require
 
@@ -183,9 +185,22 @@ def fig_raster_sine(results_dir, out_dir, profile, engine="runtime"):
                    f"Sinusoidal pursuit (12 s), Kp = 100, tau = {TAU_FOR_KP} s ({profile})")
 
 
-def _trajectories(results_dir, out_dir, profile, kind, combos, colours, label, name, title,
-                  band=False, engine="runtime"):
+class _Panel(NamedTuple):
+    """What one trajectory figure draws: experiment ``kind`` at each (Kp, tau) of
+    ``combos``, coloured by ``label``'s value, saved as ``name``."""
+
+    kind: str
+    combos: list
+    colours: dict
+    label: str
+    name: str
+    title: str
+    band: bool = False
+
+
+def _trajectories(results_dir, out_dir, profile, panel, engine="runtime"):
     plt = _plt()
+    kind, combos = panel.kind, panel.combos
     trials = load_trials(results_dir, kind, profile, engine)
     require(trials, kind, combos, results_dir, profile, engine)
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.4), constrained_layout=True)
@@ -194,46 +209,47 @@ def _trajectories(results_dir, out_dir, profile, kind, combos, colours, label, n
         trial = _pick(trials, kp, tau)
         sources.append(trial["_path"])
         arr = _arrays(trial)
-        value = kp if label == "Kp" else tau
-        ax.plot(arr["t"], arr["position"], color=colours[value], lw=1,
-                label=f"{label} = {value:g}: RMSE {trial['rmse']:.3f}")
+        value = kp if panel.label == "Kp" else tau
+        ax.plot(arr["t"], arr["position"], color=panel.colours[value], lw=1,
+                label=f"{panel.label} = {value:g}: RMSE {trial['rmse']:.3f}")
     arr = _arrays(_pick(trials, *combos[0]))
     ax.plot(arr["t"], arr["target"], color=EXPECTED, lw=1, ls="--", label="target")
-    if band:
+    if panel.band:
         ax.fill_between(arr["t"], arr["target"] * 0.95, arr["target"] * 1.05, color=BAND,
                         lw=0, label="+-5 % band")
-    ax.set(xlabel="time (s)", ylabel="normalised yaw position", title=title,
+    ax.set(xlabel="time (s)", ylabel="normalised yaw position", title=panel.title,
            xlim=(0, min(arr["t"][-1], 26 if kind == "dtp" else 12)))
     ax.legend(frameon=False, fontsize=6)
-    return _save(fig, out_dir, name, sources)
+    return _save(fig, out_dir, panel.name, sources)
 
 
 @_styled
 def fig_step_kp(results_dir, out_dir, profile, engine="runtime"):
-    return _trajectories(results_dir, out_dir, profile, "step",
-                         [(kp, TAU_FOR_KP) for kp in KP_SWEEP], KP_COLOURS, "Kp", "step_kp",
-                         f"Step response, tau = {TAU_FOR_KP} s ({profile})", band=True, engine=engine)
+    return _trajectories(results_dir, out_dir, profile, _Panel(
+        "step", [(kp, TAU_FOR_KP) for kp in KP_SWEEP], KP_COLOURS, "Kp", "step_kp",
+        f"Step response, tau = {TAU_FOR_KP} s ({profile})", band=True), engine)
 
 
 @_styled
 def fig_step_tau(results_dir, out_dir, profile, engine="runtime"):
-    return _trajectories(results_dir, out_dir, profile, "step",
-                         [(KP_FOR_TAU, tau) for tau in TAU_SWEEP], TAU_COLOURS, "tau",
-                         "step_tau", f"Step response, Kp = {KP_FOR_TAU:g} ({profile})", band=True, engine=engine)
+    return _trajectories(results_dir, out_dir, profile, _Panel(
+        "step", [(KP_FOR_TAU, tau) for tau in TAU_SWEEP], TAU_COLOURS, "tau", "step_tau",
+        f"Step response, Kp = {KP_FOR_TAU:g} ({profile})", band=True), engine)
 
 
 @_styled
 def fig_dtp_kp(results_dir, out_dir, profile, engine="runtime"):
-    return _trajectories(results_dir, out_dir, profile, "dtp",
-                         [(kp, TAU_FOR_KP) for kp in KP_SWEEP], KP_COLOURS, "Kp", "dtp_kp",
-                         f"Discrete target pursuit, tau = {TAU_FOR_KP} s ({profile})", engine=engine)
+    return _trajectories(results_dir, out_dir, profile, _Panel(
+        "dtp", [(kp, TAU_FOR_KP) for kp in KP_SWEEP], KP_COLOURS, "Kp", "dtp_kp",
+        f"Discrete target pursuit, tau = {TAU_FOR_KP} s ({profile})"), engine)
 
 
 @_styled
 def fig_sine(results_dir, out_dir, profile, engine="runtime"):
-    return _trajectories(results_dir, out_dir, profile, "sine",
-                         [(kp, TAU_FOR_KP) for kp in KP_SWEEP], KP_COLOURS, "Kp",
-                         "sine_trajectories", f"Sinusoidal pursuit, tau = {TAU_FOR_KP} s ({profile})", engine=engine)
+    return _trajectories(results_dir, out_dir, profile, _Panel(
+        "sine", [(kp, TAU_FOR_KP) for kp in KP_SWEEP], KP_COLOURS, "Kp",
+        "sine_trajectories", f"Sinusoidal pursuit, tau = {TAU_FOR_KP} s ({profile})"),
+        engine)
 
 
 def _rmse_vs(results_dir, out_dir, profile, which, engine="runtime"):

@@ -26,6 +26,7 @@ from relnet.control.schedules import Step
 from relnet.control.settings import LoopSettings, OpenLoopSettings
 from relnet.network.chip_settings import AUTO
 from relnet.network.encoding import TraceDecoder, neuron_value
+from relnet.study.specs import LatencyTrial
 
 #: Stages whose value is read from spikes, in the order of the data flow.
 STAGES = ("A", "B", "H", "C")
@@ -128,10 +129,6 @@ def best_lag(times, x, true_t, true_e, t0, t1, lags=np.arange(0.0, 1.51, 0.01)):
     return float(lags[k]), float(misses[k])
 
 
-#: What the latency budget decodes C with: each reading of Eq. 2 at each tau of the sweep.
-TAUS = (0.005, 0.1, 0.75, 5.0)
-
-
 def _decoded_rows(t_spk, i_spk, c_slice, read_times, taus, rules):
     """``{f"{rule} tau={tau:g}": decoded values at read_times}``."""
     return {f"{rule} tau={tau:g}":
@@ -147,58 +144,59 @@ def _step_latency(times, x, t0, t1):
             "t90_s": crossing_time(times, x, t0, old, new, 0.9)}
 
 
-def openloop_trial(profile, chip_seed, seed, a0=0.3, a1=0.85, b=0.3, hold_s=2.0,
-                   calibration=None, taus=TAUS, rules=("exponential", "paper"),
-                   window_s=0.05):
+def openloop_trial(spec: LatencyTrial) -> dict:
     """A step of a (``a0 -> a1``, b held at ``b``) in open loop: each stage's and each
     decoder's t50 and t90 (module-level, so that a pool can run it)."""
-    settings = OpenLoopSettings(profile=profile, seed=seed, chip_seed=chip_seed,
-                                hold_s=hold_s, calibration=calibration or AUTO)
+    a0, a1, b, hold_s = spec.a0, spec.a1, spec.b, spec.hold_s
+    settings = OpenLoopSettings(profile=spec.profile, seed=spec.seed,
+                                chip_seed=spec.chip_seed, hold_s=hold_s,
+                                calibration=spec.calibration or AUTO)
     result = run_openloop([(a0, b), (a1, b)], settings, progress=False)
     built = result.series["built"]
     t_spk, i_spk = np.asarray(built.spikes.t_), np.asarray(built.spikes.i_)
     times = np.arange(0.0, 2 * hold_s, 0.005)
-    values = stage_values(t_spk, i_spk, built.neuron_slices, settings.n, times, window_s)
+    values = stage_values(t_spk, i_spk, built.neuron_slices, settings.n, times,
+                          spec.window_s)
     rows = {stage: _step_latency(times, v, hold_s, 2 * hold_s) for stage, v in values.items()}
     reads = np.arange(settings.decode_period_s, 2 * hold_s + 1e-9, settings.decode_period_s)
-    for name, c in _decoded_rows(t_spk, i_spk, built.neuron_slices["C"], reads, taus,
-                                 rules).items():
+    for name, c in _decoded_rows(t_spk, i_spk, built.neuron_slices["C"], reads, spec.taus,
+                                 spec.rules).items():
         rows[f"decoded {name}"] = _step_latency(reads, c, hold_s, 2 * hold_s)
-    return {"loop": "open", "profile": profile, "chip_seed": chip_seed, "seed": seed,
-            "calibration": calibration, "a0": a0, "a1": a1, "b": b, "hold_s": hold_s,
-            "window_s": window_s, "rows": rows, "c_rate_hz": _rate(t_spk, i_spk, built, "C",
-                                                                    hold_s, 2 * hold_s)}
+    return {"loop": "open", "profile": spec.profile, "chip_seed": spec.chip_seed,
+            "seed": spec.seed, "calibration": spec.calibration, "a0": a0, "a1": a1, "b": b,
+            "hold_s": hold_s, "window_s": spec.window_s, "rows": rows,
+            "c_rate_hz": _rate(t_spk, i_spk, built, "C", hold_s, 2 * hold_s)}
 
 
-def closed_loop_trial(profile, chip_seed, seed, kp=50.0, tau_s=0.75, a0=0.3, a1=0.85,
-                      onset_s=1.0, after_s=3.0, calibration=None, taus=TAUS,
-                      rules=("exponential", "paper"), window_s=0.05, trace_rule="paper"):
+def closed_loop_trial(spec: LatencyTrial) -> dict:
     """A step of the target in closed loop: each stage's best lag behind what it codes
     (A: the target, B: the head, H and C and each decoder: the true error a - b) over
     the ``after_s`` after the step, and each one's t50 from the step."""
-    settings = LoopSettings(kp=kp, tau_s=tau_s, duration_s=onset_s + after_s,
-                            profile=profile, seed=seed, chip_seed=chip_seed,
-                            calibration=calibration or AUTO,
-                            trace_rule=trace_rule)
-    result = run_closed_loop(Step(a0, a1, onset_s=onset_s), settings, progress=False)
+    onset_s = spec.onset_s
+    settings = LoopSettings(kp=spec.kp, tau_s=spec.tau_s, duration_s=onset_s + spec.after_s,
+                            profile=spec.profile, seed=spec.seed, chip_seed=spec.chip_seed,
+                            calibration=spec.calibration or AUTO, trace_rule=spec.trace_rule)
+    result = run_closed_loop(Step(spec.a0, spec.a1, onset_s=onset_s), settings,
+                             progress=False)
     s, built = result.series, result.series["built"]
     t_spk, i_spk = np.asarray(built.spikes.t_), np.asarray(built.spikes.i_)
     times = np.arange(0.0, settings.duration_s, 0.005)
     truth = {"A": s["target"], "B": s["position"], "H": s["target"] - s["position"],
              "C": s["target"] - s["position"]}
-    values = stage_values(t_spk, i_spk, built.neuron_slices, settings.n, times, window_s)
+    values = stage_values(t_spk, i_spk, built.neuron_slices, settings.n, times,
+                          spec.window_s)
     rows = {}
     for stage, v in values.items():
         rows[stage] = _lags(times, v, s["t"], truth[stage], onset_s, settings.duration_s)
     reads = np.asarray(s["t_dec"])
-    for name, c in _decoded_rows(t_spk, i_spk, built.neuron_slices["C"], reads, taus,
-                                 rules).items():
+    for name, c in _decoded_rows(t_spk, i_spk, built.neuron_slices["C"], reads, spec.taus,
+                                 spec.rules).items():
         rows[f"decoded {name}"] = _lags(reads, c, s["t"], truth["C"], onset_s,
                                         settings.duration_s)
-    return {"loop": "closed", "profile": profile, "chip_seed": chip_seed, "seed": seed,
-            "calibration": calibration, "kp": kp, "tau_s": tau_s, "a0": a0, "a1": a1,
-            "trace_rule": trace_rule,
-            "window_s": window_s, "rows": rows, "measures": result.measures,
+    return {"loop": "closed", "profile": spec.profile, "chip_seed": spec.chip_seed,
+            "seed": spec.seed, "calibration": spec.calibration, "kp": spec.kp,
+            "tau_s": spec.tau_s, "a0": spec.a0, "a1": spec.a1, "trace_rule": spec.trace_rule,
+            "window_s": spec.window_s, "rows": rows, "measures": result.measures,
             "c_rate_hz": _rate(t_spk, i_spk, built, "C", onset_s, settings.duration_s)}
 
 

@@ -15,6 +15,7 @@ from relnet.control.settings import LoopSettings, OpenLoopSettings
 from relnet.network.chip_settings import FRESH, RAW
 from relnet.network.kept_calibration import keep_calibration
 from relnet.study.experiments import calibration_file, warm_cache
+from relnet.study.specs import FixedPointTrial
 from relnet.study.sweep import run_trials
 
 ABLATION_VARIANTS = ("full", "twin", "hprime", "lateral_h", "lateral_c", "direction")
@@ -39,46 +40,44 @@ def ablation_trial(profile, without, seed, points, hold_s=1.0, grid=None, dt_ms=
             "calibrate": calibration is not None, "settings": result.settings}
 
 
-def fixed_point_trial(profile, chip_seed, target=0.85, half_width=0.15, points=11,
-                      hold_s=2.0, seed=7, kp=100.0, tau_s=0.75, dt_ms=None, calibrate=False,
-                      calibration=None):
-    """Where the controller should come to rest on chip ``chip_seed``, from the open loop,
-    and where it does, from the closed loop (module-level so that a pool can run it).
+def fixed_point_trial(spec: FixedPointTrial) -> dict:
+    """Where the controller should come to rest on chip ``spec.chip_seed``, from the open
+    loop, and where it does, from the closed loop (module-level so that a pool can run
+    it).
 
     Open loop: a held at ``target``, b swept over ``target +- half_width``; the decoded c
     (mean of each hold's second half, decoder as in the loop: tau ``tau_s``) crosses zero
     at b0, so a P controller on this chip comes to rest at b0, ``b0 - target`` away.
     Closed loop: the step 0.3 -> ``target`` at Kp ``kp``, its final position.
-    ``calibrate``: both on the chip calibrated first (one calibration, reused; kept in
-    the file ``calibration`` if given, or read from it if it is there).
     """
-    dt = DEFAULT_DT_MS if dt_ms is None else float(dt_ms)
-    mode = (calibration or FRESH) if calibrate else (calibration or RAW)
-    if calibrate and calibration:
-        keep_calibration(OpenLoopSettings(profile=profile, chip_seed=chip_seed, dt_ms=dt),
-                         calibration)
-    chip = load_profile(profile)
-    b = np.linspace(target - half_width, target + half_width, points)
+    s = spec
+    dt = DEFAULT_DT_MS if s.dt_ms is None else float(s.dt_ms)
+    mode = (s.calibration or FRESH) if s.calibrate else (s.calibration or RAW)
+    if s.calibrate and s.calibration:
+        keep_calibration(OpenLoopSettings(profile=s.profile, chip_seed=s.chip_seed, dt_ms=dt),
+                         s.calibration)
+    chip = load_profile(s.profile)
+    b = np.linspace(s.target - s.half_width, s.target + s.half_width, s.points)
     b = b[(b >= 0) & (b <= 1)]
-    swept = run_openloop([(target, float(v)) for v in b],
-                         OpenLoopSettings(profile=profile, chip_seed=chip_seed, seed=seed,
-                                          hold_s=hold_s, tau_s=tau_s, dt_ms=dt,
+    swept = run_openloop([(s.target, float(v)) for v in b],
+                         OpenLoopSettings(profile=s.profile, chip_seed=s.chip_seed, seed=s.seed,
+                                          hold_s=s.hold_s, tau_s=s.tau_s, dt_ms=dt,
                                           calibration=mode),
                          chip, progress=False)
     c = [row[2] for row in swept.points]
     rest = zero_crossing(b, c)
-    loop = run_closed_loop(Step(0.3, target, onset_s=1.0),
-                           LoopSettings(kp=kp, tau_s=tau_s, profile=profile, seed=seed,
-                                        chip_seed=chip_seed, dt_ms=dt, calibration=mode),
+    loop = run_closed_loop(Step(0.3, s.target, onset_s=1.0),
+                           LoopSettings(kp=s.kp, tau_s=s.tau_s, profile=s.profile, seed=s.seed,
+                                        chip_seed=s.chip_seed, dt_ms=dt, calibration=mode),
                            chip, progress=False)
     tail = loop.series["t"] >= loop.series["t"][-1] - 5.0
-    return {"profile": profile, "chip_seed": chip_seed, "target": target, "b": b.tolist(),
-            "c_decoded": c, "rest_open_loop": rest,
-            "predicted_offset": rest - target if math.isfinite(rest) else float("nan"),
+    return {"profile": s.profile, "chip_seed": s.chip_seed, "target": s.target,
+            "b": b.tolist(), "c_decoded": c, "rest_open_loop": rest,
+            "predicted_offset": rest - s.target if math.isfinite(rest) else float("nan"),
             "rest_closed_loop": float(np.mean(loop.series["position"][tail])),
             "closed_loop_steady_state_error": loop.measures["steady_state_error"],
-            "kp": kp, "tau_s": tau_s, "seed": seed, "hold_s": hold_s, "dt_ms": dt,
-            "calibrate": calibrate, "calibration": calibration,
+            "kp": s.kp, "tau_s": s.tau_s, "seed": s.seed, "hold_s": s.hold_s, "dt_ms": dt,
+            "calibrate": s.calibrate, "calibration": s.calibration,
             "settling_time_s": loop.measures["settling_time_s"]}
 
 

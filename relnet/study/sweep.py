@@ -14,7 +14,7 @@ import sys
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, is_dataclass
 from pathlib import Path
 
 from tqdm import tqdm
@@ -82,7 +82,8 @@ def spec_digest(fn, kwargs):
     of the trial function or another option of a script makes another spec)."""
     bound = inspect.signature(fn).bind(**kwargs)
     bound.apply_defaults()
-    arguments = {k: v for k, v in bound.arguments.items() if k not in _PLACES}
+    arguments = {k: asdict(v) if is_dataclass(v) else v for k, v in bound.arguments.items()
+                 if k not in _PLACES}
     text = json.dumps(strict({"function": f"{fn.__module__}.{fn.__qualname__}",
                               "arguments": arguments}), sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
@@ -100,11 +101,12 @@ def _current(result, fn, kwargs):
         return None
     if "made_with" in kwargs and result.get("made_with") != kwargs["made_with"]:
         return None
-    if "settings" not in kwargs or "settings" not in result:
+    given = getattr(kwargs.get("spec"), "settings", None) or kwargs.get("settings")
+    if given is None or "settings" not in result:
         return result
     stored = result["settings"]
     same = all(k in stored and stored[k] == (list(v) if isinstance(v, tuple) else v)
-               for k, v in kwargs["settings"].items())
+               for k, v in given.items())
     return result if same else None
 
 

@@ -6,7 +6,8 @@ from pathlib import Path
 
 from relnet.control.reduced import rmse_floor
 from relnet.storage import write_json_atomic
-from relnet.study.experiments import KP_FOR_TAU, KP_SWEEP, PAPER, TAU_FOR_KP, TAU_SWEEP, summarise
+from relnet.study.experiments import KP_FOR_TAU, PAPER, TAU_FOR_KP, summarise
+from relnet.study.specs import KP_SWEEP, TAU_SWEEP
 from relnet.study.trials import CONSISTENT_STEP, PAPERS_STEP, load_trials, require
 
 

@@ -12,6 +12,7 @@ from relnet.chip.profiles import load_profile
 from relnet.control.closed_loop import run_closed_loop
 from relnet.control.schedules import Step
 from relnet.control.settings import LoopSettings
+from relnet.study.specs import Protocol
 
 #: every test here simulates for seconds or compiles
 pytestmark = [pytest.mark.slow, pytest.mark.standalone]
@@ -184,9 +185,9 @@ def test_a_standalone_sweep_stores_its_trials_beside_the_runtime_ones(tmp_path, 
     the trial is stored under its own key with its engine, spikes and trajectories."""
     from relnet.study import experiments, figures
     monkeypatch.setenv("RELNET_STANDALONE_DIR", str(tmp_path / "cache"))
-    results = experiments.run_experiment("step", tmp_path, trials=1, profile="ideal",
-                                         progress=False, duration_s=1.0, kp_values=(100.0,),
-                                         tau_values=(), engine="standalone")
+    results = experiments.run_experiment(
+        Protocol("step", trials=1, profile="ideal", duration_s=1.0, kp_values=(100.0,),
+                 tau_values=(), engine="standalone"), tmp_path, progress=False)
     (key, summary), = results.items()
     assert key.endswith("_standalone") and summary["settings"]["engine"] == "standalone"
     arrays = np.load(tmp_path / "step" / f"{key}.npz")
@@ -200,10 +201,10 @@ def test_a_standalone_sweep_stores_its_trials_beside_the_runtime_ones(tmp_path, 
     from relnet.network import calibration
     monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
         calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05))
-    calibrated = experiments.run_experiment("step", tmp_path, trials=1,
-                                            profile="dynapse1_mm10", progress=False,
-                                            duration_s=1.0, kp_values=(100.0,),
-                                            tau_values=(), engine="standalone")
+    calibrated = experiments.run_experiment(
+        Protocol("step", trials=1, profile="dynapse1_mm10", duration_s=1.0,
+                 kp_values=(100.0,), tau_values=(), engine="standalone"), tmp_path,
+        progress=False)
     (key, summary), = calibrated.items()
     assert key.endswith("_standalone_calibrated")
     assert "chip 1 of dynapse1_mm10: calibrated on first use" in capsys.readouterr().err

@@ -182,28 +182,29 @@ def test_cli_refuses_bad_calibration_input(capsys, tmp_path):
 def test_calibrated_trials_sit_beside_the_others():
     from relnet.control.settings import LoopSettings
     from relnet.study.experiments import protocol
-    plain = protocol("step", trials=1, calibrate=False)
-    calibrated = protocol("step", trials=1)          # a mismatched chip: calibrated
-    assert [k + "_calibrated" for k, _, _ in plain] == [k for k, _, _ in calibrated]
-    assert all(LoopSettings(**s).calibration == "fresh" for _, s, _ in calibrated)
-    assert all(LoopSettings(**s).calibration == "raw" for _, s, _ in plain)
+    from relnet.study.specs import Protocol
+    plain = protocol(Protocol("step", trials=1, calibrate=False))
+    calibrated = protocol(Protocol("step", trials=1))   # a mismatched chip: calibrated
+    assert [t.key + "_calibrated" for t in plain] == [t.key for t in calibrated]
+    assert all(LoopSettings(**t.settings).calibration == "fresh" for t in calibrated)
+    assert all(LoopSettings(**t.settings).calibration == "raw" for t in plain)
     # a chip without mismatch has nothing to calibrate: its keys say nothing of it
-    ideal = protocol("step", trials=1, profile="ideal")
-    assert not any(k.endswith("_calibrated") or s["calibration"] != "raw"
-                   for k, s, _ in ideal)
+    ideal = protocol(Protocol("step", trials=1, profile="ideal"))
+    assert not any(t.key.endswith("_calibrated") or t.settings["calibration"] != "raw"
+                   for t in ideal)
     # under an output directory each chip's trials share one calibration file
-    kept = protocol("step", trials=2, chips=2, calibrate=True, out_dir="out")
+    kept = protocol(Protocol("step", trials=2, chips=2, calibrate=True), out_dir="out")
     files = {}
-    for _, s, _ in kept:
-        files.setdefault(s["chip_seed"], set()).add(s["calibration"])
+    for t in kept:
+        files.setdefault(t.settings["chip_seed"], set()).add(t.settings["calibration"])
     assert files[1] == {str(calibration_file("out", DEFAULT_PROFILE, 1))}
     assert files[2] == {str(calibration_file("out", DEFAULT_PROFILE, 2))}
     assert str(calibration_file("out", DEFAULT_PROFILE, 1)).startswith(
         f"out/calibrations/{DEFAULT_PROFILE}-")
-    assert protocol("step", trials=1, calibrate=True, out_dir="out", dt_ms=0.05)[0][1][
-        "calibration"] == str(calibration_file("out", DEFAULT_PROFILE, 1, 0.05))
+    assert protocol(Protocol("step", trials=1, calibrate=True, dt_ms=0.05), out_dir="out")[
+        0].settings["calibration"] == str(calibration_file("out", DEFAULT_PROFILE, 1, 0.05))
     assert str(calibration_file("out", DEFAULT_PROFILE, 1, 0.05)).endswith("_dt0.05")
-    assert all(LoopSettings(**s).calibration for _, s, _ in kept)
+    assert all(LoopSettings(**t.settings).calibration_file() for t in kept)
 
 
 @pytest.mark.slow

@@ -10,9 +10,10 @@ from relnet.pid.study import (DISTURBANCES, GAINS, KD_PD, KP_PD, _made_with, dri
 
 def test_the_protocol_covers_every_controller_disturbance_and_chip_once():
     specs = protocol(chips=3, trials=1)
-    keys = [k for k, _, _, _ in specs]
+    keys = [spec.key for spec in specs]
     assert len(keys) == len(set(keys)) == 3 * (7 * 4 + 3 + 2)
-    for key, kind, settings, schedule in specs:
+    for key, kind, settings, schedule in ((s.key, s.kind, s.settings, s.schedule)
+                                          for s in specs):
         LoopSettings(**settings)                      # every trial's settings are valid
         name, terms = settings["controller"], settings["terms"]
         for gain in ("ki", "kd"):
@@ -24,7 +25,7 @@ def test_the_protocol_covers_every_controller_disturbance_and_chip_once():
                 assert gain not in settings
         if kind == "hold":
             assert schedule == {"level": 0.5} and name in ("p", "pi")
-    offsets = [s for _, _, s, _ in specs if s.get("disturbance_deg_s")]
+    offsets = [s.settings for s in specs if s.settings.get("disturbance_deg_s")]
     assert len(offsets) == 3 * 7 and all(s["disturbance_deg_s"] == 10.0 for s in offsets)
 
 

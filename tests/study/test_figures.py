@@ -7,6 +7,7 @@ import pytest
 from relnet.cli.main import main
 from relnet.study import experiments, figures, openloop_studies
 from relnet.study.experiments import calibration_file
+from relnet.study.specs import Protocol
 
 EXPECTED = ["connectivity", "tuning_curves", "raster_dtp", "raster_sine", "step_kp",
             "step_tau", "dtp_kp", "sine_trajectories", "rmse_vs_kp", "rmse_vs_tau",
@@ -18,8 +19,8 @@ def tiny_results(tmp_path_factory):
     """Every protocol, 1 trial of 2 s on the ideal chip: small, but the real pipeline."""
     root = tmp_path_factory.mktemp("results")
     for kind in ("step", "dtp", "sine"):
-        experiments.run_experiment(kind, root, trials=1, profile="ideal", progress=False,
-                                   duration_s=2.0)
+        experiments.run_experiment(Protocol(kind, trials=1, profile="ideal", duration_s=2.0),
+                                   root, progress=False)
     openloop_studies.run_ablation(root, profiles=("ideal",), seeds=1, points=2, progress=False)
     return root
 
@@ -59,8 +60,8 @@ def test_rerun_simulates_nothing(tiny_results, monkeypatch):
         raise AssertionError("a finished trial was run again")
     monkeypatch.setattr(experiments, "trial", boom)
     monkeypatch.setattr(openloop_studies, "ablation_trial", boom)
-    again = experiments.run_experiment("step", tiny_results, trials=1, profile="ideal",
-                                       progress=False, duration_s=2.0)
+    again = experiments.run_experiment(Protocol("step", trials=1, profile="ideal",
+                                                duration_s=2.0), tiny_results, progress=False)
     assert len(again) == 5
     openloop_studies.run_ablation(tiny_results, profiles=("ideal",), seeds=1, points=2,
                                   progress=False)

@@ -5,17 +5,18 @@ import numpy as np
 from relnet.control.measures import measure
 from relnet.control.schedules import Step
 from relnet.study.experiments import protocol
+from relnet.study.specs import Protocol
 from relnet.study.trials import _papers_reading
 
 
 def test_another_reading_is_marked_in_key_settings_and_schedule():
-    paper = protocol("step", trials=1)
-    other = protocol("step", trials=1, step=(0.3, 0.469), rmse_window_s=10.0)
-    assert [k + "_from0.3_to0.469_rmse10s" for k, _, _ in paper] == [k for k, _, _ in other]
-    assert all(s["rmse_window_s"] == 10.0 and "rmse_window_s" not in p
-               for (_, s, _), (_, p, _) in zip(other, paper))
-    assert all(sch == {"start": 0.3, "end": 0.469} for _, _, sch in other)
-    assert all(sch == {} for _, _, sch in paper)
+    paper = protocol(Protocol("step", trials=1))
+    other = protocol(Protocol("step", trials=1, step=(0.3, 0.469), rmse_window_s=10.0))
+    assert [t.key + "_from0.3_to0.469_rmse10s" for t in paper] == [t.key for t in other]
+    assert all(o.settings["rmse_window_s"] == 10.0 and "rmse_window_s" not in p.settings
+               for o, p in zip(other, paper))
+    assert all(t.schedule == {"start": 0.3, "end": 0.469} for t in other)
+    assert all(t.schedule == {} for t in paper)
 
 
 def test_the_rmse_is_taken_over_the_window_asked():

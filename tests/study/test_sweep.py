@@ -148,16 +148,18 @@ def test_a_trial_at_another_dt_runs_at_it(tmp_path):
     from relnet.control.schedules import make_schedule
     from relnet.control.settings import LoopSettings
     from relnet.study.experiments import protocol
+    from relnet.study.specs import Protocol
     from relnet.study.openloop_studies import ablation_trial
-    key, settings, schedule = protocol("step", trials=1, profile="ideal", kp_values=(100.0,),
-                                       tau_values=(), duration_s=0.3, dt_ms=0.2)[0]
+    spec = protocol(Protocol("step", trials=1, profile="ideal", kp_values=(100.0,),
+                             tau_values=(), duration_s=0.3, dt_ms=0.2))[0]
+    settings, schedule = spec.settings, spec.schedule
     assert settings["dt_ms"] == 0.2
     # as experiments.trial runs it; the network's own clock says the step it ran at
     result = run_closed_loop(make_schedule("step", **schedule), LoopSettings(**settings),
                              load_profile("ideal"), progress=False)
     assert result.series["built"].neurons.clock.dt == 0.2 * ms
     assert float(result.series["built"].network.t / ms) == pytest.approx(300.0)
-    assert "dt_ms" not in protocol("step", trials=1, profile="ideal")[0][1]
+    assert "dt_ms" not in protocol(Protocol("step", trials=1, profile="ideal"))[0].settings
     grid = ablation_trial("ideal", [], seed=1, points=0, hold_s=0.2, grid=2, dt_ms=0.2)
     assert [p[:2] for p in grid["points"]] == [[0.0, 0.0], [0.0, 1.0], [1.0, 0.0], [1.0, 1.0]]
     assert grid["settings"]["dt_ms"] == 0.2

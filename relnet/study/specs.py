@@ -1,0 +1,104 @@
+"""What a study runs, as typed specs: a closed-loop experiment's protocol, one trial, and
+the open- and closed-loop probes of the latency and fixed-point studies.
+
+A spec is plain data (picklable for a process pool or a dask cluster, JSON-able for the
+record): a study builds them, a trial function takes one, and
+:func:`relnet.study.sweep.run_trials` records the digest of each with its result and runs
+it again when the spec changes (an edited protocol, a changed default).
+"""
+from dataclasses import dataclass, field
+from typing import Optional, Tuple
+
+from relnet.chip.profiles import DEFAULT_PROFILE
+
+#: The paper's settings: Kp sweep at tau = 0.75 s, tau sweep at Kp = 150.
+KP_SWEEP = (50.0, 100.0, 150.0)
+TAU_SWEEP = (0.005, 0.75, 5.0)
+#: The decoder's reads of the latency study: each rule at each of these trace taus.
+LATENCY_TAUS = (0.005, 0.1, 0.75, 5.0)
+
+
+@dataclass(frozen=True)
+class Protocol:
+    """Which trials of one closed-loop experiment (``kind``: step, dtp or sine) to run:
+    the paper's Kp sweep at tau 0.75 s and tau sweep at Kp 150 (the sine: the Kp sweep),
+    ``trials`` Poisson seeds on each of ``chips`` chips. ``calibrate``: a mismatched
+    chip is calibrated first. ``dt_ms`` and ``trace_rule`` (default: the library's) are
+    recorded in the settings; ``step`` (start, end) and ``rmse_window_s`` read the step
+    protocol another way, ``controller`` (LoopSettings fields: ``controller``, ``ki``,
+    ``kd``, ``terms``) runs another controller than P, each marked in the keys."""
+
+    kind: str
+    trials: int = 3
+    chips: int = 1
+    profile: str = DEFAULT_PROFILE
+    kp_values: Tuple[float, ...] = KP_SWEEP
+    tau_values: Tuple[float, ...] = TAU_SWEEP
+    duration_s: Optional[float] = None
+    engine: str = "runtime"
+    dt_ms: Optional[float] = None
+    trace_rule: Optional[str] = None
+    calibrate: bool = True
+    step: Optional[Tuple[float, float]] = None
+    rmse_window_s: Optional[float] = None
+    controller: Optional[dict] = field(default=None, hash=False)
+
+
+@dataclass(frozen=True)
+class TrialSpec:
+    """One closed-loop trial: its settings (:class:`~relnet.control.settings.LoopSettings`
+    fields) and its schedule (``kind`` and the keywords of
+    :func:`~relnet.control.schedules.make_schedule`), and its name, ``key``, readable and
+    unique within its study."""
+
+    key: str
+    kind: str
+    settings: dict = field(hash=False)
+    schedule: dict = field(default_factory=dict, hash=False)
+
+
+@dataclass(frozen=True)
+class LatencyTrial:
+    """One probe of the loop's latency on chip ``chip_seed`` with noise ``seed``: a step
+    of a (``a0 -> a1``) with b held at ``b`` for ``hold_s`` each (open loop), or the step
+    at Kp ``kp`` from ``onset_s``, followed for ``after_s`` (closed loop); C's spikes
+    decoded under each of ``rules`` at each of ``taus``, stages read over ``window_s``."""
+
+    profile: str
+    chip_seed: int
+    seed: int
+    calibration: Optional[str] = None
+    kp: float = 50.0
+    tau_s: float = 0.75
+    trace_rule: str = "paper"
+    a0: float = 0.3
+    a1: float = 0.85
+    b: float = 0.3
+    hold_s: float = 2.0
+    onset_s: float = 1.0
+    after_s: float = 3.0
+    taus: Tuple[float, ...] = LATENCY_TAUS
+    rules: Tuple[str, ...] = ("exponential", "paper")
+    window_s: float = 0.05
+
+
+@dataclass(frozen=True)
+class FixedPointTrial:
+    """Where chip ``chip_seed``'s P controller should rest, from the open loop (a held
+    at ``target``, b swept over ``target +- half_width`` in ``points`` holds of
+    ``hold_s``), and where it does (the step to ``target`` at Kp ``kp``); decoder tau
+    ``tau_s``. ``calibrate``: on the chip calibrated first (kept in ``calibration`` if
+    given, or read from it)."""
+
+    profile: str
+    chip_seed: int
+    target: float = 0.85
+    half_width: float = 0.15
+    points: int = 11
+    hold_s: float = 2.0
+    seed: int = 7
+    kp: float = 100.0
+    tau_s: float = 0.75
+    dt_ms: Optional[float] = None
+    calibrate: bool = False
+    calibration: Optional[str] = None
