@@ -12,8 +12,9 @@ files it was made from. A missing result is named, with the command that makes i
 import argparse
 import sys
 
-from relnet.chip.profiles import DEFAULT_PROFILE
+from relnet.control.settings import LoopSettings
 from relnet.errors import RelnetError
+from relnet.params import add_params
 from relnet.study import figures
 
 MAKERS = {
@@ -39,15 +40,17 @@ def main(name=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     if name is None:
         parser.add_argument("name", choices=sorted(MAKERS))
-    parser.add_argument("--results", default="results")
-    parser.add_argument("--out", default="figures")
-    parser.add_argument("--profile", default=DEFAULT_PROFILE)
-    parser.add_argument("--engine", default="runtime", choices=("runtime", "standalone"),
-                        help="whose closed-loop trials to draw (default runtime)")
+    parser.add_argument("--results", default="results", metavar="DIR",
+                        help="the stored results (default results)")
+    parser.add_argument("--out", default="figures", metavar="DIR",
+                        help="where the figure goes (default figures)")
+    # the chip and engine whose trials to draw, declared as the runs declare them
+    add_params(parser, LoopSettings, only=("profile", "engine"))
     args = parser.parse_args()
     if name is not None:
         args.name = name
     try:
+        LoopSettings(profile=args.profile, engine=args.engine)    # checked as the runs are
         print(MAKERS[args.name](args))
     except RelnetError as err:
         print(f"{args.name}: {err}", file=sys.stderr)

@@ -6,8 +6,11 @@ to one trial's series as its schedule asks.
 """
 import numpy as np
 
+#: The paper's RMSE window: the 40 s after the step (its Sec. III).
+RMSE_WINDOW_S = 40.0
 
-def rmse(t, target, position, t0=0.0, window_s=40.0):
+
+def rmse(t, target, position, t0=0.0, window_s=RMSE_WINDOW_S):
     """Root mean square of ``target - position`` over ``t0 <= t < t0 + window_s``."""
     t, target, position = map(np.asarray, (t, target, position))
     inside = (t >= t0) & (t < t0 + window_s)
@@ -69,7 +72,7 @@ def zero_crossing(x, y):
     return float(crossings[np.argmin(np.abs(crossings - (x[0] + x[-1]) / 2))])
 
 
-def measure(schedule, series, rmse_window_s=40.0):
+def measure(schedule, series, rmse_window_s=RMSE_WINDOW_S):
     """The paper's measures (and overshoot, settling time, steady-state error, the
     decoded error's RMSE against the true one) of a trial's ``series`` (``t``,
     ``target``, ``position``, ``t_dec``, ``c``) under ``schedule``; the RMSE over the

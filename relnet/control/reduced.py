@@ -20,9 +20,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from relnet.chip.quantities import require_positive
-from relnet.control.measures import measure
+from relnet.control.measures import RMSE_WINDOW_S, measure
 from relnet.control.plant import YawParameters
-from relnet.control.settings import SCALE_DEG_S
+from relnet.control.settings import SCALE_DEG_S, LoopSettings
 from relnet.errors import UsageError
 
 
@@ -30,7 +30,7 @@ from relnet.errors import UsageError
 class ReducedLoop:
     """The loop's timing, gain and error channel (see the module docstring)."""
 
-    kp: float = 100.0
+    kp: float = LoopSettings.kp
     scale_deg_s: float = SCALE_DEG_S
     lag_s: float = 0.1              # the decoded error is the true one this long ago
     smooth_s: float = 0.0           # first-order low-pass of the decoded error (0: none)
@@ -138,7 +138,7 @@ def fit_lag(schedule, rises, base, lags=np.arange(0.0, 0.61, 0.02)):
     return best
 
 
-def rmse_floor(start, end, rise_s, window_s=40.0, velocity_limit=None,
+def rmse_floor(start, end, rise_s, window_s=RMSE_WINDOW_S, velocity_limit=None,
                dt_s=0.001):
     """The smallest RMSE over ``window_s`` after a step ``start -> end`` that a response
     rising in ``rise_s`` (first reaching 90 % of the step then) can have: it moves at the

@@ -1,6 +1,7 @@
 """What a closed-loop trial returns, whichever engine ran it."""
 from dataclasses import dataclass, field
 
+from relnet.control.measures import RMSE_WINDOW_S
 from relnet.network.chip_settings import AUTO, FRESH, RAW
 
 
@@ -30,7 +31,7 @@ class LoopResult:
         extra = controller_note(s)
         if extra:
             lines.append("  " + extra)
-        window = s.get("rmse_window_s", 40.0)
+        window = s.get("rmse_window_s", RMSE_WINDOW_S)
         rows = [(f"RMSE (target - encoder, {window:g} s after onset)", m["rmse"], ""),
                 ("rise time to 90 %", m["rise_time_s"], "s"),
                 ("overshoot (fraction of the step)", m["overshoot"], ""),

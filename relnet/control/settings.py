@@ -3,6 +3,7 @@
 import math
 from dataclasses import dataclass
 
+from relnet.control.measures import RMSE_WINDOW_S
 from relnet.control.yaw import YawParameters
 from relnet.errors import UsageError
 from relnet.network.chip_settings import FRESH, ChipSettings
@@ -92,7 +93,7 @@ class LoopSettings(ChipSettings):
                             choices=TRACE_RULES, metavar="RULE")
     #: the RMSE is taken over this long after the schedule's onset (the paper: 40 s
     #: after the step; its numbers fit another reading, docs/loop-dynamics.md)
-    rmse_window_s: float = param(40.0, "--rmse-window", "the RMSE is over the S seconds "
+    rmse_window_s: float = param(RMSE_WINDOW_S, "--rmse-window", "the RMSE is over the S seconds "
                                  "after the onset (the paper's for the step)", unit="s",
                                  metavar="S", **_POSITIVE)
     long_run: bool = param(False, "--long-run", f"allow a --duration above "

@@ -4,14 +4,14 @@ import math
 from numbers import Real
 from pathlib import Path
 
+from relnet.control.measures import RMSE_WINDOW_S
 from relnet.control.results import is_calibrated
 from relnet.errors import RelnetError, UsageError
 from relnet.storage import read_json
 
 #: The paper's reading of its step protocol: the step of its DTP description, the RMSE
-#: over the 40 s after it.
+#: over the 40 s after it (RMSE_WINDOW_S).
 PAPERS_STEP = (0.3, 0.85)
-RMSE_WINDOW_S = 40.0
 #: The step that makes the paper's numbers consistent: with the loop lag and the scale
 #: refitted to its rise times at each size, the reduced loop gives the paper's Kp 50
 #: RMSE (0.0228) for a step of 0.169 (bisection over the size;

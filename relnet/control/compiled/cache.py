@@ -36,7 +36,7 @@ class Structure:
     encode_period_s: float
     decode_period_s: float
     profile: str
-    trace_rule: str = "exponential"
+    trace_rule: str
     #: the profile's and the neuron model's content digests: an edited profile or
     #: model file is another program
     profile_digest: str = ""
