@@ -49,8 +49,10 @@ def run_closed_loop(schedule: "Step | DiscretePursuit | Sine", settings: "LoopSe
                              "a Python plant or a prebuilt network needs --engine runtime")
         settings = with_kept_calibration(settings, profile, fresh_process=True,
                                          progress=progress)
+        settings = settings.with_kept(profile, fresh_process=True, progress=progress)
         return run_compiled(schedule, settings, profile, progress=progress)
     if built is None:
         settings = with_kept_calibration(settings, profile, progress=progress)
+        settings = settings.with_kept(profile, progress=progress)
     return run_runtime(schedule, settings, profile, plant=plant, progress=progress,
                        built=built)

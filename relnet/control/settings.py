@@ -193,14 +193,14 @@ class LoopSettings(ChipSettings):
             return netlist
         return provider.populations(netlist, profile, self.chip_controller(), self.term_trim)
 
-    def with_kept(self, profile: "Profile", say: object = None,
-                  fresh_process: bool = False) -> "LoopSettings":
+    def with_kept(self, profile: "Profile", say: object = None, fresh_process: bool = False,
+                  progress: bool = False) -> "LoopSettings":
         """These settings with what :meth:`chip_controller`'s extension keeps beside
         the chip's calibration (the PID terms: the D readout trim)."""
         provider = extension(self.chip_controller())
         if provider is None:
             return self
-        return provider.kept(self, profile, say, fresh_process)
+        return provider.kept(self, profile, say, fresh_process, progress)
 
     def gains(self) -> tuple:
         """``(kp, ki, kd)``."""

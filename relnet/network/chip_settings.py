@@ -104,8 +104,8 @@ class ChipSettings:
         :meth:`relnet.control.settings.LoopSettings.with_controller`)."""
         return netlist
 
-    def with_kept(self, profile: "Profile", say: object = None,
-                  fresh_process: bool = False) -> "ChipSettings":
+    def with_kept(self, profile: "Profile", say: object = None, fresh_process: bool = False,
+                  progress: bool = False) -> "ChipSettings":
         """These settings with what their controller keeps beside the chip's
         calibration: nothing here."""
         return self

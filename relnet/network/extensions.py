@@ -29,7 +29,8 @@ class ControllerExtension(Protocol):
         """The netlist with the controller's populations added and placed (and the
         trim in file ``trim`` applied)."""
 
-    def kept(self, settings: Any, profile: Any, say: Any, fresh_process: bool) -> Any:
+    def kept(self, settings: Any, profile: Any, say: Any, fresh_process: bool,
+             progress: bool) -> Any:
         """The settings with what the controller keeps beside a chip's calibration."""
 
     def runtime_terms(self, settings: Any, built: Any) -> Any:

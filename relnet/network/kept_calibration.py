@@ -9,8 +9,9 @@ calibrated anew. Two processes that need the same chip at once measure it once: 
 second waits on a lock and reads what the first wrote.
 
 A controller from an extension (:mod:`relnet.network.extensions`) may keep files of its
-own that follow the calibration (the PID terms' D readout trim, :mod:`relnet.pid`): the
-settings ask it for them (``with_kept``) once the calibration is known.
+own that follow the calibration (the PID terms' D readout trim, :mod:`relnet.pid`):
+the closed loop asks the settings for them (``with_kept``) once the calibration is
+known.
 """
 import functools
 import hashlib
@@ -82,15 +83,15 @@ def with_kept_calibration(settings, profile=None, say=None, fresh_process=False,
     Returns
     -------
     ChipSettings
-        A copy whose ``calibration`` names the kept file (and, with an extension's
-        controller, with what that extension keeps beside it).
+        A copy whose ``calibration`` names the kept file (what a controller keeps
+        beside it, the closed loop asks the settings for: ``settings.with_kept``).
     """
     profile = profile or settings.chip()
     if needs_kept(settings, profile):
         path = kept_path(settings, profile)
         keep_calibration(settings, path, profile, say, fresh_process, progress)
         settings = replace(settings, calibration=str(path))
-    return settings.with_kept(profile, say, fresh_process)
+    return settings
 
 
 def keep_calibration(settings, path, profile=None, say=None, fresh_process=False,

@@ -43,8 +43,8 @@ class PIDTerms:
         return with_trim(with_terms(netlist, profile, TermsConfig(controller)), controller,
                          trim)
 
-    def kept(self, settings, profile, say=None, fresh_process=False):
-        return with_kept_trim(settings, profile, say, fresh_process)
+    def kept(self, settings, profile, say=None, fresh_process=False, progress=False):
+        return with_kept_trim(settings, profile, say, fresh_process, progress)
 
     def runtime_terms(self, settings, built):
         if settings.terms == "reference":

@@ -3,6 +3,7 @@ spikes on first use (:mod:`relnet.pid.term_trim`), measured again whenever the
 calibration it followed changes, and named by the controller, the terms' shape and the
 measuring protocol (:func:`relnet.storage.keep` does the keeping).
 """
+import functools
 from dataclasses import replace
 from pathlib import Path
 
@@ -19,7 +20,7 @@ from relnet.storage import KeptFile, read_json, write_json_atomic
 from relnet.storage import keep as keep_file
 
 
-def with_kept_trim(settings, profile, say=None, fresh_process=False):
+def with_kept_trim(settings, profile, say=None, fresh_process=False, progress=False):
     """``settings`` whose controller has a spiking D term, run on a calibration file
     (kept or given) and no trim of their own, with the D readout trim that follows that
     calibration, measured on first use and kept (:func:`keep_trim`); others unchanged."""
@@ -29,7 +30,8 @@ def with_kept_trim(settings, profile, say=None, fresh_process=False):
         return settings
     trim = trim_path(settings, profile)
     keep_trim(trim, calibration,
-              lambda: measure_file(measure_trim_into, settings, profile, trim, fresh_process), say)
+              lambda: measure_file(functools.partial(measure_trim_into, progress=progress),
+                                   settings, profile, trim, fresh_process), say)
     return replace(settings, term_trim=str(trim))
 
 
@@ -66,13 +68,13 @@ def keep_trim(path, calibration_file, measure, say=None):
                        "held errors (20-40 s)", stale, measure), say or say_on_stderr)
 
 
-def measure_trim_into(settings, path, profile=None):
+def measure_trim_into(settings, path, profile=None, progress=False):
     """Measure the D readout trim of ``settings``' calibrated chip (``settings.calibration``
     names its calibration) and write it to ``path``."""
     profile = profile or settings.chip()
     built = prepare(replace(settings, term_trim=None), profile)
     seed(settings.mismatch_seed(profile))
-    rates, errors = measure_rates(built, settings.n, settings.rate_max_hz)
+    rates, errors = measure_rates(built, settings.n, settings.rate_max_hz, progress=progress)
     calibration = Calibration.file(settings.calibration_file())
     write_json_atomic(path, trim_record(
         rates, errors, lag_gains(rates), profile=profile.name, chip_seed=settings.chip_seed,

@@ -22,6 +22,7 @@ import math
 
 import numpy as np
 from brian2 import second
+from tqdm import tqdm
 
 from relnet.errors import UsageError
 from relnet.network.encoding import Encoder
@@ -49,16 +50,19 @@ def trim_levels(netlist, n):
                  for k in range(1, math.ceil(top / LEVEL_STEP - 1e-9) + 1))
 
 
-def measure_rates(built, n, rate_max_hz, levels=None, settle_s=SETTLE_S, count_s=COUNT_S):
+def measure_rates(built, n, rate_max_hz, levels=None, settle_s=SETTLE_S, count_s=COUNT_S,
+                  progress=False):
     """Hold each error of ``levels`` (default :func:`trim_levels`; both signs) on the
     built network ``built`` and return ``{population: rates}`` (Hz; one row per held
-    error, one column per neuron) for the E and L populations, and the errors held."""
+    error, one column per neuron) for the E and L populations, and the errors held;
+    ``progress`` shows a bar over the held errors."""
     levels = levels or trim_levels(built.netlist, n)
     encoder = Encoder(built, n, rate_max_hz)
     errors = [sign * e for e in levels for sign in (+1, -1)]
     names = [*TRIMMED, *TRIMMED.values()]
     rates = {name: [] for name in names}
-    for e in errors:
+    for e in tqdm(errors, desc="D readout trim", unit="error", disable=not progress,
+                  leave=False):
         encoder.set(0.5 + e / 2, 0.5 - e / 2)
         encoder.apply()
         built.network.run(settle_s * second)

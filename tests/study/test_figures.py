@@ -56,10 +56,12 @@ def test_figures_record_their_sources(made, tiny_results):
 
 @pytest.mark.slow
 def test_rerun_simulates_nothing(tiny_results, monkeypatch):
-    def boom(**kwargs):
+    # the simulations behind the trials, not the trial functions: those are part of
+    # each trial's spec, and another function is another spec
+    def boom(*args, **kwargs):
         raise AssertionError("a finished trial was run again")
-    monkeypatch.setattr(experiments, "trial", boom)
-    monkeypatch.setattr(openloop_studies, "ablation_trial", boom)
+    monkeypatch.setattr(experiments, "run_closed_loop", boom)
+    monkeypatch.setattr(openloop_studies, "run_openloop", boom)
     again = experiments.run_experiment(Protocol("step", trials=1, profile="ideal",
                                                 duration_s=2.0), tiny_results, progress=False)
     assert len(again) == 5
