@@ -15,7 +15,11 @@ from relnet.errors import RelnetError
 def handler_of(args):
     """The function that runs a parsed command (named ``"module:function"`` by the
     parser, so that only the command that runs is imported)."""
-    module, _, name = args.handler.partition(":")
+    return _named(args.handler)
+
+
+def _named(where):
+    module, _, name = where.partition(":")
     return getattr(import_module(module), name)
 
 
@@ -27,6 +31,9 @@ def main(argv=None):
         (getattr(args, "parser", None) or parser).print_help(sys.stderr)
         return 2
     try:
+        # the checks that need no simulator, before the handler (and Brian2) is imported
+        if getattr(args, "front", None):
+            args.checked = _named(args.front)(args)
         return handler_of(args)(args) or 0
     except RelnetError as err:
         print(f"relnet {args.command}: error: {err}", file=sys.stderr)

@@ -54,7 +54,7 @@ def add_neuron(sub):
     add_dt(p)
     p.add_argument("--plot", metavar="FILE", help="write a figure (PNG or PDF)")
     add_json(p)
-    p.set_defaults(handler="relnet.cli.neuron:run")
+    p.set_defaults(handler="relnet.cli.neuron:run", front="relnet.cli.front:check_neuron")
 
 
 def add_check_and_export(sub):
@@ -72,7 +72,8 @@ def add_check_and_export(sub):
     p.add_argument("--out", required=True, metavar="FILE")
     add_profile(p)
     add_network(p)
-    p.set_defaults(handler="relnet.cli.check:run_export")
+    p.set_defaults(handler="relnet.cli.check:run_export",
+                   front="relnet.cli.front:check_output_file")
 
 
 def add_controller(p):
@@ -99,7 +100,8 @@ def _add_openloop(runs):
     p.add_argument("--b", type=float, help="encoder value in [0, 1] (with --a)")
     add_params(p, OpenLoopSettings)
     add_run_common(p)
-    p.set_defaults(handler="relnet.cli.run:run_openloop")
+    p.set_defaults(handler="relnet.cli.run:run_openloop",
+                   front="relnet.cli.front:check_openloop")
 
 
 #: The schedule each closed loop's options set, beside its settings.
@@ -112,7 +114,8 @@ def _add_closed_loop(runs, kind, text):
     if SCHEDULES[kind] is not None:
         add_params(p, SCHEDULES[kind], prefix=SCHEDULE_PREFIX)
     add_run_common(p)
-    p.set_defaults(handler="relnet.cli.run:run_closed", kind=kind)
+    p.set_defaults(handler="relnet.cli.run:run_closed", kind=kind,
+                   front="relnet.cli.front:check_closed")
 
 
 def add_reproduce(sub):
@@ -131,7 +134,7 @@ def add_reproduce(sub):
     p.add_argument("--raw", action="store_true", help="run the closed-loop experiments on "
                    "the chips as they come (by default a mismatched chip is calibrated "
                    "first, kept in RESULTS/calibrations/)")
-    p.set_defaults(handler="relnet.cli.reproduce:run")
+    p.set_defaults(handler="relnet.cli.reproduce:run", front="relnet.cli.front:check_reproduce")
 
 
 def add_calibrate(sub):
@@ -146,7 +149,7 @@ def add_calibrate(sub):
                    "and FILE.json (the summary)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     add_json(p)
-    p.set_defaults(handler="relnet.cli.calibrate:run")
+    p.set_defaults(handler="relnet.cli.calibrate:run", front="relnet.cli.front:check_calibrate")
 
 
 def add_bench(sub):

@@ -2,22 +2,17 @@
 import time
 from pathlib import Path
 
-from relnet.chip.profiles import load_profile
-from relnet.control.settings import LoopSettings
-from relnet.params import settings_from
 from relnet.study import experiments, figures, openloop_studies
 from relnet.study.specs import Protocol
-from relnet.study.sweep import SweepOptions, cluster_executor
+from relnet.study.sweep import cluster_executor
 from relnet.study.trials import CONSISTENT_STEP
 
 
 def run(args):
-    load_profile(args.profile)
-    LoopSettings(engine=args.engine)        # a bad --engine fails before any work
-    sweep = settings_from(SweepOptions, args)
+    # the chip, engine, sweep and output folders were checked at the front door
+    sweep, out = args.checked.sweep, args.checked.figures
     pool = sweep.workers
     trials = 1 if args.quick else 3
-    out = Path(args.figures) if args.figures else Path(args.results) / "figures"
     t0 = time.perf_counter()
     if not args.figures_only:
         executor = cluster_executor(args.scheduler) if args.scheduler else None

@@ -12,7 +12,16 @@ from pathlib import Path
 import numpy as np
 
 from relnet.errors import UsageError
-from relnet.storage import save_npz_atomic, write_json_atomic
+from relnet.storage import save_npz_atomic, user_cache, write_json_atomic
+
+#: Environment variable naming the folder of kept calibrations (default: the user cache).
+CALIBRATION_ENV = "RELNET_CALIBRATION_DIR"
+
+
+def calibration_dir():
+    """Folder of the kept calibrations: ``$RELNET_CALIBRATION_DIR``, or
+    ``$XDG_CACHE_HOME/relnet/calibrations`` (``~/.cache/relnet/calibrations``)."""
+    return user_cache("calibrations", CALIBRATION_ENV)
 
 
 @dataclass

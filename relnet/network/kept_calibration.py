@@ -24,21 +24,11 @@ from pathlib import Path
 from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.errors import UsageError
 from relnet.network.calibration import calibrated
-from relnet.network.calibration_record import Calibration
+from relnet.network.calibration_record import Calibration, calibration_dir
 from relnet.network.chip_settings import AUTO
 from relnet.network.prepare import neuron_model, placed_netlist
-from relnet.storage import KeptFile, user_cache
+from relnet.storage import KeptFile
 from relnet.storage import keep as keep_file
-
-#: Environment variable naming the folder of kept calibrations (default: the user cache).
-CALIBRATION_ENV = "RELNET_CALIBRATION_DIR"
-
-
-def calibration_dir():
-    """Folder of the kept calibrations: ``$RELNET_CALIBRATION_DIR``, or
-    ``$XDG_CACHE_HOME/relnet/calibrations`` (``~/.cache/relnet/calibrations``)."""
-    return user_cache("calibrations", CALIBRATION_ENV)
-
 
 def needs_kept(settings, profile):
     """True when ``settings`` run a mismatched chip with ``calibration="auto"``: the run

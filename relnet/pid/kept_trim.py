@@ -10,9 +10,8 @@ from pathlib import Path
 from brian2 import seed
 
 from relnet.errors import UsageError
-from relnet.network.calibration_record import Calibration
-from relnet.network.kept_calibration import (calibration_dir, file_digest, kept_path, measure_file,
-                                             say_on_stderr)
+from relnet.network.calibration_record import Calibration, calibration_dir
+from relnet.network.kept_calibration import file_digest, kept_path, measure_file, say_on_stderr
 from relnet.network.prepare import prepare
 from relnet.pid.term_trim import PROTOCOL, lag_gains, measure_rates, trim_record
 from relnet.pid.terms import TermsConfig

@@ -13,6 +13,7 @@ from relnet.control.closed_loop import run_closed_loop
 from relnet.control.schedules import Step
 from relnet.control.settings import LoopSettings
 from relnet.study.specs import Protocol
+from relnet.network.calibration_record import CALIBRATION_ENV
 
 #: every test here simulates for seconds or compiles
 pytestmark = [pytest.mark.slow, pytest.mark.standalone]
@@ -89,7 +90,7 @@ def test_a_chip_is_calibrated_on_first_use_before_a_compiled_run(compiled, tmp_p
     cache, (nominal, _, _) = compiled
     (run,) = _standalone([dict(settings)], cache, RELNET_CALIBRATION_DIR=str(kept))
     assert len(list(kept.glob("*.npz"))) == 1
-    monkeypatch.setenv(kept_calibration.CALIBRATION_ENV, str(kept))
+    monkeypatch.setenv(CALIBRATION_ENV, str(kept))
 
     def no_measuring(*args, **kwargs):
         raise AssertionError("the kept calibration was measured again")

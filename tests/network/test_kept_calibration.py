@@ -8,6 +8,7 @@ from relnet.control.openloop import run_openloop
 from relnet.control.settings import LoopSettings, OpenLoopSettings
 from relnet.network import calibration, kept_calibration
 from relnet.network.calibration_record import Calibration
+from relnet.network.calibration_record import CALIBRATION_ENV
 
 N = 6
 POINTS = [(0.8, 0.2), (0.2, 0.6)]
@@ -15,7 +16,7 @@ POINTS = [(0.8, 0.2), (0.2, 0.6)]
 
 @pytest.fixture
 def kept_dir(tmp_path, monkeypatch):
-    monkeypatch.setenv(kept_calibration.CALIBRATION_ENV, str(tmp_path / "kept"))
+    monkeypatch.setenv(CALIBRATION_ENV, str(tmp_path / "kept"))
     monkeypatch.setattr(calibration, "_DONE", {})
     return tmp_path / "kept"
 
