@@ -41,7 +41,8 @@ def FUZZ(test):
 #: The values a user's slip produces: signs, sizes, non-numbers, paths of every kind.
 NASTY = ["0", "1", "-1", "0.5", "2", "1e-12", "1e12", "-1e12", "99999999999999999999",
          "nan", "inf", "-inf", "abc", "", "1,2", "twin,bogus", "@FILE", "@DIR", "@UNDER_FILE",
-         "@MISSING", "Itau_mem=10pA", "Itau_mem=-1pA", "Itau_mem=nan", "bogus=1", "=", "x="]
+         "@MISSING", "/proc/relnet-fuzz", "Itau_mem=10pA", "Itau_mem=-1pA",
+         "Itau_mem=nan", "bogus=1", "=", "x=", "auto", "raw", "fresh"]
 
 
 class Reached(Exception):
@@ -49,12 +50,20 @@ class Reached(Exception):
 
 
 def _finite(obj, where):
-    """Every number of a settings object is finite (a NaN or infinity let through is the
-    front door's defect)."""
-    values = dataclasses.asdict(obj) if dataclasses.is_dataclass(obj) else {}
-    for name, value in values.items():
-        if isinstance(value, float):
-            assert math.isfinite(value), f"{where}: {name} = {value} got through"
+    """Every number a command's work is given is finite, in settings, schedules and any
+    container they sit in (a NaN or infinity let through is the front door's defect)."""
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        obj = dataclasses.asdict(obj)
+    if isinstance(obj, dict):
+        for name, value in obj.items():
+            _finite(value, f"{where}.{name}")
+    elif isinstance(obj, (list, tuple)):
+        for k, value in enumerate(obj):
+            _finite(value, f"{where}[{k}]")
+    elif isinstance(obj, argparse.Namespace):
+        _finite(vars(obj), where)
+    elif isinstance(obj, float):
+        assert math.isfinite(obj), f"{where} = {obj} got through"
 
 
 def _stand_in(name):
