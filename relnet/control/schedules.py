@@ -6,7 +6,7 @@ import numpy as np
 
 from relnet.chip.quantities import require_unit_interval
 from relnet.errors import UsageError
-from relnet.params import check_declared, param
+from relnet.params import check_declared, flag_of, param
 
 #: Simulated seconds of each experiment: the step's RMSE window is the 40 s after onset.
 DURATIONS = {"step": 41.0, "dtp": 26.0, "sine": 36.0}
@@ -29,7 +29,8 @@ class Step:
     def __post_init__(self):
         check_declared(self)
         if self.start == self.end:
-            raise UsageError(f"--from and --to are both {self.start}: no step")
+            raise UsageError(f"{flag_of(self, 'start')} and {flag_of(self, 'end')} are both "
+                             f"{self.start}: no step")
 
     def __call__(self, t):
         return self.end if t >= self.onset_s else self.start

@@ -137,45 +137,53 @@ class LoopSettings(ChipSettings):
 
     def __post_init__(self):
         super().__post_init__()
+        flag = self.flag
         if self.calibration == FRESH and self.engine != "runtime":
-            raise UsageError("--calibration fresh needs --engine runtime: the calibration "
-                             "runs Brian2's runtime device; for the compiled loop use the "
-                             "kept one (auto) or calibrate first (relnet calibrate --save "
-                             "FILE) and give --calibration FILE")
+            raise UsageError(f"{flag('calibration')} fresh needs {flag('engine')} runtime: the "
+                             f"calibration runs Brian2's runtime device; for the compiled "
+                             f"loop use the kept one (auto) or calibrate first (relnet "
+                             f"calibrate --save FILE) and give {flag('calibration')} FILE")
         if self.disturbance_from_s is not None and not (self.disturbance_deg_s
                                                         or self.load_torque_n_m):
-            raise UsageError(f"--disturbance-from {self.disturbance_from_s:g}: there is no "
-                             f"disturbance to start; give --disturbance or --load-torque")
+            raise UsageError(f"{flag('disturbance_from_s')} {self.disturbance_from_s:g}: "
+                             f"there is no disturbance to start; give "
+                             f"{flag('disturbance_deg_s')} or {flag('load_torque_n_m')}")
         self._resolve_gains()
         if self.term_trim and "d" not in self.spiking_terms():
-            raise UsageError(f"--d-trim {self.term_trim}: a D readout trim needs a "
-                             f"controller with a spiking D term (pd or pid), not "
+            raise UsageError(f"{flag('term_trim')} {self.term_trim}: a D readout trim needs "
+                             f"a controller with a spiking D term (pd or pid), not "
                              f"{self.controller!r}")
+        self._check_duration()
+
+    def _check_duration(self):
         # a trial shorter than one read of the decoder measures nothing; one much longer
         # than any experiment is more likely a slip of the keyboard than a plan
+        flag = self.flag("duration_s")
         if self.duration_s < self.decode_period_s:
-            raise UsageError(f"--duration {self.duration_s:g}: at least one decoder period "
+            raise UsageError(f"{flag} {self.duration_s:g}: at least one decoder period "
                              f"({self.decode_period_s:g} s)")
         if self.duration_s > MAX_DURATION_S and not self.long_run:
-            raise UsageError(f"--duration {self.duration_s:g}: more than {MAX_DURATION_S:g} "
-                             f"s simulated (each takes about 0.35 s of wall time); give "
-                             f"--long-run to go beyond")
+            raise UsageError(f"{flag} {self.duration_s:g}: more than {MAX_DURATION_S:g} s "
+                             f"simulated (each takes about 0.35 s of wall time); give "
+                             f"{self.flag('long_run')} to go beyond")
 
     def _resolve_gains(self):
+        flag = self.flag
         if self.terms == "reference" and self.controller == "p":
-            raise UsageError("--terms reference: the P controller has no I or D term to "
-                             "take from the reference; give --controller pi, pd or pid")
+            raise UsageError(f"{flag('terms')} reference: the P controller has no I or D term "
+                             f"to take from the reference; give {flag('controller')} pi, pd "
+                             f"or pid")
         if self.terms == "reference" and self.engine != "runtime":
-            raise UsageError("--terms reference needs --engine runtime: the reference "
-                             "terms are computed in Python")
+            raise UsageError(f"{flag('terms')} reference needs {flag('engine')} runtime: the "
+                             f"reference terms are computed in Python")
         for name, term in (("ki", "i"), ("kd", "d")):
             value = getattr(self, name)
             if term not in self.controller:
                 if value:
                     having = " or ".join(c for c in controllers() if term in c)
-                    raise UsageError(f"--{name} {value:g}: the {self.controller.upper()} "
+                    raise UsageError(f"{flag(name)} {value:g}: the {self.controller.upper()} "
                                      f"controller has no {term.upper()} term; give "
-                                     f"--controller {having}")
+                                     f"{flag('controller')} {having}")
                 setattr(self, name, 0.0)
             elif value is None:
                 setattr(self, name, TERM_GAINS[self.terms][name])

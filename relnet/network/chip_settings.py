@@ -78,10 +78,15 @@ class ChipSettings:
     def __post_init__(self):
         check_declared(self)
         if not self.calibration.strip():
-            raise UsageError("--calibration '': auto, raw, fresh or a calibration file")
+            raise UsageError(f"{self.flag('calibration')} '': auto, raw, fresh or a "
+                             f"calibration file")
         # the encoder and decoder run every so many steps of the network's clock
         for name in ("encode_period_s", "decode_period_s"):
-            require_whole_steps(getattr(self, name), self.dt_ms, flag_of(self, name))
+            require_whole_steps(getattr(self, name), self.dt_ms, self.flag(name))
+
+    def flag(self, name: str) -> str:
+        """The command-line flag that sets field ``name`` (for messages)."""
+        return flag_of(self, name)
 
     def calibration_file(self) -> Optional[str]:
         """The calibration file the run reads, or None (``auto`` before it is resolved,
