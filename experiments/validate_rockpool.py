@@ -5,19 +5,25 @@ shipped equations and under the Rockpool-form ones shipped as --model rockpool.
 Measures, at the same 0.1 ms step: the f-I curve at levels from below rheobase to
 saturation, the rheobase (bisection), the subthreshold membrane decay from 100 pA (below the feedback's turning point; from 1 nA both spike), the
 fast excitatory synapse's decay after one spike, and the refractory-limited rate (at
-10 uA). Prints a table and writes OUT/validate_rockpool.json and, with --figure, a plot.
+10 uA); spikes counted over the same 0.8 s after 0.2 s in both. Prints the table and
+writes OUT/validate_rockpool.json (every measure, the mapping and DynapSim's defaults as
+read from it), OUT/figures/validate_rockpool.md (the table) with
+validate_rockpool.sources.json beside it, and with --figure a plot.
 Needs the optional extra: pip install 'relnet[validate]'.
 
     python experiments/validate_rockpool.py [--out results] [--figure FILE]
 """
 import argparse
+from importlib.metadata import version
 from pathlib import Path
 
 import numpy as np
 from _common import run
 
 from relnet.errors import UsageError
-from relnet.storage import write_json_atomic
+from relnet.params import add_params
+from relnet.storage import require_writable, write_json_atomic
+from relnet.study.sweep import SweepOptions
 from relnet.study import validation as v
 
 LEVELS = np.geomspace(10e-12, 1e-6, 13)
@@ -69,20 +75,29 @@ def plot(out, path):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default="results")
-    parser.add_argument("--figure", metavar="FILE")
+    add_params(parser, SweepOptions, only=("out",))
+    parser.add_argument("--figure", metavar="FILE", help="also draw the f-I curves here")
     args = parser.parse_args()
+    tables = require_writable(Path(args.out) / "figures", "--out")
     try:
         import rockpool  # noqa: F401  (the optional extra)
     except ImportError:
         raise UsageError("rockpool is not installed: pip install 'relnet[validate]'") from None
     out = measure()
-    write_json_atomic(Path(args.out) / "validate_rockpool.json",
-                      {"levels_a": LEVELS.tolist(), "saturating_a": SATURATING,
-                       "mapping": v.MAPPING, "results": out})
+    results = Path(args.out) / "validate_rockpool.json"
+    write_json_atomic(results, {"levels_a": LEVELS.tolist(), "saturating_a": SATURATING,
+                                "settle_s": v.SETTLE_S, "count_s": v.COUNT_S,
+                                "dynapsim_defaults": v.dynapsim_defaults(),
+                                "mapping": v.MAPPING, "results": out})
+    text = table(out)
+    (tables / "validate_rockpool.md").write_text(
+        f"Made by `python experiments/validate_rockpool.py` (rockpool {version('rockpool')})."
+        f"\n\n{text}\n")
+    write_json_atomic(tables / "validate_rockpool.sources.json",
+                      {"made_by": "experiments/validate_rockpool.py", "results": [str(results)]})
     if args.figure:
         plot(out, args.figure)
-    print(table(out))
+    print(text)
 
 
 if __name__ == "__main__":

@@ -10,6 +10,8 @@ rate. Rockpool is imported only by the functions that run it.
 """
 import math
 from dataclasses import replace
+from functools import lru_cache
+from typing import Dict
 
 import numpy as np
 from brian2 import Network, SpikeGeneratorGroup, StateMonitor, amp, ms, second
@@ -18,12 +20,13 @@ from relnet.chip.characterise import fi_curve, measure_decay_tau
 from relnet.chip.groups import make_neuron_group, make_synapses
 from relnet.chip.profiles import load_profile
 
-#: DynapSim 3.1.0's defaults (SI), the ones the comparison uses.
-ROCKPOOL_DEFAULTS = {"Io": 0.5e-12, "kappa_n": 0.75, "kappa_p": 0.66, "Ut": 0.025,
-                     "Vth": 0.7, "C_mem": 3e-12, "Itau_mem": 5.319148936170212e-12,
-                     "Igain_mem": 2.1276595744680848e-11, "Ispkthr": 1e-7,
-                     "Iref": 1.05e-9, "C_ref": 1.5e-12, "Itau_syn": 8.687943262411346e-11,
-                     "C_syn": 2.45e-11, "Itau_ahp": 2.8368794326241126e-11, "C_ahp": 4e-11}
+#: The DynapSim parameters the comparison reads from an instance (:func:`dynapsim_defaults`).
+DYNAPSIM_NAMES = ("Io", "kappa_n", "kappa_p", "Ut", "Vth", "C_mem", "Itau_mem", "Igain_mem",
+                  "Ispkthr", "Iref", "C_ref", "Itau_syn", "C_syn", "Itau_ahp", "C_ahp")
+#: Both simulators count spikes over the same window: this long after a transient of
+#: SETTLE_S, in a run of SETTLE_S + COUNT_S.
+SETTLE_S = 0.2
+COUNT_S = 0.8
 
 #: relnet's name for each DynapSim parameter, and how its value follows.
 MAPPING = {
@@ -46,18 +49,29 @@ MAPPING = {
 }
 
 
-def _kappa(d=ROCKPOOL_DEFAULTS):
+@lru_cache(maxsize=1)
+def dynapsim_defaults() -> Dict[str, float]:
+    """DynapSim's defaults (SI), read from an instance of it, so that the matched profile
+    follows the installed Rockpool (the parameters of :data:`DYNAPSIM_NAMES`)."""
+    module, _ = _dynapsim(1, 0.1)
+    return {name: float(np.asarray(getattr(module, name)).ravel()[0])
+            for name in DYNAPSIM_NAMES}
+
+
+def _kappa(d):
     return (d["kappa_n"] + d["kappa_p"]) / 2
 
 
-def refractory_s(d=ROCKPOOL_DEFAULTS):
+def refractory_s(d=None):
     """DynapSim's refractory period, ``Vth * C_ref / Iref``."""
+    d = d or dynapsim_defaults()
     return d["Vth"] * d["C_ref"] / d["Iref"]
 
 
-def matched_profile(d=ROCKPOOL_DEFAULTS):
+def matched_profile(d=None):
     """relnet's ``ideal`` profile with a DynapSim neuron's constants and biases
-    (:data:`MAPPING`)."""
+    (:data:`MAPPING`), at DynapSim's defaults unless ``d`` gives them."""
+    d = d or dynapsim_defaults()
     base = load_profile("ideal")
     kappa = _kappa(d)
     neuron = dict(base.neuron)
@@ -70,10 +84,11 @@ def matched_profile(d=ROCKPOOL_DEFAULTS):
     return replace(base, name="dynapsim_matched", constants=constants, neuron=neuron)
 
 
-def relnet_fi(currents, model=None, duration_s=1.0, settle_s=0.2, dt_ms=0.1):
-    """relnet's rates (Hz) at the DC ``currents`` (A)."""
-    return fi_curve(matched_profile(), currents=currents, duration_s=duration_s,
-                    settle_s=settle_s, dt_ms=dt_ms, model=model)
+def relnet_fi(currents, model=None, dt_ms=0.1):
+    """relnet's rates (Hz) at the DC ``currents`` (A), counted over :data:`COUNT_S`
+    after :data:`SETTLE_S`."""
+    return fi_curve(matched_profile(), currents=currents, duration_s=COUNT_S,
+                    settle_s=SETTLE_S, dt_ms=dt_ms, model=model)
 
 
 def relnet_membrane_decay(model=None, start_amp=1e-10, dt_ms=0.1):
@@ -82,7 +97,7 @@ def relnet_membrane_decay(model=None, start_amp=1e-10, dt_ms=0.1):
     group.Imem = start_amp * amp
     trace = StateMonitor(group, "Imem", record=0, dt=dt_ms * ms)
     Network(group, trace).run(0.3 * second)
-    io = ROCKPOOL_DEFAULTS["Io"]
+    io = dynapsim_defaults()["Io"]
     return measure_decay_tau(np.asarray(trace.t / second),
                              np.asarray(trace.Imem[0] / amp) - io)
 
@@ -99,12 +114,14 @@ def relnet_synapse_decay(model=None, dt_ms=0.1):
                              np.asarray(trace.I_fast_exc[0] / amp) - profile.constants["I0"])
 
 
-def rockpool_fi(currents, duration_s=1.0, settle_s=0.2, dt_ms=0.1):
-    """DynapSim's rates (Hz) at the DC ``currents`` (A)."""
+def rockpool_fi(currents, dt_ms=0.1):
+    """DynapSim's rates (Hz) at the DC ``currents`` (A), counted over :data:`COUNT_S`
+    after :data:`SETTLE_S`, as :func:`relnet_fi` counts them."""
     module, steps = _dynapsim(len(currents), dt_ms, Idc=np.asarray(currents, dtype=float))
-    spikes, _, _ = module(np.zeros((1, steps(duration_s), len(currents))), record=False)
+    run = steps(SETTLE_S) + steps(COUNT_S)
+    spikes, _, _ = module(np.zeros((1, run, len(currents))), record=False)
     spikes = np.asarray(spikes).reshape(-1, len(currents))
-    return spikes[steps(settle_s):].sum(axis=0) / (duration_s - settle_s)
+    return spikes[steps(SETTLE_S):].sum(axis=0) / COUNT_S
 
 
 def rockpool_membrane_decay(start_amp=1e-10, dt_ms=0.1):
@@ -114,7 +131,7 @@ def rockpool_membrane_decay(start_amp=1e-10, dt_ms=0.1):
     _, _, record = module(np.zeros((1, steps(0.3), 1)), record=True)
     imem = np.asarray(record["imem"]).reshape(-1)
     t = np.arange(len(imem)) * dt_ms * 1e-3
-    return measure_decay_tau(t, imem - ROCKPOOL_DEFAULTS["Io"])
+    return measure_decay_tau(t, imem - dynapsim_defaults()["Io"])
 
 
 def rockpool_synapse_decay(dt_ms=0.1):
@@ -125,7 +142,7 @@ def rockpool_synapse_decay(dt_ms=0.1):
     _, _, record = module(drive, record=True)
     isyn = np.asarray(record["isyn"]).reshape(-1)
     t = np.arange(len(isyn)) * dt_ms * 1e-3
-    return measure_decay_tau(t, isyn - ROCKPOOL_DEFAULTS["Io"])
+    return measure_decay_tau(t, isyn - dynapsim_defaults()["Io"])
 
 
 def _dynapsim(n, dt_ms, **params):

@@ -1,12 +1,41 @@
 """relnet's neuron beside Rockpool's DynapSim: the Rockpool-form equations (``--model
 rockpool``) reproduce it; the shipped ones differ where docs/validation.md says."""
+from importlib.metadata import PackageNotFoundError, version
+
 import numpy as np
 import pytest
 
 from relnet.study import validation as v
 
-rockpool = pytest.importorskip("rockpool", reason="rockpool is not installed: pip install "
-                               "'relnet[validate]' (the README's test command does)")
+def _rockpool_installed():
+    """Whether the ``validate`` extra's rockpool is installed (as a distribution: it must
+    then import, and a broken install fails these tests rather than skipping them)."""
+    try:
+        version("rockpool")
+    except PackageNotFoundError:
+        return False
+    return True
+
+
+if not _rockpool_installed():
+    pytest.skip("rockpool is not installed: pip install 'relnet[validate]' (the README's "
+                "test command does)", allow_module_level=True)
+
+
+def test_rockpool_imports_where_it_is_installed():
+    import rockpool  # noqa: F401  (an ImportError here fails the test: a broken extra)
+    from rockpool.devices.dynapse import DynapSim  # noqa: F401
+
+
+def test_the_matched_profile_follows_dynapsims_own_defaults():
+    d = v.dynapsim_defaults()
+    assert set(d) == set(v.DYNAPSIM_NAMES) and all(x > 0 for x in d.values())
+    p = v.matched_profile()
+    assert p.constants["I0"] == d["Io"] and p.neuron["Itau_mem"] == d["Itau_mem"]
+    assert p.constants["kappa"] == pytest.approx((d["kappa_n"] + d["kappa_p"]) / 2)
+    # another DynapSim default moves the matched profile with it
+    moved = v.matched_profile({**d, "Itau_mem": 2 * d["Itau_mem"]})
+    assert moved.neuron["Itau_mem"] == 2 * d["Itau_mem"]
 
 LEVELS = np.array([30e-12, 100e-12, 1e-9, 1e-8, 1e-7])
 
