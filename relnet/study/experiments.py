@@ -16,11 +16,9 @@ from relnet.chip.model import load_model
 from relnet.chip.profiles import load_profile
 from relnet.control.closed_loop import run_closed_loop
 from relnet.control.schedules import DURATIONS, Step, make_schedule
-from relnet.control.settings import LoopSettings
-from relnet.network.calibration import calibrated
+from relnet.control.settings import LoopSettings, OpenLoopSettings
 from relnet.network.chip_settings import CALIBRATION_MODES, FRESH, RAW
-from relnet.network.kept_calibration import keep, kept_name
-from relnet.network.prepare import placed_netlist
+from relnet.network.kept_calibration import keep_calibration, kept_name
 from relnet.network.relational import RelationalConfig
 from relnet.storage import save_npz_atomic
 from relnet.study.specs import Protocol, TrialSpec
@@ -182,13 +180,10 @@ def measure_calibrations(profile, files, progress=True):
     every trial then reads its chip's file, so two workers never measure the same chip,
     and the compiled trials (which cannot calibrate) find theirs made on the runtime
     device."""
-    netlist = placed_netlist(profile)
-    model_digest = load_model(None).digest
     for path, seed, dt in sorted(files, key=str):
-        mismatch_seed = profile.mismatch_seed(seed)
-        keep(path, profile, seed, mismatch_seed, netlist.name, model_digest,
-             lambda: calibrated(netlist, profile, mismatch_seed, progress=progress, path=path,
-                                dt_ms=DEFAULT_DT_MS if dt is None else dt))
+        chip = OpenLoopSettings(profile=profile.name, chip_seed=seed,
+                                dt_ms=DEFAULT_DT_MS if dt is None else dt)
+        keep_calibration(chip, path, profile, progress=progress)
 
 
 def run_experiment(p: Protocol, out_dir: str, workers: int = 1, executor: Any = None,
