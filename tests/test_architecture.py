@@ -74,9 +74,9 @@ def test_nothing_outside_the_command_line_imports_it():
 
 
 def test_the_core_does_not_import_the_pid_extension():
-    """The builder, the chip settings and every other module of the core find the PID
-    terms by name (relnet.network.extensions), never by import."""
-    core = ("chip", "netlist", "network", "control", "study")
+    """The builder, the chip settings, the CLI and every other module of the core find
+    the PID terms by name (relnet.network.extensions), never by import."""
+    core = ("chip", "netlist", "network", "control", "study", "cli")
     users = [f"{module} imports {name}" for module, path in _modules()
              if _room(module) is not None and FLOW[_room(module)] in core
              for name, _ in _imports(path) if name.startswith("relnet.pid")]

@@ -7,9 +7,8 @@ from brian2.devices.device import RuntimeDevice
 from relnet.chip import equations, mismatch
 from relnet.chip.codegen import code_object_class
 from relnet.chip.model import load_model
-from relnet.chip.profiles import check_current
 from relnet.chip.quantities import parse_quantity
-from relnet.errors import ProfileError, UsageError
+from relnet.errors import UsageError
 
 _UNIT = {"amp": amp, "farad": farad}
 
@@ -40,12 +39,10 @@ def parse_overrides(items, profile, what="--set"):
             raise UsageError(f"{what} {item!r}: unknown parameter {name!r}; known: "
                              f"{', '.join(sorted(known))}")
         value = parse_quantity(text, known[name], f"{what} {name}")
-        if known[name] == "amp":
-            try:
-                check_current(name, value, profile.constants["I0"], what, text)
-            except ProfileError as err:
-                raise UsageError(str(err)) from None
-        elif value <= 0:
+        why = profile.bias_problem(name, value) if known[name] == "amp" else None
+        if why:
+            raise UsageError(f"{what} {name}={text}: {why}")
+        if known[name] == "farad" and value <= 0:
             raise UsageError(f"{what} {name}={text}: a capacitance must be positive")
         values[name] = value
     return values

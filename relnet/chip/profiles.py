@@ -20,6 +20,7 @@ try:
 except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib
 
+from relnet.chip.biases import Generator, problem
 from relnet.chip.equations import PARAMETERS, SYNAPSE_TYPES
 from relnet.chip.quantities import parse_quantity
 from relnet.errors import ProfileError, UsageError
@@ -36,7 +37,6 @@ TOPOLOGY_KEYS = ("chips", "cores_per_chip", "neurons_per_core", "cam_per_neuron"
 WEIGHT_MODES = ("multiplicity", "mask", "free")
 MISMATCH_KEYS = ("currents", "capacitances", "truncate_at_sigma")
 #: Ranges outside which a value is not physical for these circuits.
-_CURRENT_MAX = 1e-6        # 1 uA: far above any subthreshold bias in use
 _CAPACITANCE_RANGE = (1e-15, 1e-10)
 _UT_RANGE = (0.010, 0.050)
 _I0_RANGE = (1e-15, 1e-11)
@@ -101,6 +101,16 @@ class Profile:
         text = json.dumps(data, sort_keys=True, default=_plain)
         return hashlib.sha1(text.encode()).hexdigest()[:12]
 
+    @property
+    def generator(self) -> Generator:
+        """The bias generator and the leakage floor every bias is checked against."""
+        return Generator(self.constants["I0"], self.coarse_max, self.fine_steps)
+
+    def bias_problem(self, key: str, value: float) -> "str | None":
+        """What keeps this chip from making bias ``key`` at ``value`` (ampere), or
+        ``None`` (:func:`relnet.chip.biases.problem`)."""
+        return problem(key, value, self.generator)
+
     def bias_current(self, coarse, fine):
         """Return the current of a coarse/fine bias setting, in ampere."""
         if not self.coarse_max:
@@ -115,12 +125,10 @@ class Profile:
         choosing the smallest coarse range that holds it (the finest resolution)."""
         if not self.coarse_max:
             raise UsageError(f"profile {self.name}: has no bias generator table")
-        for coarse, top in enumerate(self.coarse_max):
-            if current <= top:
-                fine = int(round(current / top * (self.fine_steps - 1)))
-                return coarse, fine, self.bias_current(coarse, fine)
-        raise UsageError(f"current {current:g} A is above the bias generator's maximum "
-                         f"{self.coarse_max[-1]:g} A")
+        if current > self.coarse_max[-1]:
+            raise UsageError(f"current {current:g} A is above the bias generator's maximum "
+                             f"{self.coarse_max[-1]:g} A")
+        return self.generator.nearest(current)
 
 
 def _plain(value):
@@ -193,11 +201,11 @@ def _parse(data, where):
     synapse_names = data["synapse_types"]
     _check_keys(synapse_names, set(SYNAPSE_TYPES), set(SYNAPSE_TYPES), where, "synapse_types")
     constants = _parse_constants(data["constants"], where)
-    neuron = _parse_neuron(data["neuron"], constants, where)
-    mismatch = _parse_mismatch(data["mismatch"], where)
     coarse, fine = (), 0
     if "bias_generator" in data:
         coarse, fine = _parse_bias_generator(data["bias_generator"], where)
+    neuron = _parse_neuron(data["neuron"], Generator(constants["I0"], coarse, fine), where)
+    mismatch = _parse_mismatch(data["mismatch"], where)
     return Profile(name=str(meta["name"]), description=str(meta.get("description", "")),
                    path=where, topology=topology, weight_mode=mode,
                    max_multiplicity=max_mult, base_weights=base,
@@ -272,38 +280,21 @@ def _parse_constants(table, where):
     return {"Ut": ut, "kappa": kappa, "I0": i0}
 
 
-def _parse_neuron(table, constants, where):
+def _parse_neuron(table, generator, where):
     names = set(PARAMETERS["currents"]) | set(PARAMETERS["capacitances"])
     _check_keys(table, names, names, where, "neuron")
     values = {}
     for key in PARAMETERS["currents"]:
         value = _quantity(table[key], "amp", where, "neuron", key)
-        check_current(key, value, constants["I0"], f"{where}: [neuron]", table[key])
+        why = problem(key, value, generator)
+        if why:
+            raise ProfileError(f"{where}: [neuron] {key} = {table[key]!r}: {why}")
         values[key] = value
     for key in PARAMETERS["capacitances"]:
         value = _quantity(table[key], "farad", where, "neuron", key)
         _in_range(value, _CAPACITANCE_RANGE, where, "neuron", key, table[key], "F")
         values[key] = value
     return values
-
-
-def check_current(key, value, i0, where, shown):
-    """Reject a current that no circuit can have: negative, above 1 uA, or a time-constant
-    or threshold current at or below the leakage floor ``I0`` (an infinite time constant).
-
-    Raises
-    ------
-    ProfileError
-    """
-    if value < 0:
-        raise ProfileError(f"{where} {key} = {shown!r}: a current cannot be negative")
-    if value > _CURRENT_MAX:
-        raise ProfileError(f"{where} {key} = {shown!r}: above {_CURRENT_MAX:g} A, not a "
-                           f"subthreshold bias")
-    must_exceed_floor = not key.startswith("Iw_") and key != "Ireset"
-    if must_exceed_floor and value <= i0:
-        raise ProfileError(f"{where} {key} = {shown!r}: must be above the leakage floor "
-                           f"I0 = {i0:g} A")
 
 
 def _parse_mismatch(table, where):

@@ -119,3 +119,13 @@ def require_whole_steps(period_s, dt_ms, what):
         raise UsageError(f"{what} {period_s!r} s is not a whole number of time steps of "
                          f"{float(dt_ms):g} ms: choose a --dt that divides it")
     return steps
+
+
+def format_current(ampere: float) -> str:
+    """A current as a person writes it: ``5.89e-14`` -> ``"0.0589 pA"``, ``1e-6`` -> ``"1 uA"``."""
+    if ampere == 0 or ampere != ampere:
+        return f"{ampere:g} A"
+    for factor, prefix in ((1e-12, "p"), (1e-9, "n"), (1e-6, "u"), (1e-3, "m")):
+        if float(f"{abs(ampere) / factor:.3g}") < 1000:
+            return f"{ampere / factor:.3g} {prefix}A"
+    return f"{ampere:.3g} A"

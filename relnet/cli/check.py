@@ -3,27 +3,24 @@ from relnet.chip.profiles import load_profile
 from relnet.cli.options import network_config, print_json
 from relnet.errors import PlacementError, UsageError
 from relnet.netlist import netlist as nl
-from relnet.netlist.checker import Report, check
+from relnet.netlist.checker import Report, bias_violations, check
 from relnet.netlist.placement import place
 from relnet.network.prepare import placed_netlist
 from relnet.network.relational import relational_netlist
-from relnet.network.extensions import check_controller
-from relnet.pid.terms import TermsConfig, add_terms
+from relnet.network.extensions import extension
 
 
 def run_check(args):
     profile = load_profile(args.profile)
-    check_controller(args.controller)
-    if args.netlist and args.controller != "p":
+    terms = extension(args.controller)
+    if args.netlist and terms:
         raise UsageError(f"--controller {args.controller} adds its populations to the "
                          f"relational network: it cannot be given with --netlist")
     net = nl.load(args.netlist) if args.netlist else relational_netlist()
-    if args.controller != "p":
-        add_terms(net, net.meta["n"], TermsConfig(controller=args.controller))
-    placement = net.placement
     try:
-        if not placement:
-            placement = place(net, profile)
+        if terms:      # the relational network is placed first and keeps its cores
+            net = terms.populations(net, profile, args.controller)
+        placement = net.placement or place(net, profile)
         report = check(net, placement, profile)
     except PlacementError as err:
         report = _unplaceable_report(net, profile, err)
@@ -40,7 +37,7 @@ def run_check(args):
 def _unplaceable_report(net, profile, err):
     return Report(profile=profile.name, neurons=net.neurons, inputs=net.inputs, cores_used=0,
                   chips_used=0, max_fan_in=0, max_fan_out=0, neurons_per_core={},
-                  violations=list(err.violations))
+                  violations=list(err.violations) + bias_violations(net, profile))
 
 
 def run_export(args):

@@ -11,6 +11,9 @@ is (population, neuron index, chip, core) and the numbers (value and limit). Kin
 ``parameter_sharing``           more parameter sets in a core than it has
 ``weight_resolution``           a multiplicity the profile's weights cannot express
 ``input_generators``            more generators, or generator addresses, than the FPGA has
+``bias``                        a core's bias the chip cannot make: at or below the leakage
+                                floor, outside the bias generator's range, or without a code
+                                (:mod:`relnet.chip.biases`)
 """
 import itertools
 import math
@@ -18,8 +21,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from relnet.chip.equations import PARAMETERS
+from relnet.chip.quantities import format_current
+
 KINDS = ("chips", "cores", "neurons_per_core", "fan_in", "fan_out", "aliasing",
-         "parameter_sharing", "weight_resolution", "input_generators")
+         "parameter_sharing", "weight_resolution", "input_generators", "bias")
 
 
 @dataclass
@@ -30,7 +36,8 @@ class Violation:
     where: dict
     detail: str
     value: float = None
-    limit: float = None
+    #: the limit passed; for a ``bias``, its allowed range ``[low, high]``
+    limit: "float | list" = None
 
     def to_json(self):
         return {"kind": self.kind, "where": self.where, "detail": self.detail,
@@ -111,6 +118,8 @@ class Report:
 
 
 def _num(x):
+    if isinstance(x, (list, tuple)):
+        return [_num(v) for v in x]
     if x is None:
         return None
     return None if isinstance(x, float) and math.isinf(x) else (int(x) if float(x).is_integer() else float(x))
@@ -198,6 +207,7 @@ def check(netlist: "Netlist", placement: dict, profile: "Profile") -> "Report":
             f"{topo.input_generators}", netlist.inputs, topo.input_generators))
     more, fan_in, fan_out = _connections(netlist, locate(netlist, placement), profile)
     violations += more
+    violations += _biases(netlist, params_in_core, profile)
     used = {k for k, n in per_core.items() if n > 0}
     return Report(profile=profile.name, neurons=netlist.neurons, inputs=netlist.inputs,
                   cores_used=len(used), chips_used=len({c for c, _ in used}),
@@ -265,6 +275,48 @@ def _cores(occupancy, params_in_core, topo):
                 f"parameter sets {', '.join(sorted(sets))} share core {key}, which holds "
                 f"{topo.parameter_sets_per_core}", len(sets), topo.parameter_sets_per_core))
     return violations, per_core
+
+
+def bias_violations(netlist: "Netlist", profile: "Profile", cores: "dict | None" = None
+                    ) -> list:
+    """One ``bias`` violation per core and bias the chip cannot make.
+
+    ``cores`` is ``{(chip, core): {parameter set, ...}}``; without it (an unplaced
+    netlist) each parameter set its populations use is checked once, with no core named.
+    """
+    if cores is None:
+        cores = {(None, None): {p.params for p in netlist.populations if p.kind != "input"}}
+    return _biases(netlist, cores, profile)
+
+
+def _biases(netlist, cores, profile):
+    found, checked = [], {}
+    for (chip, core), sets in sorted(cores.items(), key=lambda kv: str(kv[0])):
+        for name in sorted(sets):
+            if name not in checked:
+                checked[name] = _set_problems(netlist, name, profile)
+            for key, value, why, allowed in checked[name]:
+                where = {"parameter_set": name, "parameter": key}
+                if chip is not None:
+                    where = {"chip": chip, "core": core, **where}
+                at = f"core ({chip}, {core}) " if chip is not None else ""
+                found.append(Violation(
+                    "bias", where, f"{at}parameter set {name!r}: {key} = {format_current(value)}: {why}",
+                    value, list(allowed)))
+    return found
+
+
+def _set_problems(netlist, name, profile):
+    """``[(parameter, value, why, (low, high))]`` of the currents of parameter set
+    ``name`` (over the profile's defaults) the chip cannot make."""
+    out = []
+    for key, value in sorted(netlist.parameter_values(name, profile).items()):
+        if key in PARAMETERS["currents"]:
+            why = profile.bias_problem(key, value)
+            if why:
+                low, high, _ = profile.generator.allowed(key)
+                out.append((key, value, why, (low, high)))
+    return out
 
 
 def _connections(netlist, loc, profile):

@@ -135,9 +135,11 @@ def place(netlist: "Netlist", profile: "Profile") -> dict:
                     f"{profile.topology.tag_bits} tag bits", pop.size, None)])
             placement[pop.name] = entries
     ordered = {p.name: placement[p.name] for p in netlist.populations}
-    report = check(netlist, ordered, profile)
-    if not report.ok:     # the incremental checks missed something: never hand it out
-        raise _failure(report.violations)
+    # the incremental checks missed something: never hand it out. A core's biases are
+    # the netlist's, not the placement's: relnet check and the builder report them.
+    missed = [v for v in check(netlist, ordered, profile).violations if v.kind != "bias"]
+    if missed:
+        raise _failure(missed)
     return ordered
 
 

@@ -15,6 +15,8 @@ from relnet.chip import equations
 from relnet.chip.codegen import code_object_class
 from relnet.chip.groups import make_neuron_group, make_synapses
 from relnet.chip.quantities import require_whole_steps
+from relnet.errors import NetlistError
+from relnet.netlist.checker import bias_violations
 
 #: Re-exported: the time step lives beside the integration method it goes with.
 DEFAULT_DT_MS = equations.DEFAULT_DT_MS
@@ -79,6 +81,20 @@ def core_parameters(netlist, profile):
     return values
 
 
+def refuse_biases(netlist: "Netlist", profile: "Profile") -> None:
+    """Raise a NetlistError naming the first bias of ``netlist`` the chip cannot make
+    (and how many there are), as the profile loader refuses one.
+
+    Raises
+    ------
+    NetlistError
+    """
+    found = bias_violations(netlist, profile)
+    if found:
+        more = f" (and {len(found) - 1} more; relnet check lists them)" if len(found) > 1 else ""
+        raise NetlistError(f"netlist {netlist.name}: {found[0].detail}{more}")
+
+
 def build(netlist: "Netlist", profile: "Profile", seed: "int | None" = None,
           dt_ms: float = DEFAULT_DT_MS, name: str = "relnet", inputs: object = None,
           model: object = None) -> "Built":
@@ -102,7 +118,13 @@ def build(netlist: "Netlist", profile: "Profile", seed: "int | None" = None,
     -------
     Built
         With a SpikeMonitor on every chip neuron (the decoder reads C from it).
+
+    Raises
+    ------
+    NetlistError
+        A bias the chip cannot make (:func:`refuse_biases`).
     """
+    refuse_biases(netlist, profile)
     # one clock for the chip, its generators and its synapses: each extra clock costs
     # the scheduler a little at every step
     clock = Clock(dt=dt_ms * ms, name=f"{name}_clock")

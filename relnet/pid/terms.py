@@ -43,13 +43,15 @@ from relnet.network.relational import si_parameters
 CONTROLLERS = ("p", "pi", "pd", "pid")
 
 #: The cores' parameter sets. Time constants follow from tau = C Ut / (kappa Itau) with
-#: the profile's capacitances (fast_exc 1.4 pF; Ut 25 mV, kappa 0.7): 15 pA / 255 =
-#: 0.059 pA (the smallest step of the bias generator) -> 0.85 s; 0.25 pA -> 0.20 s.
+#: the profile's capacitances (fast_exc 1.4 pF, slow_exc 2.8 pF; Ut 25 mV, kappa 0.7).
+#: The slowest leak a bias can set is the first code above the leakage floor I0 = 0.5 pA:
+#: 9 fine steps of 15 pA / 255 = 0.53 pA, i.e. 94 ms on fast_exc and 0.19 s on slow_exc
+#: (docs/pid.md). Weights follow 1/tau, so that a rate gives the same mean current.
 TERM_PARAMETER_SETS = {
-    "integrator": {"Itau_fast_exc": "0.0589 pA", "Iw_fast_exc": "0.5 pA",
-                   "Iw_slow_exc": "3 pA"},
+    "integrator": {"Itau_fast_exc": "0.53 pA", "Iw_fast_exc": "4.5 pA",
+                   "Itau_slow_exc": "0.53 pA", "Iw_slow_exc": "0.8 pA"},
     "error": {"Iw_fast_exc": "100 pA"},
-    "lagged": {"Itau_fast_exc": "0.25 pA", "Iw_fast_exc": "4.4 pA"},
+    "lagged": {"Itau_fast_exc": "0.53 pA", "Iw_fast_exc": "9.35 pA"},
 }
 
 #: The populations each term adds, as (name, parameter set, sign): the sign the term's

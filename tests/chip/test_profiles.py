@@ -66,6 +66,8 @@ def _bad(tmp_path, old, new):
     ('Itau_mem = "5 pA"', 'Itau_mem = "5 pF"', ["Itau_mem", "expected amp"]),
     ('Iw_fast_exc = "10 pA"', 'Iw_fast_exc = "-10 pA"', ["Iw_fast_exc", "negative"]),
     ('Itau_mem = "5 pA"', 'Itau_mem = "0.1 pA"', ["Itau_mem", "leakage floor"]),
+    ('Iw_slow_exc = "5 pA"', 'Iw_slow_exc = "0.1 pA"', ["Iw_slow_exc", "nearest is coarse 0"]),
+    ('Ispkthr = "1 nA"', 'Ispkthr = "30 uA"', ["Ispkthr", "up to 1 uA"]),
     ('kappa = 0.7', 'kappa = 7', ["kappa", "physical range"]),
     ('Cmem = "2 pF"', 'Cmem = "2 F"', ["Cmem", "physical range"]),
     ('currents = 0.2', 'currents = 0.9', ["currents", "physical range"]),

@@ -48,6 +48,8 @@ def test_neuron_plot_is_written(neuron_json):
     (["--set", "Itau_mem=10pF"], ["Itau_mem", "expected amp"]),
     (["--set", "Itau_mem"], ["NAME=VALUE"]),
     (["--set", "Iw_fast_exc=-3pA"], ["negative"]),
+    (["--set", "Itau_slow_exc=0.3pA"], ["Itau_slow_exc", "leakage floor", "0.5 pA"]),
+    (["--set", "Iw_fast_exc=0.02pA"], ["Iw_fast_exc", "no bias code", "fine 0"]),
     (["--dt", "0"], ["--dt"]),
     (["--profile", "nochip"], ["nochip"]),
 ])

@@ -49,6 +49,9 @@ CASES = {
     "input_generators": net([pop("G", 1025, kind="input"), pop("Y", 1)],
                             [proj("G", "Y", [[0, 0]])],
                             {"G": at(0, 0, 0, 1025), "Y": at(0, 0, 0, 1)}),
+    "bias": nl.from_dict({"parameter_sets": {"slow": {"Itau_fast_exc": "0.05 pA"}},
+                          "populations": [pop("X", 2, "slow")], "projections": [],
+                          "placement": {"X": at(0, 2, 0, 2)}}),
 }
 
 
@@ -65,6 +68,30 @@ def test_each_violation_kind_alone(dynapse1, kind):
     v = report.violations[0]
     assert v.where and v.detail
     assert json.dumps(report.to_json())
+
+
+def test_a_bias_below_the_floor_names_core_set_parameter_value_and_range(dynapse1):
+    report = check(CASES["bias"], CASES["bias"].placement, dynapse1)
+    (v,) = report.violations
+    assert v.where == {"chip": 0, "core": 2, "parameter_set": "slow",
+                       "parameter": "Itau_fast_exc"}
+    assert v.value == pytest.approx(0.05e-12)
+    assert v.limit == [dynapse1.constants["I0"], 1e-6]
+    assert "0.05 pA" in v.detail and "leakage floor" in v.detail and "0.5 pA" in v.detail
+
+
+def test_a_bias_without_a_code_names_the_nearest_one(dynapse1):
+    netlist = nl.from_dict({"parameter_sets": {"w": {"Iw_fast_exc": "0.1 pA"}},
+                            "populations": [pop("X", 1, "w")], "projections": [],
+                            "placement": {"X": at(0, 0, 0, 1)}})
+    (v,) = check(netlist, netlist.placement, dynapse1).violations
+    assert v.kind == "bias" and "coarse 0, fine 2" in v.detail
+
+
+def test_the_builder_refuses_a_bias_the_chip_cannot_make(dynapse1):
+    from relnet.network.builder import build
+    with pytest.raises(NetlistError, match="Itau_fast_exc = 0.05 pA"):
+        build(CASES["bias"], dynapse1)
 
 
 def test_violation_details_carry_numbers_and_place(dynapse1):
@@ -172,6 +199,14 @@ def test_cli_check_exit_codes(tmp_path, capsys):
     assert main(["check", "--netlist", str(broken)]) == 2
     assert "not valid JSON" in capsys.readouterr().err
     assert main(["check", "--profile", "dynapse2"]) == 1
+    capsys.readouterr()
+    slow = tmp_path / "slow.json"
+    nl.save(CASES["bias"], slow)
+    assert main(["check", "--netlist", str(slow), "--json"]) == 1
+    (v,) = json.loads(capsys.readouterr().out)["violations"]
+    assert (v["kind"], v["where"]["core"], v["where"]["parameter_set"],
+            v["where"]["parameter"], v["limit"]) == ("bias", 2, "slow", "Itau_fast_exc",
+                                                     [5e-13, 1e-6])
 
 
 def test_cli_export_netlist(tmp_path, capsys):
