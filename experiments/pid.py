@@ -15,7 +15,8 @@ FIGURES/pid.sources.json (every trial's settings); FIGURES is OUT/figures unless
 """
 from pathlib import Path
 
-from relnet.storage import read_json, require_writable, strict, write_json_atomic
+from relnet.storage import (read_json, require_writable, strict, write_json_atomic,
+                            write_text_atomic)
 from relnet.pid.study import DISTURBANCES, KP, KP_PD, rows, run_study
 
 from _common import executor, parse, run
@@ -93,9 +94,12 @@ def main():
     table = _table(summary)
     print(table)
     figures.mkdir(parents=True, exist_ok=True)
-    (figures / "pid.md").write_text(
+    write_text_atomic(
+        figures / "pid.md",
         f"Made by `python experiments/pid.py --chips {args.chips} --trials {args.trials} "
-        f"--profile {args.profile}`; one row per chip (mean over trials).\n\n" + table + "\n")
+        f"--profile {args.profile}{' --core-trials' if args.core_trials else ''}` over the "
+        f"trials kept in {Path(args.out) / 'pid'}; one row per chip (mean over trials).\n\n"
+        + table + "\n")
     _figure(summary, figures / "pid.png")
     write_json_atomic(figures / "pid.sources.json", strict(
         {"made_by": "experiments/pid.py", "results": str(Path(args.out) / "pid"),

@@ -22,7 +22,7 @@ from _common import run
 
 from relnet.errors import UsageError
 from relnet.params import add_params
-from relnet.storage import require_writable, write_json_atomic
+from relnet.storage import require_writable, write_json_atomic, write_text_atomic
 from relnet.study.sweep import SweepOptions
 from relnet.study import validation as v
 
@@ -90,7 +90,8 @@ def main():
                                 "dynapsim_defaults": v.dynapsim_defaults(),
                                 "mapping": v.MAPPING, "results": out})
     text = table(out)
-    (tables / "validate_rockpool.md").write_text(
+    write_text_atomic(
+        tables / "validate_rockpool.md",
         f"Made by `python experiments/validate_rockpool.py` (rockpool {version('rockpool')})."
         f"\n\n{text}\n")
     write_json_atomic(tables / "validate_rockpool.sources.json",

@@ -41,6 +41,15 @@ def require_writable(folder, flag):
 def write_json_atomic(path, data):
     """Write ``data`` as JSON to ``path`` via a temporary file and a rename, so a reader
     never sees half a file and an interrupted write leaves the old one."""
+    _write_atomic(path, lambda handle: json.dump(data, handle, indent=1))
+
+
+def write_text_atomic(path, text):
+    """Write ``text`` to ``path`` as :func:`write_json_atomic` writes JSON."""
+    _write_atomic(path, lambda handle: handle.write(text))
+
+
+def _write_atomic(path, write):
     path = Path(path)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -49,7 +58,7 @@ def write_json_atomic(path, data):
         _failed_write(path, err)
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            json.dump(data, handle, indent=1)
+            write(handle)
         os.chmod(tmp, 0o644)
         os.replace(tmp, path)
     except BaseException as err:

@@ -1,6 +1,5 @@
 """``relnet reproduce``: every experiment the paper's figures need, then every figure."""
 import time
-from pathlib import Path
 
 from relnet.study import experiments, figures, openloop_studies
 from relnet.study.specs import Protocol

@@ -13,7 +13,6 @@ Normalised position: ``b = (theta + 55 deg) / 110 deg``.
 """
 import math
 from abc import ABC, abstractmethod
-from dataclasses import dataclass
 
 import pymunk
 from brian2 import Hz, NeuronGroup, second

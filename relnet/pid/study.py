@@ -27,9 +27,9 @@ CONTROLLERS = (("p", "spiking"), ("pi", "spiking"), ("pd", "spiking"), ("pid", "
 GAINS = TERM_GAINS
 KP = 100.0
 #: The PD line of the issue: P and PD at this Kp, without a disturbance; the spiking D
-#: there with :data:`KD_PD` (the best of 30-60 on chips 1-3, docs/pid.md).
+#: there with :data:`KD_PD` (the best of 22.5 / 30 / 45 on chips 1 and 2, docs/pid.md).
 KP_PD = 150.0
-KD_PD = 45.0
+KD_PD = 30.0
 DURATION_S = 20.0
 #: The drift trial: the target held at 0.5 for this long, after a settling second.
 DRIFT_S = 30.0

@@ -1,8 +1,8 @@
 """The D term's readout trim: L's gain per neuron, measured from spikes on one chip.
 
 The spiking D term is E minus its lagged copy L (:mod:`relnet.pid.terms`); for a
-held error it is zero only if each L neuron fires at its E neuron's rate. A 4.4 pA copy
-does that on the ideal chip; under mismatch each pair has its own ratio (on dynapse1_mm10
+held error it is zero only if each L neuron fires at its E neuron's rate. The copy's
+weight (the lagged core's Iw) does that on the ideal chip; under mismatch each pair has its own ratio (on dynapse1_mm10
 chips 2 and 3, L_neg fires 20-60 % above E_neg), and a held error then reads as a D
 term of up to 2.8 units: an extra, wrong-signed P gain that runs PD into the stop
 (docs/pid.md). The CAM's whole entries are too coarse to trim that on the chip, so the
@@ -31,7 +31,7 @@ from relnet.storage import read_json
 #: The step between held errors (each held with both signs): with n = 16 one C neuron
 #: is 1/15 of e, so E's thermometer moves by 1.5 neurons from one to the next.
 LEVEL_STEP = 0.1
-#: Seconds for L's 0.2 s synapse to settle at a new level, then to count spikes.
+#: Seconds for L's synapse to settle at a new level, then to count spikes.
 SETTLE_S, COUNT_S = 1.5, 2.0
 #: A neuron counts at a level only above this rate (Hz).
 ACTIVE_HZ = 5.0

@@ -9,18 +9,19 @@ reads C as a rate:
   takes neuron k with ``d + baseline`` CAM entries and ``I_neg`` with ``baseline - d``,
   at least 1 and at most ``cap``, for ``|d| <= reach`` (:func:`side_drive`). C's bump at
   d = 0 drives both alike, and ``sum (d + b) r_d - sum (b - d) r_d = 2 sum d r_d``, so
-  the sides balance where P's centre of mass is zero, up to their own mismatch. The
-  memory is the slowest DPI the bias generator makes (the core's ``fast_exc`` with its
-  leak at the smallest bias step: 0.85 s), stretched by membrane-gated recurrent
-  excitation within each side. It leaks, or latches: it is no integrator without a
-  memory the chip's time constants do not give (docs/pid.md).
+  the sides balance where P's centre of mass is zero, up to their own mismatch. Its
+  memory is the chip's: the core's ``fast_exc`` with its leak at the first bias code
+  above the leakage floor (94 ms), and membrane-gated recurrent excitation within each
+  side (``slow_exc`` at the same leak, 0.19 s). Measured open loop it forgets a held
+  error in 0.4 s (:mod:`relnet.pid.memory`): a leaky integrator, since no bias the
+  chip can make leaks slower (docs/pid.md).
   i = (rate(I_pos) - rate(I_neg)) / 100 Hz.
 - **D** reads it as a thermometer: neuron m of ``E_pos`` fires while the bump is at
   d >= m (``E_neg``: d <= -m), m < ``e_size``, so the sides' summed rates code the error
-  (:func:`_thermometer`). ``L_pos`` and ``L_neg`` copy E neuron to neuron through a
-  slow (0.2 s) excitatory DPI, their gain set so a held error gives E's rate. The
-  derivative is the rate code minus its lagged copy:
-  d = (E_pos - E_neg - L_pos + L_neg) / 40 Hz.
+  (:func:`_thermometer`). ``L_pos`` and ``L_neg`` copy E neuron to neuron through
+  the excitatory DPI with its leak at the floor (``fast_exc``, 94 ms), their gain set
+  so a held error gives E's rate. The derivative is the rate code minus its lagged
+  copy: d = (E_pos - E_neg - L_pos + L_neg) / 20 Hz.
 
 Every weight is a multiplicity; every time constant is a bias of its core. The term's
 readout (its populations' signs, :data:`TERM_POPULATIONS`, and each neuron's readout
@@ -46,12 +47,14 @@ CONTROLLERS = ("p", "pi", "pd", "pid")
 #: the profile's capacitances (fast_exc 1.4 pF, slow_exc 2.8 pF; Ut 25 mV, kappa 0.7).
 #: The slowest leak a bias can set is the first code above the leakage floor I0 = 0.5 pA:
 #: 9 fine steps of 15 pA / 255 = 0.53 pA, i.e. 94 ms on fast_exc and 0.19 s on slow_exc
-#: (docs/pid.md). Weights follow 1/tau, so that a rate gives the same mean current.
+#: (docs/pid.md). The integrator's weights follow 1/tau (the same mean current for a
+#: rate as before its leaks were raised to the floor); L's, 8.4 pA, gives L E's rate
+#: within 3 % at held errors of 0.1-0.4 on the ideal chip.
 TERM_PARAMETER_SETS = {
     "integrator": {"Itau_fast_exc": "0.53 pA", "Iw_fast_exc": "4.5 pA",
                    "Itau_slow_exc": "0.53 pA", "Iw_slow_exc": "0.8 pA"},
     "error": {"Iw_fast_exc": "100 pA"},
-    "lagged": {"Itau_fast_exc": "0.53 pA", "Iw_fast_exc": "9.35 pA"},
+    "lagged": {"Itau_fast_exc": "0.53 pA", "Iw_fast_exc": "8.4 pA"},
 }
 
 #: The populations each term adds, as (name, parameter set, sign): the sign the term's
@@ -79,6 +82,7 @@ class TermsConfig:
     #: step; 5 left chips 2 and 3 at 0.55-0.63 of P's overshoot, docs/pid.md)
     e_size: int = 8
     l_entries: int = 2          # E neuron -> its slow copy in L
+    l_synapse: str = "fast_exc"  # the synapse type of that copy: its leak is the lag
     i_recurrent: int = 1        # I side -> each neuron of its side (slow_exc)
     #: every I neuron, of both sides, -> every I neuron (sub_inh): inhibition shared by
     #: the sides holds their sum and leaves their difference alone
@@ -148,7 +152,7 @@ def add_terms(netlist, n, config):
     netlist.meta = {**(netlist.meta or {}), "controller": config.controller,
                     "terms": {"size": size, "i_drive": list(config.i_drive),
                               "e_entries": config.e_entries,
-                              "l_entries": config.l_entries,
+                              "l_entries": config.l_entries, "l_synapse": config.l_synapse,
                               "i_recurrent": config.i_recurrent,
                               "i_inhibit": config.i_inhibit,
                               "i_unlatch": config.i_unlatch, "i_self": list(config.i_self),
@@ -171,12 +175,12 @@ def _from_c(netlist, name, drive, n, side, synapse, size, label, scale=1, grade=
 
 
 def _integrator(netlist, name, side, n, config):
-    """One I side: C's side drives it through the core's slow fast_exc (0.85 s), the
+    """One I side: C's side drives it through the core's fast_exc (94 ms), the
     other side (``i_unlatch``) inhibits it; each neuron excites itself (``i_self``,
     graded across the side, so they latch one after another) and the side (``i_recurrent``,
     all-to-all), both membrane-gated (slow_exc)."""
     size = config.size
-    # fast_exc: its time constant is the core's (0.85 s on the integrator's)
+    # fast_exc: its time constant is the core's (94 ms on the integrator's)
     _from_c(netlist, name, config.i_drive, n, side, "fast_exc", size, "",
             grade=config.i_grade)
     if config.i_unlatch:
@@ -217,11 +221,11 @@ def _thermometer(netlist, name, n, config):
 
 
 def _lagged(netlist, name, config):
-    """L_pos (L_neg): a copy of E_pos (E_neg), neuron to neuron, through the core's slow
-    excitatory DPI (0.2 s): the error's rate code, lagged."""
+    """L_pos (L_neg): a copy of E_pos (E_neg), neuron to neuron, through the core's
+    ``l_synapse`` (its leak at the floor: 94 ms): the error's rate code, lagged."""
     source = "E" + name[name.index("_"):]
     m = np.arange(netlist.population(source).size)
-    netlist.projections.append(Projection(source, name, "fast_exc", m, m,
+    netlist.projections.append(Projection(source, name, config.l_synapse, m, m,
                                           np.full(len(m), float(config.l_entries)),
                                           f"{source}->{name} (slow copy)"))
 

@@ -18,7 +18,7 @@ from matplotlib.figure import Figure
 
 from relnet.network.encoding import gaussian_rates
 from relnet.network.relational import direction_clusters, relational_netlist
-from relnet.storage import write_json_atomic
+from relnet.storage import write_json_atomic, write_text_atomic
 from relnet.study.experiments import KP_FOR_TAU, PAPER, TAU_FOR_KP, summarise
 from relnet.study.specs import KP_SWEEP, TAU_SWEEP
 from relnet.study.tables import rise_time_tables
@@ -333,7 +333,7 @@ def fig_ablation(results_dir, out_dir, calibrated=False):
                      + " | ".join(cells[v]) + " |")
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    (out / f"{name}.md").write_text("\n".join(lines) + "\n")
+    write_text_atomic(out / f"{name}.md", "\n".join(lines) + "\n")
     return _save(fig, out_dir, name, [str(p) for p in files])
 
 

@@ -5,7 +5,7 @@ import math
 from pathlib import Path
 
 from relnet.control.reduced import rmse_floor
-from relnet.storage import write_json_atomic
+from relnet.storage import write_json_atomic, write_text_atomic
 from relnet.study.experiments import KP_FOR_TAU, PAPER, TAU_FOR_KP, summarise
 from relnet.study.specs import KP_SWEEP, TAU_SWEEP
 from relnet.study.trials import CONSISTENT_STEP, PAPERS_STEP, load_trials, require
@@ -77,4 +77,4 @@ def _write(out, name, rows):
         writer.writerows(rows)
     md = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     md += ["| " + " | ".join(r.get(h, "") for h in head) + " |" for r in rows]
-    (out / f"{name}.md").write_text("\n".join(md) + "\n")
+    write_text_atomic(out / f"{name}.md", "\n".join(md) + "\n")

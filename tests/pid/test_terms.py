@@ -13,6 +13,7 @@ from relnet.network.prepare import placed_netlist, prepare
 from relnet.network.encoding import Encoder
 from relnet.network.relational import relational_netlist
 from relnet.pid.extension import with_terms
+from relnet.pid.readers import TERM_UNIT_HZ
 from relnet.pid.terms import TermsConfig, add_terms, side_drive
 from relnet.chip.profiles import load_profile
 
@@ -118,7 +119,8 @@ def test_the_populations_integrate_the_error_and_see_it_change():
     ramp = [hold(e, 0.06) for e in np.linspace(0.02, 0.3, 10)]
     # the second half of the ramp: L has fallen behind E by then
     rising = {k: np.mean([r[k] for r in ramp[5:]]) for k in names}
-    up = hold(0.3, 1.4)
+    hold(0.3, 0.4)            # four of L's lags: held from here on
+    up = hold(0.3, 1.0)
     held = hold(0.0, 0.5)
     hold(-0.3, 1.5)
     down = hold(-0.3, 0.5)
@@ -127,9 +129,10 @@ def test_the_populations_integrate_the_error_and_see_it_change():
     assert diff["up"] > diff["rest"] + 30
     assert diff["held"] > diff["rest"] + 30       # it remembers
     assert diff["down"] < diff["rest"] - 30
-    # the D term's summed rates (Hz): each population's mean rate times its size
-    size = TermsConfig().e_size
-    d = {k: size * (v["E_pos"] - v["E_neg"] - v["L_pos"] + v["L_neg"]) for k, v in
-         (("rising", rising), ("up", up))}
-    assert d["rising"] > 40, rising
+    # the D term in its units (each population's mean rate over the unit): E leads L
+    # by the ramp times L's lag, so the ramp of 0.47/s reads as a clear positive D, and
+    # the held error as one under half of it
+    d = {k: (v["E_pos"] - v["E_neg"] - v["L_pos"] + v["L_neg"]) / TERM_UNIT_HZ["d"]
+         for k, v in (("rising", rising), ("up", up))}
+    assert d["rising"] > 0.05, rising
     assert abs(d["up"]) < d["rising"] / 2, up
