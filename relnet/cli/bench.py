@@ -2,7 +2,7 @@
 from relnet.chip.quantities import require_positive
 from relnet.cli.options import report, time_step
 from relnet.errors import UsageError
-from relnet.study.bench import run_bench, table
+from relnet.study.bench import reproduce_quick, run_bench, table
 
 
 #: Simulated seconds per measurement without --duration.
@@ -20,4 +20,11 @@ def run(args):
         raise UsageError(f"--repeat {args.repeat}: must be at least 1")
     r = run_bench(duration, quick=args.quick, progress=say, dt_ms=time_step(args.dt_ms),
                   repeats=args.repeat)
+    if args.reproduce:
+        if say:
+            say("relnet reproduce --quick from empty results and caches (minutes)")
+        timed = reproduce_quick()
+        r["reproduce_quick_s"] = timed.get("reproduce_quick_s")
+        if "error" in timed:
+            r["reproduce_quick_error"] = timed["error"]
     return report(args, r, table(r))

@@ -161,6 +161,9 @@ def add_bench(sub):
     add_dt(p)
     p.add_argument("--repeat", type=int, default=3, metavar="K",
                    help="runs per runtime RTF, of which the median is reported (default 3)")
+    p.add_argument("--reproduce", action="store_true",
+                   help="also time relnet reproduce --quick from an empty results folder "
+                   "and empty relnet caches, in a scratch folder (minutes)")
     add_json(p)
     p.set_defaults(handler="relnet.cli.bench:run")
 

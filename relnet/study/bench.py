@@ -18,8 +18,10 @@ from brian2 import second
 from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.chip.profiles import DEFAULT_PROFILE, load_profile
 from relnet.control.closed_loop import run_closed_loop
+from relnet.control.compiled.cache import CACHE_ENV
 from relnet.control.schedules import Step
 from relnet.control.settings import LoopSettings
+from relnet.network.calibration_record import CALIBRATION_ENV
 from relnet.network.prepare import prepare
 from relnet.network.encoding import gaussian_rates
 from relnet.study.sweep import run_trials
@@ -133,6 +135,7 @@ def _standalone_closed_loop(duration_s, profile_name, dt_ms, cache):
 import json, os, time
 os.environ["RELNET_STANDALONE_DIR"] = {cache!r}
 from relnet.control.closed_loop import run_closed_loop
+from relnet.control.compiled.cache import CACHE_ENV
 from relnet.control.schedules import Step
 from relnet.control.settings import LoopSettings
 from relnet.chip.profiles import load_profile
@@ -198,6 +201,27 @@ def parallel_efficiency(workers=2, trials=4, duration_s=3.0, dt_ms=DEFAULT_DT_MS
             run_trials(tasks, tmp, workers=n, progress=False)
             walls[n] = time.perf_counter() - tick
     return walls[1] / (workers * walls[workers]), walls
+
+
+def reproduce_quick(engine=None):
+    """Wall seconds of ``relnet reproduce --quick`` (on ``engine``, default its own) from
+    an empty results folder and empty relnet caches (kept calibrations, compiled
+    programs), all in a scratch folder; Brian2's compiled-code cache is left as it is,
+    warm after the first run. ``{"reproduce_quick_s": s}``, or ``{"error": ...}``."""
+    with tempfile.TemporaryDirectory(prefix="relnet-bench-") as scratch:
+        env = {**os.environ, CALIBRATION_ENV: os.path.join(scratch, "calibrations"),
+               CACHE_ENV: os.path.join(scratch, "standalone")}
+        command = ["reproduce", "--quick", "--results", os.path.join(scratch, "results")]
+        command += ["--engine", engine] if engine else []
+        code = ("import sys\nfrom relnet.cli.main import main\n"
+                f"sys.exit(main({command!r}))")
+        tick = time.perf_counter()
+        done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                              text=True)
+        wall = time.perf_counter() - tick
+    if done.returncode != 0:
+        return {"error": (done.stderr.strip().splitlines() or ["no output"])[-1]}
+    return {"reproduce_quick_s": wall}
 
 
 def run_bench(duration_s=5.0, quick=False, progress=None, dt_ms=DEFAULT_DT_MS, repeats=3):
@@ -282,6 +306,10 @@ def table(r):
               row("parallel efficiency, 2 local processes", fmt(r["parallel_efficiency"])),
               f"  Brian2 objects: {r['brian_objects']} (closed loop "
               f"{r['brian_objects_closed_loop']})"]
+    if "reproduce_quick_s" in r:
+        lines.append(row("relnet reproduce --quick, empty caches",
+                         fmt(r["reproduce_quick_s"], " s") if r["reproduce_quick_s"] is not None
+                         else f"failed: {r.get('reproduce_quick_error')}"))
     if r.get("skipped"):
         lines.append(f"  skipped: {r['skipped']}")
     return "\n".join(lines)

@@ -53,3 +53,25 @@ def test_the_bench_table_shows_each_measured_figure_and_n_a_for_the_rest():
     assert "RTF 0.312 (median; runs 0.300, 0.312, 0.330)" in text
     assert "1.12x bare" in text and "0.875" in text and "compile n/a" in text
     assert "closed loop, cpp_standalone" not in text       # not measured, not shown
+    assert "reproduce --quick" not in text
+    assert "reproduce --quick, empty caches       12.500 s" in table({**r, "reproduce_quick_s": 12.5})
+
+
+def test_the_timed_reproduction_runs_in_a_scratch_folder_with_empty_relnet_caches(
+        monkeypatch):
+    """A refused run comes back as its one-line error, and the caches it was given are
+    scratch folders that are gone afterwards."""
+    from relnet.study import bench
+    seen = {}
+    real = bench.subprocess.run
+
+    def spy(command, env, **kw):
+        seen.update(calibrations=env["RELNET_CALIBRATION_DIR"],
+                    programs=env["RELNET_STANDALONE_DIR"])
+        return real(command, env=env, **kw)
+    monkeypatch.setattr(bench.subprocess, "run", spy)
+    out = bench.reproduce_quick(engine="nope")
+    assert "--engine" in out["error"] and "nope" in out["error"]
+    assert seen["calibrations"] != os.environ.get("RELNET_CALIBRATION_DIR")
+    assert not os.path.exists(os.path.dirname(seen["calibrations"]))
+    assert os.path.dirname(seen["programs"]) == os.path.dirname(seen["calibrations"])
