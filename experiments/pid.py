@@ -17,7 +17,7 @@ from pathlib import Path
 
 from relnet.storage import (read_json, require_writable, strict, write_json_atomic,
                             write_text_atomic)
-from relnet.pid.study import DISTURBANCES, KP, KP_PD, rows, run_study
+from relnet.pid.study import CONTROLLERS, DISTURBANCES, KP, KP_PD, rows, run_study
 
 from _common import executor, parse, run
 
@@ -31,6 +31,68 @@ def _table(summary):
                      f"{m['rise']:.2f} | {m['rmse']:.4f} | {m.get('drift', float('nan')):.4f} | "
                      f"{m.get('shift', float('nan')):.4f} |")
     return "\n".join(lines)
+
+
+def _per_chip(summary, what, measure, fmt=".3f"):
+    """``"mean (chip 1 / chip 2 / ...)"`` of ``measure`` over the chips of group ``what``."""
+    values = [m[measure] for g, m in sorted(summary.items()) if g[:5] == what]
+    if not values:
+        return "–"
+    mean = sum(values) / len(values)
+    return f"{mean:{fmt}} ({' / '.join(f'{v:{fmt}}' for v in values)})"
+
+
+def _headline(summary):
+    """The study's headline tables: the steady-state error at Kp 100 under each
+    disturbance; the I term's share of P's offset; PD's overshoot at Kp 150 against P's;
+    the held target."""
+    chips = sorted({g[5] for g in summary})
+    lines = ["Steady-state error at Kp 100, mean over chips (chip " + " / ".join(
+        map(str, chips)) + "):", "", "| controller | terms | " + " | ".join(DISTURBANCES)
+        + " | overshoot (none) | rise s (none) |", "|---" * (4 + len(DISTURBANCES)) + "|"]
+    for name, terms in CONTROLLERS:
+        cells = [_per_chip(summary, ("step", name, terms, d, KP), "sse", ".4f")
+                 for d in DISTURBANCES]
+        cells += [_per_chip(summary, ("step", name, terms, "none", KP), m, f)
+                  for m, f in (("overshoot", ".3f"), ("rise", ".2f"))]
+        lines.append(f"| {name.upper()} | {terms} | " + " | ".join(cells) + " |")
+    return "\n".join(lines + [""] + _shares(summary, chips) + [""] + _kp_pd(summary, chips))
+
+
+def _shift(summary, name, terms, chip):
+    """How far the offset moves the signed rest point under ``name``."""
+    rest = {d: summary.get(("step", name, terms, d, KP, chip), {}).get("signed")
+            for d in ("none", "offset")}
+    return None if None in rest.values() else rest["offset"] - rest["none"]
+
+
+def _shares(summary, chips):
+    lines = ["Share of P's shift of the signed rest under the 10 deg/s offset (Kp 100):",
+             "", "| controller | terms | " + " | ".join(f"chip {c}" for c in chips) + " |",
+             "|---|---|" + "---|" * len(chips)]
+    for name, terms in (("pi", "spiking"), ("pi", "reference"), ("pid", "spiking"),
+                        ("pid", "reference")):
+        cells = []
+        for chip in chips:
+            own, p = _shift(summary, name, terms, chip), _shift(summary, "p", "spiking", chip)
+            cells.append("–" if own is None or not p else f"{own / p:.2f}")
+        lines.append(f"| {name.upper()} | {terms} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def _kp_pd(summary, chips):
+    lines = [f"Overshoot (rise s) at Kp {KP_PD:g}, and its share of P's:", "",
+             "| chip | P | PD spiking | PD reference |", "|---|---|---|---|"]
+    for chip in chips:
+        p = summary.get(("step", "p", "spiking", "none", KP_PD, chip))
+        cells = [f"{p['overshoot']:.3f} ({p['rise']:.2f})"] if p else ["–"]
+        for terms in ("spiking", "reference"):
+            m = summary.get(("step", "pd", terms, "none", KP_PD, chip))
+            cells.append("–" if not (m and p) else
+                         f"{m['overshoot']:.3f} ({m['rise']:.2f}): "
+                         f"{m['overshoot'] / p['overshoot']:.2f}")
+        lines.append(f"| {chip} | " + " | ".join(cells) + " |")
+    return lines
 
 
 def _figure(summary, path):
@@ -98,8 +160,8 @@ def main():
         figures / "pid.md",
         f"Made by `python experiments/pid.py --chips {args.chips} --trials {args.trials} "
         f"--profile {args.profile}{' --core-trials' if args.core_trials else ''}` over the "
-        f"trials kept in {Path(args.out) / 'pid'}; one row per chip (mean over trials).\n\n"
-        + table + "\n")
+        f"trials kept in {Path(args.out) / 'pid'}; means over trials.\n\n"
+        + _headline(summary) + "\n\nEvery setting, one row per chip:\n\n" + table + "\n")
     _figure(summary, figures / "pid.png")
     write_json_atomic(figures / "pid.sources.json", strict(
         {"made_by": "experiments/pid.py", "results": str(Path(args.out) / "pid"),

@@ -20,7 +20,7 @@ SCALE_DEG_S = 2.25
 
 #: The I and D gains when --ki / --kd are not given, by the source of the terms. The
 #: spiking ones were chosen on the calibrated dynapse1_mm10 chips at the default Kp 100
-#: (Ki under a 10 deg/s offset; Kd at Kp 150), per unit of the I and D terms
+#: (Ki under a 10 deg/s offset; at Kp 150, Kd 45 does better), per unit of the I and D terms
 #: (relnet.pid.readers.TERM_UNIT_HZ); the reference ones work on the same
 #: decoded c (Kp / Ki = 5 s; Kd 20, the best of 5-30 at Kp 150 on chips 1-3), since a
 #: spiking term's unit is a rate (docs/pid.md).

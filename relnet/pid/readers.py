@@ -16,9 +16,8 @@ from relnet.pid.terms import TERM_POPULATIONS, readout_gains
 #: Rate difference (Hz per neuron, ``_pos`` minus ``_neg``) that stands for one unit of
 #: a spiking term: for I, one unit of c held for about a second (the integrator's
 #: initial slope on the ideal chip, docs/pid.md); for D, c changing by one per second
-#: (E minus its copy L is the ramp times L's lag, 94 ms: half what the 40 Hz unit of a
-#: 0.2 s lag was).
-TERM_UNIT_HZ = {"i": 100.0, "d": 20.0}
+#: (E minus its copy L is the ramp times L's lag, 0.19 s).
+TERM_UNIT_HZ = {"i": 100.0, "d": 40.0}
 #: The rate traces' time constant (s): the spiking terms' rates are read over it.
 TERM_TAU_S = 0.1
 #: The reference D term's low-pass (s): the difference of c over one decoder period,

@@ -27,9 +27,9 @@ CONTROLLERS = (("p", "spiking"), ("pi", "spiking"), ("pd", "spiking"), ("pid", "
 GAINS = TERM_GAINS
 KP = 100.0
 #: The PD line of the issue: P and PD at this Kp, without a disturbance; the spiking D
-#: there with :data:`KD_PD` (the best of 22.5 / 30 / 45 on chips 1 and 2, docs/pid.md).
+#: there with :data:`KD_PD` (the best of 30-60 on chips 1-3, docs/pid.md).
 KP_PD = 150.0
-KD_PD = 30.0
+KD_PD = 45.0
 DURATION_S = 20.0
 #: The drift trial: the target held at 0.5 for this long, after a settling second.
 DRIFT_S = 30.0
@@ -122,15 +122,26 @@ def drift(directory, key, settle_s=1.0, window_s=5.0):
     return moved, float(abs(last - first)), float(np.ptp(i))
 
 
+def signed_error(directory, key, window_s=5.0):
+    """From ``<key>.npz``: the mean of the signed error (target - position) over the last
+    ``window_s``: where the head rests, on which side (the steady-state error is its
+    mean absolute value)."""
+    data = np.load(f"{directory}/{key}.npz")
+    t = data["t"]
+    last = t >= t[-1] - window_s
+    return float(np.mean(data["target"][last] - data["position"][last]))
+
+
 def rows(results, out_dir):
-    """One row per (controller, terms, disturbance, Kp) and chip: the measures, and for
-    the held target the drift."""
+    """One row per (controller, terms, disturbance, Kp) and chip: the measures, the
+    signed error at rest, and for the held target the drift."""
     out = {}
     for key, r in results.items():
         s = r["settings"]
         group = (*_what(r["experiment"], s), s["chip_seed"])
         row = {"sse": r["steady_state_error"], "overshoot": r["overshoot"],
-               "rise": r["rise_time_s"], "rmse": r["rmse"]}
+               "rise": r["rise_time_s"], "rmse": r["rmse"],
+               "signed": signed_error(f"{out_dir}/pid", key)}
         if r["experiment"] == "hold":
             row["drift"], row["shift"], row["i_range"] = drift(f"{out_dir}/pid", key)
         out.setdefault(group, []).append(row)

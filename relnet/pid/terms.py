@@ -19,9 +19,10 @@ reads C as a rate:
 - **D** reads it as a thermometer: neuron m of ``E_pos`` fires while the bump is at
   d >= m (``E_neg``: d <= -m), m < ``e_size``, so the sides' summed rates code the error
   (:func:`_thermometer`). ``L_pos`` and ``L_neg`` copy E neuron to neuron through
-  the excitatory DPI with its leak at the floor (``fast_exc``, 94 ms), their gain set
-  so a held error gives E's rate. The derivative is the rate code minus its lagged
-  copy: d = (E_pos - E_neg - L_pos + L_neg) / 20 Hz.
+  the slow excitatory DPI with its leak at the floor (``slow_exc``, 0.19 s; its
+  membrane gate at the floor too, so that it barely gates), their gain set so a held
+  error gives E's rate. The derivative is the rate code minus its lagged copy:
+  d = (E_pos - E_neg - L_pos + L_neg) / 40 Hz.
 
 Every weight is a multiplicity; every time constant is a bias of its core. The term's
 readout (its populations' signs, :data:`TERM_POPULATIONS`, and each neuron's readout
@@ -48,13 +49,16 @@ CONTROLLERS = ("p", "pi", "pd", "pid")
 #: The slowest leak a bias can set is the first code above the leakage floor I0 = 0.5 pA:
 #: 9 fine steps of 15 pA / 255 = 0.53 pA, i.e. 94 ms on fast_exc and 0.19 s on slow_exc
 #: (docs/pid.md). The integrator's weights follow 1/tau (the same mean current for a
-#: rate as before its leaks were raised to the floor); L's, 8.4 pA, gives L E's rate
-#: within 3 % at held errors of 0.1-0.4 on the ideal chip.
+#: rate as before its leaks were raised to the floor). L copies E through slow_exc, the
+#: chip's slowest synapse, with its NMDA-like gate (Inmda_thr) at the floor too; its
+#: weight, 4.45 pA, gives L E's rate within 4 % at held errors of 0.1-0.4 on the ideal
+#: chip.
 TERM_PARAMETER_SETS = {
     "integrator": {"Itau_fast_exc": "0.53 pA", "Iw_fast_exc": "4.5 pA",
                    "Itau_slow_exc": "0.53 pA", "Iw_slow_exc": "0.8 pA"},
     "error": {"Iw_fast_exc": "100 pA"},
-    "lagged": {"Itau_fast_exc": "0.53 pA", "Iw_fast_exc": "8.4 pA"},
+    "lagged": {"Itau_slow_exc": "0.53 pA", "Iw_slow_exc": "4.45 pA",
+               "Inmda_thr": "0.53 pA"},
 }
 
 #: The populations each term adds, as (name, parameter set, sign): the sign the term's
@@ -82,7 +86,7 @@ class TermsConfig:
     #: step; 5 left chips 2 and 3 at 0.55-0.63 of P's overshoot, docs/pid.md)
     e_size: int = 8
     l_entries: int = 2          # E neuron -> its slow copy in L
-    l_synapse: str = "fast_exc"  # the synapse type of that copy: its leak is the lag
+    l_synapse: str = "slow_exc"  # the synapse type of that copy: its leak is the lag
     i_recurrent: int = 1        # I side -> each neuron of its side (slow_exc)
     #: every I neuron, of both sides, -> every I neuron (sub_inh): inhibition shared by
     #: the sides holds their sum and leaves their difference alone
@@ -222,7 +226,7 @@ def _thermometer(netlist, name, n, config):
 
 def _lagged(netlist, name, config):
     """L_pos (L_neg): a copy of E_pos (E_neg), neuron to neuron, through the core's
-    ``l_synapse`` (its leak at the floor: 94 ms): the error's rate code, lagged."""
+    ``l_synapse`` (its leak at the floor: 0.19 s on slow_exc): the error's rate code, lagged."""
     source = "E" + name[name.index("_"):]
     m = np.arange(netlist.population(source).size)
     netlist.projections.append(Projection(source, name, config.l_synapse, m, m,

@@ -52,7 +52,13 @@ def test_drift_is_the_largest_excursion_after_the_settling_second(tmp_path):
     assert 0.0099 < moved <= 0.01 and i_range == pytest.approx(0.2, abs=1e-3)
 
 
-def test_rows_group_trials_by_controller_disturbance_and_chip():
+def test_rows_group_trials_by_controller_disturbance_and_chip(tmp_path):
+    (tmp_path / "pid").mkdir()
+    t = np.linspace(0, 20, 2001)
+    for key, rest in (("a", 0.80), ("b", 0.83), ("c", 0.87)):
+        position = np.where(t < 14, 0.3, rest)       # at rest from 14 s, in the last 5 s
+        np.savez(tmp_path / "pid" / f"{key}.npz", t=t, target=np.full_like(t, 0.85),
+                 position=position)
     base = {"controller": "pi", "terms": "spiking", "kp": 100.0, "chip_seed": 2}
     results = {
         "a": {"experiment": "step", "settings": {**base, "disturbance_deg_s": 10.0},
@@ -61,8 +67,9 @@ def test_rows_group_trials_by_controller_disturbance_and_chip():
               "steady_state_error": 0.03, "overshoot": None, "rise_time_s": 0.8, "rmse": 0.2},
         "c": {"experiment": "step", "settings": dict(base),
               "steady_state_error": 0.02, "overshoot": 0.2, "rise_time_s": 1.0, "rmse": 0.3}}
-    got = rows(results, "unused")
+    got = rows(results, tmp_path)
     assert got[("step", "pi", "spiking", "offset", 100.0, 2)] == pytest.approx(
-        {"sse": 0.02, "overshoot": 0.1, "rise": 0.85, "rmse": 0.15})
+        {"sse": 0.02, "overshoot": 0.1, "rise": 0.85, "rmse": 0.15, "signed": 0.035})
+    assert got[("step", "pi", "spiking", "none", 100.0, 2)]["signed"] == pytest.approx(-0.02)
     assert got[("step", "pi", "spiking", "none", 100.0, 2)]["sse"] == 0.02
     assert set(DISTURBANCES) == {"none", "offset", "load", "friction"}

@@ -105,7 +105,7 @@ def test_the_trim_brings_a_held_errors_d_term_toward_zero_on_a_mismatched_chip()
     gains = lag_gains(runs[0])
     ones = {name: np.ones(len(gains[name])) for name in TRIMMED}
     before, after = np.abs(_held_d(runs[1], ones)), np.abs(_held_d(runs[1], gains))
-    assert before.max() > 20          # this chip's L is off by over 20 Hz at a held error
+    assert before.max() > 10          # this chip's L is off by over 10 Hz at a held error
     assert after.sum() < 0.5 * before.sum()
 
 
