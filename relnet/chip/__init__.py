@@ -8,6 +8,7 @@ imports nothing else of relnet but :mod:`relnet.errors`.
 - :mod:`~relnet.chip.equations`: the model, as editable strings with units
 - :mod:`~relnet.chip.model`: a run's equations, the shipped ones or a user's (``--model``)
 - :mod:`~relnet.chip.profiles`: hardware profiles (one TOML file per chip)
+- :mod:`~relnet.chip.biases`: what a bias can be on the chip (the floor, the generator)
 - :mod:`~relnet.chip.quantities`: values with units, read and checked
 - :mod:`~relnet.chip.mismatch`: per-neuron device mismatch
 - :mod:`~relnet.chip.groups`: NeuronGroups and Synapses of chip neurons

@@ -13,6 +13,7 @@ The pipeline, along the data flow:
   reference terms computed from the decoded error
 - :mod:`~relnet.pid.extension`: the object the core calls (:data:`EXTENSION`)
 - :mod:`~relnet.pid.study`: P, PI, PD and PID under disturbances, on calibrated chips
+- :mod:`~relnet.pid.memory`: the memory the chip's biases leave the terms, measured
 """
 from relnet.lazy import exports
 
