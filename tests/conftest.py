@@ -1,5 +1,7 @@
 """Shared fixtures. Brian2 compiles each new model once (Cython cache); the fixtures
 keep the number of distinct simulations small so the suite stays quick."""
+import os
+
 import pytest
 
 from relnet.chip.profiles import load_profile
@@ -18,8 +20,15 @@ def ideal():
 @pytest.fixture(autouse=True, scope="session")
 def _kept_calibrations(tmp_path_factory):
     """Calibrations made on first use go to a folder of the test session, not the
-    user's cache."""
+    user's cache. The session's workers (pytest-xdist) share it: the kept store's lock
+    lets one measure a chip while the other waits and reads it, instead of both
+    measuring it side by side."""
+    root = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        root = root.parent          # the session's folder, above each worker's own
+    folder = root / "kept_calibrations"
+    folder.mkdir(exist_ok=True)
     mp = pytest.MonkeyPatch()
-    mp.setenv("RELNET_CALIBRATION_DIR", str(tmp_path_factory.mktemp("kept_calibrations")))
+    mp.setenv("RELNET_CALIBRATION_DIR", str(folder))
     yield
     mp.undo()

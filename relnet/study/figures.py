@@ -20,7 +20,7 @@ from relnet.network.encoding import gaussian_rates
 from relnet.network.relational import direction_clusters, relational_netlist
 from relnet.storage import write_json_atomic, write_text_atomic
 from relnet.study.experiments import KP_FOR_TAU, PAPER, TAU_FOR_KP, summarise
-from relnet.study.specs import KP_SWEEP, TAU_SWEEP
+from relnet.study.specs import ABLATION_VARIANTS, KP_SWEEP, TAU_SWEEP
 from relnet.study.tables import rise_time_tables
 from relnet.study.trials import MissingResults, load_trials, require
 
@@ -305,7 +305,7 @@ def fig_ablation(results_dir, out_dir, calibrated=False):
                              f"with " + ("" if calibrated else "`relnet reproduce` or ")
                              + f"`python experiments/openloop_accuracy.py --out "
                              f"{results_dir}" + (" --calibrate`" if calibrated else "`"))
-    variants = ["full", "twin", "hprime", "lateral_h", "lateral_c", "direction"]
+    variants = list(ABLATION_VARIANTS)
     profiles = sorted({r["profile"] for r in rows})
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.3), constrained_layout=True)
     width = 0.8 / len(profiles)

@@ -15,10 +15,8 @@ from relnet.control.settings import LoopSettings, OpenLoopSettings
 from relnet.network.chip_settings import FRESH, RAW
 from relnet.network.kept_calibration import keep_calibration
 from relnet.study.experiments import calibration_file, warm_cache
-from relnet.study.specs import FixedPointTrial
+from relnet.study.specs import ABLATION_VARIANTS, FixedPointTrial
 from relnet.study.sweep import run_trials
-
-ABLATION_VARIANTS = ("full", "twin", "hprime", "lateral_h", "lateral_c", "direction")
 
 
 def ablation_trial(profile, without, seed, points, hold_s=1.0, grid=None, dt_ms=None,

@@ -10,12 +10,16 @@ from dataclasses import dataclass, field
 from typing import Optional, Tuple
 
 from relnet.chip.profiles import DEFAULT_PROFILE
+from relnet.network.relational import COUNTER_MEASURES
 
 #: The paper's settings: Kp sweep at tau = 0.75 s, tau sweep at Kp = 150.
 KP_SWEEP = (50.0, 100.0, 150.0)
 TAU_SWEEP = (0.005, 0.75, 5.0)
 #: The decoder's reads of the latency study: each rule at each of these trace taus.
 LATENCY_TAUS = (0.005, 0.1, 0.75, 5.0)
+#: The ablation's networks: the full one, then one without each counter-measure, in the
+#: order the figure shows them.
+ABLATION_VARIANTS = ("full", *COUNTER_MEASURES)
 
 
 @dataclass(frozen=True)

@@ -1,4 +1,6 @@
 """Calibration of a mismatched chip from spikes (relnet.network.calibration)."""
+import functools
+
 import numpy as np
 import pytest
 from brian2 import second
@@ -123,7 +125,16 @@ def test_calibration_is_repeatable_and_round_trips(tmp_path, dynapse1, calibrate
 
 
 @pytest.mark.slow
-def test_openloop_with_calibrate_records_it_and_is_seeded(dynapse1):
+def _quick_calibration(monkeypatch):
+    """The smallest calibration, for tests of what is done with one, not of its choices
+    (its in-process cache emptied and restored, so no other test reads one of these)."""
+    monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
+        calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05, max_per_input=2))
+    monkeypatch.setattr(calibration, "_DONE", {})
+
+
+def test_openloop_with_calibrate_records_it_and_is_seeded(dynapse1, monkeypatch):
+    _quick_calibration(monkeypatch)
     settings = OpenLoopSettings(n=N, hold_s=0.3, calibration="fresh", seed=3, chip_seed=CHIP)
     points = [(0.8, 0.2), (0.2, 0.6)]
     first = run_openloop(points, settings, dynapse1, progress=False)
@@ -135,6 +146,7 @@ def test_openloop_with_calibrate_records_it_and_is_seeded(dynapse1):
 @pytest.mark.slow
 def test_a_kept_calibration_file_is_read_back_not_measured_again(tmp_path, dynapse1,
                                                                  monkeypatch):
+    _quick_calibration(monkeypatch)
     kept = tmp_path / "calibrations" / "chip1"
     points = [(0.8, 0.2), (0.2, 0.6)]
     settings = OpenLoopSettings(n=N, hold_s=0.3, calibration=str(kept), seed=3,
@@ -211,7 +223,9 @@ def test_calibrated_trials_sit_beside_the_others():
 def test_calibrated_chip_holds_the_step_in_the_5_percent_band():
     """dynapse1_mm10 chip 1, the chip of the README's tables: uncalibrated, its network's
     zero of a - b lies 0.1 above the target and the head rests there; calibrated, the
-    Kp 100 step 0.3 -> 0.85 comes into the +-5 % band and stays (from the trajectory)."""
+    Kp 100 step 0.3 -> 0.85 comes into the +-5 % band and stays (from the trajectory).
+    The calibration is the kept one (measured on first use in the test session, which
+    the README's example and the other runs of this chip then read)."""
     from relnet.chip.profiles import load_profile
     from relnet.control.closed_loop import run_closed_loop
     from relnet.control.schedules import Step
@@ -222,7 +236,7 @@ def test_calibrated_chip_holds_the_step_in_the_5_percent_band():
     for calibrate in (False, True):
         settings = LoopSettings(kp=100, tau_s=0.75, duration_s=16.0, profile=chip.name,
                                 seed=1001, chip_seed=1,
-                                calibration="fresh" if calibrate else "raw")
+                                calibration="auto" if calibrate else "raw")
         result = run_closed_loop(Step(0.3, end, onset_s=1.0), settings, chip, progress=False)
         t, position = result.series["t"], result.series["position"]
         tails[calibrate] = np.abs(position[t >= 11.0] - end)

@@ -1,5 +1,6 @@
 """A chip calibrated on first use and kept (relnet.network.kept_calibration)."""
 import dataclasses
+import functools
 
 import pytest
 
@@ -50,6 +51,9 @@ def test_a_kept_calibration_is_named_by_everything_it_depends_on(dynapse1, kept_
 @pytest.mark.slow
 def test_a_mismatched_chip_is_calibrated_on_first_use_then_read_back(dynapse1, kept_dir,
                                                                      capsys, monkeypatch):
+    # what is kept and read back, not what it chooses: the smallest calibration does
+    monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
+        calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05, max_per_input=2))
     settings = OpenLoopSettings(n=N, hold_s=0.3, seed=3, chip_seed=1)
     first = run_openloop(POINTS, settings, dynapse1, progress=False)
     said = capsys.readouterr().err

@@ -75,17 +75,18 @@ def test_a_calibrated_ablation_keeps_a_calibration_per_variant_and_its_own_table
     import functools
 
     from relnet.network import calibration
+    # what is checked is the bookkeeping: two variants and the smallest calibration do
     monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
-        calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05))
+        calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05, max_per_input=2))
+    monkeypatch.setattr(openloop_studies, "ABLATION_VARIANTS", ("full", "hprime"))
     results = openloop_studies.run_ablation(tmp_path, profiles=("ideal",), seeds=1, points=2,
                                             progress=False, calibrate=True)
-    assert len(results) == 6
+    assert len(results) == 2
     assert all(k.endswith("_calibrated") and r["calibrate"] for k, r in results.items())
     kept = sorted(p.name for p in (tmp_path / "calibrations").glob("*.npz"))
     # one file per variant, named as the user cache names a kept calibration
     assert kept == sorted(f"{calibration_file(tmp_path, 'ideal', 1, without=v).name}.npz"
-                          for v in [()] + [(v,) for v in
-                                           openloop_studies.ABLATION_VARIANTS[1:]])
+                          for v in [(), ("hprime",)])
     assert all(k.startswith("ideal-") and "_chip1_relational_n16" in k for k in kept)
     out = tmp_path / "figures"
     figures.fig_ablation(tmp_path, out, calibrated=True)
