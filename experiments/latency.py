@@ -1,5 +1,5 @@
 """The loop's latency budget: how long A, B, H, C and the decoded error take to follow a
-step of the target, from spikes (relnet.study.latency; issue: the loop's lag).
+step of the target, from spikes (relnet.study.latency).
 
 Open loop: a steps 0.3 -> 0.85 with b held at 0.3; each stage's t50 and t90 (time to
 half and 90 % of its change). Closed loop: the step 0.3 -> 0.85 at Kp 50, tau 0.75 s;

@@ -1,4 +1,4 @@
-"""The loop's dynamics against the paper's, per chip (issue: moving like the paper's loop).
+"""The loop's dynamics against the paper's, per chip.
 
 Runs (or resumes) the step protocol under both readings (the paper's 0.3 -> 0.85 and the
 consistent step 0.3 -> 0.469, docs/loop-dynamics.md), the DTP and the sine pursuit

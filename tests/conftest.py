@@ -32,3 +32,16 @@ def _kept_calibrations(tmp_path_factory):
     mp.setenv("RELNET_CALIBRATION_DIR", str(folder))
     yield
     mp.undo()
+
+
+@pytest.fixture
+def quick_calibration(monkeypatch):
+    """The smallest calibration (0.1 s windows, at most 2 entries per input), for tests of
+    what is done with one rather than of what it chooses; the in-process cache of
+    calibrations is emptied and restored, so no other test reads one of these."""
+    import functools
+
+    from relnet.network import calibration
+    monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
+        calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05, max_per_input=2))
+    monkeypatch.setattr(calibration, "_DONE", {})

@@ -25,12 +25,11 @@ from relnet.network.prepare import prepare
 def slowest_leak(profile) -> float:
     """The smallest time-constant bias the chip can set: the first code of the bias
     generator above the leakage floor (ampere)."""
-    i0, gen = profile.constants["I0"], profile.generator
+    i0 = profile.constants["I0"]
     if not profile.coarse_max:
         return math.nextafter(i0, math.inf)
     step = profile.coarse_max[0] / (profile.fine_steps - 1)
-    fine = math.floor(i0 / step) + 1
-    return gen.nearest(fine * step)[2]
+    return (math.floor(i0 / step) + 1) * step
 
 
 def dpi_memory(profile) -> dict:

@@ -26,8 +26,8 @@ CONTROLLERS = (("p", "spiking"), ("pi", "spiking"), ("pd", "spiking"), ("pid", "
 #: The gains of each source of terms: the settings' defaults (TERM_GAINS).
 GAINS = TERM_GAINS
 KP = 100.0
-#: The PD line of the issue: P and PD at this Kp, without a disturbance; the spiking D
-#: there with :data:`KD_PD` (the best of 30-60 on chips 1-3, docs/pid.md).
+#: The PD target: P and PD at this Kp, without a disturbance; the spiking D
+#: there with :data:`KD_PD` (the best of 45 / 60 / 90 on chips 1-3, notes/pid-rebuild.md).
 KP_PD = 150.0
 KD_PD = 45.0
 DURATION_S = 20.0

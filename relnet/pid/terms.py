@@ -48,8 +48,8 @@ CONTROLLERS = ("p", "pi", "pd", "pid")
 #: the profile's capacitances (fast_exc 1.4 pF, slow_exc 2.8 pF; Ut 25 mV, kappa 0.7).
 #: The slowest leak a bias can set is the first code above the leakage floor I0 = 0.5 pA:
 #: 9 fine steps of 15 pA / 255 = 0.53 pA, i.e. 94 ms on fast_exc and 0.19 s on slow_exc
-#: (docs/pid.md). The integrator's weights follow 1/tau (the same mean current for a
-#: rate as before its leaks were raised to the floor). L copies E through slow_exc, the
+#: (docs/pid.md). The integrator's weights are set by weight x time constant, the mean
+#: current a rate gives (4.5 pA x 94 ms, 0.8 pA x 0.19 s). L copies E through slow_exc, the
 #: chip's slowest synapse, with its NMDA-like gate (Inmda_thr) at the floor too; its
 #: weight, 4.45 pA, gives L E's rate within 4 % at held errors of 0.1-0.4 on the ideal
 #: chip.

@@ -181,7 +181,7 @@ def test_compare_engines_flags_means_apart_by_more_than_the_spread():
 
 
 def test_a_standalone_sweep_stores_its_trials_beside_the_runtime_ones(tmp_path, monkeypatch,
-                                                                     capsys):
+                                                                     capsys, quick_calibration):
     """run_experiment on the standalone engine: a fresh worker process compiles the loop,
     the trial is stored under its own key with its engine, spikes and trajectories."""
     from relnet.study import experiments, figures
@@ -197,11 +197,6 @@ def test_a_standalone_sweep_stores_its_trials_beside_the_runtime_ones(tmp_path, 
     assert figures.load_trials(tmp_path, "step", "ideal") == {}
     # a mismatched chip is calibrated (the default): measured once in this (runtime)
     # process, before the compiled trial, which reads it from the file its settings name
-    import functools
-
-    from relnet.network import calibration
-    monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
-        calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05))
     calibrated = experiments.run_experiment(
         Protocol("step", trials=1, profile="dynapse1_mm10", duration_s=1.0,
                  kp_values=(100.0,), tau_values=(), engine="standalone"), tmp_path,

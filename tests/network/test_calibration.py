@@ -1,6 +1,4 @@
 """Calibration of a mismatched chip from spikes (relnet.network.calibration)."""
-import functools
-
 import numpy as np
 import pytest
 from brian2 import second
@@ -125,16 +123,7 @@ def test_calibration_is_repeatable_and_round_trips(tmp_path, dynapse1, calibrate
 
 
 @pytest.mark.slow
-def _quick_calibration(monkeypatch):
-    """The smallest calibration, for tests of what is done with one, not of its choices
-    (its in-process cache emptied and restored, so no other test reads one of these)."""
-    monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
-        calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05, max_per_input=2))
-    monkeypatch.setattr(calibration, "_DONE", {})
-
-
-def test_openloop_with_calibrate_records_it_and_is_seeded(dynapse1, monkeypatch):
-    _quick_calibration(monkeypatch)
+def test_openloop_with_calibrate_records_it_and_is_seeded(dynapse1, quick_calibration):
     settings = OpenLoopSettings(n=N, hold_s=0.3, calibration="fresh", seed=3, chip_seed=CHIP)
     points = [(0.8, 0.2), (0.2, 0.6)]
     first = run_openloop(points, settings, dynapse1, progress=False)
@@ -145,8 +134,8 @@ def test_openloop_with_calibrate_records_it_and_is_seeded(dynapse1, monkeypatch)
 
 @pytest.mark.slow
 def test_a_kept_calibration_file_is_read_back_not_measured_again(tmp_path, dynapse1,
-                                                                 monkeypatch):
-    _quick_calibration(monkeypatch)
+                                                                 monkeypatch,
+                                                                 quick_calibration):
     kept = tmp_path / "calibrations" / "chip1"
     points = [(0.8, 0.2), (0.2, 0.6)]
     settings = OpenLoopSettings(n=N, hold_s=0.3, calibration=str(kept), seed=3,

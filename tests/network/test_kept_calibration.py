@@ -1,6 +1,5 @@
 """A chip calibrated on first use and kept (relnet.network.kept_calibration)."""
 import dataclasses
-import functools
 
 import pytest
 
@@ -50,10 +49,9 @@ def test_a_kept_calibration_is_named_by_everything_it_depends_on(dynapse1, kept_
 
 @pytest.mark.slow
 def test_a_mismatched_chip_is_calibrated_on_first_use_then_read_back(dynapse1, kept_dir,
-                                                                     capsys, monkeypatch):
+                                                                     capsys, monkeypatch,
+                                                                     quick_calibration):
     # what is kept and read back, not what it chooses: the smallest calibration does
-    monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
-        calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05, max_per_input=2))
     settings = OpenLoopSettings(n=N, hold_s=0.3, seed=3, chip_seed=1)
     first = run_openloop(POINTS, settings, dynapse1, progress=False)
     said = capsys.readouterr().err
@@ -96,10 +94,8 @@ def test_the_defaults_are_the_retuned_loop():
 
 @pytest.mark.slow
 def test_a_damaged_kept_calibration_is_said_and_measured_again(dynapse1, kept_dir, capsys,
-                                                               monkeypatch):
-    import functools
-    monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
-        calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05))
+                                                               monkeypatch,
+                                                               quick_calibration):
     settings = OpenLoopSettings(n=4, chip_seed=1)
     kept = Calibration.file(kept_calibration.kept_path(settings, dynapse1))
     kept.parent.mkdir(parents=True)
@@ -114,16 +110,13 @@ def test_a_damaged_kept_calibration_is_said_and_measured_again(dynapse1, kept_di
 
 @pytest.mark.slow
 def test_an_experiments_calibration_of_an_edited_profile_is_measured_again(tmp_path, capsys,
-                                                                          monkeypatch):
+                                                                          monkeypatch,
+                                                               quick_calibration):
     """The experiments keep their chips' calibrations under RESULTS/calibrations, named
     by profile and chip; one made before the profile file was edited is another chip's:
     it is measured again, and said, not refused."""
-    import functools
-
     from relnet.chip.profiles import load_profile
     from relnet.study.experiments import measure_calibrations
-    monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
-        calibration.CalibrationSettings, duration_s=0.05, settle_s=0.02, max_per_input=2))
     profile = load_profile("dynapse1_mm10")
     path = tmp_path / "calibrations" / "dynapse1_mm10_chip1"
     measure_calibrations(profile, {(str(path), 1, None)}, progress=False)

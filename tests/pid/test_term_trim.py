@@ -110,7 +110,8 @@ def test_the_trim_brings_a_held_errors_d_term_toward_zero_on_a_mismatched_chip()
 
 
 @pytest.mark.slow
-def test_a_pd_run_given_its_calibration_file_gets_its_d_trim(tmp_path, monkeypatch, capsys):
+def test_a_pd_run_given_its_calibration_file_gets_its_d_trim(tmp_path, monkeypatch, capsys,
+                                                            quick_calibration):
     """The trim follows any calibration a run is given, not only the kept one: the run
     header and the JSON name it."""
     import functools
@@ -119,8 +120,6 @@ def test_a_pd_run_given_its_calibration_file_gets_its_d_trim(tmp_path, monkeypat
     from relnet.cli.main import main
     from relnet.network import calibration
     from relnet.network.prepare import placed_netlist
-    monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
-        calibration.CalibrationSettings, duration_s=0.05, settle_s=0.02, max_per_input=2))
     monkeypatch.setattr(kept_trim, "measure_rates", functools.partial(
         measure_rates, levels=(0.3,), settle_s=0.2, count_s=0.3))
     profile = load_profile("dynapse1_mm10")

@@ -71,13 +71,8 @@ def test_rerun_simulates_nothing(tiny_results, monkeypatch):
 
 @pytest.mark.slow
 def test_a_calibrated_ablation_keeps_a_calibration_per_variant_and_its_own_table(
-        tmp_path, monkeypatch):
-    import functools
-
-    from relnet.network import calibration
+        tmp_path, monkeypatch, quick_calibration):
     # what is checked is the bookkeeping: two variants and the smallest calibration do
-    monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
-        calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05, max_per_input=2))
     monkeypatch.setattr(openloop_studies, "ABLATION_VARIANTS", ("full", "hprime"))
     results = openloop_studies.run_ablation(tmp_path, profiles=("ideal",), seeds=1, points=2,
                                             progress=False, calibrate=True)
