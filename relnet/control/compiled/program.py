@@ -223,18 +223,28 @@ def _sorted_sets(text):
 
 
 _NEURON_LOOP = "    for(int _idx=0; _idx<_N; _idx++)\n"
+#: Brian2's refractoriness test converts times to int64 steps; AVX2 has no vector
+#: double -> int64 conversion, so on a CPU without AVX-512 this one line kept the whole
+#: update scalar. The same test in doubles (the step counts are whole numbers far below
+#: 2**53, so truncation gives the same integers) vectorises on both.
+_REFRACTORY = "_timestep(t - lastspike, dt) >= _timestep(t_refr, dt)"
+_REFRACTORY_SIMD = ("trunc((t - lastspike + 1e-3 * dt) / dt) "
+                    ">= trunc((t_refr + 1e-3 * dt) / dt)")
 
 
 def vectorised(text):
     """Let gcc vectorise the chip's state update, most of the run time: Brian2 has no
     switch for it. The loop is marked ``omp simd`` (it is one independent update per
-    neuron) and ``exp`` is declared to have SIMD versions (glibc's libmvec, within
-    4 ulp), which the membrane's feedback sigmoid needs. Measured: the update takes
-    0.65 s instead of 1.06 s per 5 simulated s on this machine's AVX2/AVX-512 Xeon."""
+    neuron), ``exp`` is declared to have SIMD versions (glibc's libmvec, within
+    4 ulp), which the membrane's feedback sigmoid needs, and the refractoriness test is
+    done in doubles (:data:`_REFRACTORY`). Measured (docs/speed.md): per 5 simulated s
+    the update takes 0.65 s instead of 1.06 s on an AVX-512 Xeon, and 0.6 s instead of
+    1.64 s on an AVX2 AMD EPYC, where only the last change lets it vectorise."""
     if text.count(_NEURON_LOOP) != 1 or "#include<cmath>\n" not in text:
         return text          # not the template this was written for: leave it alone
     text = text.replace("#include<cmath>\n", '#include<cmath>\n#pragma omp declare simd '
                         'notinbranch\nextern "C" double exp(double) throw();\n', 1)
+    text = text.replace(_REFRACTORY, _REFRACTORY_SIMD, 1)
     return text.replace(_NEURON_LOOP, "    #pragma omp simd\n" + _NEURON_LOOP, 1)
 
 
