@@ -11,9 +11,10 @@ a chip can be calibrated from spikes, as on the hardware, without reading a sing
 circuit parameter:
 
 1. Program a calibration netlist on the same neurons: only the A -> H and B -> H
-   connections (all others emptied), with every multiplicity ``(m_a, m_b)`` in turn.
+   connections (all others emptied), with every multiplicity ``(m_a, m_b)``.
 2. Drive A and B from their generators at ``rate_hz`` and count each hidden neuron's
-   spikes with A alone, B alone, and both.
+   spikes with A alone, B alone, and both. (The configurations are measured side by
+   side, as copies of the chip in one simulation: :mod:`relnet.network.calibration_bench`.)
 3. Give each hidden neuron the ``(m_a, m_b)`` within its CAM budget (the entries its
    other connections leave free) for which it stays silent on A alone and on B alone
    and fires with both at the rate closest to the population's median at the nominal
@@ -37,8 +38,6 @@ network structure.
 from dataclasses import asdict, dataclass
 
 import numpy as np
-from brian2 import second
-from brian2 import seed as brian_seed
 from tqdm import tqdm
 
 from relnet.chip.equations import DEFAULT_DT_MS
@@ -46,7 +45,7 @@ from relnet.chip.model import load_model
 from relnet.chip.quantities import require_positive
 from relnet.errors import PlacementError, UsageError
 from relnet.netlist.checker import check
-from relnet.network.builder import build
+from relnet.network.calibration_bench import Bench
 from relnet.network.calibration_record import (Calibration, half_to_twice, hidden_projections,
                                                input_projections, twin_projections)
 
@@ -93,52 +92,6 @@ def cam_budget(netlist, profile, population, excluded):
     return profile.topology.cam_per_neuron - used
 
 
-class _Bench:
-    """The calibration netlist on the chip: the relational network built with every
-    connection between chip neurons emptied, whose projections' weights are set one
-    configuration at a time while the generators drive A, B or both."""
-
-    def __init__(self, netlist, profile, chip_seed, cfg, dt_ms, total, progress, model):
-        self.netlist, self.cfg = netlist, cfg
-        self.built = build(netlist, profile, seed=chip_seed, dt_ms=dt_ms, model=model)
-        self.index = {id(p): k for k, p in enumerate(netlist.projections)}
-        for syn, _ in self.built.projection_synapses.values():
-            if syn.source is self.built.neurons:
-                syn.multiplicity_ = np.zeros(len(syn))
-        brian_seed(cfg.seed)
-        self.bar = tqdm(total=total, desc="calibration", unit="config",
-                        disable=not progress, leave=False)
-
-    def rates_of(self, pop, hz):
-        """The entries of ``hz`` (one per chip neuron) that belong to ``pop``."""
-        return hz[self.built.neuron_slices[pop]]
-
-    def set_weights(self, weights):
-        """Give each projection of ``weights`` ([(projection, m)]) multiplicity m."""
-        for proj, m in weights:
-            syn, sl = self.built.projection_synapses[self.index[id(proj)]]
-            values = np.asarray(syn.multiplicity_)
-            values[sl] = m
-            syn.multiplicity_ = values
-
-    def count(self, weights, drive):
-        """Spike rate of every chip neuron with ``weights`` ([(projection, m)]) set and
-        the generators of ``drive`` ("A", "B" or "AB") at ``rate_hz``."""
-        built, cfg = self.built, self.cfg
-        self.set_weights(weights)
-        drive_hz = np.zeros(len(built.inputs))
-        for x in drive:
-            drive_hz[built.input_slices[f"{x}_in"]] = cfg.rate_hz
-        built.inputs.rates_ = drive_hz
-        built.network.run(cfg.settle_s * second)
-        first = built.spikes.num_spikes
-        built.network.run(cfg.duration_s * second)
-        self.bar.update()
-        spiked = np.bincount(np.asarray(built.spikes.i_[first:]),
-                             minlength=self.netlist.neurons)
-        return spiked / cfg.duration_s
-
-
 def calibrate(netlist: "Netlist", profile: "Profile", chip_seed: "int | None",
               settings: "CalibrationSettings | None" = None, dt_ms: "float | None" = None,
               progress: bool = True, model: object = None) -> "Calibration":
@@ -173,13 +126,13 @@ def calibrate(netlist: "Netlist", profile: "Profile", chip_seed: "int | None",
     top = cfg.max_per_input
     total = (sum(len(half_to_twice(p)) for p in inputs.values()) + 2 * top + top * top
              + (len(half_to_twice(next(iter(twins.values())))) if twins else 0))
-    bench = _Bench(netlist, profile, chip_seed, cfg, dt_ms or DEFAULT_DT_MS, total, progress,
-                   model)
-    layer = _choose_input_layer(bench, inputs, profile)
-    hidden, measured, target = _choose_hidden(bench, roles, profile)
-    bench.bar.close()
-    if twins:
-        layer.update(_choose_twins(bench, roles, twins, hidden))
+    with tqdm(total=total, desc="calibration", unit="config", disable=not progress,
+              leave=False) as bar:
+        bench = Bench(netlist, profile, chip_seed, cfg, dt_ms or DEFAULT_DT_MS, model, bar)
+        layer = _choose_input_layer(bench, inputs, profile)
+        hidden, measured, target = _choose_hidden(bench, roles, profile)
+        if twins:
+            layer.update(_choose_twins(bench, roles, twins, hidden))
     for x, chosen in layer.items():
         measured[x] = {"nominal_hz": chosen["nominal_hz"],
                        "calibrated_hz": chosen["calibrated_hz"]}
@@ -198,14 +151,15 @@ def _choose_input_layer(bench, inputs, profile):
     for x, proj in inputs.items():
         tried = half_to_twice(proj)
         nominal_m = int(np.max(proj.multiplicity))
-        rates = np.array([bench.rates_of(x, bench.count([(proj, m)], x)) for m in tried])
+        rates = np.array([bench.rates_of(x, hz)
+                          for hz in bench.count([([(proj, m)], x) for m in tried])])
         want = float(np.median(rates[list(tried).index(nominal_m)]))
         budget = cam_budget(bench.netlist, profile, x, [proj])[proj.post_idx]
         miss = np.abs(rates - want) + np.where(np.array(tried)[:, None] <= budget, 0, np.inf)
         chosen = np.array(tried)[np.argmin(miss, axis=0)]
         layer[x] = {"m_in": chosen, "nominal_hz": rates[list(tried).index(nominal_m)],
                     "calibrated_hz": rates[np.argmin(miss, axis=0), np.arange(len(chosen))]}
-        bench.set_weights([(proj, chosen)])
+        bench.keep([(proj, chosen)])
     return layer
 
 
@@ -219,10 +173,9 @@ def _choose_hidden(bench, roles, profile):
     alone = range(1, top + 1)
     configs = ([("A", m, 0) for m in alone] + [("B", 0, m) for m in alone] +
                [("AB", ma, mb) for ma in alone for mb in alone])
-    counts = {}
-    for drive, ma, mb in configs:
-        weights = [(r[role], m) for r in roles.values() for role, m in (("a", ma), ("b", mb))]
-        counts[(drive, ma, mb)] = bench.count(weights, drive)
+    counts = dict(zip(configs, bench.count(
+        [([(r[role], m) for r in roles.values() for role, m in (("a", ma), ("b", mb))], drive)
+         for drive, ma, mb in configs])))
     hz = {pop: {key: bench.rates_of(pop, value) for key, value in counts.items()}
           for pop in roles}
     target = float(np.median(np.concatenate(
@@ -275,11 +228,9 @@ def _choose_twins(bench, roles, twins, hidden):
         weights += [(r["a"], np.where(on, hidden[pop]["m_a"], 0)[r["a"].post_idx]),
                     (r["b"], np.where(on, hidden[pop]["m_b"], 0)[r["b"].post_idx])]
     tried = list(half_to_twice(next(iter(twins.values()))))
-    rates = {x: [] for x in twins}
-    for m in tried:
-        counted = bench.count(weights + [(proj, m) for proj in twins.values()], "AB")
-        for x in twins:
-            rates[x].append(bench.rates_of(x, counted))
+    counted = bench.count([(weights + [(proj, m) for proj in twins.values()], "AB")
+                           for m in tried])
+    rates = {x: [bench.rates_of(x, hz) for hz in counted] for x in twins}
     layer = {}
     for x, proj in twins.items():
         r = np.array(rates[x])
