@@ -1,5 +1,6 @@
 """The compiled closed loop (cpp_standalone) against the runtime reference."""
 import json
+import math
 import os
 import subprocess
 import sys
@@ -37,11 +38,12 @@ def _programs(cache):
 
 @pytest.fixture(scope="module")
 def compiled(tmp_path_factory):
-    """One process: a trial, the same trial again, and one with other Kp, tau and
-    seeds (each of the last two must not recompile)."""
+    """One process: a trial, the same trial again, one with other Kp, tau and seeds,
+    and the first one shorter (none of the last three may recompile)."""
     cache = tmp_path_factory.mktemp("standalone")
     other = {**BASE, "kp": 150.0, "tau_s": 0.3, "seed": 4, "chip_seed": 5}
-    return cache, _standalone([dict(BASE), dict(BASE), other], cache)
+    shorter = {**BASE, "duration_s": 1.25}
+    return cache, _standalone([dict(BASE), dict(BASE), other, shorter], cache)
 
 
 def test_standalone_loop_follows_the_runtime_reference(compiled):
@@ -87,7 +89,7 @@ def test_a_chip_is_calibrated_on_first_use_before_a_compiled_run(compiled, tmp_p
     from relnet.network import calibration, kept_calibration
     kept = tmp_path / "kept"
     settings = {**BASE, "calibration": "auto"}
-    cache, (nominal, _, _) = compiled
+    cache, (nominal, *_) = compiled
     (run,) = _standalone([dict(settings)], cache, RELNET_CALIBRATION_DIR=str(kept))
     assert len(list(kept.glob("*.npz"))) == 1
     monkeypatch.setenv(CALIBRATION_ENV, str(kept))
@@ -104,7 +106,7 @@ def test_a_chip_is_calibrated_on_first_use_before_a_compiled_run(compiled, tmp_p
 
 
 def test_same_seed_same_result_and_new_parameters_without_recompiling(compiled):
-    cache, (first, again, other) = compiled
+    cache, (first, again, other, _) = compiled
     assert first["measures"]["build_s"] > 0
     assert again["measures"]["build_s"] == 0 and other["measures"]["build_s"] == 0
     assert again["position"] == first["position"]
@@ -113,10 +115,21 @@ def test_same_seed_same_result_and_new_parameters_without_recompiling(compiled):
     assert len(_programs(cache)) == 1
 
 
+def test_a_shorter_trial_runs_on_the_same_program_and_stops_at_its_duration(compiled):
+    """The duration is a run argument: the shorter trial is not recompiled, ends at its
+    own length, and is the longer one's beginning (same seeds, same chip)."""
+    cache, (first, *_, shorter) = compiled
+    assert shorter["measures"]["build_s"] == 0 and len(_programs(cache)) == 1
+    steps = len(shorter["position"])
+    assert steps == math.ceil(1.25 / 0.02)             # a sample each encoder period
+    assert shorter["position"] == first["position"][:steps]
+    assert len(first["position"]) == math.ceil(2.0 / 0.02)
+
+
 def test_a_new_process_reuses_the_compiled_program(compiled):
     """A later process regenerates the code but compiles nothing: the program is not
     rewritten, and the trial is the same."""
-    cache, (first, _, _) = compiled
+    cache, (first, *_) = compiled
     program = _programs(cache)[0]
     before = program.stat().st_mtime_ns
     (later,) = _standalone([dict(BASE)], cache)
@@ -137,7 +150,7 @@ def test_a_calibrated_chip_runs_compiled_as_on_the_runtime_engine(compiled, tmp_
                           calibration.CalibrationSettings(duration_s=0.5),
                           progress=False).save(tmp_path / "chip")
     settings = {**BASE, "calibration": str(tmp_path / "chip")}
-    cache, (nominal, _, _) = compiled
+    cache, (nominal, *_) = compiled
     program = _programs(cache)[0]
     before = program.stat().st_mtime_ns
     (run,) = _standalone([dict(settings)], cache)
@@ -213,7 +226,7 @@ def test_a_standalone_sweep_stores_its_trials_beside_the_runtime_ones(tmp_path, 
 def test_a_velocity_offset_runs_compiled_as_on_the_runtime_engine(compiled):
     """The disturbance is a run argument: no recompile, and the compiled plant moves as
     the pymunk one under the same offset."""
-    cache, (nominal, _, _) = compiled
+    cache, (nominal, *_) = compiled
     program = _programs(cache)[0]
     before = program.stat().st_mtime_ns
     pushed = {**BASE, "disturbance_deg_s": 30.0, "disturbance_from_s": 1.0}
@@ -228,7 +241,7 @@ def test_a_velocity_offset_runs_compiled_as_on_the_runtime_engine(compiled):
 
 def test_a_damaged_compiled_program_is_rebuilt_and_runs_the_same(compiled):
     """(Last in this file: it rewrites the program the tests above reuse.)"""
-    cache, (first, _, _) = compiled
+    cache, (first, *_) = compiled
     program = _programs(cache)[0]
     program.write_bytes(program.read_bytes()[:4096])         # a torn copy
     (later,) = _standalone([dict(BASE)], cache)

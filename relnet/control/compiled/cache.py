@@ -1,8 +1,8 @@
 """The cache of compiled loop programs: one folder per program structure, one slot per
 process, at most :data:`MAX_PROGRAMS` structures kept.
 
-A program depends on its :class:`Structure` only (network size, ablation, dt, duration,
-periods, the profile's and the neuron model's contents, the trace rule); every other
+A program depends on its :class:`Structure` only (network size, ablation, dt, the
+longest trial it can run, periods, the profile's and the neuron model's contents, the trace rule); every other
 setting is a run-time argument. Each process compiles into its own slot of a
 structure's folder, under a lock held while it uses the slot, so parallel workers never
 write into a program another one is running. ``relnet cache`` lists and clears the cache.
@@ -14,6 +14,7 @@ import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
+from relnet.control.settings import MAX_DURATION_S
 from relnet.errors import SimulationError, UsageError
 from relnet.storage import user_cache
 
@@ -32,7 +33,9 @@ class Structure:
     n: int
     without: tuple
     dt_ms: float
-    duration_s: float
+    #: the longest trial the program runs: a trial stops at its own duration (a run
+    #: argument), so every trial up to this long shares one program
+    capacity_s: float
     encode_period_s: float
     decode_period_s: float
     profile: str
@@ -49,7 +52,7 @@ class Structure:
         """The structure of ``settings`` on ``profile`` under the neuron ``model``
         (a :class:`~relnet.chip.model.NeuronModel`)."""
         return cls(n=settings.n, without=tuple(sorted(settings.without)),
-                   dt_ms=float(settings.dt_ms), duration_s=float(settings.duration_s),
+                   dt_ms=float(settings.dt_ms), capacity_s=capacity(settings.duration_s),
                    encode_period_s=float(settings.encode_period_s),
                    decode_period_s=float(settings.decode_period_s), profile=profile.name,
                    trace_rule=settings.trace_rule, profile_digest=profile.digest,
@@ -62,6 +65,13 @@ class Structure:
             del fields["controller"]       # a P program keeps the key it had before
         text = json.dumps(fields, sort_keys=True, default=list)
         return hashlib.sha1(text.encode()).hexdigest()[:12]
+
+
+def capacity(duration_s: float) -> float:
+    """The length (s) of the program that runs a trial of ``duration_s``: one program
+    for every trial up to :data:`~relnet.control.settings.MAX_DURATION_S`, one of its own
+    for a longer one."""
+    return float(max(MAX_DURATION_S, duration_s))
 
 
 def cache_dir():

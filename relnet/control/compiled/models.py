@@ -22,7 +22,8 @@ Brian2's ``groups`` slot, so a read misses the C spikes of its own 0.1 ms step, 
 the runtime decoder sees; they count at the next read.)
 """
 import numpy as np
-from brian2 import NeuronGroup, StateMonitor, Synapses, TimedArray, linked_var, ms, second
+from brian2 import (Function, NeuronGroup, StateMonitor, Synapses, TimedArray, check_units,
+                    implementation, linked_var, ms, second)
 
 from relnet.control.controller import CONTROLLER_MODEL, DECODE
 from relnet.control.plant import PLANT_STEP, YawParameters, plant_namespace
@@ -46,7 +47,7 @@ def make_controller(structure, yaw=None):
 
 def make_target_schedule(structure):
     """The target a(t), one value per encoder period: a run-time argument."""
-    steps = int(round(structure.duration_s / structure.encode_period_s)) + 1
+    steps = int(round(structure.capacity_s / structure.encode_period_s)) + 1
     return TimedArray(np.zeros(steps), dt=structure.encode_period_s * second,
                       name="target_schedule")
 
@@ -99,3 +100,40 @@ def make_monitors(structure, controller):
                          dt=structure.decode_period_s * second, when="end", order=1,
                          name="acted")
     return sensed, acted
+
+
+#: Ends the program's run after the time step ``last`` (Brian2's stop flag, which its
+#: own Ctrl-C handler sets): a trial ends at its own duration, a run argument, so trials
+#: of every length up to the program's capacity share one program.
+STOP_CODE = """
+static inline double stop_after(const int64_t step, const int64_t last)
+{
+    if (step >= last)
+        Network::_globally_stopped = true;
+    return step >= last;
+}
+"""
+
+
+@implementation("cpp", STOP_CODE)
+@check_units(step=1, last=1, result=1)
+def stop_after(step, last):
+    raise NotImplementedError("stop_after runs in a compiled program only")
+
+
+def make_stopwatch(structure):
+    """A one-row group that stops the run after its time step ``last_step`` (a run
+    argument), at the end of that step, after every other object of it."""
+    watch = NeuronGroup(1, "last_step : integer (constant)\nstopped : 1",
+                        dt=structure.dt_ms * ms, name="stopwatch",
+                        namespace={"stop_after": stop_after})
+    watch.run_regularly("stopped = stop_after(t_in_timesteps, last_step)", when="end",
+                        order=100, name="stop")
+    return watch
+
+
+def steps_of(duration_s, dt_s):
+    """The time steps Brian2's ``run(duration_s)`` takes at ``dt_s``
+    (:meth:`brian2.Clock._calc_timestep`: rounded if within 1e-4 of a step, else up)."""
+    steps = int(np.round(duration_s / dt_s))
+    return steps if abs(steps * dt_s - duration_s) <= 1e-4 * dt_s else int(np.ceil(duration_s / dt_s))

@@ -1,8 +1,9 @@
 """A compiled closed loop: built once per :class:`~relnet.control.compiled.cache.Structure`,
 run many times with new run-time arguments.
 
-Kp, tau, the scale, both seeds (Poisson noise and chip mismatch), the starting position,
-the target schedule and a calibration's CAM counts are run-time arguments of the program
+Kp, tau, the scale, the duration, both seeds (Poisson noise and chip mismatch), the
+starting position, the target schedule and a calibration's CAM counts are run-time
+arguments of the program
 (Brian2's ``run_args``; the chip as its parameter arrays and the constants derived from
 them), so a trial that changes only those does not recompile.
 """
@@ -24,8 +25,8 @@ from relnet.chip.device import standalone_device
 from relnet.chip.groups import derived_values, neuron_parameters
 from relnet.control.compiled.cache import Structure, claim_slot
 from relnet.control.compiled.models import (make_controller, make_generators, make_monitors,
-                                            make_target_schedule,
-                                            make_traces)
+                                            make_stopwatch, make_target_schedule,
+                                            make_traces, steps_of)
 from relnet.control.plant import YawParameters, servo_values
 from relnet.errors import SimulationError, UsageError
 from relnet.network.builder import build, core_parameters
@@ -89,7 +90,9 @@ class CompiledLoop:
                            inputs=self.generators, model=self.model)
         traces = make_traces(s, self.built.views["C"], self.controller)
         self.sensed, self.acted = make_monitors(s, self.controller)
-        self.built.network.add(self.controller, traces, self.sensed, self.acted)
+        self.stopwatch = make_stopwatch(s)
+        self.built.network.add(self.controller, traces, self.sensed, self.acted,
+                               self.stopwatch)
         self.readers = (None if self.terms is None
                         else self.terms.compiled_terms(s, self.built, self.controller))
         if self.readers is not None:
@@ -101,7 +104,7 @@ class CompiledLoop:
                                         f"brian::_random_generators[_i].seed("
                                         f"(unsigned long) brian::{seed_name}[0] + _i);")
         # every constant comes from a group's namespace, none from this function's locals
-        self.built.network.run(s.duration_s * second, namespace={})
+        self.built.network.run(s.capacity_s * second, namespace={})
 
     def run_args(self, schedule, settings):
         """The program's arguments for one trial (see :meth:`run`)."""
@@ -121,12 +124,15 @@ class CompiledLoop:
         for key, value in derived_values(values, self.profile, self.model).items():
             view = getattr(neurons, key)
             args[view] = value * get_unit(view.dim)
-        times = np.arange(len(self.target_schedule.values)) * s.encode_period_s
+        # the schedule over the trial, then held to the program's end (never reached)
+        times = np.arange(steps_of(settings.duration_s, s.encode_period_s) + 1) * s.encode_period_s
+        target = np.full(len(self.target_schedule.values), float(schedule(times[-1])))
+        target[:len(times)] = [schedule(t) for t in times]
         start = settings.start if settings.start is not None else schedule(0.0)
         yaw = YawParameters()
         ctl = self.controller
         args.update({
-            self.target_schedule: np.array([schedule(t) for t in times], dtype=float),
+            self.target_schedule: target,
             ctl.theta: math.radians(yaw.angle(start)),
             ctl.kp: float(settings.kp),
             ctl.ki: float(settings.ki),
@@ -137,6 +143,7 @@ class CompiledLoop:
             ctl.disturbance: math.radians(settings.disturbance_deg_s) * Hz,
             ctl.t_disturbance: min(settings.disturbance_onset(schedule), 1e9) * second,
             self.generators.rate_max: settings.rate_max_hz * Hz,
+            self.stopwatch.last_step: steps_of(settings.duration_s, s.dt_ms * 1e-3) - 1,
         })
         servo = servo_values(settings.load_torque_n_m, settings.friction_n_m, yaw)
         args.update({getattr(ctl, key): value for key, value in servo.items()})
@@ -175,6 +182,7 @@ class CompiledLoop:
         #: starting it, loading its arrays and reading its results)
         self.last_loop_s = self.device._last_run_time
         wall = time.perf_counter() - tick
+        _forget_recorded_lengths(self.sensed, self.acted)
         yaw = YawParameters()
         t = np.asarray(self.sensed.t_)
         theta = np.asarray(self.sensed.theta[0])
@@ -195,6 +203,15 @@ class CompiledLoop:
             raise SimulationError(f"at t = {t[bad][0]:.3f} s the compiled plant's angle is "
                                   f"not finite: the loop diverged")
         return series, wall
+
+
+def _forget_recorded_lengths(*monitors):
+    """Let Brian2 read a run's recordings at their own length: it takes the length of a
+    monitor's 2-d record from the last one read, and trials differ in length."""
+    for monitor in monitors:
+        for var in monitor.variables.values():
+            if isinstance(getattr(var, "size", None), tuple) and len(var.size) == 2:
+                var.size = (0, var.size[1])
 
 
 _CLOCK_RESET = re.compile(r"^\s*_array_\w*clock_(timestep\[0\] = 0|t\[0\] = 0\.0);$")

@@ -25,8 +25,8 @@ def compiled_loop(settings, profile, progress=False):
     loop = _CURRENT.get("loop")
     if loop is None or loop.structure != structure:
         if progress:
-            print(f"building the compiled loop for {structure.duration_s:g} s on "
-                  f"{structure.profile} (the first build compiles, about 20 s)",
+            print(f"building the compiled loop for trials up to {structure.capacity_s:g} s "
+                  f"on {structure.profile} (the first build compiles, about 25 s)",
                   file=sys.stderr, flush=True)
         if loop is not None:
             loop.close()            # another structure: free the old slot
