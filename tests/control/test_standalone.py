@@ -1,4 +1,5 @@
 """The compiled closed loop (cpp_standalone) against the runtime reference."""
+import fcntl
 import json
 import math
 import os
@@ -34,6 +35,10 @@ def _standalone(runs, cache, **env):
 
 def _programs(cache):
     return sorted(Path(cache).glob("*/slot*/main"))
+
+
+def _structures(cache):
+    return {program.parent.parent for program in _programs(cache)}
 
 
 @pytest.fixture(scope="module")
@@ -112,18 +117,34 @@ def test_same_seed_same_result_and_new_parameters_without_recompiling(compiled):
     assert again["position"] == first["position"]
     # other Kp, tau and seeds reach the program: the trial differs
     assert np.max(np.abs(np.subtract(other["position"], first["position"]))) > 0.01
-    assert len(_programs(cache)) == 1
+    assert len(_structures(cache)) == 1
 
 
 def test_a_shorter_trial_runs_on_the_same_program_and_stops_at_its_duration(compiled):
     """The duration is a run argument: the shorter trial is not recompiled, ends at its
     own length, and is the longer one's beginning (same seeds, same chip)."""
     cache, (first, *_, shorter) = compiled
-    assert shorter["measures"]["build_s"] == 0 and len(_programs(cache)) == 1
+    assert shorter["measures"]["build_s"] == 0 and len(_structures(cache)) == 1
     steps = len(shorter["position"])
     assert steps == math.ceil(1.25 / 0.02)             # a sample each encoder period
     assert shorter["position"] == first["position"][:steps]
     assert len(first["position"]) == math.ceil(2.0 / 0.02)
+
+
+def test_a_second_slot_is_filled_by_copying_the_built_program(compiled):
+    """While another process holds the built slot, a new one copies that program into
+    its own slot rather than compiling it again: the program keeps its bytes and time
+    stamp, and the trial is the same."""
+    cache, (first, *_) = compiled
+    program = _programs(cache)[0]
+    with open(program.parent.with_suffix(".lock"), "w") as held:
+        fcntl.flock(held, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        (later,) = _standalone([dict(BASE)], cache)
+    copies = [p for p in _programs(cache) if p != program]
+    assert copies and all(p.parent.parent == program.parent.parent for p in copies)
+    assert copies[0].read_bytes() == program.read_bytes()
+    assert copies[0].stat().st_mtime_ns == program.stat().st_mtime_ns   # not relinked
+    assert later["position"] == first["position"]
 
 
 def test_a_new_process_reuses_the_compiled_program(compiled):

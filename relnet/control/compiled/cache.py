@@ -11,6 +11,7 @@ import fcntl
 import hashlib
 import json
 import shutil
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -100,6 +101,51 @@ def claim_slot(structure, root=None):
             continue
         return folder / f"slot{k}", handle
     raise SimulationError(f"all {SLOTS} slots of {folder} are in use by other processes")
+
+
+@contextmanager
+def building(slot):
+    """Hold ``slot``'s structure's build lock while ``slot`` is made ready: one process
+    compiles a structure while the others wait, then each of them copies the program
+    (:func:`copy_built_program`) instead of compiling it again."""
+    with open(Path(slot).parent / "build.lock", "w") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)
+
+
+def copy_built_program(slot):
+    """Fill the empty ``slot`` with the sources, objects and program of another slot of
+    its structure whose program is whole (its checksum holds); True if one was copied.
+    Time stamps are kept, so the compiler then finds nothing to redo."""
+    slot = Path(slot)
+    if (slot / "main").exists():
+        return False
+    for other in sorted(slot.parent.glob("slot*/")):
+        program = other / "main"
+        if other == slot or not program.exists() or not stamp(program).exists():
+            continue
+        if stamp(program).read_text() != digest(program):
+            continue
+        try:
+            shutil.copytree(other, slot, dirs_exist_ok=True,
+                            ignore=shutil.ignore_patterns("results*"))
+        except (OSError, shutil.Error):
+            shutil.rmtree(slot, ignore_errors=True)    # compile instead
+            return False
+        return True
+    return False
+
+
+def stamp(program):
+    """The file holding the checksum ``program`` was built with."""
+    return program.with_name(program.name + ".sha256")
+
+
+def digest(path):
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
 def _in_use(folder):

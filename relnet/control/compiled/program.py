@@ -8,7 +8,6 @@ arguments of the program
 them), so a trial that changes only those does not recompile.
 """
 import math
-import hashlib
 import os
 import re
 import shutil
@@ -23,7 +22,8 @@ from brian2.codegen.cpp_prefs import get_compiler_and_args
 from relnet.chip import equations
 from relnet.chip.device import standalone_device
 from relnet.chip.groups import derived_values, neuron_parameters
-from relnet.control.compiled.cache import Structure, claim_slot
+from relnet.control.compiled.cache import (Structure, building, claim_slot,
+                                           copy_built_program, digest, stamp)
 from relnet.control.compiled.models import (make_controller, make_generators, make_monitors,
                                             make_stopwatch, make_target_schedule,
                                             make_traces, steps_of)
@@ -53,7 +53,7 @@ class CompiledLoop:
         self.profile, self.model = profile, neuron_model(settings)
         self.structure = Structure.of(settings, profile, self.model)
         self.directory, self.lock = Path(directory) if directory else None, None
-        self.runs, self.build_s = 0, 0.0
+        self.runs, self.build_s, self.copied = 0, 0.0, False
         self.device = None
 
     def compile(self):
@@ -62,13 +62,20 @@ class CompiledLoop:
         tick = time.perf_counter()
         if self.directory is None:
             self.directory, self.lock = claim_slot(self.structure)
+            with building(self.directory):
+                self.copied = copy_built_program(self.directory)
+                self._build()
+        else:
+            self._build()
+        self.build_s = time.perf_counter() - tick
+        return self
+
+    def _build(self):
         self.directory.mkdir(parents=True, exist_ok=True)
         with standalone_device(self.directory) as device:
             self.device = device
             self._create()
             compile_program(device, self.directory, self.built.neurons.name)
-        self.build_s = time.perf_counter() - tick
-        return self
 
     def close(self):
         """Free this program's cache slot."""
@@ -294,22 +301,14 @@ def compile_program(device, directory, chip_name):
     _drop_if_damaged(directory / "main")
     device.compile_source(str(directory), get_compiler_and_args()[0], debug=False,
                           clean=False)
-    _stamp(directory / "main").write_text(_digest(directory / "main"))
-
-
-def _stamp(binary):
-    return binary.with_name(binary.name + ".sha256")
-
-
-def _digest(path):
-    return hashlib.sha256(path.read_bytes()).hexdigest()
+    stamp(directory / "main").write_text(digest(directory / "main"))
 
 
 def _drop_if_damaged(binary):
     """Remove a compiled program whose bytes are not those it was built with (a
     damaged cache, an interrupted copy), so that make links it anew; say so."""
-    stamp = _stamp(binary)
-    if binary.exists() and (not stamp.exists() or stamp.read_text() != _digest(binary)):
+    kept = stamp(binary)
+    if binary.exists() and (not kept.exists() or kept.read_text() != digest(binary)):
         binary.unlink()
         print(f"relnet: the compiled program {binary} was damaged (its checksum changed); "
               f"rebuilding it", file=sys.stderr, flush=True)
