@@ -3,7 +3,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from relnet.control.settings import LoopSettings
+from relnet.control.settings import SWEEP_ENGINE, LoopSettings
 from relnet.errors import RelnetError
 from relnet.params import add_params, settings_from
 from relnet.study.experiments import run_experiment
@@ -42,7 +42,7 @@ def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False, cont
     add_params(parser, SweepOptions, only=sweep, defaults={"trials": trials, "chips": chips})
     run_options = ["profile"] + (["engine"] if engine else []) + (
         ["controller", "ki", "kd", "terms"] if controller else [])
-    add_params(parser, LoopSettings, only=run_options)
+    add_params(parser, LoopSettings, only=run_options, defaults={"engine": SWEEP_ENGINE})
     if calibrate:
         parser.add_argument("--calibrate", action="store_true",
                             help="calibrate each chip first (the default: relnet calibrate, "
@@ -57,6 +57,8 @@ def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False, cont
             parser.error("--raw and --calibrate: choose one")
         args.calibrate = not args.raw
     args.workers = settings_from(SweepOptions, args).workers
+    if engine:
+        args.engine = LoopSettings(engine=args.engine).engine     # auto: the one it picks
     return args
 
 

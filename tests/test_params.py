@@ -10,7 +10,7 @@ import pytest
 
 from relnet.cli.parsers import SCHEDULE_PREFIX, SCHEDULES, build_parser
 from relnet.control.schedules import DURATIONS, Step
-from relnet.control.settings import TERM_GAINS, LoopSettings, OpenLoopSettings
+from relnet.control.settings import SWEEP_ENGINE, TERM_GAINS, LoopSettings, OpenLoopSettings
 from relnet.errors import UsageError
 from relnet.params import Param, declaration, declared, settings_from
 
@@ -148,7 +148,8 @@ def test_a_schedule_is_read_from_its_declared_options():
 
 
 def test_the_scripts_share_the_command_lines_defaults():
-    """An experiment script's --workers, --engine and --profile are the CLI's."""
+    """An experiment script's --workers, --engine and --profile are the CLI's (the
+    sweeps' engine: auto, resolved to the one it picks)."""
     code = ("import sys; sys.argv = ['step_response.py']; sys.path.insert(0, 'experiments')\n"
             "import os, json, _common\n"
             "a = _common.parse(open('experiments/step_response.py').read().split('\"\"\"')[1],"
@@ -159,7 +160,7 @@ def test_the_scripts_share_the_command_lines_defaults():
                          text=True, check=True)
     workers, engine, profile, chips, trials, cores = json.loads(out.stdout)
     assert workers == max(1, cores or 1)
-    assert (engine, profile) == (LoopSettings.engine, LoopSettings.profile)
+    assert (engine, profile) == (LoopSettings(engine=SWEEP_ENGINE).engine, LoopSettings.profile)
     assert (chips, trials) == (1, 3)
 
 

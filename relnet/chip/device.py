@@ -12,11 +12,9 @@ from brian2 import get_device, prefs, set_device
 from brian2.devices.cpp_standalone.device import CPPStandaloneDevice
 from brian2.devices.device import RuntimeDevice, all_devices, reset_device
 
+from relnet.chip.compiler import SIMD_FLAG
 from relnet.errors import UsageError
 
-#: gcc flag that honours the ``omp simd`` pragma the compiled loop adds to the chip's
-#: state update (see :func:`relnet.control.compiled.program.vectorised`).
-SIMD_FLAG = "-fopenmp-simd"
 
 
 def require_runtime(what):
@@ -58,3 +56,4 @@ def standalone_device(directory):
         prefs.codegen.cpp.extra_compile_args_gcc = flags
         if switched:
             reset_device()          # pops what set_device pushed: the caller's device
+

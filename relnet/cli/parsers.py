@@ -10,7 +10,7 @@ from relnet.cli.options import (add_chip, add_dt, add_json, add_model, add_netwo
                                 add_run_common)
 from relnet.control.compiled.cache import MAX_PROGRAMS
 from relnet.control.schedules import DURATIONS, Sine, Step
-from relnet.control.settings import LoopSettings, OpenLoopSettings
+from relnet.control.settings import SWEEP_ENGINE, LoopSettings, OpenLoopSettings
 from relnet.params import add_params
 from relnet.study.sweep import SweepOptions
 
@@ -130,7 +130,7 @@ def add_reproduce(sub):
     p.add_argument("--figures-only", action="store_true", help="simulate nothing, redraw")
     add_profile(p)
     add_params(p, SweepOptions, only=("chips", "workers", "scheduler"))
-    add_params(p, LoopSettings, only=("engine",))
+    add_params(p, LoopSettings, only=("engine",), defaults={"engine": SWEEP_ENGINE})
     p.add_argument("--raw", action="store_true", help="run the closed-loop experiments on "
                    "the chips as they come (by default a mismatched chip is calibrated "
                    "first, kept in RESULTS/calibrations/)")

@@ -1,6 +1,7 @@
 """``relnet reproduce``: every experiment the paper's figures need, then every figure."""
 import time
 
+from relnet.control.settings import LoopSettings
 from relnet.study import experiments, figures, openloop_studies
 from relnet.study.specs import Protocol
 from relnet.study.sweep import cluster_executor
@@ -13,18 +14,19 @@ def run(args):
     pool = sweep.workers
     trials = 1 if args.quick else 3
     t0 = time.perf_counter()
+    engine = LoopSettings(engine=args.engine).engine        # auto: resolved once, here
     if not args.figures_only:
         executor = cluster_executor(args.scheduler) if args.scheduler else None
         # the step protocol under both readings (docs/loop-dynamics.md), then the pursuits
         for kind, step in (("step", None), ("step", CONSISTENT_STEP), ("dtp", None),
                            ("sine", None)):
             protocol = Protocol(kind, trials=trials, chips=sweep.chips, profile=args.profile,
-                                engine=args.engine, calibrate=not args.raw, step=step)
+                                engine=engine, calibrate=not args.raw, step=step)
             experiments.run_experiment(protocol, args.results, workers=pool, executor=executor)
         openloop_studies.run_ablation(args.results, seeds=1 if args.quick else 3,
                                       points=8 if args.quick else 16, workers=pool,
                                       executor=executor)
-    made = figures.make_all(args.results, out, args.profile, args.engine)
+    made = figures.make_all(args.results, out, args.profile, engine)
     print(f"made {len(made)} figures and tables in {out}/ from {args.results}/ "
           f"in {time.perf_counter() - t0:.0f} s:")
     for path in made:

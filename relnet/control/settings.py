@@ -3,6 +3,7 @@
 import math
 from dataclasses import dataclass
 
+from relnet.chip.compiler import compiler_works
 from relnet.control.measures import RMSE_WINDOW_S
 from relnet.control.yaw import YawParameters
 from relnet.errors import UsageError
@@ -39,6 +40,11 @@ MAX_DURATION_S = 3600.0
 #: reference) or ``standalone`` (plant, encoder and decoder as Brian2 code, compiled
 #: with the network into one program; :mod:`relnet.control.compiled`).
 ENGINES = ("runtime", "standalone")
+#: ``auto``: the compiled loop where a C++ compiler works and the run allows it (a
+#: ``fresh`` calibration and the reference terms need the runtime engine), the runtime
+#: engine otherwise; the sweeps' and reproductions' default (:data:`SWEEP_ENGINE`).
+AUTO = "auto"
+SWEEP_ENGINE = AUTO
 
 _VELOCITY_LIMIT = YawParameters().velocity_limit_deg_s
 _TORQUE_CAP = YawParameters().torque_cap_n_m
@@ -81,9 +87,11 @@ class LoopSettings(ChipSettings):
                          " the first target)", low=0.0, high=1.0, optional=True,
                          metavar="B0")
     engine: str = param("runtime", "--engine", "runtime (Python loop with the pymunk "
-                        "plant, the reference) or standalone (the whole loop compiled by "
-                        "Brian2's cpp_standalone; compiles once, about 20 s, then runs "
-                        "several times faster)", kind=str, choices=ENGINES, metavar="ENGINE")
+                        "plant, the reference), standalone (the whole loop compiled by "
+                        "Brian2's cpp_standalone; compiles once, about 25 s, then runs "
+                        "about 5x faster) or auto (standalone where a C++ compiler works "
+                        "and the run allows it, else runtime)", kind=str,
+                        choices=ENGINES + (AUTO,), metavar="ENGINE")
     #: "paper": Eq. 2 read literally (the default: its lag is 0.3 s where the exponential
     #: trace's is 0.5 s, docs/loop-dynamics.md), or "exponential" (encoding.TRACE_RULES)
     trace_rule: str = param("paper", "--trace-rule", "how C's traces decay: paper (Eq. 2 "
@@ -138,6 +146,10 @@ class LoopSettings(ChipSettings):
     def __post_init__(self):
         super().__post_init__()
         flag = self.flag
+        if self.engine == AUTO:
+            runtime_only = self.calibration == FRESH or self.terms == "reference"
+            self.engine = ("standalone" if not runtime_only and compiler_works()
+                           else "runtime")
         if self.calibration == FRESH and self.engine != "runtime":
             raise UsageError(f"{flag('calibration')} fresh needs {flag('engine')} runtime: the "
                              f"calibration runs Brian2's runtime device; for the compiled "

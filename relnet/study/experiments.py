@@ -6,6 +6,7 @@ Each trial stores ``<key>.npz`` (trajectories, decoded error, spikes) and
 is written last, so its presence marks a finished trial and a rerun skips it.
 """
 import math
+from dataclasses import replace
 from pathlib import Path
 from typing import Any, Dict, List, Optional
 
@@ -77,6 +78,12 @@ def save_trial_arrays(result, path, save_spikes=True):
     save_npz_atomic(path, **arrays)
 
 
+def resolved(p: Protocol) -> Protocol:
+    """``p`` with its engine checked, and ``auto`` made the engine it picks
+    (:data:`relnet.control.settings.AUTO`), so that keys and settings name what ran."""
+    return replace(p, engine=LoopSettings(engine=p.engine).engine)
+
+
 def protocol(p: Protocol, out_dir: Optional[str] = None) -> List[TrialSpec]:
     """Every trial of the experiment ``p``, in the paper's settings unless it says
     otherwise. A standalone engine's trials carry ``_standalone`` in their key, so the
@@ -86,6 +93,7 @@ def protocol(p: Protocol, out_dir: Optional[str] = None) -> List[TrialSpec]:
     ``trace_rule`` are recorded in the settings, not in the key: such trials belong in
     another directory. Calibrated trials under ``out_dir`` read their chip's calibration
     from :func:`calibration_file`."""
+    p = resolved(p)
     controller = _controller_fields(p.controller)
     calibrate = bool(p.calibrate) and load_profile(p.profile).has_mismatch
     combos = [(kp, TAU_FOR_KP) for kp in p.kp_values]
@@ -194,7 +202,7 @@ def run_experiment(p: Protocol, out_dir: str, workers: int = 1, executor: Any = 
     cache slot, kept for later runs) and runs every further trial without recompiling.
     """
     chip = load_profile(p.profile)      # fail before starting a pool on a bad profile
-    LoopSettings(engine=p.engine)       # and on a bad engine
+    p = resolved(p)                     # and on a bad engine
     directory = Path(out_dir) / p.kind
     specs = protocol(p, out_dir)
     kept = {(s.settings["calibration"], s.settings["chip_seed"], s.settings.get("dt_ms"))

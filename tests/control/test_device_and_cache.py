@@ -98,3 +98,24 @@ def test_relnet_cache_lists_and_clears(tmp_path, monkeypatch, capsys):
     assert main(["cache", "clear"]) == 0
     assert "removed 3 program(s)" in capsys.readouterr().out
     assert list(tmp_path.iterdir()) == []
+
+
+def test_auto_picks_the_compiled_loop_where_a_compiler_works(monkeypatch, capsys):
+    from relnet.chip import compiler as device
+    monkeypatch.setattr(device, "_COMPILER", {})
+    assert LoopSettings(engine="auto").engine == "standalone"
+    # what the compiled loop cannot run stays on the runtime engine
+    assert LoopSettings(engine="auto", calibration="fresh").engine == "runtime"
+    assert LoopSettings(engine="auto", controller="pi", terms="reference").engine == "runtime"
+    assert capsys.readouterr().err == ""
+
+
+def test_auto_without_a_compiler_runs_the_runtime_engine_and_says_so_once(monkeypatch,
+                                                                           capsys):
+    from relnet.chip import compiler as device
+    monkeypatch.setattr(device, "_COMPILER", {})
+    monkeypatch.setenv("CXX", "relnet-no-such-compiler")
+    assert LoopSettings(engine="auto").engine == "runtime"
+    assert LoopSettings(engine="auto", kp=50).engine == "runtime"
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "relnet-no-such-compiler not found" in err

@@ -133,13 +133,13 @@ def test_a_damaged_compiled_program_is_dropped_and_said(tmp_path, capsys):
     from relnet.control.compiled import program
     binary = tmp_path / "main"
     binary.write_bytes(b"\x7fELF a program")
-    program._stamp(binary).write_text(program._digest(binary))
+    program.stamp(binary).write_text(program.digest(binary))
     program._drop_if_damaged(binary)
     assert binary.exists() and capsys.readouterr().err == ""
     binary.write_bytes(b"\x7fELF a prog")                   # truncated
     program._drop_if_damaged(binary)
     assert not binary.exists() and "damaged" in capsys.readouterr().err
     binary.write_bytes(b"\x7fELF unstamped")
-    program._stamp(binary).unlink()
+    program.stamp(binary).unlink()
     program._drop_if_damaged(binary)
     assert not binary.exists()
