@@ -18,18 +18,21 @@ def ideal():
 
 
 @pytest.fixture(autouse=True, scope="session")
-def _kept_calibrations(tmp_path_factory):
-    """Calibrations made on first use go to a folder of the test session, not the
-    user's cache. The session's workers (pytest-xdist) share it: the kept store's lock
-    lets one measure a chip while the other waits and reads it, instead of both
-    measuring it side by side."""
+def _session_caches(tmp_path_factory):
+    """Calibrations made on first use and compiled programs go to folders of the test
+    session, not the user's caches. The session's workers (pytest-xdist) share them: the
+    kept store's lock lets one measure a chip while the other waits and reads it, and a
+    program's build lock lets one compile it while the other waits and copies it.
+    (Tests of the program cache itself use their own folder.)"""
     root = tmp_path_factory.getbasetemp()
     if os.environ.get("PYTEST_XDIST_WORKER"):
         root = root.parent          # the session's folder, above each worker's own
-    folder = root / "kept_calibrations"
-    folder.mkdir(exist_ok=True)
     mp = pytest.MonkeyPatch()
-    mp.setenv("RELNET_CALIBRATION_DIR", str(folder))
+    for variable, name in (("RELNET_CALIBRATION_DIR", "kept_calibrations"),
+                           ("RELNET_STANDALONE_DIR", "compiled_programs")):
+        folder = root / name
+        folder.mkdir(exist_ok=True)
+        mp.setenv(variable, str(folder))
     yield
     mp.undo()
 

@@ -1,11 +1,23 @@
 """``relnet reproduce``: every experiment the paper's figures need, then every figure."""
 import time
 
-from relnet.control.settings import LoopSettings
+from relnet.control.settings import AUTO, ENGINES, LoopSettings
 from relnet.study import experiments, figures, openloop_studies
 from relnet.study.specs import Protocol
 from relnet.study.sweep import cluster_executor
-from relnet.study.trials import CONSISTENT_STEP
+from relnet.study.trials import CONSISTENT_STEP, load_trials
+
+
+def _engine(args):
+    """The engine of this reproduction, ``auto`` resolved once. Redrawing only, ``auto``
+    reads the results the other engine left when the one it picks left none."""
+    engine = LoopSettings(engine=args.engine).engine
+    if args.figures_only and args.engine == AUTO:
+        other = next(e for e in ENGINES if e != engine)
+        if (not load_trials(args.results, "step", args.profile, engine)
+                and load_trials(args.results, "step", args.profile, other)):
+            return other
+    return engine
 
 
 def run(args):
@@ -14,7 +26,7 @@ def run(args):
     pool = sweep.workers
     trials = 1 if args.quick else 3
     t0 = time.perf_counter()
-    engine = LoopSettings(engine=args.engine).engine        # auto: resolved once, here
+    engine = _engine(args)
     if not args.figures_only:
         executor = cluster_executor(args.scheduler) if args.scheduler else None
         # the step protocol under both readings (docs/loop-dynamics.md), then the pursuits

@@ -1,8 +1,13 @@
 """One closed-loop trial, on the engine its settings name."""
+import time
+
 from relnet.control.compiled.runner import run_compiled
+from relnet.control.measures import measure
+from relnet.control.results import LoopResult
 from relnet.control.runtime_loop import run_runtime
 from relnet.errors import UsageError
 from relnet.network.kept_calibration import with_kept_calibration
+from relnet.storage import fields_json
 
 
 def run_closed_loop(schedule: "Step | DiscretePursuit | Sine", settings: "LoopSettings",
@@ -43,16 +48,22 @@ def run_closed_loop(schedule: "Step | DiscretePursuit | Sine", settings: "LoopSe
         The plant state or the command became non-finite (says when).
     """
     profile = profile or settings.chip()
-    if settings.engine == "standalone":
-        if plant is not None or built is not None:
-            raise UsageError("the standalone engine compiles its own plant and network; "
-                             "a Python plant or a prebuilt network needs --engine runtime")
-        settings = with_kept_calibration(settings, profile, fresh_process=True,
-                                         progress=progress)
-        settings = settings.with_kept(profile, fresh_process=True, progress=progress)
-        return run_compiled(schedule, settings, profile, progress=progress)
+    compiled = settings.engine == "standalone"
+    if compiled and (plant is not None or built is not None):
+        raise UsageError("the standalone engine compiles its own plant and network; "
+                         "a Python plant or a prebuilt network needs --engine runtime")
     if built is None:
-        settings = with_kept_calibration(settings, profile, progress=progress)
-        settings = settings.with_kept(profile, progress=progress)
-    return run_runtime(schedule, settings, profile, plant=plant, progress=progress,
-                       built=built)
+        settings = with_kept_calibration(settings, profile, fresh_process=compiled,
+                                         progress=progress)
+        settings = settings.with_kept(profile, fresh_process=compiled, progress=progress)
+    wall0 = time.perf_counter()
+    if compiled:
+        series, own, run_wall = run_compiled(schedule, settings, profile, progress=progress)
+    else:
+        series, own, run_wall = run_runtime(schedule, settings, profile, plant=plant,
+                                            progress=progress, built=built)
+    # the same measures of the same series, whichever engine made them
+    measures = {**measure(schedule, series, settings.rmse_window_s), **own}
+    return LoopResult(settings=settings.to_json(), schedule=fields_json(schedule),
+                      measures=measures, series=series, wall_s=time.perf_counter() - wall0,
+                      run_wall_s=run_wall)

@@ -17,22 +17,30 @@ from tqdm import tqdm
 
 from relnet.chip.device import require_runtime
 from relnet.control.controller import NoTerms, pid_command
-from relnet.control.measures import measure
 from relnet.control.plant import PymunkYaw
 from relnet.control.progress import progress_report
-from relnet.control.results import LoopResult
 from relnet.errors import SimulationError
 from relnet.network.encoding import Encoder, TraceDecoder
 from relnet.network.extensions import extension
 from relnet.network.prepare import prepare
-from relnet.storage import fields_json
+
+
+def _plant_of(schedule, settings):
+    """The default plant: the pymunk head at ``settings.start`` (or the first target),
+    with the settings' disturbance, load and friction."""
+    start = settings.start if settings.start is not None else schedule(0.0)
+    return PymunkYaw(start=start, disturbance_deg_s=settings.disturbance_deg_s,
+                     disturbance_from_s=settings.disturbance_onset(schedule),
+                     load_torque_n_m=settings.load_torque_n_m,
+                     friction_n_m=settings.friction_n_m)
 
 
 class _Loop:
     """The two callbacks of one trial and what they record."""
 
-    def __init__(self, built, schedule, settings, plant):
-        self.built, self.schedule, self.settings, self.plant = built, schedule, settings, plant
+    def __init__(self, built, schedule, settings, plant=None):
+        self.built, self.schedule, self.settings = built, schedule, settings
+        self.plant = plant or _plant_of(schedule, settings)
         self.encoder = Encoder(built, settings.n, settings.rate_max_hz)
         self.decoder = TraceDecoder(built.spikes, built.neuron_slices["C"], settings.tau_s,
                                     rule=settings.trace_rule)
@@ -81,17 +89,12 @@ class _Loop:
 
 def run_runtime(schedule, settings, profile, plant=None, progress=True, built=None):
     """Run one closed-loop trial on the runtime device (see
-    :func:`relnet.control.closed_loop.run_closed_loop`)."""
+    :func:`relnet.control.closed_loop.run_closed_loop`); return its series, the
+    engine's own measures and the seconds spent in ``Network.run``."""
     require_runtime("the closed loop")
-    wall0 = time.perf_counter()
     built = built or prepare(settings, profile, progress=progress)
     # after the build: a calibration there draws Poisson spikes of its own
     brian_seed(settings.seed)
-    start = settings.start if settings.start is not None else schedule(0.0)
-    plant = plant or PymunkYaw(start=start, disturbance_deg_s=settings.disturbance_deg_s,
-                               disturbance_from_s=settings.disturbance_onset(schedule),
-                               load_torque_n_m=settings.load_torque_n_m,
-                               friction_n_m=settings.friction_n_m)
     loop = _Loop(built, schedule, settings, plant)
     ops = loop.operations()
     built.network.add(*ops)
@@ -111,8 +114,5 @@ def run_runtime(schedule, settings, profile, plant=None, progress=True, built=No
     run_wall = time.perf_counter() - tick
     series = {k: np.asarray(v, dtype=float) for k, v in loop.rec.items()}
     series["built"] = built
-    measures = measure(schedule, series, settings.rmse_window_s)
-    measures["saturated_fraction"] = loop.plant.saturated_steps / max(1, loop.plant.steps)
-    return LoopResult(settings=settings.to_json(), schedule=fields_json(schedule),
-                      measures=measures, series=series,
-                      wall_s=time.perf_counter() - wall0, run_wall_s=run_wall)
+    saturated = loop.plant.saturated_steps / max(1, loop.plant.steps)
+    return series, {"saturated_fraction": saturated}, run_wall

@@ -32,9 +32,8 @@ print(json.dumps(out))
 @pytest.mark.slow
 @pytest.mark.standalone
 def test_a_runtime_run_after_a_compiled_one_in_one_process(tmp_path):
-    env = {**os.environ, cache.CACHE_ENV: str(tmp_path / "programs")}
     out = subprocess.run([sys.executable, "-c", BOTH_ENGINES], capture_output=True,
-                         text=True, env=env, timeout=600)
+                         text=True, timeout=600)
     assert out.returncode == 0, out.stderr[-2000:]
     runs = json.loads(out.stdout.strip().splitlines()[-1])
     assert runs["standalone"]["device"] == "RuntimeDevice"      # handed back

@@ -219,7 +219,6 @@ def test_a_standalone_sweep_stores_its_trials_beside_the_runtime_ones(tmp_path, 
     """run_experiment on the standalone engine: a fresh worker process compiles the loop,
     the trial is stored under its own key with its engine, spikes and trajectories."""
     from relnet.study import experiments, figures
-    monkeypatch.setenv("RELNET_STANDALONE_DIR", str(tmp_path / "cache"))
     results = experiments.run_experiment(
         Protocol("step", trials=1, profile="ideal", duration_s=1.0, kp_values=(100.0,),
                  tau_values=(), engine="standalone"), tmp_path, progress=False)

@@ -1,17 +1,13 @@
 """Running closed-loop trials as compiled programs: this process's program, reused for
 every trial of its structure."""
 import sys
-import time
 
 import numpy as np
 
 from relnet.control.compiled.cache import Structure
 from relnet.control.compiled.program import CompiledLoop
-from relnet.control.measures import measure
 from relnet.control.plant import YawParameters
-from relnet.control.results import LoopResult
 from relnet.network.calibration import Calibration
-from relnet.storage import fields_json
 from relnet.network.prepare import neuron_model
 
 #: This process's compiled loop (Brian2 has one cpp_standalone device per process).
@@ -37,15 +33,10 @@ def compiled_loop(settings, profile, progress=False):
 
 def run_compiled(schedule, settings, profile, progress=True):
     """Run one closed-loop trial as a compiled program; the standalone twin of
-    :func:`relnet.control.runtime_loop.run_runtime`, with the same measures.
-
-    Returns
-    -------
-    relnet.control.results.LoopResult
-        ``series["built"]`` is the program's network; ``build_s`` in the measures is the
-        time spent generating and compiling it in this call (0 when it was reused).
-    """
-    wall0 = time.perf_counter()
+    :func:`relnet.control.runtime_loop.run_runtime`: its series (``series["built"]`` is
+    the program's network), its own measures (``build_s``: the time spent generating
+    and compiling the program in this call, 0 when it was reused) and the seconds the
+    program ran."""
     if settings.calibration_file():
         # a wrong or missing file fails here, not after minutes of compiling
         Calibration.load(settings.calibration_file()).require_chip(
@@ -58,11 +49,6 @@ def run_compiled(schedule, settings, profile, progress=True):
     build_s = loop.build_s if loop is not fresh else 0.0
     series, run_wall = loop.run(schedule, settings)
     series["built"] = loop.built
-    measures = measure(schedule, series, settings.rmse_window_s)
     cap = YawParameters().velocity_limit_deg_s
-    measures["saturated_fraction"] = float(np.mean(np.abs(series["command"]) > cap))
-    measures["build_s"] = build_s
-    measures["program_loop_s"] = loop.last_loop_s
-    return LoopResult(settings=settings.to_json(), schedule=fields_json(schedule),
-                      measures=measures, series=series,
-                      wall_s=time.perf_counter() - wall0, run_wall_s=run_wall)
+    return series, {"saturated_fraction": float(np.mean(np.abs(series["command"]) > cap)),
+                    "build_s": build_s, "program_loop_s": loop.last_loop_s}, run_wall
