@@ -6,11 +6,14 @@ pair of CAM counts: 24 configurations of the same chip, then 7 more for the twin
 are independent (each configuration empties every connection between chip neurons but
 the few it sets), so the bench simulates them as copies of the chip's neurons, side by
 side: copy k carries configuration k, each neuron of it with exactly its chip's
-parameters (mismatch included), its own generators and its own Poisson noise. One
-simulation of 2.2 s then measures what took 24 runs one after another: Brian2's cost per
-time step is paid once, not 24 times, and only the populations a configuration touches
-are simulated.
+parameters (mismatch included), its own generators and its own Poisson noise. Two
+simulations of 2.2 s, side by side on two cores (:func:`side_by_side`), then measure
+what took 24 runs one after another: Brian2's cost per time step is paid twice, not 24
+times, and only the populations a configuration touches are simulated.
 """
+import multiprocessing
+import os
+import sys
 from dataclasses import dataclass, field
 from typing import Dict, List, Sequence, Tuple
 
@@ -20,7 +23,13 @@ from brian2 import seed as brian_seed
 
 from relnet.chip.codegen import code_object_class
 from relnet.chip.groups import make_neuron_group, make_synapses, neuron_parameters
+from relnet.errors import SimulationError
 from relnet.network.builder import core_parameters, refuse_biases
+
+#: The configurations of one call are split among this many simulations, whatever the
+#: number of cores (so the same seed gives the same rates on any machine); on Linux
+#: with a core free, the second runs in a forked process beside the first.
+SIMULATIONS = 2
 
 #: A configuration: ([(projection, m)], drive), where m is a CAM count (or one per
 #: synapse of the projection) and drive names the generators on ("A", "B" or "AB").
@@ -70,7 +79,7 @@ class Bench:
                                         blocks=netlist.mismatch_blocks())
         self.kinds = {p.name: p.kind for p in netlist.populations}
         self.kept: Dict[int, np.ndarray] = {}
-        brian_seed(cfg.seed)
+        self.calls = 0
 
     def rates_of(self, pop: str, hz: np.ndarray) -> np.ndarray:
         """The entries of ``hz`` (one per chip neuron) that belong to ``pop``."""
@@ -86,8 +95,24 @@ class Bench:
 
     def count(self, configs: Sequence[Config]) -> List[np.ndarray]:
         """Spike rate of every chip neuron (Hz, zero where a configuration leaves it
-        out) in each configuration, all measured in one simulation."""
+        out) in each configuration: in :data:`SIMULATIONS` simulations side by side, each
+        with its own Poisson seed, one per process where a core is free."""
+        parts = [list(configs[k::SIMULATIONS]) for k in range(SIMULATIONS)]
+        parts = [part for part in parts if part]
+        self.calls += 1
+        seeds = [int(np.random.SeedSequence([self.cfg.seed, self.calls, k]).generate_state(1)[0])
+                 for k in range(len(parts))]
+        counted = side_by_side(self._simulate, list(zip(parts, seeds)))
+        self.bar.update(len(configs))
+        out = [None] * len(configs)
+        for k, rates in enumerate(counted):
+            out[k::SIMULATIONS] = rates
+        return out
+
+    def _simulate(self, configs, seed):
+        """The rates of ``configs``, measured in one simulation with Poisson seed ``seed``."""
         cfg, copies = self.cfg, self.copies(configs)
+        brian_seed(seed)
         spikes = SpikeMonitor(copies.neurons, name="calibration_spikes",
                               codeobj_class=code_object_class())
         network = Network(copies.neurons, copies.generators, spikes, *copies.synapses)
@@ -97,7 +122,6 @@ class Bench:
         size = copies.layout.neurons
         per_copy = np.bincount(np.asarray(spikes.i_[first:]), minlength=size * len(configs))
         per_copy = per_copy.reshape(len(configs), size) / cfg.duration_s
-        self.bar.update(len(configs))
         return [self._on_chip(copies.layout, row) for row in per_copy]
 
     def copies(self, configs: Sequence[Config]) -> "Copies":
@@ -189,3 +213,45 @@ class Bench:
 
 def _per_synapse(proj, m):
     return np.broadcast_to(np.asarray(m, dtype=float), (len(proj.pre_idx),)).copy()
+
+
+def side_by_side(function, calls):
+    """``[function(*args) for args in calls]``, the calls after the first in forked
+    processes while this one runs the first, where that can be done safely (Linux, more
+    than one core, not inside a daemonic pool worker); one after another otherwise."""
+    if len(calls) == 1 or not _can_fork():
+        return [function(*args) for args in calls]
+    context = multiprocessing.get_context("fork")
+    children = []
+    for args in calls[1:]:
+        reader, writer = context.Pipe(duplex=False)
+        child = context.Process(target=_child, args=(function, args, writer), daemon=True)
+        child.start()
+        writer.close()
+        children.append((child, reader))
+    results = [function(*calls[0])]
+    for child, reader in children:
+        try:
+            status, value = reader.recv()
+        except EOFError:
+            status, value = "error", f"exit code {child.join() or child.exitcode}"
+        child.join()
+        if status != "ok":
+            raise SimulationError(f"a calibration simulation in process {child.pid} "
+                                  f"failed: {value}")
+        results.append(value)
+    return results
+
+
+def _child(function, args, writer):
+    try:
+        writer.send(("ok", function(*args)))
+    except BaseException as err:            # reported by the parent, with its cause
+        writer.send(("error", f"{type(err).__name__}: {err}"))
+    finally:
+        writer.close()
+
+
+def _can_fork():
+    return (sys.platform.startswith("linux") and (os.cpu_count() or 1) > 1
+            and not multiprocessing.current_process().daemon)

@@ -63,3 +63,28 @@ def test_a_copy_answers_as_the_chip_measured_alone(bench):
     assert a.mean() > 5
     assert abs(a.mean() - b.mean()) < 0.15 * a.mean()
     assert np.corrcoef(a, b)[0, 1] > 0.8                 # each neuron its own mismatch
+
+
+def test_the_same_seed_gives_the_same_rates_with_or_without_a_second_process(bench,
+                                                                             monkeypatch):
+    from relnet.network import calibration_bench
+    configs = [(weights(bench, m, 4 - m), "AB") for m in (1, 2, 3)]
+    bench.calls = 0
+    forked = bench.count(configs)
+    monkeypatch.setattr(calibration_bench, "_can_fork", lambda: False)
+    bench.calls = 0
+    alone = bench.count(configs)
+    assert all(np.array_equal(a, b) for a, b in zip(forked, alone))
+    assert len({float(np.sum(r)) for r in alone}) == 3      # three settings, three answers
+
+
+def test_a_failure_in_the_second_process_is_said(bench):
+    from relnet.errors import SimulationError
+    from relnet.network.calibration_bench import side_by_side
+
+    def fails_in_a_child(k):
+        if k:
+            raise ValueError("no such weight")
+        return k
+    with pytest.raises(SimulationError, match="ValueError: no such weight"):
+        side_by_side(fails_in_a_child, [(0,), (1,)])
