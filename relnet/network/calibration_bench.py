@@ -100,8 +100,7 @@ class Bench:
         parts = [list(configs[k::SIMULATIONS]) for k in range(SIMULATIONS)]
         parts = [part for part in parts if part]
         self.calls += 1
-        seeds = [int(np.random.SeedSequence([self.cfg.seed, self.calls, k]).generate_state(1)[0])
-                 for k in range(len(parts))]
+        seeds = [_seed(self.cfg.seed, self.calls, k) for k in range(len(parts))]
         counted = side_by_side(self._simulate, list(zip(parts, seeds)))
         self.bar.update(len(configs))
         out = [None] * len(configs)
@@ -209,6 +208,12 @@ class Bench:
         for full, start, size in layout.chip.values():
             hz[full:full + size] = row[start:start + size]
         return hz
+
+
+def _seed(*entropy):
+    """A Poisson seed for one simulation, from the calibration's seed, the call and the
+    part: the same on any machine."""
+    return int(np.random.SeedSequence(list(entropy)).generate_state(1)[0])
 
 
 def _per_synapse(proj, m):

@@ -2,10 +2,11 @@
 process, at most :data:`MAX_PROGRAMS` structures kept.
 
 A program depends on its :class:`Structure` only (network size, ablation, dt, the
-longest trial it can run, periods, the profile's and the neuron model's contents, the trace rule); every other
-setting is a run-time argument. Each process compiles into its own slot of a
-structure's folder, under a lock held while it uses the slot, so parallel workers never
-write into a program another one is running. ``relnet cache`` lists and clears the cache.
+longest trial it can run, periods, the profile's and the neuron model's contents, the
+trace rule); every other setting is a run-time argument. Each process compiles into its
+own slot of a structure's folder, under a lock held while it uses the slot, so parallel
+workers never write into a program another one is running. ``relnet cache`` lists and
+clears the cache.
 """
 import fcntl
 import hashlib

@@ -22,7 +22,7 @@ Brian2's ``groups`` slot, so a read misses the C spikes of its own 0.1 ms step, 
 the runtime decoder sees; they count at the next read.)
 """
 import numpy as np
-from brian2 import (Function, NeuronGroup, StateMonitor, Synapses, TimedArray, check_units,
+from brian2 import (NeuronGroup, StateMonitor, Synapses, TimedArray, check_units,
                     implementation, linked_var, ms, second)
 
 from relnet.control.controller import CONTROLLER_MODEL, DECODE
@@ -136,4 +136,6 @@ def steps_of(duration_s, dt_s):
     """The time steps Brian2's ``run(duration_s)`` takes at ``dt_s``
     (:meth:`brian2.Clock._calc_timestep`: rounded if within 1e-4 of a step, else up)."""
     steps = int(np.round(duration_s / dt_s))
-    return steps if abs(steps * dt_s - duration_s) <= 1e-4 * dt_s else int(np.ceil(duration_s / dt_s))
+    if abs(steps * dt_s - duration_s) <= 1e-4 * dt_s:
+        return steps
+    return int(np.ceil(duration_s / dt_s))

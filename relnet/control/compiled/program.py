@@ -53,7 +53,7 @@ class CompiledLoop:
         self.profile, self.model = profile, neuron_model(settings)
         self.structure = Structure.of(settings, profile, self.model)
         self.directory, self.lock = Path(directory) if directory else None, None
-        self.runs, self.build_s, self.copied = 0, 0.0, False
+        self.runs, self.build_s = 0, 0.0
         self.device = None
 
     def compile(self):
@@ -63,7 +63,7 @@ class CompiledLoop:
         if self.directory is None:
             self.directory, self.lock = claim_slot(self.structure)
             with building(self.directory):
-                self.copied = copy_built_program(self.directory)
+                copy_built_program(self.directory)
                 self._build()
         else:
             self._build()
@@ -132,7 +132,8 @@ class CompiledLoop:
             view = getattr(neurons, key)
             args[view] = value * get_unit(view.dim)
         # the schedule over the trial, then held to the program's end (never reached)
-        times = np.arange(steps_of(settings.duration_s, s.encode_period_s) + 1) * s.encode_period_s
+        reads = steps_of(settings.duration_s, s.encode_period_s) + 1
+        times = np.arange(reads) * s.encode_period_s
         target = np.full(len(self.target_schedule.values), float(schedule(times[-1])))
         target[:len(times)] = [schedule(t) for t in times]
         start = settings.start if settings.start is not None else schedule(0.0)
