@@ -6,7 +6,7 @@ from relnet.control.measures import measure
 from relnet.control.results import LoopResult
 from relnet.control.runtime_loop import run_runtime
 from relnet.errors import UsageError
-from relnet.network.kept_calibration import with_kept_calibration
+from relnet.network.kept_calibration import with_kept
 from relnet.storage import fields_json
 
 
@@ -35,8 +35,9 @@ def run_closed_loop(schedule: "Step | DiscretePursuit | Sine", settings: "LoopSe
     (:func:`relnet.control.compiled.runner.run_compiled`), which brings its own plant and
     network; the process's Brian2 device is the runtime one again afterwards.
     A mismatched chip with no calibration asked for is calibrated on first use and kept
-    (:func:`~relnet.network.kept_calibration.with_kept_calibration`), unless
-    ``settings.calibration`` is ``auto``; the result's settings name the file.
+    with what its controller keeps beside the calibration
+    (:func:`~relnet.network.kept_calibration.with_kept`), when
+    ``settings.calibration`` is ``auto``; the result's settings name the files.
 
     Returns
     -------
@@ -53,9 +54,7 @@ def run_closed_loop(schedule: "Step | DiscretePursuit | Sine", settings: "LoopSe
         raise UsageError("the standalone engine compiles its own plant and network; "
                          "a Python plant or a prebuilt network needs --engine runtime")
     if built is None:
-        settings = with_kept_calibration(settings, profile, fresh_process=compiled,
-                                         progress=progress)
-        settings = settings.with_kept(profile, fresh_process=compiled, progress=progress)
+        settings = with_kept(settings, profile, fresh_process=compiled, progress=progress)
     wall0 = time.perf_counter()
     if compiled:
         series, own, run_wall = run_compiled(schedule, settings, profile, progress=progress)

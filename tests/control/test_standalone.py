@@ -192,6 +192,26 @@ def test_standalone_refuses_a_python_plant():
         run_closed_loop(Step(), settings, load_profile("ideal"), plant=PymunkYaw())
 
 
+@pytest.mark.parametrize("engine", ["runtime", "standalone"])
+def test_a_calibration_file_that_cannot_serve_the_chip_is_refused_before_any_build(
+        engine, tmp_path, monkeypatch):
+    from relnet.control import runtime_loop
+    from relnet.control.compiled import runner
+    from relnet.errors import UsageError
+
+    def never(*args, **kwargs):
+        raise AssertionError("built a network for a calibration it cannot use")
+    monkeypatch.setattr(runner, "compiled_loop", never)
+    monkeypatch.setattr(runtime_loop, "prepare", never)
+    damaged = tmp_path / "chip1.npz"
+    damaged.write_bytes(b"not numpy")
+    for path, why in ((tmp_path / "none.npz", "no such calibration"),
+                      (damaged, "not a calibration file")):
+        settings = LoopSettings(**{**BASE, "engine": engine, "calibration": str(path)})
+        with pytest.raises(UsageError, match=why):
+            run_closed_loop(Step(), settings, load_profile("dynapse1_mm10"), progress=False)
+
+
 def test_unknown_engine_is_a_usage_error():
     from relnet.errors import UsageError
     with pytest.raises(UsageError, match="--engine 'gpu'"):

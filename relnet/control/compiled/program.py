@@ -32,7 +32,7 @@ from relnet.errors import SimulationError, UsageError
 from relnet.network.builder import build, core_parameters
 from relnet.network.calibration import calibrated
 from relnet.network.extensions import extension
-from relnet.network.prepare import neuron_model, placed_netlist
+from relnet.network.prepare import placed_netlist
 from relnet.network.relational import RelationalConfig
 
 
@@ -42,16 +42,18 @@ class CompiledLoop:
 
     Parameters
     ----------
-    settings : relnet.control.settings.LoopSettings
-        Its structural fields fix the program; the others are arguments of :meth:`run`.
+    structure : Structure
+        What fixes the program (:meth:`Structure.of` a trial's settings); the settings'
+        other fields are arguments of :meth:`run`.
     profile : Profile
+    model : NeuronModel
+        The neuron's equations (:func:`relnet.network.prepare.neuron_model`).
     directory : path, optional
         Where to compile (default: a slot of :func:`relnet.control.compiled.cache.cache_dir`).
     """
 
-    def __init__(self, settings, profile, directory=None):
-        self.profile, self.model = profile, neuron_model(settings)
-        self.structure = Structure.of(settings, profile, self.model)
+    def __init__(self, structure, profile, model, directory=None):
+        self.structure, self.profile, self.model = structure, profile, model
         self.directory, self.lock = Path(directory) if directory else None, None
         self.runs, self.build_s = 0, 0.0
         self.device = None

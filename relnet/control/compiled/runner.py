@@ -7,17 +7,15 @@ import numpy as np
 from relnet.control.compiled.cache import Structure
 from relnet.control.compiled.program import CompiledLoop
 from relnet.control.plant import YawParameters
-from relnet.network.calibration import Calibration
 from relnet.network.prepare import neuron_model
 
 #: This process's compiled loop (Brian2 has one cpp_standalone device per process).
 _CURRENT = {}
 
 
-def compiled_loop(settings, profile, progress=False):
-    """This process's compiled program for ``settings``' structure (building it if this
-    is the first trial of that structure here; the compiler only redoes what changed)."""
-    structure = Structure.of(settings, profile, neuron_model(settings))
+def compiled_loop(structure, profile, model, progress=False):
+    """This process's compiled program of ``structure`` (building it if this is the
+    first trial of that structure here; the compiler only redoes what changed)."""
     loop = _CURRENT.get("loop")
     if loop is None or loop.structure != structure:
         if progress:
@@ -26,7 +24,7 @@ def compiled_loop(settings, profile, progress=False):
                   file=sys.stderr, flush=True)
         if loop is not None:
             loop.close()            # another structure: free the old slot
-        loop = CompiledLoop(settings, profile).compile()
+        loop = CompiledLoop(structure, profile, model).compile()
         _CURRENT["loop"] = loop
     return loop
 
@@ -36,16 +34,12 @@ def run_compiled(schedule, settings, profile, progress=True):
     :func:`relnet.control.runtime_loop.run_runtime`: its series (``series["built"]`` is
     the program's network), its own measures (``build_s``: the time spent generating
     and compiling the program in this call, 0 when it was reused) and the seconds the
-    program ran."""
-    if settings.calibration_file():
-        # a wrong or missing file fails here, not after minutes of compiling
-        Calibration.load(settings.calibration_file()).require_chip(
-            profile.name, settings.mismatch_seed(profile),
-            settings.network().netlist_name(),
-            where=str(Calibration.file(settings.calibration_file())), digest=profile.digest,
-            model_digest=neuron_model(settings).digest)
+    program ran. A calibration file is checked before (by
+    :func:`relnet.network.kept_calibration.with_kept`, as the closed loop does)."""
+    model = neuron_model(settings)
     fresh = _CURRENT.get("loop")
-    loop = compiled_loop(settings, profile, progress=progress)
+    loop = compiled_loop(Structure.of(settings, profile, model), profile, model,
+                         progress=progress)
     build_s = loop.build_s if loop is not fresh else 0.0
     series, run_wall = loop.run(schedule, settings)
     series["built"] = loop.built
