@@ -81,6 +81,9 @@ class Profile:
     coarse_max: tuple = ()
     fine_steps: int = 0
     extra: dict = field(default_factory=dict)
+    #: the chip family a configuration is exported for (``[profile] family``;
+    #: :mod:`relnet.chip.bias_names`), or "" for a chip that takes none
+    family: str = ""
 
     @property
     def has_mismatch(self):
@@ -96,8 +99,9 @@ class Profile:
     def digest(self):
         """A short hash of what the profile says about the chip (every value but its file
         path and description): caches keyed by it see an edited profile as a new chip."""
+        # the family says how to export, not how the chip behaves
         data = {f.name: getattr(self, f.name) for f in fields(self)
-                if f.name not in ("path", "description")}
+                if f.name not in ("path", "description", "family")}
         text = json.dumps(data, sort_keys=True, default=_plain)
         return hashlib.sha1(text.encode()).hexdigest()[:12]
 
@@ -195,7 +199,7 @@ def _parse(data, where):
                 "mismatch", "bias_generator"}
     _check_keys(data, sections, sections - {"bias_generator"}, where, "")
     meta = data["profile"]
-    _check_keys(meta, {"name", "description"}, {"name"}, where, "profile")
+    _check_keys(meta, {"name", "description", "family"}, {"name"}, where, "profile")
     topology = _parse_topology(data["topology"], where)
     mode, max_mult, base = _parse_weights(data["weights"], where)
     synapse_names = data["synapse_types"]
@@ -210,7 +214,8 @@ def _parse(data, where):
                    path=where, topology=topology, weight_mode=mode,
                    max_multiplicity=max_mult, base_weights=base,
                    synapse_names=dict(synapse_names), constants=constants, neuron=neuron,
-                   mismatch=mismatch, coarse_max=coarse, fine_steps=fine)
+                   mismatch=mismatch, coarse_max=coarse, fine_steps=fine,
+                   family=str(meta.get("family", "")))
 
 
 def _check_keys(table, allowed, required, where, section):

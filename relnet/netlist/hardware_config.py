@@ -1,0 +1,348 @@
+"""A placed netlist as the chip's own configuration, and back.
+
+:func:`to_config` writes what a board is configured with: per chip and core, each
+neuron's CAM entries (the source's core and neuron id, the synapse type; a
+multiplicity is that many repeated entries), its SRAM destinations (one per target
+chip, with the mask of the target cores), and the core's biases as coarse/fine codes of
+the bias generator, each rounded to the nearest code with its error kept. The input
+generators' virtual addresses and target chips are the FPGA's part. Only a netlist the
+checker passes is written (:class:`NotDeployable` otherwise).
+
+:func:`to_netlist` reads a configuration back: the connections from the CAM entries and
+the SRAM routes, the currents from the codes. The configuration's ``layout`` carries
+the names the chip does not hold (populations, their placement, parameter-set names,
+the values the circuit fixes), so the network read back is the one that was written,
+with its biases at their codes (:func:`at_codes`).
+
+On disk (:func:`save`, :func:`load`) it is relnet's JSON (docs/deploy.md); samna's own
+objects are made from it by :mod:`relnet.netlist.samna_config`.
+"""
+import copy
+import json
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from relnet.chip.bias_names import family_tables
+from relnet.chip.equations import PARAMETERS
+from relnet.errors import NetlistError, RelnetError, UsageError
+from relnet.netlist.checker import check, locate
+from relnet.netlist.netlist import Netlist, Projection, from_dict
+from relnet.netlist.placement import place
+from relnet.storage import write_json_atomic
+
+FORMAT = "relnet-hardware-config"
+VERSION = 1
+
+
+class NotDeployable(RelnetError):
+    """A netlist the chip cannot hold: ``report`` is the checker's, or ``problems`` what
+    the configuration cannot say."""
+
+    exit_code = 1
+
+    def __init__(self, message, report=None):
+        super().__init__(message)
+        self.report = report
+
+
+@dataclass
+class HardwareConfig:
+    """The configuration of a board (plain data, JSON as it stands).
+
+    ``cores``: ``[{chip, core, parameter_set, biases: {NAME: [coarse, fine]}}]``;
+    ``neurons``: ``[{chip, core, neuron, cam: [[core, neuron, TYPE], ...],
+    sram: [[target_chip, core_mask], ...]}]`` for every neuron that has either;
+    ``inputs``: ``[{core, neuron, chips}]``, each generator's address and target chips;
+    ``rounding``: ``[{chip, core, parameter, bias, wanted, code, relative_error}]``;
+    ``layout``: the netlist without its connections (:func:`layout_of`).
+    """
+
+    profile: str
+    family: str
+    layout: dict
+    cores: list = field(default_factory=list)
+    neurons: list = field(default_factory=list)
+    inputs: list = field(default_factory=list)
+    rounding: list = field(default_factory=list)
+
+    def counts(self) -> dict:
+        """Neurons, CAM entries, SRAM entries and biases written, and the worst
+        rounding of a bias (relative)."""
+        worst = max((abs(r["relative_error"]) for r in self.rounding), default=0.0)
+        return {"neurons": sum(p["size"] for p in self.layout["populations"]
+                               if p["kind"] != "input"),
+                "cam_entries": sum(len(n["cam"]) for n in self.neurons),
+                "sram_entries": sum(len(n["sram"]) for n in self.neurons),
+                "biases": sum(len(c["biases"]) for c in self.cores),
+                "cores": len(self.cores), "inputs": len(self.inputs),
+                "worst_bias_rounding": worst}
+
+    def to_json(self) -> dict:
+        return {"format": FORMAT, "version": VERSION, **asdict(self)}
+
+
+def to_config(netlist: Netlist, profile: "Profile") -> HardwareConfig:
+    """The configuration of ``netlist`` (placed now if it is not) on ``profile``.
+
+    Raises
+    ------
+    NotDeployable
+        The checker finds a violation (``.report``), or a parameter set changes what
+        the chip's circuit fixes (a capacitance, the spike threshold).
+    UsageError
+        The profile names no chip family a configuration is written for.
+    """
+    sets, follows, unmodelled, fixed = _tables(profile)
+    placement = netlist.placement or place(netlist, profile)
+    report = check(netlist, placement, profile)
+    if not report.ok:
+        raise NotDeployable(f"{len(report.violations)} violation(s) of "
+                            f"{', '.join(report.kinds())}; first: "
+                            f"{report.violations[0].detail}", report)
+    _require_unfixed(netlist, profile, fixed)
+    netlist = copy.copy(netlist)
+    netlist.placement = placement
+    config = HardwareConfig(profile.name, profile.family, layout_of(netlist, sets))
+    loc = locate(netlist, placement)
+    config.cores, config.rounding = _cores(netlist, loc, profile, sets, follows, unmodelled)
+    config.neurons = _neurons(netlist, loc, profile)
+    config.inputs = _inputs(netlist, loc)
+    return config
+
+
+def _tables(profile):
+    try:
+        return family_tables(profile.family)
+    except KeyError:
+        raise UsageError(f"profile {profile.name}: family {profile.family!r} takes no "
+                         f"configuration (dynapse1 profiles do)") from None
+
+
+def _require_unfixed(netlist, profile, fixed):
+    """A parameter set may not change what the chip's circuit fixes."""
+    for name in sorted({p.params for p in netlist.populations if p.kind != "input"}):
+        for key, value in sorted(netlist.parameter_sets[name].items()):
+            frozen = key in fixed or key in PARAMETERS["capacitances"]
+            if frozen and not np.isclose(value, profile.neuron[key], rtol=1e-12, atol=0.0):
+                raise NotDeployable(f"parameter set {name!r}: {key} = {value:g}: the "
+                                    f"chip's circuit fixes it at {profile.neuron[key]:g} "
+                                    f"(no bias sets it on {profile.family})")
+
+
+def layout_of(netlist: Netlist, sets: dict) -> dict:
+    """The netlist without its connections: what a configuration needs besides the
+    chip's own tables to read the network back (the parameter sets keep only what no
+    bias of ``sets`` says)."""
+    data = netlist.to_dict()
+    data["parameter_sets"] = {name: {k: v for k, v in values.items() if k not in sets}
+                              for name, values in data["parameter_sets"].items()}
+    data["projections"] = [{k: q[k] for k in ("pre", "post", "synapse", "label") if k in q}
+                           for q in data["projections"]]
+    return data
+
+
+def _cores(netlist, loc, profile, sets, follows, unmodelled):
+    """Each used core's biases as codes, and the rounding of every bias."""
+    used = {}
+    for pop in netlist.populations:
+        if pop.kind != "input":
+            chip, core, _ = loc[pop.name]
+            for c, k in set(zip(chip.tolist(), core.tolist())):
+                used[(c, k)] = pop.params
+    cores, rounding = [], []
+    for (chip, core), name in sorted(used.items()):
+        values = netlist.parameter_values(name, profile)
+        biases = {bias: list(code) for bias, code in unmodelled.items()}
+        for key, bias in sets.items():
+            coarse, fine, current = profile.nearest_bias(values[key])
+            biases[bias] = [coarse, fine]
+            rounding.append({"chip": chip, "core": core, "parameter": key, "bias": bias,
+                             "wanted": values[key], "code": current,
+                             "relative_error": _relative(current, values[key])})
+        for bias, key in follows.items():
+            biases[bias] = list(profile.nearest_bias(values[key])[:2]) if key else [0, 0]
+        cores.append({"chip": chip, "core": core, "parameter_set": name,
+                      "biases": dict(sorted(biases.items()))})
+    return cores, rounding
+
+
+def _relative(code, wanted):
+    return 0.0 if wanted == code else (code - wanted) / wanted if wanted else float("inf")
+
+
+def _neurons(netlist, loc, profile):
+    """Every chip neuron's CAM entries and SRAM routes, in board order."""
+    cam, sram = {}, {}
+    for proj in netlist.projections:
+        kind = profile.synapse_names[proj.synapse]
+        t_chip, t_core, t_slot = (a[proj.post_idx] for a in loc[proj.post])
+        s_chip, s_core, s_slot = (a[proj.pre_idx] for a in loc[proj.pre])
+        for k in np.flatnonzero(proj.multiplicity > 0):
+            target = (int(t_chip[k]), int(t_core[k]), int(t_slot[k]))
+            entry = [int(s_core[k]), int(s_slot[k]), kind]
+            cam.setdefault(target, []).extend([entry] * _entries(profile, proj.multiplicity[k]))
+            if s_chip[k] >= 0:
+                source = (int(s_chip[k]), int(s_core[k]), int(s_slot[k]))
+                masks = sram.setdefault(source, {})
+                masks[target[0]] = masks.get(target[0], 0) | (1 << target[1])
+    return [{"chip": c, "core": k, "neuron": n, "cam": sorted(cam.get((c, k, n), [])),
+             "sram": sorted([chip, mask] for chip, mask in sram.get((c, k, n), {}).items())}
+            for c, k, n in sorted(set(cam) | set(sram))]
+
+
+def _entries(profile, multiplicity):
+    return int(multiplicity) if profile.weight_mode == "multiplicity" else 1
+
+
+def _inputs(netlist, loc):
+    """Each generator's virtual address (core, neuron id) and the chips it drives."""
+    chips = {}
+    for proj in netlist.projections:
+        if netlist.population(proj.pre).kind == "input":
+            _, core, slot = (a[proj.pre_idx] for a in loc[proj.pre])
+            t_chip = loc[proj.post][0][proj.post_idx]
+            for c, s, t in zip(core.tolist(), slot.tolist(), t_chip.tolist()):
+                chips.setdefault((c, s), set()).add(t)
+    return [{"core": c, "neuron": s, "chips": sorted(t)} for (c, s), t in sorted(chips.items())]
+
+
+def at_codes(netlist: Netlist, profile: "Profile") -> Netlist:
+    """``netlist`` with every current a bias sets at the nearest code: the network a
+    board configured by :func:`to_config` holds (before its own mismatch)."""
+    sets = _tables(profile)[0]
+    out = copy.copy(netlist)
+    used = {p.params for p in netlist.populations if p.kind != "input"}
+    out.parameter_sets = {name: dict(values) for name, values in netlist.parameter_sets.items()}
+    for name in used:
+        values = netlist.parameter_values(name, profile)
+        out.parameter_sets[name].update(
+            {key: profile.nearest_bias(values[key])[2] for key in sets})
+    return out
+
+
+def to_netlist(config: HardwareConfig, profile: "Profile") -> Netlist:
+    """The network ``config`` holds: its connections from the CAM entries and the SRAM
+    routes, its currents from the biases' codes, named by its layout.
+
+    Raises
+    ------
+    NetlistError
+        A CAM entry no routed source (or generator) carries, one two sources carry, or
+        a parameter set given different codes on two cores.
+    """
+    sets = _tables(profile)[0]
+    layout = dict(config.layout, projections=[])
+    netlist = from_dict(layout, where="configuration layout")
+    netlist.parameter_sets = _sets_from_codes(config, netlist, profile, sets)
+    netlist.projections = _projections(config, netlist, profile)
+    return netlist
+
+
+def _sets_from_codes(config, netlist, profile, sets):
+    out = {name: dict(values) for name, values in netlist.parameter_sets.items()}
+    given = {}
+    for core in config.cores:
+        currents = {key: profile.bias_current(*core["biases"][bias]) for key, bias in sets.items()}
+        name = core["parameter_set"]
+        if given.setdefault(name, currents) != currents:
+            raise NetlistError(f"configuration: parameter set {name!r} has other codes on "
+                               f"core ({core['chip']}, {core['core']}) than on another core")
+        out[name].update(currents)
+    return out
+
+
+def _projections(config, netlist, profile):
+    """The connections the CAM entries make, grouped as the layout's projections."""
+    sources, targets = _addresses(config, netlist)
+    types = {name: kind for kind, name in profile.synapse_names.items()}
+    pairs = {}
+    for entry in config.neurons:
+        chip, core = entry["chip"], entry["core"]
+        post = targets[(chip, core, entry["neuron"])]
+        for (s_core, s_neuron, kind), m in _counted(entry["cam"]).items():
+            found = [s for s in sources.get((chip, s_core, s_neuron), ()) if core in s[1]]
+            if len(found) != 1:
+                what = "no routed source" if not found else f"{len(found)} sources"
+                raise NetlistError(f"configuration: neuron ({chip}, {core}, "
+                                   f"{entry['neuron']}): {what} carry tag ({s_core}, "
+                                   f"{s_neuron})")
+            pre = found[0][0]
+            key = (pre[0], post[0], types[kind])
+            pairs.setdefault(key, []).append((pre[1], post[1], m))
+    return [_projection(key, rows, netlist, config.layout["projections"])
+            for key, rows in pairs.items()]
+
+
+def _counted(cam):
+    counts = {}
+    for entry in cam:
+        counts[tuple(entry)] = counts.get(tuple(entry), 0) + 1
+    return counts
+
+
+def _addresses(config, netlist):
+    """``sources[(target chip, core, neuron id)]``: ``[((population, index), cores)]``
+    of what carries that tag onto that chip, with the cores it reaches there; and
+    ``targets[(chip, core, neuron id)]``: ``(population, index)``."""
+    loc = locate(netlist, netlist.placement)
+    where, targets = {}, {}
+    for pop in netlist.populations:
+        chip, core, slot = loc[pop.name]
+        for i, site in enumerate(zip(chip.tolist(), core.tolist(), slot.tolist())):
+            where[site] = (pop.name, i)
+            if pop.kind != "input":
+                targets[site] = (pop.name, i)
+    sources = {}
+    for entry in config.neurons:
+        me = where[(entry["chip"], entry["core"], entry["neuron"])]
+        for chip, mask in entry["sram"]:
+            cores = {k for k in range(32) if mask >> k & 1}
+            sources.setdefault((chip, entry["core"], entry["neuron"]), []).append((me, cores))
+    for gen in config.inputs:
+        me = where[(-1, gen["core"], gen["neuron"])]
+        for chip in gen["chips"]:
+            sources.setdefault((chip, gen["core"], gen["neuron"]), []).append(
+                (me, set(range(32))))
+    return sources, targets
+
+
+def _projection(key, rows, netlist, declared):
+    pre, post, synapse = key
+    label = next((q.get("label", "") for q in declared
+                  if (q["pre"], q["post"], q["synapse"]) == key), "")
+    rows = np.asarray(sorted(rows), dtype=float)
+    return Projection(pre, post, synapse, rows[:, 0].astype(int), rows[:, 1].astype(int),
+                      rows[:, 2], label=label)
+
+
+def save(config: HardwareConfig, path: "str | Path") -> None:
+    """Write ``config`` as relnet's JSON, atomically."""
+    write_json_atomic(path, config.to_json())
+
+
+def from_json(data: dict, where: str = "configuration") -> HardwareConfig:
+    """A :class:`HardwareConfig` from relnet's JSON (a UsageError names what is wrong)."""
+    if not isinstance(data, dict) or data.get("format") != FORMAT:
+        raise UsageError(f"{where}: not a relnet hardware configuration (no \"format\": "
+                         f"\"{FORMAT}\")")
+    if data.get("version") != VERSION:
+        raise UsageError(f"{where}: version {data.get('version')!r}; this relnet reads "
+                         f"version {VERSION}")
+    keys = ("profile", "family", "layout", "cores", "neurons", "inputs", "rounding")
+    missing = [k for k in keys if k not in data]
+    if missing:
+        raise UsageError(f"{where}: missing {', '.join(missing)}")
+    return HardwareConfig(**{k: data[k] for k in keys})
+
+
+def load(path: "str | Path") -> HardwareConfig:
+    """Read relnet's JSON configuration from ``path``."""
+    try:
+        data = json.loads(Path(path).read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise UsageError(f"{path}: no such configuration file") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as err:
+        raise UsageError(f"{path}: not JSON ({err})") from None
+    return from_json(data, where=str(path))
