@@ -1,5 +1,6 @@
 """``relnet check`` (does a netlist fit the chip) and ``relnet export-netlist``."""
 from relnet.chip.profiles import load_profile
+from relnet.cli.deploy import netlist_of_config
 from relnet.cli.options import network_config, print_json
 from relnet.errors import PlacementError, UsageError
 from relnet.netlist import netlist as nl
@@ -13,10 +14,17 @@ from relnet.network.extensions import extension
 def run_check(args):
     profile = load_profile(args.profile)
     terms = extension(args.controller)
-    if args.netlist and terms:
+    given = [flag for flag, value in (("--netlist", args.netlist),
+                                      ("--config", args.config)) if value]
+    if terms and given:
         raise UsageError(f"--controller {args.controller} adds its populations to the "
-                         f"relational network: it cannot be given with --netlist")
-    net = nl.load(args.netlist) if args.netlist else relational_netlist()
+                         f"relational network: it cannot be given with {given[0]}")
+    if len(given) == 2:
+        raise UsageError("--netlist and --config: give one network to check")
+    if args.config:
+        net = netlist_of_config(args.config, profile)
+    else:
+        net = nl.load(args.netlist) if args.netlist else relational_netlist()
     try:
         if terms:      # the relational network is placed first and keeps its cores
             net = terms.populations(net, profile, args.controller)
@@ -26,7 +34,7 @@ def run_check(args):
         report = _unplaceable_report(net, profile, err)
         placement = {}
     data = report.to_json()
-    data["netlist"] = args.netlist or net.name
+    data["netlist"] = args.netlist or args.config or net.name
     if args.json:
         print_json(data)
     else:

@@ -62,10 +62,26 @@ def add_check_and_export(sub):
                        "violation")
     p.add_argument("--netlist", metavar="FILE", help="netlist JSON (default: the "
                    "relational network); placed by relnet unless it holds a placement")
+    p.add_argument("--config", metavar="FILE", help="a board configuration written by "
+                   "relnet export-config (either format): read it back into a netlist "
+                   "and check that")
     add_params(p, LoopSettings, only=("controller",))
     add_profile(p)
     add_json(p)
     p.set_defaults(handler="relnet.cli.check:run_check")
+
+    p = sub.add_parser("export-config", help="write the checked network as the board's "
+                       "configuration: CAMs, SRAMs and biases (docs/deploy.md)")
+    p.add_argument("--out", required=True, metavar="FILE")
+    p.add_argument("--netlist", metavar="FILE", help="netlist JSON (default: the "
+                   "relational network); placed by relnet unless it holds a placement")
+    p.add_argument("--format", choices=("samna", "json"), default=None,
+                   help="samna (samna's own JSON and a layout beside it; needs samna) or "
+                        "json (relnet's); default samna where samna imports, else json")
+    add_profile(p)
+    add_json(p)
+    p.set_defaults(handler="relnet.cli.deploy:run_export_config",
+                   front="relnet.cli.front:check_output_file")
 
     p = sub.add_parser("export-netlist", help="write the relational network's netlist "
                        "with its placement")

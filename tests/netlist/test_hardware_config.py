@@ -143,3 +143,27 @@ def test_a_file_that_is_not_a_configuration_is_a_usage_error(tmp_path):
         hc.load(bad)
     with pytest.raises(UsageError, match="no such configuration"):
         hc.load(tmp_path / "none.json")
+
+
+def test_cli_exports_checks_back_and_refuses_what_does_not_fit(tmp_path, capsys):
+    from relnet.cli.main import main
+    from test_checker import CASES
+    out = tmp_path / "board.json"
+    assert main(["export-config", "--out", str(out), "--format", "json", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["format"] == "json" and data["cam_entries"] > 30000 and out.is_file()
+    assert 0 < data["worst_bias_rounding"] < 0.01
+    assert main(["check", "--config", str(out), "--json"]) == 0
+    checked = json.loads(capsys.readouterr().out)
+    assert checked["ok"] and checked["neurons"] == data["neurons"]
+    assert main(["check", "--config", str(out), "--profile", "dynapse1"]) == 2
+    assert "written for profile dynapse1_mm10" in capsys.readouterr().err
+    bad = tmp_path / "fan_in.json"
+    from relnet.netlist import netlist as nl
+    nl.save(CASES["fan_in"], bad)
+    refused = tmp_path / "refused.json"
+    assert main(["export-config", "--out", str(refused), "--netlist", str(bad),
+                 "--profile", "dynapse1", "--format", "json"]) == 1
+    said = capsys.readouterr()
+    assert "fan_in" in said.out and "fan_in" in said.err
+    assert not refused.exists() and not list(tmp_path.glob("refused*"))

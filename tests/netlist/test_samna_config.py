@@ -1,0 +1,65 @@
+"""The configuration as samna's own objects (relnet.netlist.samna_config): needs samna
+0.7.1 (Python 3.10; ``pip install ".[test,samna]"``), skipped elsewhere."""
+import json
+
+import numpy as np
+import pytest
+
+samna = pytest.importorskip("samna")
+
+from relnet.cli.main import main                                    # noqa: E402
+from relnet.netlist import hardware_config as hc                    # noqa: E402
+from relnet.netlist import samna_config                             # noqa: E402
+from relnet.network.prepare import placed_netlist                   # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def written(dynapse1, tmp_path_factory):
+    config = hc.to_config(placed_netlist(dynapse1), dynapse1)
+    path = tmp_path_factory.mktemp("board") / "board.samna.json"
+    samna_config.write(config, path)
+    return config, path
+
+
+def test_samnas_from_json_takes_it_back_entry_by_entry(written):
+    """samna itself parses the file; every CAM entry, SRAM entry and bias in its objects
+    is the placement's."""
+    import samna.dynapse1 as d1
+    config, path = written
+    board = d1.Dynapse1Configuration()
+    board.from_json(path.read_text())
+    for core in config.cores:
+        params = board.chips[core["chip"]].cores[core["core"]].parameter_group.param_map
+        for name, (coarse, fine) in core["biases"].items():
+            assert (params[name].coarse_value, params[name].fine_value) == (coarse, fine)
+    for entry in config.neurons:
+        neuron = board.chips[entry["chip"]].cores[entry["core"]].neurons[entry["neuron"]]
+        cam = [[s.listen_core_id, s.listen_neuron_id, s.syn_type.name]
+               for s in list(neuron.synapses)[:len(entry["cam"])]]
+        assert cam == entry["cam"]
+        used = [d for d in neuron.destinations if d.in_use]
+        assert [[d.target_chip_id, d.core_mask] for d in used] == entry["sram"]
+        assert all(d.virtual_core_id == entry["core"] for d in used)
+
+
+def test_the_samna_file_reads_back_to_the_same_configuration(written, dynapse1):
+    config, path = written
+    back = samna_config.read(path)
+    assert back.cores == config.cores and back.neurons == config.neurons
+    assert back.inputs == config.inputs and back.layout == config.layout
+    net = hc.to_netlist(back, dynapse1)
+    want = hc.to_netlist(config, dynapse1)
+    for a, b in zip(net.projections, want.projections):
+        assert (a.pre, a.post, a.synapse) == (b.pre, b.post, b.synapse)
+        assert np.array_equal(a.pre_idx, b.pre_idx) and np.array_equal(a.multiplicity,
+                                                                       b.multiplicity)
+
+
+def test_cli_writes_samna_by_default_and_checks_it_back(tmp_path, capsys):
+    out = tmp_path / "board.json"
+    assert main(["export-config", "--out", str(out), "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["format"] == "samna" and out.is_file()
+    assert samna_config.layout_path(out).is_file()
+    assert main(["check", "--config", str(out), "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["ok"]
