@@ -8,6 +8,9 @@ imports from :mod:`relnet.chip` only.
 - :mod:`~relnet.netlist.netlist`: the netlist, read and written as JSON
 - :mod:`~relnet.netlist.checker`: every violation of a chip's limits, collected
 - :mod:`~relnet.netlist.placement`: neurons onto chips and cores
+- :mod:`~relnet.netlist.hardware_config`: a placed netlist as the board's configuration
+  (CAMs, SRAMs, bias codes) and back; :mod:`~relnet.netlist.samna_config`: the same as
+  samna's objects
 """
 from relnet.lazy import exports
 
