@@ -60,7 +60,7 @@ def _table(data):
     return "\n".join(f"{name:<22}{value}" for name, value in rows)
 
 
-def read_config(path: str, profile) -> "tuple[hc.HardwareConfig, str]":
+def read_config(path: str) -> "tuple[hc.HardwareConfig, str]":
     """The configuration in ``path`` (relnet's JSON or samna's) and its format."""
     path = Path(path)
     if not path.is_file():
@@ -75,7 +75,7 @@ def read_config(path: str, profile) -> "tuple[hc.HardwareConfig, str]":
 def netlist_of_config(path: str, profile) -> "Netlist":
     """The netlist the configuration in ``path`` holds, read back on ``profile`` (a
     UsageError if it was written for another)."""
-    config, _ = read_config(path, profile)
+    config, _ = read_config(path)
     if config.profile != profile.name:
         raise UsageError(f"--config {path}: written for profile {config.profile}, not "
                          f"{profile.name}; give --profile {config.profile}")

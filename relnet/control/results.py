@@ -70,7 +70,7 @@ def controller_note(settings):
 
 def is_calibrated(settings):
     """Whether a recorded run's chip was calibrated (``settings`` as recorded): from a
-    file or measured fresh (in records of earlier versions: ``calibrate``, or a file)."""
+    file or measured fresh (older records hold ``calibrate``, or a file)."""
     value = settings.get("calibration")
     return bool(settings.get("calibrate")) or value not in (None, AUTO, RAW)
 

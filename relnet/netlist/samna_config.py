@@ -98,8 +98,10 @@ def read(path: "str | Path") -> HardwareConfig:
     side = _layout(path)
     board = d1.Dynapse1Configuration()
     board.from_json(Path(path).read_text(encoding="utf-8"))
-    cores = [_core(board, chip, core, side) for chip, core in _cores_used(side)]
-    neurons = [_neuron(board, site, side) for site in _sites(side)]
+    sites = _sites(side)
+    cores = [_core(board, chip, core, side) for chip, core in sorted({s[:2] for s in sites})]
+    in_use = {(c, k, n): m for c, k, n, m in side["cam_in_use"]}
+    neurons = [_neuron(board, site, in_use.get(site, 0)) for site in sites]
     data = {"format": "relnet-hardware-config", "version": 1, **side,
             "cores": cores, "neurons": neurons}
     return from_json({k: v for k, v in data.items() if k != "cam_in_use"}, str(path))
@@ -116,16 +118,8 @@ def _layout(path):
     return data
 
 
-def _cores_used(side):
-    sites = set()
-    for pop, entries in side["layout"].get("placement", {}).items():
-        kind = next(p["kind"] for p in side["layout"]["populations"] if p["name"] == pop)
-        if kind != "input":
-            sites |= {(e["chip"], e["core"]) for e in entries}
-    return sorted(sites)
-
-
 def _sites(side):
+    """Every chip neuron the layout places, as (chip, core, neuron id)."""
     sites = set()
     for pop, entries in side["layout"]["placement"].items():
         kind = next(p["kind"] for p in side["layout"]["populations"] if p["name"] == pop)
@@ -145,10 +139,10 @@ def _core(board, chip, core, side):
                        for name in sorted(params)}}
 
 
-def _neuron(board, site, side):
+def _neuron(board, site, in_use):
+    """The neuron's first ``in_use`` CAM entries and its SRAM routes in use."""
     chip, core, number = site
     neuron = board.chips[chip].cores[core].neurons[number]
-    in_use = {(c, k, n): m for c, k, n, m in side["cam_in_use"]}.get(site, 0)
     cam = sorted([s.listen_core_id, s.listen_neuron_id, s.syn_type.name]
                  for s in list(neuron.synapses)[:in_use])
     sram = sorted([d.target_chip_id, d.core_mask] for d in neuron.destinations if d.in_use)
