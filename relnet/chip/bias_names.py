@@ -1,7 +1,8 @@
 """The chip's own names for the model's bias currents, per chip family.
 
-A DYNAP-SE1 core has 25 biases, each a coarse/fine code of the bias generator
-(:class:`relnet.chip.biases.Generator`), shared by its 256 neurons. This module says
+A DYNAP-SE1 core has 25 biases (a DYNAP-SE2 core 52 parameters), each a coarse/fine
+code of the bias generator (:class:`relnet.chip.biases.Generator`), shared by its 256
+neurons. This module says
 which of them each current of :data:`relnet.chip.equations.PARAMETERS` sets, which are
 written from another current because the model folds them into it, and which the model
 does not describe (they are left at samna's defaults).
@@ -14,6 +15,7 @@ GABA_B, shunt_inh = GABA_A). Where Rockpool and the circuit's names disagree the
 wins: ``NPDPII_*_F`` is the fast inhibitory DPI (GABA_A, shunting), ``*_S`` the slow one
 (GABA_B, subtractive).
 """
+from dataclasses import dataclass, field
 from typing import Dict, Optional, Tuple
 
 #: DYNAP-SE1: the model's current -> the bias that sets it.
@@ -63,11 +65,110 @@ DYNAPSE1_UNMODELLED = {
 #: deployed as it is simulated.
 DYNAPSE1_FIXED = ("Iagain", "Iath", "Ianorm", "Ispkthr", "Ireset")
 
+#: DYNAP-SE2: the model's current -> the parameter that sets it. Sources: samna 0.7.1's
+#: ``Dynapse2Core.parameters`` and Rockpool 3.1.0's ``sim2device_se2``
+#: (``rockpool/devices/dynapse/lookup/parameter_name.py``). Unlike DYNAP-SE1, the spike
+#: threshold is a bias here.
+DYNAPSE2 = {
+    "Itau_mem": "SOIF_LEAK_N",
+    "Ith_mem": "SOIF_GAIN_N",
+    "I_refr": "SOIF_REFR_N",
+    "Ispkthr": "SOIF_SPKTHR_P",
+    "Itau_ahp": "SOAD_TAU_P",
+    "Iw_ahp": "SOAD_W_N",
+    "Inmda_thr": "DENM_NMREV_N",
+    "Itau_fast_exc": "DEAM_ETAU_P",
+    "Itau_slow_exc": "DENM_ETAU_P",
+    "Itau_sub_inh": "DEGA_ITAU_P",
+    "Itau_shunt_inh": "DESC_ITAU_P",
+}
+
+#: DYNAP-SE2 parameters written from another current (gains equal to their time
+#: constant's current, as on DYNAP-SE1; no DC injection).
+DYNAPSE2_FOLLOWS = {
+    "SOAD_GAIN_P": "Itau_ahp",
+    "DEAM_EGAIN_P": "Itau_fast_exc",
+    "DENM_EGAIN_P": "Itau_slow_exc",
+    "DEGA_IGAIN_P": "Itau_sub_inh",
+    "DESC_IGAIN_P": "Itau_shunt_inh",
+    "SOIF_DC_P": None,
+}
+
+#: DYNAP-SE2's four base weights of a core, shared by all its synapse types; a CAM
+#: entry's 4-bit mask sums them (:mod:`relnet.netlist.mask_weights`).
+DYNAPSE2_WEIGHTS = ("SYAM_W0_P", "SYAM_W1_P", "SYAM_W2_P", "SYAM_W3_P")
+
+#: DYNAP-SE2 pulse widths the model does not describe, written as Rockpool 3.1.0's
+#: DynapSim defaults make them (``lookup/defaults.py``: Vth C_pulse / t_pulse): the
+#: synaptic pulse extender 35 nA (10 us) and the adaptation pulse 350 nA (1 us), as
+#: (coarse, fine) codes. Every other parameter keeps samna's default (0, 0).
+DYNAPSE2_UNMODELLED = {
+    "SYPD_EXT_N": (4, 33),
+    "SOAD_PWTAU_N": (5, 43),
+}
+
+#: The current each DYNAP-SE2 parameter makes per unit of its nominal code, by
+#: transistor: SynSense's DYNAP-SE2 documentation, as tabled by Rockpool 3.1.0
+#: (``lookup/scaling.py``, ``scale_factor_se2``).
+DYNAPSE2_SCALE = {
+    "SOIF_LEAK_N": 0.61, "SOIF_GAIN_N": 1.05, "SOIF_REFR_N": 1.05, "SOIF_SPKTHR_P": 0.38,
+    "SOIF_DC_P": 0.38, "SOAD_TAU_P": 0.2, "SOAD_W_N": 0.92, "SOAD_GAIN_P": 0.68,
+    "SOAD_PWTAU_N": 0.92, "DENM_NMREV_N": 1.05, "DEAM_ETAU_P": 0.2, "DEAM_EGAIN_P": 0.68,
+    "DENM_ETAU_P": 0.2, "DENM_EGAIN_P": 0.68, "DEGA_ITAU_P": 0.2, "DEGA_IGAIN_P": 0.68,
+    "DESC_ITAU_P": 0.2, "DESC_IGAIN_P": 0.68, "SYPD_EXT_N": 0.92, "SYAM_W0_P": 0.22,
+    "SYAM_W1_P": 0.22, "SYAM_W2_P": 0.22, "SYAM_W3_P": 0.22,
+}
+
+#: The model's currents no DYNAP-SE2 parameter sets.
+DYNAPSE2_FIXED = ("Iagain", "Iath", "Ianorm", "Ireset")
+
+
+@dataclass(frozen=True)
+class Family:
+    """What a configuration of one chip family writes for each core.
+
+    ``sets``: the model's current -> the bias that sets it; ``follows``: bias -> the
+    current it is written from (``None``: 0); ``unmodelled``: bias -> its (coarse,
+    fine) code; ``fixed``: the currents the circuit fixes; ``scale``: bias -> its
+    transistor's scale (1 where absent); ``weights``: the core's base-weight biases of
+    mask weights (empty where each synapse type has its own weight bias).
+    """
+
+    sets: Dict[str, str]
+    follows: Dict[str, Optional[str]]
+    unmodelled: Dict[str, Tuple[int, int]]
+    fixed: Tuple[str, ...]
+    scale: Dict[str, float] = field(default_factory=dict)
+    weights: Tuple[str, ...] = ()
+
+    def transistor(self, bias: str) -> Tuple[float, str]:
+        """``(scale, kind)`` of the transistor of ``bias``: kind from the name's last
+        letter where the family has scales (N or P), N otherwise."""
+        if bias not in self.scale:
+            return 1.0, "N"
+        return self.scale[bias], bias[-1]
+
+
 #: The families a configuration can be exported for, by the profile's ``family``.
-FAMILIES = {"dynapse1": (DYNAPSE1, DYNAPSE1_FOLLOWS, DYNAPSE1_UNMODELLED, DYNAPSE1_FIXED)}
+FAMILIES = {
+    "dynapse1": Family(DYNAPSE1, DYNAPSE1_FOLLOWS, DYNAPSE1_UNMODELLED, DYNAPSE1_FIXED),
+    "dynapse2": Family(DYNAPSE2, DYNAPSE2_FOLLOWS, DYNAPSE2_UNMODELLED, DYNAPSE2_FIXED,
+                       DYNAPSE2_SCALE, DYNAPSE2_WEIGHTS),
+}
 
 
-def family_tables(family: Optional[str]) -> Tuple[Dict, Dict, Dict, tuple]:
-    """``(sets, follows, unmodelled, fixed)`` of chip family ``family``; KeyError if no
-    configuration can be exported for it."""
+def family_tables(family: Optional[str]) -> Family:
+    """The tables of chip family ``family``; KeyError if no configuration can be
+    exported for it."""
     return FAMILIES[family]
+
+
+def transistors(family: Optional[str]) -> Tuple[tuple, tuple]:
+    """``((current, scale, kind), ...)`` of the model's currents a bias of ``family``
+    sets, and the currents its circuit fixes (both empty for a family without tables),
+    for :class:`relnet.chip.biases.Generator`."""
+    if family not in FAMILIES:
+        return (), ()
+    tables = FAMILIES[family]
+    return (tuple((key, *tables.transistor(bias)) for key, bias in sorted(tables.sets.items())),
+            tuple(tables.fixed))

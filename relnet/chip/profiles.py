@@ -20,6 +20,7 @@ try:
 except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib
 
+from relnet.chip.bias_names import family_tables, transistors
 from relnet.chip.biases import Generator, problem
 from relnet.chip.equations import PARAMETERS, SYNAPSE_TYPES
 from relnet.chip.quantities import parse_quantity
@@ -84,6 +85,8 @@ class Profile:
     #: the chip family a configuration is exported for (``[profile] family``;
     #: :mod:`relnet.chip.bias_names`), or "" for a chip that takes none
     family: str = ""
+    #: the bias generator's ranges for P-type transistors, where they differ
+    coarse_max_p: tuple = ()
 
     @property
     def has_mismatch(self):
@@ -102,37 +105,51 @@ class Profile:
         # the family says how to export, not how the chip behaves
         data = {f.name: getattr(self, f.name) for f in fields(self)
                 if f.name not in ("path", "description", "family")}
+        if not self.coarse_max_p:     # absent before P ranges existed: digests unchanged
+            del data["coarse_max_p"]
         text = json.dumps(data, sort_keys=True, default=_plain)
         return hashlib.sha1(text.encode()).hexdigest()[:12]
 
     @property
     def generator(self) -> Generator:
         """The bias generator and the leakage floor every bias is checked against."""
-        return Generator(self.constants["I0"], self.coarse_max, self.fine_steps)
+        return Generator(self.constants["I0"], self.coarse_max, self.fine_steps,
+                         self.coarse_max_p, *transistors(self.family))
 
     def bias_problem(self, key: str, value: float) -> "str | None":
         """What keeps this chip from making bias ``key`` at ``value`` (ampere), or
         ``None`` (:func:`relnet.chip.biases.problem`)."""
         return problem(key, value, self.generator)
 
-    def bias_current(self, coarse, fine):
-        """Return the current of a coarse/fine bias setting, in ampere."""
+    def transistor(self, bias: "str | None") -> "tuple[float, str]":
+        """``(scale, kind)`` of the chip's bias named ``bias`` (N-type, scale 1 for
+        ``None`` or a chip family without scales)."""
+        if bias is None or not self.family:
+            return 1.0, "N"
+        return family_tables(self.family).transistor(bias)
+
+    def bias_current(self, coarse: int, fine: int, bias: "str | None" = None) -> float:
+        """Return the current of a coarse/fine setting of the chip's bias ``bias``, in
+        ampere."""
         if not self.coarse_max:
             raise UsageError(f"profile {self.name}: has no bias generator table")
         if not (0 <= coarse < len(self.coarse_max)) or not (0 <= fine < self.fine_steps):
             raise UsageError(f"bias (coarse={coarse}, fine={fine}) out of range: coarse "
                              f"0-{len(self.coarse_max) - 1}, fine 0-{self.fine_steps - 1}")
-        return self.coarse_max[coarse] * fine / (self.fine_steps - 1)
+        return self.generator.current(coarse, fine, *self.transistor(bias))
 
-    def nearest_bias(self, current):
-        """Return ``(coarse, fine, current)`` of the setting closest to ``current``,
-        choosing the smallest coarse range that holds it (the finest resolution)."""
+    def nearest_bias(self, current: float, bias: "str | None" = None
+                     ) -> "tuple[int, int, float]":
+        """Return ``(coarse, fine, current)`` of the setting of the chip's bias ``bias``
+        closest to ``current``, choosing the smallest coarse range that holds it (the
+        finest resolution)."""
         if not self.coarse_max:
             raise UsageError(f"profile {self.name}: has no bias generator table")
-        if current > self.coarse_max[-1]:
+        top = self.generator.ranges(*self.transistor(bias))[-1]
+        if current > top:
             raise UsageError(f"current {current:g} A is above the bias generator's maximum "
-                             f"{self.coarse_max[-1]:g} A")
-        return self.generator.nearest(current)
+                             f"{top:g} A" + (f" for {bias}" if bias else ""))
+        return self.generator.nearest(current, *self.transistor(bias))
 
 
 def _plain(value):
@@ -205,17 +222,19 @@ def _parse(data, where):
     synapse_names = data["synapse_types"]
     _check_keys(synapse_names, set(SYNAPSE_TYPES), set(SYNAPSE_TYPES), where, "synapse_types")
     constants = _parse_constants(data["constants"], where)
-    coarse, fine = (), 0
+    coarse, fine, coarse_p = (), 0, ()
     if "bias_generator" in data:
-        coarse, fine = _parse_bias_generator(data["bias_generator"], where)
-    neuron = _parse_neuron(data["neuron"], Generator(constants["I0"], coarse, fine), where)
+        coarse, fine, coarse_p = _parse_bias_generator(data["bias_generator"], where)
+    family = str(meta.get("family", ""))
+    generator = Generator(constants["I0"], coarse, fine, coarse_p, *transistors(family))
+    neuron = _parse_neuron(data["neuron"], generator, where)
     mismatch = _parse_mismatch(data["mismatch"], where)
     return Profile(name=str(meta["name"]), description=str(meta.get("description", "")),
                    path=where, topology=topology, weight_mode=mode,
                    max_multiplicity=max_mult, base_weights=base,
                    synapse_names=dict(synapse_names), constants=constants, neuron=neuron,
                    mismatch=mismatch, coarse_max=coarse, fine_steps=fine,
-                   family=str(meta.get("family", "")))
+                   family=family, coarse_max_p=coarse_p)
 
 
 def _check_keys(table, allowed, required, where, section):
@@ -320,22 +339,31 @@ def _parse_mismatch(table, where):
 
 
 def _parse_bias_generator(table, where):
-    _check_keys(table, {"coarse_max", "fine_steps"}, {"coarse_max", "fine_steps"}, where,
-                "bias_generator")
-    coarse = table["coarse_max"]
-    if not isinstance(coarse, list) or not coarse:
-        raise ProfileError(f"{where}: [bias_generator] coarse_max = {coarse!r}: expected a "
-                           f"list of currents")
-    currents = tuple(_quantity(c, "amp", where, "bias_generator", f"coarse_max[{i}]")
-                     for i, c in enumerate(coarse))
-    if any(b <= a for a, b in zip(currents, currents[1:])) or currents[0] <= 0:
-        raise ProfileError(f"{where}: [bias_generator] coarse_max = {coarse!r}: must be "
-                           f"positive and increasing")
+    _check_keys(table, {"coarse_max", "coarse_max_p", "fine_steps"},
+                {"coarse_max", "fine_steps"}, where, "bias_generator")
+    currents = _coarse_ranges(table, "coarse_max", where)
+    currents_p = _coarse_ranges(table, "coarse_max_p", where) if "coarse_max_p" in table else ()
+    if currents_p and len(currents_p) != len(currents):
+        raise ProfileError(f"{where}: [bias_generator] coarse_max_p has {len(currents_p)} "
+                           f"ranges, coarse_max {len(currents)}: give one per coarse code")
     fine = table["fine_steps"]
     if not isinstance(fine, int) or fine < 2:
         raise ProfileError(f"{where}: [bias_generator] fine_steps = {fine!r}: expected a "
                            f"whole number >= 2")
-    return currents, fine
+    return currents, fine, currents_p
+
+
+def _coarse_ranges(table, key, where):
+    coarse = table[key]
+    if not isinstance(coarse, list) or not coarse:
+        raise ProfileError(f"{where}: [bias_generator] {key} = {coarse!r}: expected a "
+                           f"list of currents")
+    currents = tuple(_quantity(c, "amp", where, "bias_generator", f"{key}[{i}]")
+                     for i, c in enumerate(coarse))
+    if any(b <= a for a, b in zip(currents, currents[1:])) or currents[0] <= 0:
+        raise ProfileError(f"{where}: [bias_generator] {key} = {coarse!r}: must be "
+                           f"positive and increasing")
+    return currents
 
 
 def _quantity(value, dimension, where, section, key):

@@ -14,9 +14,9 @@ from relnet.network.relational import relational_netlist
 def run_export_config(args):
     profile = load_profile(args.profile)
     net = nl.load(args.netlist) if args.netlist else relational_netlist()
-    chosen = args.format or ("samna" if _samna_imports() else "json")
+    chosen = args.format or ("samna" if _samna_imports(profile.family) else "json")
     if chosen == "samna":
-        samna_config.samna_dynapse1()           # says how to install it, before any work
+        samna_config.samna_module(profile.family)   # says how to install it, before any work
     try:
         config = hc.to_config(net, profile)
     except hc.NotDeployable as err:
@@ -34,9 +34,9 @@ def run_export_config(args):
     return report(args, data, _table(data), f"wrote {args.out} ({chosen})")
 
 
-def _samna_imports():
+def _samna_imports(family):
     try:
-        samna_config.samna_dynapse1()
+        samna_config.samna_module(family)
     except UsageError:
         return False
     return True

@@ -8,6 +8,8 @@ imports from :mod:`relnet.chip` only.
 - :mod:`~relnet.netlist.netlist`: the netlist, read and written as JSON
 - :mod:`~relnet.netlist.checker`: every violation of a chip's limits, collected
 - :mod:`~relnet.netlist.placement`: neurons onto chips and cores
+- :mod:`~relnet.netlist.mask_weights`: DYNAP-SE2's weight masks over a core's shared
+  base weights
 - :mod:`~relnet.netlist.hardware_config`: a placed netlist as the board's configuration
   (CAMs, SRAMs, bias codes) and back; :mod:`~relnet.netlist.samna_config`: the same as
   samna's objects

@@ -9,7 +9,9 @@ is (population, neuron index, chip, core) and the numbers (value and limit). Kin
 ``fan_out``                     SRAM entries of a neuron: one per destination chip
 ``aliasing``                    two sources with the same tag feeding one core
 ``parameter_sharing``           more parameter sets in a core than it has
-``weight_resolution``           a multiplicity the profile's weights cannot express
+``weight_resolution``           a multiplicity the profile's weights cannot express, or
+                                (mask weights) one a core's shared base weights cannot
+                                (:mod:`relnet.netlist.mask_weights`)
 ``input_generators``            more generators, or generator addresses, than the FPGA has
 ``bias``                        a core's bias the chip cannot make: at or below the leakage
                                 floor, outside the bias generator's range, or without a code
@@ -23,6 +25,7 @@ import numpy as np
 
 from relnet.chip.equations import PARAMETERS
 from relnet.chip.quantities import format_current
+from relnet.netlist import mask_weights
 
 KINDS = ("chips", "cores", "neurons_per_core", "fan_in", "fan_out", "aliasing",
          "parameter_sharing", "weight_resolution", "input_generators", "bias")
@@ -353,7 +356,21 @@ def _connections(netlist, loc, profile):
                                              f"SRAM entries (one per destination chip)")
     if alias_rows:
         violations += _aliasing(np.unique(np.concatenate(alias_rows), axis=0), netlist, gid)
+    if profile.weight_mode == "mask":
+        violations += _shared_weights(netlist, profile)
     return violations, fan_in, fan_out
+
+
+def _shared_weights(netlist, profile):
+    """One ``weight_resolution`` violation per parameter set and reason the base weights
+    of its cores, shared by their synapse types, cannot weigh what they receive."""
+    found = []
+    for name, demands in sorted(mask_weights.set_demands(netlist).items()):
+        values = netlist.parameter_values(name, profile)
+        for why in mask_weights.problems(values, demands, profile.base_weights):
+            found.append(Violation("weight_resolution", {"parameter_set": name},
+                                   f"parameter set {name!r}: {why}"))
+    return found
 
 
 def _weights(proj, profile):

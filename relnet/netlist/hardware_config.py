@@ -24,9 +24,10 @@ from pathlib import Path
 
 import numpy as np
 
-from relnet.chip.bias_names import family_tables
+from relnet.chip.bias_names import Family, family_tables
 from relnet.chip.equations import PARAMETERS
 from relnet.errors import NetlistError, RelnetError, UsageError
+from relnet.netlist import mask_weights
 from relnet.netlist.checker import check, locate
 from relnet.netlist.netlist import Netlist, Projection, from_dict
 from relnet.netlist.placement import place
@@ -94,20 +95,21 @@ def to_config(netlist: Netlist, profile: "Profile") -> HardwareConfig:
     UsageError
         The profile names no chip family a configuration is written for.
     """
-    sets, follows, unmodelled, fixed = _tables(profile)
+    family = _tables(profile)
     placement = netlist.placement or place(netlist, profile)
     report = check(netlist, placement, profile)
     if not report.ok:
         raise NotDeployable(f"{len(report.violations)} violation(s) of "
                             f"{', '.join(report.kinds())}; first: "
                             f"{report.violations[0].detail}", report)
-    _require_unfixed(netlist, profile, fixed)
+    _require_unfixed(netlist, profile, family.fixed)
     netlist = copy.copy(netlist)
     netlist.placement = placement
-    config = HardwareConfig(profile.name, profile.family, layout_of(netlist, sets))
+    config = HardwareConfig(profile.name, profile.family, layout_of(netlist, family.sets))
     loc = locate(netlist, placement)
-    config.cores, config.rounding = _cores(netlist, loc, profile, sets, follows, unmodelled)
-    config.neurons = _neurons(netlist, loc, profile)
+    units = _units(netlist, profile, family)
+    config.cores, config.rounding = _cores(netlist, loc, profile, family, units)
+    config.neurons = _neurons(netlist, loc, profile, units)
     config.inputs = _inputs(netlist, loc)
     return config
 
@@ -117,7 +119,7 @@ def _tables(profile):
         return family_tables(profile.family)
     except KeyError:
         raise UsageError(f"profile {profile.name}: family {profile.family!r} takes no "
-                         f"configuration (dynapse1 profiles do)") from None
+                         f"configuration (dynapse1 and dynapse2 profiles do)") from None
 
 
 def _require_unfixed(netlist, profile, fixed):
@@ -143,7 +145,16 @@ def layout_of(netlist: Netlist, sets: dict) -> dict:
     return data
 
 
-def _cores(netlist, loc, profile, sets, follows, unmodelled):
+def _units(netlist, profile, family):
+    """``{parameter set: (unit, {synapse type: k})}`` of mask weights (empty where each
+    synapse type has its own weight bias)."""
+    if not family.weights:
+        return {}
+    return {name: mask_weights.unit_of(netlist.parameter_values(name, profile), demands)
+            for name, demands in mask_weights.set_demands(netlist).items()}
+
+
+def _cores(netlist, loc, profile, family, units):
     """Each used core's biases as codes, and the rounding of every bias."""
     used = {}
     for pop in netlist.populations:
@@ -153,38 +164,57 @@ def _cores(netlist, loc, profile, sets, follows, unmodelled):
                 used[(c, k)] = pop.params
     cores, rounding = [], []
     for (chip, core), name in sorted(used.items()):
-        values = netlist.parameter_values(name, profile)
-        biases = {bias: list(code) for bias, code in unmodelled.items()}
-        for key, bias in sets.items():
-            coarse, fine, current = profile.nearest_bias(values[key])
+        wanted = _wanted(netlist.parameter_values(name, profile), family, profile,
+                         units.get(name, (None, {}))[0])
+        biases = {bias: list(code) for bias, code in family.unmodelled.items()}
+        for bias, (key, value) in wanted.items():
+            coarse, fine, current = profile.nearest_bias(value, bias)
             biases[bias] = [coarse, fine]
-            rounding.append({"chip": chip, "core": core, "parameter": key, "bias": bias,
-                             "wanted": values[key], "code": current,
-                             "relative_error": _relative(current, values[key])})
-        for bias, key in follows.items():
-            biases[bias] = list(profile.nearest_bias(values[key])[:2]) if key else [0, 0]
+            if key is not None:
+                rounding.append({"chip": chip, "core": core, "parameter": key, "bias": bias,
+                                 "wanted": value, "code": current,
+                                 "relative_error": _relative(current, value)})
         cores.append({"chip": chip, "core": core, "parameter_set": name,
                       "biases": dict(sorted(biases.items()))})
     return cores, rounding
+
+
+def _wanted(values, family, profile, unit):
+    """``{bias: (the model's current it is written from or None, current)}`` of a core:
+    the currents a bias sets, those written from another, and mask base weights."""
+    wanted = {bias: (key, values[key]) for key, bias in family.sets.items()}
+    for bias, key in family.follows.items():
+        wanted[bias] = (key, values[key]) if key else (None, 0.0)
+    for j, bias in enumerate(family.weights):
+        base = profile.base_weights[j] * unit if unit else 0.0
+        wanted[bias] = (f"base weight {j}", base)
+    return wanted
 
 
 def _relative(code, wanted):
     return 0.0 if wanted == code else (code - wanted) / wanted if wanted else float("inf")
 
 
-def _neurons(netlist, loc, profile):
-    """Every chip neuron's CAM entries and SRAM routes, in board order."""
+def _neurons(netlist, loc, profile, units):
+    """Every chip neuron's CAM entries and SRAM routes, in board order. A CAM entry is
+    ``[source core, source neuron id, TYPE]``, with mask weights ``[..., TYPE, mask]``."""
     cam, sram = {}, {}
     for proj in netlist.projections:
         kind = profile.synapse_names[proj.synapse]
+        k = units.get(netlist.population(proj.post).params, (None, {}))[1].get(proj.synapse)
         t_chip, t_core, t_slot = (a[proj.post_idx] for a in loc[proj.post])
         s_chip, s_core, s_slot = (a[proj.pre_idx] for a in loc[proj.pre])
-        for k in np.flatnonzero(proj.multiplicity > 0):
-            target = (int(t_chip[k]), int(t_core[k]), int(t_slot[k]))
-            entry = [int(s_core[k]), int(s_slot[k]), kind]
-            cam.setdefault(target, []).extend([entry] * _entries(profile, proj.multiplicity[k]))
-            if s_chip[k] >= 0:
-                source = (int(s_chip[k]), int(s_core[k]), int(s_slot[k]))
+        for j in np.flatnonzero(proj.multiplicity > 0):
+            target = (int(t_chip[j]), int(t_core[j]), int(t_slot[j]))
+            entry = [int(s_core[j]), int(s_slot[j]), kind]
+            m = proj.multiplicity[j]
+            if k is None:
+                cam.setdefault(target, []).extend([entry] * _entries(profile, m))
+            else:
+                mask = mask_weights.mask_of(m, k, profile.base_weights)
+                cam.setdefault(target, []).append(entry + [mask])
+            if s_chip[j] >= 0:
+                source = (int(s_chip[j]), int(s_core[j]), int(s_slot[j]))
                 masks = sram.setdefault(source, {})
                 masks[target[0]] = masks.get(target[0], 0) | (1 << target[1])
     return [{"chip": c, "core": k, "neuron": n, "cam": sorted(cam.get((c, k, n), [])),
@@ -210,16 +240,30 @@ def _inputs(netlist, loc):
 
 def at_codes(netlist: Netlist, profile: "Profile") -> Netlist:
     """``netlist`` with every current a bias sets at the nearest code: the network a
-    board configured by :func:`to_config` holds (before its own mismatch)."""
-    sets = _tables(profile)[0]
+    board configured by :func:`to_config` holds (before its own mismatch). With mask
+    weights, each synapse type's Iw is its units of the core's first base weight at
+    its code."""
+    family = _tables(profile)
+    units = _units(netlist, profile, family)
     out = copy.copy(netlist)
     used = {p.params for p in netlist.populations if p.kind != "input"}
     out.parameter_sets = {name: dict(values) for name, values in netlist.parameter_sets.items()}
     for name in used:
         values = netlist.parameter_values(name, profile)
         out.parameter_sets[name].update(
-            {key: profile.nearest_bias(values[key])[2] for key in sets})
+            {key: profile.nearest_bias(values[key], bias)[2]
+             for key, bias in family.sets.items()})
+        if name in units:
+            w0 = family.weights[0]
+            unit, ks = units[name]
+            first = profile.nearest_bias(profile.base_weights[0] * unit, w0)[2] if unit else 0
+            out.parameter_sets[name].update(_mask_iw(ks, first, profile))
     return out
+
+
+def _mask_iw(ks, first, profile):
+    """Each synapse type's Iw from its units ``ks`` and the first base weight's current."""
+    return {f"Iw_{t}": k * first / profile.base_weights[0] for t, k in ks.items()}
 
 
 def to_netlist(config: HardwareConfig, profile: "Profile") -> Netlist:
@@ -232,20 +276,53 @@ def to_netlist(config: HardwareConfig, profile: "Profile") -> Netlist:
         A CAM entry no routed source (or generator) carries, one two sources carry, or
         a parameter set given different codes on two cores.
     """
-    sets = _tables(profile)[0]
+    family = _tables(profile)
     layout = dict(config.layout, projections=[])
     netlist = from_dict(layout, where="configuration layout")
-    netlist.parameter_sets = _sets_from_codes(config, netlist, profile, sets)
-    netlist.projections = _projections(config, netlist, profile)
+    units = _units_read(config, netlist, profile, family)
+    netlist.parameter_sets = _sets_from_codes(config, netlist, profile, family, units)
+    netlist.projections = _projections(config, netlist, profile, units)
     return netlist
 
 
-def _sets_from_codes(config, netlist, profile, sets):
+def _units_read(config, netlist, profile, family):
+    """The mask units of each parameter set, from the synapse types its CAM entries
+    name and the Iw its layout keeps (as :func:`_units` made them)."""
+    if not family.weights:
+        return {}
+    types = {name: kind for kind, name in profile.synapse_names.items()}
+    sets = _site_sets(netlist)
+    received = {}
+    for entry in config.neurons:
+        name = sets[(entry["chip"], entry["core"], entry["neuron"])]
+        received.setdefault(name, set()).update(types[c[2]] for c in entry["cam"])
+    return {name: mask_weights.unit_of(netlist.parameter_values(name, profile), kinds)
+            for name, kinds in received.items() if kinds}
+
+
+def _site_sets(netlist):
+    """``{(chip, core, neuron id): parameter set}`` of every placed chip neuron."""
+    loc = locate(netlist, netlist.placement)
+    out = {}
+    for pop in netlist.populations:
+        if pop.kind != "input":
+            for site in zip(*(a.tolist() for a in loc[pop.name])):
+                out[site] = pop.params
+    return out
+
+
+def _sets_from_codes(config, netlist, profile, family, units):
     out = {name: dict(values) for name, values in netlist.parameter_sets.items()}
     given = {}
     for core in config.cores:
-        currents = {key: profile.bias_current(*core["biases"][bias]) for key, bias in sets.items()}
+        biases = core["biases"]
+        currents = {key: profile.bias_current(*biases[bias], bias)
+                    for key, bias in family.sets.items()}
         name = core["parameter_set"]
+        if name in units:
+            w0 = family.weights[0]
+            currents.update(_mask_iw(units[name][1], profile.bias_current(*biases[w0], w0),
+                                     profile))
         if given.setdefault(name, currents) != currents:
             raise NetlistError(f"configuration: parameter set {name!r} has other codes on "
                                f"core ({core['chip']}, {core['core']}) than on another core")
@@ -253,15 +330,17 @@ def _sets_from_codes(config, netlist, profile, sets):
     return out
 
 
-def _projections(config, netlist, profile):
+def _projections(config, netlist, profile, units):
     """The connections the CAM entries make, grouped as the layout's projections."""
     sources, targets = _addresses(config, netlist)
     types = {name: kind for kind, name in profile.synapse_names.items()}
+    sets = {p.name: p.params for p in netlist.populations}
     pairs = {}
     for entry in config.neurons:
         chip, core = entry["chip"], entry["core"]
         post = targets[(chip, core, entry["neuron"])]
-        for (s_core, s_neuron, kind), m in _counted(entry["cam"]).items():
+        ks = units.get(sets[post[0]], (None, {}))[1]
+        for (s_core, s_neuron, kind), m in _counted(entry["cam"], ks, types, profile).items():
             found = [s for s in sources.get((chip, s_core, s_neuron), ()) if core in s[1]]
             if len(found) != 1:
                 what = "no routed source" if not found else f"{len(found)} sources"
@@ -275,10 +354,15 @@ def _projections(config, netlist, profile):
             for key, rows in pairs.items()]
 
 
-def _counted(cam):
+def _counted(cam, ks, types, profile):
+    """``{(core, neuron, TYPE): multiplicity}`` of a neuron's CAM entries: repeated
+    entries counted, or each entry's mask weighed in units ``ks`` of its type."""
     counts = {}
     for entry in cam:
-        counts[tuple(entry)] = counts.get(tuple(entry), 0) + 1
+        key = tuple(entry[:3])
+        m = (mask_weights.weight_of(entry[3], ks[types[entry[2]]], profile.base_weights)
+             if len(entry) > 3 else 1)
+        counts[key] = counts.get(key, 0) + m
     return counts
 
 

@@ -2,32 +2,47 @@
 the host software DYNAP-SE boards are configured with (``pip install "relnet[samna]"``,
 samna 0.7.1 on Python 3.10), and back.
 
-samna's ``Dynapse1Configuration`` holds the chips' CAMs, SRAMs and biases; what it has
-no place for (the populations' names and placement, the FPGA generators' addresses)
-travels beside it as the configuration's layout, in a file of its own
-(:func:`layout_path`). Unused CAM entries keep samna's default (core 0, neuron 0, NMDA)
-and are not read back: the layout counts the entries in use.
+samna's ``Dynapse1Configuration`` (DYNAP-SE1) and ``Dynapse2Configuration``
+(DYNAP-SE2) hold the chips' CAMs, SRAMs and biases; what they have no place for (the
+populations' names and placement, the FPGA generators' addresses) travels beside them
+as the configuration's layout, in a file of its own (:func:`layout_path`).
+
+- DYNAP-SE1: unused CAM entries keep samna's default (core 0, neuron 0, NMDA) and are
+  not read back: the layout counts the entries in use.
+- DYNAP-SE2: a CAM entry is the source's tag (core * 256 + neuron id), its dendrite and
+  its weight mask; unused entries have no dendrite. Each neuron's first destination
+  sends its spikes to the FPGA (every core, 7 hops west and south, its own tag: how
+  Rockpool 3.1.0 monitors a neuron); the others route it on the board, chips in a row.
 """
 import json
 from dataclasses import asdict
 from pathlib import Path
 
+from relnet.chip.bias_names import family_tables
 from relnet.errors import UsageError
 from relnet.netlist.hardware_config import HardwareConfig, from_json
 from relnet.storage import write_json_atomic, write_text_atomic
 
 #: samna's synapse types on DYNAP-SE1, by the name the profiles give them.
 SYN_TYPES = ("AMPA", "NMDA", "GABA_A", "GABA_B")
+#: DYNAP-SE2: neurons per core, the stride of a tag's core; the hops of the
+#: destination that reaches the FPGA.
+SE2_NEURONS = 256
+SE2_MONITOR_HOPS = (-7, -7)
 
 
-def samna_dynapse1():
-    """samna's DYNAP-SE1 module, or a UsageError saying how to install it."""
+def samna_module(family: str = "dynapse1") -> object:
+    """samna's module of chip ``family``, or a UsageError saying how to install it."""
     try:
-        import samna.dynapse1 as dynapse1
+        import samna
+        module = {"dynapse1": "dynapse1", "dynapse2": "dynapse2"}[family]
+        __import__(f"samna.{module}")
     except ImportError:
         raise UsageError("--format samna needs samna: pip install \"relnet[samna]\" "
                          "(samna 0.7.1, Python 3.10); --format json needs nothing") from None
-    return dynapse1
+    except KeyError:
+        raise UsageError(f"samna has no configuration for chip family {family!r}") from None
+    return getattr(samna, module)
 
 
 def layout_path(path: "str | Path") -> Path:
@@ -37,8 +52,10 @@ def layout_path(path: "str | Path") -> Path:
 
 
 def to_samna(config: HardwareConfig) -> object:
-    """samna's ``Dynapse1Configuration`` of ``config``."""
-    d1 = samna_dynapse1()
+    """samna's ``Dynapse1Configuration`` (or ``Dynapse2Configuration``) of ``config``."""
+    if config.family == "dynapse2":
+        return _to_samna2(config)
+    d1 = samna_module("dynapse1")
     board = d1.Dynapse1Configuration()
     for core in config.cores:
         group = board.chips[core["chip"]].cores[core["core"]].parameter_group
@@ -94,8 +111,10 @@ def write(config: HardwareConfig, path: "str | Path") -> None:
 def read(path: "str | Path") -> HardwareConfig:
     """The configuration in samna's JSON at ``path`` (read by samna's ``from_json``) and
     its layout."""
-    d1 = samna_dynapse1()
     side = _layout(path)
+    if side.get("family") == "dynapse2":
+        return _read2(path, side)
+    d1 = samna_module("dynapse1")
     board = d1.Dynapse1Configuration()
     board.from_json(Path(path).read_text(encoding="utf-8"))
     sites = _sites(side)
@@ -131,10 +150,7 @@ def _sites(side):
 
 def _core(board, chip, core, side):
     params = board.chips[chip].cores[core].parameter_group.param_map
-    names = {p["name"]: p["params"] for p in side["layout"]["populations"]}
-    placed = [names[pop] for pop, entries in side["layout"]["placement"].items()
-              if any((e["chip"], e["core"]) == (chip, core) for e in entries)]
-    return {"chip": chip, "core": core, "parameter_set": placed[0],
+    return {"chip": chip, "core": core, "parameter_set": _set_of(side, chip, core),
             "biases": {name: [params[name].coarse_value, params[name].fine_value]
                        for name in sorted(params)}}
 
@@ -146,4 +162,79 @@ def _neuron(board, site, in_use):
     cam = sorted([s.listen_core_id, s.listen_neuron_id, s.syn_type.name]
                  for s in list(neuron.synapses)[:in_use])
     sram = sorted([d.target_chip_id, d.core_mask] for d in neuron.destinations if d.in_use)
+    return {"chip": chip, "core": core, "neuron": number, "cam": cam, "sram": sram}
+
+
+def _to_samna2(config):
+    """samna's ``Dynapse2Configuration`` of ``config``."""
+    d2 = samna_module("dynapse2")
+    board = d2.Dynapse2Configuration()
+    for core in config.cores:
+        params = board.chips[core["chip"]].cores[core["core"]].parameters
+        for name, (coarse, fine) in core["biases"].items():
+            params[name].coarse_value = coarse
+            params[name].fine_value = fine
+    for entry in config.neurons:
+        neuron = board.chips[entry["chip"]].cores[entry["core"]].neurons[entry["neuron"]]
+        synapses = neuron.synapses
+        for k, (core, source, kind, mask) in enumerate(entry["cam"]):
+            synapses[k].tag = core * SE2_NEURONS + source
+            synapses[k].dendrite = getattr(d2.Dendrite, kind.lower())
+            synapses[k].weight = [bool(mask >> j & 1) for j in range(4)]
+        neuron.synapses = synapses
+        neuron.destinations = _destinations2(d2, entry, len(neuron.destinations))
+    return board
+
+
+def _destinations2(d2, entry, slots):
+    """The FPGA first, then one destination per target chip; the rest reach no core."""
+    tag = entry["core"] * SE2_NEURONS + entry["neuron"]
+    routes = [([True] * 4, *SE2_MONITOR_HOPS)] + [
+        ([bool(mask >> k & 1) for k in range(4)], chip - entry["chip"], 0)
+        for chip, mask in entry["sram"]]
+    out = []
+    for cores, x_hop, y_hop in routes:
+        dest = d2.Dynapse2Destination()
+        dest.core, dest.x_hop, dest.y_hop, dest.tag = cores, x_hop, y_hop, tag
+        out.append(dest)
+    return out + [d2.Dynapse2Destination() for _ in range(slots - len(out))]
+
+
+def _read2(path, side):
+    d2 = samna_module("dynapse2")
+    board = d2.Dynapse2Configuration()
+    board.from_json(Path(path).read_text(encoding="utf-8"))
+    family = family_tables("dynapse2")
+    written = (set(family.sets.values()) | set(family.follows) | set(family.weights)
+               | set(family.unmodelled))
+    sites = _sites(side)
+    cores = []
+    for chip, core in sorted({s[:2] for s in sites}):
+        params = board.chips[chip].cores[core].parameters
+        cores.append({"chip": chip, "core": core, "parameter_set": _set_of(side, chip, core),
+                      "biases": {n: [params[n].coarse_value, params[n].fine_value]
+                                 for n in sorted(written)}})
+    neurons = [_neuron2(board, site) for site in sites]
+    data = {"format": "relnet-hardware-config", "version": 1, **side,
+            "cores": cores, "neurons": neurons}
+    return from_json({k: v for k, v in data.items() if k != "cam_in_use"}, str(path))
+
+
+def _set_of(side, chip, core):
+    """The parameter set of the populations the layout places on (chip, core)."""
+    names = {p["name"]: p["params"] for p in side["layout"]["populations"]}
+    return next(names[pop] for pop, entries in side["layout"]["placement"].items()
+                if any((e["chip"], e["core"]) == (chip, core) for e in entries))
+
+
+def _neuron2(board, site):
+    """The neuron's CAM entries that have a dendrite, and its routes on the board."""
+    chip, core, number = site
+    neuron = board.chips[chip].cores[core].neurons[number]
+    cam = sorted([*divmod(s.tag, SE2_NEURONS), s.dendrite.name.upper(),
+                  sum(1 << j for j, bit in enumerate(s.weight) if bit)]
+                 for s in neuron.synapses if s.dendrite.name != "none")
+    sram = sorted([chip + d.x_hop, sum(1 << k for k, bit in enumerate(d.core) if bit)]
+                  for d in neuron.destinations
+                  if any(d.core) and (d.x_hop, d.y_hop) != SE2_MONITOR_HOPS)
     return {"chip": chip, "core": core, "neuron": number, "cam": cam, "sram": sram}

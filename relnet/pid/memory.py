@@ -23,12 +23,14 @@ from relnet.network.prepare import prepare
 
 
 def slowest_leak(profile) -> float:
-    """The smallest time-constant bias the chip can set: the first code of the bias
-    generator above the leakage floor (ampere)."""
+    """The smallest synaptic time-constant bias the chip can set: the first code of the
+    bias generator above the leakage floor (ampere), on the transistor that sets the
+    synapses' leaks (the same for the four types on both chip families)."""
     i0 = profile.constants["I0"]
     if not profile.coarse_max:
         return math.nextafter(i0, math.inf)
-    step = profile.coarse_max[0] / (profile.fine_steps - 1)
+    generator = profile.generator
+    step = generator.ranges(*generator.of("Itau_fast_exc"))[0] / (profile.fine_steps - 1)
     return (math.floor(i0 / step) + 1) * step
 
 

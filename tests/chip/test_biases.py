@@ -46,3 +46,22 @@ def test_a_profile_without_a_generator_checks_the_floor_and_the_top_only():
 def test_currents_are_shown_as_people_write_them():
     assert [format_current(x) for x in (5.89e-14, 5e-13, 15e-12, 1e-6, 0.0)] == [
         "0.0589 pA", "0.5 pA", "15 pA", "1 uA", "0 A"]
+
+
+def test_dynapse2_parameters_make_their_codes_times_their_transistors_scale():
+    """SOAD_TAU_P (Itau_ahp) is P-type with scale 0.2: its top is 0.2 x 2.24 uA and its
+    finest step 0.2 x 66.9 pA / 255; SOIF_GAIN_N (Ith_mem) N-type, scale 1.05."""
+    from relnet.chip.profiles import load_profile
+    se2 = load_profile("dynapse2")
+    gen = se2.generator
+    assert gen.of("Itau_ahp") == (0.2, "P") and gen.of("Ith_mem") == (1.05, "N")
+    assert gen.allowed("Itau_ahp")[1] == pytest.approx(0.2 * 2.24e-6)
+    assert "above what the bias generator" in se2.bias_problem("Itau_ahp", 0.5e-6)
+    assert se2.bias_problem("Ith_mem", 0.5e-6) is None
+    coarse, fine, code = se2.nearest_bias(1.4e-12, "SOAD_TAU_P")
+    assert (coarse, fine) == (0, 27)
+    assert code == pytest.approx(0.2 * 66.9e-12 * 27 / 255)
+    assert se2.bias_current(0, 27, "SOAD_TAU_P") == code
+    # a current the circuit fixes asks no code of the generator
+    assert se2.bias_problem("Ireset", 1e-12) is None
+    assert "no bias code" in se2.bias_problem("Inmda_thr", 0.53e-12)

@@ -63,3 +63,53 @@ def test_cli_writes_samna_by_default_and_checks_it_back(tmp_path, capsys):
     assert samna_config.layout_path(out).is_file()
     assert main(["check", "--config", str(out), "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["ok"]
+
+
+@pytest.fixture(scope="module")
+def written_se2(tmp_path_factory):
+    from relnet.chip.profiles import load_profile
+    from relnet.netlist.placement import place
+    from test_hardware_config_se2 import small_netlist
+    profile = load_profile("dynapse2")
+    netlist = small_netlist()
+    netlist.placement = place(netlist, profile)
+    config = hc.to_config(netlist, profile)
+    path = tmp_path_factory.mktemp("board") / "se2.samna.json"
+    samna_config.write(config, path)
+    return config, path, profile
+
+
+def test_dynapse2_samnas_from_json_takes_it_back_entry_by_entry(written_se2):
+    """Each CAM entry is the source's tag, dendrite and mask; each neuron's first
+    destination reaches the FPGA, the next its target cores on the chip."""
+    import samna.dynapse2 as d2
+    config, path, _ = written_se2
+    board = d2.Dynapse2Configuration()
+    board.from_json(path.read_text())
+    for core in config.cores:
+        params = board.chips[core["chip"]].cores[core["core"]].parameters
+        for name, (coarse, fine) in core["biases"].items():
+            assert (params[name].coarse_value, params[name].fine_value) == (coarse, fine)
+    for entry in config.neurons:
+        neuron = board.chips[entry["chip"]].cores[entry["core"]].neurons[entry["neuron"]]
+        used = [s for s in neuron.synapses if s.dendrite != d2.Dendrite.none]
+        assert [[s.tag // 256, s.tag % 256, s.dendrite.name.upper(),
+                 sum(b << j for j, b in enumerate(s.weight))] for s in used] == entry["cam"]
+        monitor, *routes = [d for d in neuron.destinations if any(d.core)]
+        tag = entry["core"] * 256 + entry["neuron"]
+        assert (monitor.x_hop, monitor.y_hop, monitor.tag) == (-7, -7, tag)
+        assert [[0, sum(b << k for k, b in enumerate(d.core))] for d in routes] == entry["sram"]
+        assert all(d.tag == tag and (d.x_hop, d.y_hop) == (0, 0) for d in routes)
+
+
+def test_dynapse2_samna_file_reads_back_to_the_same_network(written_se2):
+    config, path, profile = written_se2
+    back = samna_config.read(path)
+    assert back.cores == config.cores and back.neurons == config.neurons
+    assert back.inputs == config.inputs and back.layout == config.layout
+    net, want = hc.to_netlist(back, profile), hc.to_netlist(config, profile)
+    assert net.parameter_sets == want.parameter_sets
+    for a, b in zip(net.projections, want.projections):
+        assert (a.pre, a.post, a.synapse) == (b.pre, b.post, b.synapse)
+        assert np.array_equal(a.pre_idx, b.pre_idx) and np.array_equal(a.multiplicity,
+                                                                       b.multiplicity)
