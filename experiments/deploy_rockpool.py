@@ -23,6 +23,11 @@ from relnet.study import deploy_compare
 from relnet.study.sweep import SweepOptions
 
 
+#: the published figures and tables (in figures/) this script's results make; the
+#: documentation's gallery shows them with the docstring above
+FIGURES = ('deploy_rockpool',)
+
+
 def table(out):
     cam, sram = out["cam"], out["sram"]
     lines = [f"CAM: {cam['equal']} of {cam['relnet_neurons']} neurons' entries equal "

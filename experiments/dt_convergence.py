@@ -24,6 +24,11 @@ from relnet.study.sweep import run_trials
 from _common import executor, parse, protocol_of, run, run_protocol
 
 
+#: the published figures and tables (in figures/) this script's results make; the
+#: documentation's gallery shows them with the docstring above
+FIGURES = ()
+
+
 def _options(parser):
     parser.add_argument("--other-dt", type=float, default=0.05, metavar="MS",
                         help="the time step compared with the default (ms)")

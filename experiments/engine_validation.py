@@ -16,6 +16,11 @@ from relnet.study.compare import compare_engines, print_comparison
 from _common import parse, protocol_of, run, run_protocol
 
 
+#: the published figures and tables (in figures/) this script's results make; the
+#: documentation's gallery shows them with the docstring above
+FIGURES = ()
+
+
 def main():
     args = parse(__doc__, trials=10)
     results = {engine: run_protocol(args, protocol_of(args, "step", engine=engine,

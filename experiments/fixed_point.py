@@ -23,6 +23,11 @@ from relnet.study.sweep import run_trials
 from _common import executor, parse, run
 
 
+#: the published figures and tables (in figures/) this script's results make; the
+#: documentation's gallery shows them with the docstring above
+FIGURES = ()
+
+
 def main():
     # one Poisson seed per chip, and the open-loop sweep needs the runtime engine
     args = parse(__doc__, trials=None, chips=5, engine=False, calibrate=True)

@@ -28,6 +28,11 @@ from relnet.study.specs import LatencyTrial
 from relnet.study.sweep import run_trials
 
 
+#: the published figures and tables (in figures/) this script's results make; the
+#: documentation's gallery shows them with the docstring above
+FIGURES = ()
+
+
 def _options(parser):
     parser.add_argument("--kp", type=float, default=50.0,
                         help="the closed loop's gain (default 50)")

@@ -25,6 +25,11 @@ from relnet.study.openloop_studies import run_ablation
 from _common import run
 
 
+#: the published figures and tables (in figures/) this script's results make; the
+#: documentation's gallery shows them with the docstring above
+FIGURES = ('ablation', 'ablation_calibrated')
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=16)

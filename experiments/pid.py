@@ -21,6 +21,11 @@ from relnet.pid.study import CONTROLLERS, DISTURBANCES, KP, KP_PD, rows, run_stu
 
 from _common import executor, parse, run
 
+#: the published figures and tables (in figures/) this script's results make; the
+#: documentation's gallery shows them with the docstring above
+FIGURES = ('pid',)
+
+
 def _table(summary):
     lines = ["| controller | terms | disturbance | Kp | chip | steady-state error | "
              "overshoot | rise (s) | RMSE | largest excursion over 30 s | drift of the 5 s "
@@ -128,10 +133,10 @@ def _figure(summary, path):
 
 
 def _options(parser):
-    parser.add_argument("--core-trials", "--acceptance-only", dest="core_trials",
+    parser.add_argument("--core-trials", dest="core_trials",
                         action="store_true", help="only the trials the study's headline "
                         "lines read (P, PI, PD and the held target), for more trials of "
-                        "those (--acceptance-only: the former spelling)")
+                        "those")
     parser.add_argument("--figures", metavar="DIR", help="where the table and figure go "
                         "(default OUT/figures)")
 

@@ -21,6 +21,11 @@ from relnet.study.sweep import run_trials
 from _common import executor, parse, run
 
 
+#: the published figures and tables (in figures/) this script's results make; the
+#: documentation's gallery shows them with the docstring above
+FIGURES = ('pid_memory',)
+
+
 def _figures(parser):
     parser.add_argument("--figures", metavar="DIR", help="where the table goes "
                         "(default: OUT/figures)")

@@ -22,6 +22,10 @@ from relnet.control.schedules import Step
 from relnet.storage import write_json_atomic
 from relnet.study.experiments import PAPER
 
+#: the published figures and tables (in figures/) this script's results make; the
+#: documentation's gallery shows them with the docstring above
+FIGURES = ()
+
 RISES = {int(k): v for k, v in PAPER["rise_kp"].items()}
 RMSES = {int(k): v for k, v in PAPER["step_rmse_kp"].items()}
 LAGS = np.arange(0.0, 0.41, 0.02)

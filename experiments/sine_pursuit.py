@@ -12,6 +12,11 @@ from relnet.study.experiments import summarise
 from _common import parse, print_table, protocol_of, run, run_protocol
 
 
+#: the published figures and tables (in figures/) this script's results make; the
+#: documentation's gallery shows them with the docstring above
+FIGURES = ('raster_sine', 'sine_trajectories')
+
+
 def main():
     args = parse(__doc__, calibrate=True, controller=True)
     results = run_protocol(args, protocol_of(args, "sine"))

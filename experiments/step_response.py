@@ -19,6 +19,11 @@ from relnet.study.experiments import summarise
 from _common import parse, print_table, protocol_of, run, run_protocol
 
 
+#: the published figures and tables (in figures/) this script's results make; the
+#: documentation's gallery shows them with the docstring above
+FIGURES = ('step_kp', 'step_tau', 'rmse_vs_kp', 'rmse_vs_tau', 'rise_time_vs_kp', 'rise_time_vs_tau')
+
+
 def _reading(parser):
     add_params(parser, Step, only=("start", "end"))
     add_params(parser, LoopSettings, only=("rmse_window_s",))

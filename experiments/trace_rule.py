@@ -20,6 +20,11 @@ from relnet.study.experiments import PAPER, summarise
 from _common import parse, protocol_of, run, run_protocol
 
 
+#: the published figures and tables (in figures/) this script's results make; the
+#: documentation's gallery shows them with the docstring above
+FIGURES = ()
+
+
 def main():
     args = parse(__doc__, calibrate=True)
     out = Path(args.out)

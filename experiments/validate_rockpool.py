@@ -26,6 +26,10 @@ from relnet.storage import require_writable, write_json_atomic, write_text_atomi
 from relnet.study.sweep import SweepOptions
 from relnet.study import validation as v
 
+#: the published figures and tables (in figures/) this script's results make; the
+#: documentation's gallery shows them with the docstring above
+FIGURES = ('validate_rockpool',)
+
 LEVELS = np.geomspace(10e-12, 1e-6, 13)
 SATURATING = 1e-5
 

@@ -18,7 +18,8 @@ import math
 import numpy as np
 
 from relnet.errors import PlacementError
-from relnet.netlist.checker import Violation, cam_entries, check, expressible, tag_of
+from relnet.netlist.checker import (Violation, bias_violations, cam_entries, check,
+                                    expressible, tag_of)
 from relnet.netlist.netlist import PlacementEntry
 
 
@@ -152,7 +153,8 @@ def _failure(violations):
 
 
 def _placement_independent(netlist, profile):
-    """Limits that no placement can meet: capacity, fan-in, weights, generators."""
+    """Limits that no placement can meet: capacity, fan-in, weights, generators, and
+    biases the chip cannot make."""
     topo = profile.topology
     found = []
     capacity = topo.chips * topo.cores_per_chip * topo.neurons_per_core
@@ -181,7 +183,7 @@ def _placement_independent(netlist, profile):
                                    topo.cam_per_neuron))
     if topo.parameter_sets_per_core < 1:
         found.append(Violation("parameter_sharing", {}, "cores hold no parameter set", 0, 1))
-    return found
+    return found + bias_violations(netlist, profile)
 
 
 def _place_population(board, pop):

@@ -78,11 +78,11 @@ class TermsConfig:
     controller: str = "p"
     size: int = 8               # neurons per population
     #: I's push-pull read of C: (CAM entries from C's centre neuron to each side, growing
-    #: by one per C neuron up to cap, for |d| <= reach)
+    #: by one per C neuron up to cap, for ``|d| <= reach``)
     i_drive: tuple = (2, 5, 9)
     e_entries: int = 3          # C -> each E neuron it reaches
     #: E neurons per side: E_pos[m] fires while C's bump is at d >= m, so D sees the
-    #: error move within |d| < e_size (8: |e| < 0.53, the whole approach of the 0.55
+    #: error move within ``|d| < e_size`` (8: ``|e| < 0.53``, the whole approach of the 0.55
     #: step; 5 left chips 2 and 3 at 0.55-0.63 of P's overshoot, docs/pid.md)
     e_size: int = 8
     l_entries: int = 2          # E neuron -> its slow copy in L

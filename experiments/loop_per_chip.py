@@ -9,7 +9,7 @@ reached a stop, the steady-state error, and the step RMSE beside the reduced loo
 floor for the same rise time. The trials are the experiments' own (results/step, dtp,
 sine), so the figures and this table read the same runs.
 
-    python experiments/loop_acceptance.py [--trials 3] [--chips 3] [--profile dynapse1_mm10]
+    python experiments/loop_per_chip.py [--trials 3] [--chips 3] [--profile dynapse1_mm10]
 """
 import math
 from pathlib import Path
@@ -20,6 +20,10 @@ from _common import parse, protocol_of, run, run_protocol
 from relnet.control.reduced import rmse_floor
 from relnet.storage import write_json_atomic
 from relnet.study.trials import CONSISTENT_STEP, PAPERS_STEP
+
+#: the published figures and tables (in figures/) this script's results make; the
+#: documentation's gallery shows them with the docstring above
+FIGURES = ()
 
 STOP = 1.0          # the +55 deg stop, normalised
 
@@ -65,7 +69,7 @@ def main():
         results = run_protocol(args, protocol_of(args, kind, step=other))
         rows += [_row(k, r, args.out, step) for k, r in results.items()]
     table = _mean_rows(rows)
-    write_json_atomic(Path(args.out) / "loop_acceptance.json",
+    write_json_atomic(Path(args.out) / "loop_per_chip.json",
                       {"profile": args.profile, "rows": table})
     print("| experiment | step | chip | Kp | τ (s) | rise (s) | overshoot | in band after (s) "
           "| trials at a stop | steady-state error | RMSE | RMSE floor |")
