@@ -94,3 +94,12 @@ def test_no_page_or_module_speaks_of_the_work_s_history():
     found = [f"{p.relative_to(ROOT)}: {m.group(0)}" for p in places
              for m in HISTORY.finditer(p.read_text(encoding="utf-8"))]
     assert not found, found
+
+
+def test_every_user_guide_page_is_linked_from_the_site_index_and_the_readme():
+    guide = {p.stem for p in (ROOT / "docs").glob("*.md")} - {"index", "changelog"}
+    index = (ROOT / "docs" / "index.md").read_text(encoding="utf-8")
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    for page in sorted(guide):
+        assert re.search(rf"^{re.escape(page)}$", index, re.M), f"{page} not in docs/index.md"
+        assert f"(docs/{page}.md)" in readme, f"{page} not linked from the README"
