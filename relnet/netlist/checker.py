@@ -294,7 +294,7 @@ def bias_violations(netlist: "Netlist", profile: "Profile", cores: "dict | None"
 
 def _biases(netlist, cores, profile):
     found, checked = [], {}
-    for (chip, core), sets in sorted(cores.items(), key=lambda kv: str(kv[0])):
+    for (chip, core), sets in sorted(cores.items()):
         for name in sorted(sets):
             if name not in checked:
                 checked[name] = _set_problems(netlist, name, profile)

@@ -105,9 +105,9 @@ class Netlist:
         blocks = (self.meta or {}).get("mismatch_blocks")
         if blocks is None:
             return None
-        if (not isinstance(blocks, list) or not all(isinstance(b, int) and b > 0
-                                                    for b in blocks)
-                or sum(blocks) != self.neurons):
+        whole = all(isinstance(b, int) and not isinstance(b, bool) and b > 0 for b in blocks
+                    ) if isinstance(blocks, list) else False
+        if not whole or sum(blocks) != self.neurons:
             raise NetlistError(f"meta.mismatch_blocks {blocks!r}: positive whole numbers "
                                f"that add up to the netlist's {self.neurons} neurons")
         return list(blocks)

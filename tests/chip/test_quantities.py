@@ -112,3 +112,12 @@ def test_exact_messages_of_the_range_checks():
     with pytest.raises(UsageError) as err:
         parse_quantity([1], "1", "x")
     assert str(err.value) == "x: expected a number, got [1]"
+
+
+@pytest.mark.parametrize("ampere, text", [
+    (5.89e-14, "0.0589 pA"), (0.5e-12, "0.5 pA"), (999e-12, "999 pA"), (999.6e-12, "1 nA"),
+    (2.5e-9, "2.5 nA"), (1e-6, "1 uA"), (-3e-6, "-3 uA"), (7e-3, "7 mA"), (2.0, "2 A"),
+    (0.0, "0 A"), (float("nan"), "nan A"), (1.0, "1 A")])
+def test_a_current_is_written_with_the_prefix_that_keeps_it_under_1000(ampere, text):
+    from relnet.chip.quantities import format_current
+    assert format_current(ampere) == text

@@ -150,3 +150,33 @@ def test_limits_are_checked_on_neurons_listed_after_the_generators(dynapse1):
     lines = report.table(netlist, netlist.placement, "g.json").splitlines()
     assert "  0.0          2/256  default        X[2]@0" in lines
     assert "  0.1          1/256  default        Y[1]@0" in lines
+
+
+def test_bias_records_name_their_core_when_placed_and_only_then(dynapse1):
+    """Two cores with one bad parameter set each, in core order; unplaced, the set once
+    without a core; a generator's parameter set is no core's and is not checked."""
+    from relnet.netlist.checker import bias_violations
+    netlist = net([pop("G", 2, params="slow", kind="input"), pop("X", 1, params="low"),
+                   pop("Y", 1, params="low2")], [],
+                  {"G": at(0, 0, 0, 2), "X": at(0, 1, 0, 1), "Y": at(0, 0, 0, 1)},
+                  sets=("slow", "low", "low2"))
+    netlist.parameter_sets["low"] = {"Itau_mem": 0.3e-12}
+    netlist.parameter_sets["low2"] = {"Itau_mem": 0.2e-12}
+    netlist.parameter_sets["slow"] = {"Itau_mem": 0.1e-12}
+    report = check(netlist, netlist.placement, dynapse1)
+    assert [(v.where.get("core"), v.where["parameter_set"]) for v in report.violations] == [
+        (0, "low2"), (1, "low")]
+    assert report.violations[0].detail.startswith("core (0, 0) parameter set 'low2': "
+                                                  "Itau_mem = 0.2 pA: at or below")
+    unplaced = bias_violations(netlist, dynapse1)
+    assert [v.where for v in unplaced] == [
+        {"parameter_set": "low", "parameter": "Itau_mem"},
+        {"parameter_set": "low2", "parameter": "Itau_mem"}]
+    assert unplaced[0].detail.startswith("parameter set 'low': Itau_mem = 0.3 pA")
+
+
+def test_a_netlist_without_connections_reports_no_fan_in_or_out(dynapse1):
+    netlist = net([pop("X", 3)], [], {"X": at(0, 2, 0, 3)})
+    report = check(netlist, netlist.placement, dynapse1)
+    assert (report.max_fan_in, report.max_fan_out, report.cores_used) == (0, 0, 1)
+    assert report.ok

@@ -139,6 +139,7 @@ def test_types_whose_weights_share_no_unit_are_refused(dynapse2, netlist):
     assert report.kinds() == {"weight_resolution"}
     assert "not a whole multiple of the core's unit weight 4e-12 A" in \
         report.violations[0].detail
+    assert [v.where for v in report.violations] == [{"parameter_set": "exc"}] * 2
     with pytest.raises(hc.NotDeployable, match="weight_resolution"):
         hc.to_config(odd, dynapse2)
     # 5 pA units: sub_inh at 40 pA is 8 units, multiplicity 2 would be 16 (> 15)

@@ -211,3 +211,27 @@ def test_labels_are_written_only_where_there_is_one():
     data = broken(lambda d: d["projections"][0].update(label="drive"))
     written = nl.from_dict(data).to_dict()["projections"]
     assert written[0]["label"] == "drive" and "label" not in written[1]
+
+
+def _blocked(blocks, sizes=(3, 2)):
+    from relnet.netlist import netlist as nl
+    data = {"parameter_sets": {"default": {}},
+            "populations": [{"name": f"P{k}", "size": n, "kind": "excitatory",
+                             "params": "default"} for k, n in enumerate(sizes)],
+            "projections": []}
+    if blocks != "absent":
+        data["meta"] = {"mismatch_blocks": blocks}
+    return nl.from_dict(data)
+
+
+def test_mismatch_blocks_are_whole_positive_sizes_that_cover_the_neurons():
+    from relnet.errors import NetlistError
+    assert _blocked("absent").mismatch_blocks() is None
+    assert _blocked([3, 2]).mismatch_blocks() == [3, 2]
+    assert _blocked([5]).mismatch_blocks() == [5]
+    assert _blocked([4, 1]).mismatch_blocks() == [4, 1]
+    for bad in ([3, 1], [3, 3], [5, 0], [6, -1], [2.5, 2.5], "5", 5, [True, 4]):
+        with pytest.raises(NetlistError) as err:
+            _blocked(bad).mismatch_blocks()
+        assert str(err.value) == (f"meta.mismatch_blocks {bad!r}: positive whole numbers "
+                                  f"that add up to the netlist's 5 neurons")
