@@ -46,6 +46,7 @@ def reference_html(tmp_path_factory):
     return {p.stem: p.read_text(encoding="utf-8") for p in (out / "reference").glob("*.html")}
 
 
+@pytest.mark.slow
 def test_every_name_relnet_exports_is_in_the_reference_with_its_docstring(reference_html):
     import relnet
     page = reference_html["relnet"]
@@ -57,6 +58,7 @@ def test_every_name_relnet_exports_is_in_the_reference_with_its_docstring(refere
         assert _text(first)[:30] in text, (name, _text(first)[:30])
 
 
+@pytest.mark.slow
 def test_every_subpackage_name_is_on_its_page_or_relnets(reference_html):
     import _reference
     for package in _reference.PACKAGES[1:]:

@@ -103,6 +103,7 @@ def _spikes(netlist, profile, chip_seed):
     return np.asarray(built.spikes.i), np.asarray(built.spikes.t / second)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name, chip_seed", [("ideal", None), ("dynapse1", 3)])
 def test_the_network_read_back_spikes_as_the_one_written(name, chip_seed, relational,
                                                          dynapse1, config):

@@ -122,6 +122,7 @@ def _spikes(netlist, profile, chip_seed):
     return np.asarray(built.spikes.i), np.asarray(built.spikes.t / second)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("chip_seed", [None, 3])
 def test_the_network_read_back_spikes_as_the_one_written(chip_seed, netlist, dynapse2,
                                                          config):
