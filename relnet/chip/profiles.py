@@ -20,7 +20,7 @@ try:
 except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib
 
-from relnet.chip.bias_names import family_tables, transistors
+from relnet.chip.bias_names import FAMILIES, family_tables, transistors
 from relnet.chip.biases import Generator, problem
 from relnet.chip.equations import PARAMETERS, SYNAPSE_TYPES
 from relnet.chip.quantities import parse_quantity
@@ -124,7 +124,7 @@ class Profile:
     def transistor(self, bias: "str | None") -> "tuple[float, str]":
         """``(scale, kind)`` of the chip's bias named ``bias`` (N-type, scale 1 for
         ``None`` or a chip family without scales)."""
-        if bias is None or not self.family:
+        if bias is None or self.family not in FAMILIES:
             return 1.0, "N"
         return family_tables(self.family).transistor(bias)
 
@@ -226,6 +226,9 @@ def _parse(data, where):
     if "bias_generator" in data:
         coarse, fine, coarse_p = _parse_bias_generator(data["bias_generator"], where)
     family = str(meta.get("family", ""))
+    if family and family not in FAMILIES:
+        raise ProfileError(f"{where}: [profile] family = {family!r}: expected one of "
+                           f"{', '.join(sorted(FAMILIES))}, or no family")
     generator = Generator(constants["I0"], coarse, fine, coarse_p, *transistors(family))
     neuron = _parse_neuron(data["neuron"], generator, where)
     mismatch = _parse_mismatch(data["mismatch"], where)

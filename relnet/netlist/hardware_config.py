@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from relnet.chip.bias_names import Family, family_tables
+from relnet.chip.bias_names import family_tables
 from relnet.chip.equations import PARAMETERS
 from relnet.errors import NetlistError, RelnetError, UsageError
 from relnet.netlist import mask_weights
@@ -201,17 +201,18 @@ def _neurons(netlist, loc, profile, units):
     cam, sram = {}, {}
     for proj in netlist.projections:
         kind = profile.synapse_names[proj.synapse]
-        k = units.get(netlist.population(proj.post).params, (None, {}))[1].get(proj.synapse)
+        units_of_type = units.get(netlist.population(proj.post).params, (None, {}))[1]
+        per_unit = units_of_type.get(proj.synapse)     # None: no mask weights
         t_chip, t_core, t_slot = (a[proj.post_idx] for a in loc[proj.post])
         s_chip, s_core, s_slot = (a[proj.pre_idx] for a in loc[proj.pre])
         for j in np.flatnonzero(proj.multiplicity > 0):
             target = (int(t_chip[j]), int(t_core[j]), int(t_slot[j]))
             entry = [int(s_core[j]), int(s_slot[j]), kind]
             m = proj.multiplicity[j]
-            if k is None:
+            if per_unit is None:
                 cam.setdefault(target, []).extend([entry] * _entries(profile, m))
             else:
-                mask = mask_weights.mask_of(m, k, profile.base_weights)
+                mask = mask_weights.mask_of(m, per_unit, profile.base_weights)
                 cam.setdefault(target, []).append(entry + [mask])
             if s_chip[j] >= 0:
                 source = (int(s_chip[j]), int(s_core[j]), int(s_slot[j]))

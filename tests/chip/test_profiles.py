@@ -75,6 +75,8 @@ def _bad(tmp_path, old, new):
     ('mode = "multiplicity"', 'mode = "analog"', ["mode", "analog"]),
     ('Itau_mem = "5 pA"', 'Itau_mem = "five"', ["Itau_mem", "five"]),
     ('[neuron]', '[neuron\n', ["not valid TOML"]),
+    ('family = "dynapse1"', 'family = "dynapse3"', ["family", "dynapse3", "dynapse1, dynapse2"]),
+    ('fine_steps = 256', 'fine_steps = 256\ncoarse_max_p = ["1 pA"]', ["coarse_max_p", "1 ranges"]),
 ])
 def test_bad_profiles_are_rejected_naming_the_key(tmp_path, old, new, words):
     message = _bad(tmp_path, old, new)
