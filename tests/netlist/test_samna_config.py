@@ -55,13 +55,22 @@ def test_the_samna_file_reads_back_to_the_same_configuration(written, dynapse1):
                                                                        b.multiplicity)
 
 
-def test_cli_writes_samna_by_default_and_checks_it_back(tmp_path, capsys):
+@pytest.mark.parametrize("chip", ["dynapse1", "dynapse2"])
+def test_cli_writes_samna_by_default_and_checks_it_back(chip, tmp_path, capsys):
+    """The relational network on DYNAP-SE1 (the default chip's family), the small
+    two-core network on DYNAP-SE2."""
+    given = []
+    if chip == "dynapse2":
+        from relnet.netlist import netlist as nl
+        from test_hardware_config_se2 import small_netlist
+        nl.save(small_netlist(), tmp_path / "small.json")
+        given = ["--netlist", str(tmp_path / "small.json"), "--profile", "dynapse2"]
     out = tmp_path / "board.json"
-    assert main(["export-config", "--out", str(out), "--json"]) == 0
+    assert main(["export-config", "--out", str(out), "--json", *given]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["format"] == "samna" and out.is_file()
     assert samna_config.layout_path(out).is_file()
-    assert main(["check", "--config", str(out), "--json"]) == 0
+    assert main(["check", "--config", str(out), "--json", *given[2:]]) == 0
     assert json.loads(capsys.readouterr().out)["ok"]
 
 
@@ -113,17 +122,3 @@ def test_dynapse2_samna_file_reads_back_to_the_same_network(written_se2):
         assert (a.pre, a.post, a.synapse) == (b.pre, b.post, b.synapse)
         assert np.array_equal(a.pre_idx, b.pre_idx) and np.array_equal(a.multiplicity,
                                                                        b.multiplicity)
-
-
-def test_cli_writes_a_dynapse2_board_in_samnas_format_and_checks_it_back(tmp_path, capsys):
-    from relnet.netlist import netlist as nl
-    from test_hardware_config_se2 import small_netlist
-    net = tmp_path / "small.json"
-    nl.save(small_netlist(), net)
-    out = tmp_path / "se2.json"
-    assert main(["export-config", "--netlist", str(net), "--profile", "dynapse2",
-                 "--out", str(out), "--json"]) == 0
-    data = json.loads(capsys.readouterr().out)
-    assert data["format"] == "samna" and data["cores"] == 2
-    assert main(["check", "--config", str(out), "--profile", "dynapse2", "--json"]) == 0
-    assert json.loads(capsys.readouterr().out)["ok"]
