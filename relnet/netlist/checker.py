@@ -17,7 +17,6 @@ is (population, neuron index, chip, core) and the numbers (value and limit). Kin
                                 floor, outside the bias generator's range, or without a code
                                 (:mod:`relnet.chip.biases`)
 """
-import itertools
 import math
 from dataclasses import dataclass, field
 
@@ -178,10 +177,7 @@ def expressible(profile, multiplicity):
     integral = (m == np.round(m)) & (m <= profile.max_multiplicity)
     if profile.weight_mode == "multiplicity":
         return integral
-    sums = {0}
-    for r in range(1, len(profile.base_weights) + 1):
-        sums |= {sum(c) for c in itertools.combinations(profile.base_weights, r)}
-    return integral & np.isin(m, sorted(sums))
+    return integral & np.isin(m, sorted(mask_weights.sums(tuple(profile.base_weights))))
 
 
 def check(netlist: "Netlist", placement: dict, profile: "Profile") -> "Report":

@@ -13,6 +13,7 @@ Their base weights are then ``base_weights * unit``, and a connection's mask the
 weights that sum to ``multiplicity * k_type``. The unit belongs to the parameter set
 (the cores of one set share their biases), so it is taken over all they receive.
 """
+import functools
 import itertools
 from typing import Dict, Iterable, List, Optional, Tuple
 
@@ -43,15 +44,16 @@ def unit_of(values: dict, types: Iterable[str]) -> Tuple[Optional[float], Dict[s
     return unit, {t: v / unit for t, v in iw.items()}
 
 
-def sums(base_weights: tuple) -> Dict[int, int]:
-    """``{sum: mask}``: every sum of ``base_weights`` a mask makes, with the smallest
-    mask (bit k selects base weight k) that makes it."""
+@functools.lru_cache(maxsize=None)
+def sums(base_weights: tuple) -> Dict[float, int]:
+    """``{sum: mask}``: every sum of ``base_weights`` a mask makes (0 included), with the
+    smallest mask (bit k selects base weight k) that makes it."""
     out = {}
     for r in range(len(base_weights) + 1):
         for chosen in itertools.combinations(range(len(base_weights)), r):
-            total = int(round(sum(base_weights[k] for k in chosen)))
-            mask = sum(1 << k for k in chosen)
-            out[total] = min(out.get(total, mask), mask)
+            total = sum(base_weights[k] for k in chosen)
+            out[total] = min(out.get(total, 1 << len(base_weights)),
+                             sum(1 << k for k in chosen))
     return out
 
 
@@ -84,7 +86,7 @@ def problems(values: dict, demands: Dict[str, set], base_weights: tuple) -> List
 
 def mask_of(multiplicity: float, k: float, base_weights: tuple) -> int:
     """The mask that weighs a connection of ``multiplicity`` on a type of ``k`` units."""
-    return sums(base_weights)[int(round(multiplicity * round(k)))]
+    return sums(base_weights)[multiplicity * round(k)]
 
 
 def weight_of(mask: int, k: float, base_weights: tuple) -> float:

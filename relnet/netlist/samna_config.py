@@ -14,6 +14,7 @@ as the configuration's layout, in a file of its own (:func:`layout_path`).
   sends its spikes to the FPGA (every core, 7 hops west and south, its own tag: how
   Rockpool 3.1.0 monitors a neuron); the others route it on the board, chips in a row.
 """
+import importlib
 import json
 from dataclasses import asdict
 from pathlib import Path
@@ -33,16 +34,31 @@ SE2_MONITOR_HOPS = (-7, -7)
 
 def samna_module(family: str = "dynapse1") -> object:
     """samna's module of chip ``family``, or a UsageError saying how to install it."""
+    if family not in ("dynapse1", "dynapse2"):
+        raise UsageError(f"samna has no configuration for chip family {family!r}")
     try:
-        import samna
-        module = {"dynapse1": "dynapse1", "dynapse2": "dynapse2"}[family]
-        __import__(f"samna.{module}")
+        return importlib.import_module(f"samna.{family}")
     except ImportError:
         raise UsageError("--format samna needs samna: pip install \"relnet[samna]\" "
                          "(samna 0.7.1, Python 3.10); --format json needs nothing") from None
-    except KeyError:
-        raise UsageError(f"samna has no configuration for chip family {family!r}") from None
-    return getattr(samna, module)
+
+
+def bits(mask: int, n: int = 4) -> list:
+    """A mask as samna's list of flags (flag k: bit k)."""
+    return [bool(mask >> k & 1) for k in range(n)]
+
+
+def mask(flags) -> int:
+    """samna's list of flags as a mask."""
+    return sum(1 << k for k, flag in enumerate(flags) if flag)
+
+
+def se2_routes(entry: dict) -> list:
+    """A DYNAP-SE2 neuron's destinations ``[(core mask, x_hop, y_hop, tag)]``: the FPGA
+    first (every core, its own tag), then one per target chip, chips in a row."""
+    tag = entry["core"] * SE2_NEURONS + entry["neuron"]
+    return [(0b1111, *SE2_MONITOR_HOPS, tag)] + [
+        (cores, chip - entry["chip"], 0, tag) for chip, cores in entry["sram"]]
 
 
 def layout_path(path: "str | Path") -> Path:
@@ -121,6 +137,11 @@ def read(path: "str | Path") -> HardwareConfig:
     cores = [_core(board, chip, core, side) for chip, core in sorted({s[:2] for s in sites})]
     in_use = {(c, k, n): m for c, k, n, m in side["cam_in_use"]}
     neurons = [_neuron(board, site, in_use.get(site, 0)) for site in sites]
+    return _assembled(path, side, cores, neurons)
+
+
+def _assembled(path, side, cores, neurons):
+    """The configuration of the boards' cores and neurons read back, with its layout."""
     data = {"format": "relnet-hardware-config", "version": 1, **side,
             "cores": cores, "neurons": neurons}
     return from_json({k: v for k, v in data.items() if k != "cam_in_use"}, str(path))
@@ -177,25 +198,21 @@ def _to_samna2(config):
     for entry in config.neurons:
         neuron = board.chips[entry["chip"]].cores[entry["core"]].neurons[entry["neuron"]]
         synapses = neuron.synapses
-        for k, (core, source, kind, mask) in enumerate(entry["cam"]):
+        for k, (core, source, kind, weight) in enumerate(entry["cam"]):
             synapses[k].tag = core * SE2_NEURONS + source
             synapses[k].dendrite = getattr(d2.Dendrite, kind.lower())
-            synapses[k].weight = [bool(mask >> j & 1) for j in range(4)]
+            synapses[k].weight = bits(weight)
         neuron.synapses = synapses
         neuron.destinations = _destinations2(d2, entry, len(neuron.destinations))
     return board
 
 
 def _destinations2(d2, entry, slots):
-    """The FPGA first, then one destination per target chip; the rest reach no core."""
-    tag = entry["core"] * SE2_NEURONS + entry["neuron"]
-    routes = [([True] * 4, *SE2_MONITOR_HOPS)] + [
-        ([bool(mask >> k & 1) for k in range(4)], chip - entry["chip"], 0)
-        for chip, mask in entry["sram"]]
+    """The neuron's :func:`se2_routes`; the rest reach no core."""
     out = []
-    for cores, x_hop, y_hop in routes:
+    for cores, x_hop, y_hop, tag in se2_routes(entry):
         dest = d2.Dynapse2Destination()
-        dest.core, dest.x_hop, dest.y_hop, dest.tag = cores, x_hop, y_hop, tag
+        dest.core, dest.x_hop, dest.y_hop, dest.tag = bits(cores), x_hop, y_hop, tag
         out.append(dest)
     return out + [d2.Dynapse2Destination() for _ in range(slots - len(out))]
 
@@ -214,10 +231,7 @@ def _read2(path, side):
         cores.append({"chip": chip, "core": core, "parameter_set": _set_of(side, chip, core),
                       "biases": {n: [params[n].coarse_value, params[n].fine_value]
                                  for n in sorted(written)}})
-    neurons = [_neuron2(board, site) for site in sites]
-    data = {"format": "relnet-hardware-config", "version": 1, **side,
-            "cores": cores, "neurons": neurons}
-    return from_json({k: v for k, v in data.items() if k != "cam_in_use"}, str(path))
+    return _assembled(path, side, cores, [_neuron2(board, site) for site in sites])
 
 
 def _set_of(side, chip, core):
@@ -231,10 +245,8 @@ def _neuron2(board, site):
     """The neuron's CAM entries that have a dendrite, and its routes on the board."""
     chip, core, number = site
     neuron = board.chips[chip].cores[core].neurons[number]
-    cam = sorted([*divmod(s.tag, SE2_NEURONS), s.dendrite.name.upper(),
-                  sum(1 << j for j, bit in enumerate(s.weight) if bit)]
+    cam = sorted([*divmod(s.tag, SE2_NEURONS), s.dendrite.name.upper(), mask(s.weight)]
                  for s in neuron.synapses if s.dendrite.name != "none")
-    sram = sorted([chip + d.x_hop, sum(1 << k for k, bit in enumerate(d.core) if bit)]
-                  for d in neuron.destinations
+    sram = sorted([chip + d.x_hop, mask(d.core)] for d in neuron.destinations
                   if any(d.core) and (d.x_hop, d.y_hop) != SE2_MONITOR_HOPS)
     return {"chip": chip, "core": core, "neuron": number, "cam": cam, "sram": sram}

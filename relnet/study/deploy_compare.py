@@ -21,7 +21,7 @@ from relnet.netlist import hardware_config as hc
 from relnet.netlist import netlist as nl
 from relnet.netlist.checker import locate
 from relnet.netlist.placement import place
-from relnet.netlist.samna_config import SE2_MONITOR_HOPS, SE2_NEURONS
+from relnet.netlist.samna_config import SE2_MONITOR_HOPS, SE2_NEURONS, mask, se2_routes
 
 #: Rockpool's currents of a core -> relnet's (None: written as 0)
 SPEC = {"Idc": None, "If_nmda": "Inmda_thr", "Igain_ahp": "Itau_ahp",
@@ -57,16 +57,16 @@ def specification(netlist: "nl.Netlist", config: hc.HardwareConfig, profile) -> 
     """Rockpool's specification of the one-core ``netlist``: signed weight matrices of
     the masks relnet writes, and the core's currents."""
     n_in, n = SIZES["inputs"], SIZES["E"] + SIZES["I"]
-    offset = {"E": 0, "I": SIZES["E"]}
     w_in, s_in = np.zeros((n_in, n), int), np.zeros((n_in, n), int)
     w_rec, s_rec = np.zeros((n, n), int), np.zeros((n, n), int)
     masks = _masks(config, netlist)
+    slots = {name: slot for name, (_, _, slot) in locate(netlist, netlist.placement).items()}
     for q in netlist.projections:
         sign = 1 if q.synapse == "fast_exc" else -1
+        w, s = (w_in, s_in) if q.pre == "inputs" else (w_rec, s_rec)
         for i, j in zip(q.pre_idx.tolist(), q.post_idx.tolist()):
-            post = offset[q.post] + j
-            w, s = (w_in, s_in) if q.pre == "inputs" else (w_rec, s_rec)
-            pre = i if q.pre == "inputs" else offset[q.pre] + i
+            # Rockpool numbers a core's neurons by their ids there, its inputs in order
+            pre, post = (i if q.pre == "inputs" else int(slots[q.pre][i])), int(slots[q.post][j])
             source = ("in", i) if q.pre == "inputs" else ("chip", pre)
             w[pre, post], s[pre, post] = masks[(source, post)], sign
     values = netlist.parameter_values("core", profile)
@@ -93,8 +93,8 @@ def _sources(netlist) -> Dict[int, tuple]:
 def _masks(config, netlist):
     """``{(source, target neuron id): mask}`` of relnet's CAM entries on core 0."""
     sources = _sources(netlist)
-    return {(sources[core * SE2_NEURONS + neuron], entry["neuron"]): mask
-            for entry in config.neurons for core, neuron, _, mask in entry["cam"]}
+    return {(sources[core * SE2_NEURONS + neuron], entry["neuron"]): weight
+            for entry in config.neurons for core, neuron, _, weight in entry["cam"]}
 
 
 def relnet_view(config: hc.HardwareConfig, netlist: "nl.Netlist") -> dict:
@@ -104,10 +104,9 @@ def relnet_view(config: hc.HardwareConfig, netlist: "nl.Netlist") -> dict:
     cam, sram = {}, {}
     for entry in config.neurons:
         n = entry["neuron"]
-        cam[n] = sorted((sources[c * SE2_NEURONS + i], kind, mask)
-                        for c, i, kind, mask in entry["cam"])
-        sram[n] = sorted([(15, *SE2_MONITOR_HOPS, ("chip", n))] +
-                         [(mask, 0, 0, ("chip", n)) for _, mask in entry["sram"]])
+        cam[n] = sorted((sources[c * SE2_NEURONS + i], kind, weight)
+                        for c, i, kind, weight in entry["cam"])
+        sram[n] = sorted((cores, x, y, ("chip", n)) for cores, x, y, _ in se2_routes(entry))
     return {"cam": cam, "sram": sram, "params": dict(config.cores[0]["biases"])}
 
 
@@ -153,11 +152,11 @@ def _view(neurons, params, n_in):
     for n, (synapses, destinations) in neurons.items():
         used = [s for s in synapses if _name(s.dendrite) != "none"]
         if used:
-            cam[n] = sorted((source(s.tag), _name(s.dendrite).upper(), _bits(s.weight))
+            cam[n] = sorted((source(s.tag), _name(s.dendrite).upper(), mask(s.weight))
                             for s in used)
         routes = [d for d in destinations if any(d.core)]
         if routes:
-            sram[n] = sorted((_bits(d.core), d.x_hop, d.y_hop,
+            sram[n] = sorted((mask(d.core), d.x_hop, d.y_hop,
                               ("chip", d.tag) if (d.x_hop, d.y_hop) == SE2_MONITOR_HOPS
                               else source(d.tag)) for d in routes)
     return {"cam": cam, "sram": sram, "params": params}
@@ -165,10 +164,6 @@ def _view(neurons, params, n_in):
 
 def _name(dendrite):
     return getattr(dendrite, "name", str(dendrite)).split(".")[-1].lower()
-
-
-def _bits(flags):
-    return sum(1 << k for k, bit in enumerate(flags) if bit)
 
 
 #: the parameters Rockpool's specification sets from one synaptic current for all four
