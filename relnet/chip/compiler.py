@@ -8,7 +8,7 @@ import sys
 import tempfile
 
 #: gcc flag that honours the ``omp simd`` pragma the compiled loop adds to the chip's
-#: state update (see :func:`relnet.control.compiled.program.vectorised`).
+#: state update (see :func:`relnet.control.compiled.build.vectorised`).
 SIMD_FLAG = "-fopenmp-simd"
 
 

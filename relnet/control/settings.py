@@ -88,7 +88,7 @@ class LoopSettings(ChipSettings):
                          metavar="B0")
     engine: str = param("runtime", "--engine", "runtime (Python loop with the pymunk "
                         "plant, the reference), standalone (the whole loop compiled by "
-                        "Brian2's cpp_standalone; compiles once, about 25 s, then runs "
+                        "Brian2's cpp_standalone; compiles once, about 10 s, then runs "
                         "about 5x faster) or auto (standalone where a C++ compiler works "
                         "and the run allows it, else runtime)", kind=str,
                         choices=ENGINES + (AUTO,), metavar="ENGINE")

@@ -1,12 +1,12 @@
 """The chip's compiled state update vectorises on AVX2 as on AVX-512: the edits of
-:func:`relnet.control.compiled.program.vectorised` on Brian2's generated code."""
+:func:`relnet.control.compiled.build.vectorised` on Brian2's generated code."""
 import shutil
 import subprocess
 import sys
 
 import pytest
 
-from relnet.control.compiled.program import _REFRACTORY, vectorised
+from relnet.control.compiled.build import _REFRACTORY, vectorised
 
 GENERATE = """
 import sys

@@ -9,21 +9,18 @@ them), so a trial that changes only those does not recompile.
 """
 import math
 import os
-import re
 import shutil
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
 from brian2 import Hz, amp, farad, get_unit, prefs, second
-from brian2.codegen.cpp_prefs import get_compiler_and_args
 
 from relnet.chip import equations
 from relnet.chip.device import standalone_device
 from relnet.chip.groups import derived_values, neuron_parameters
-from relnet.control.compiled.cache import (Structure, building, claim_slot,
-                                           copy_built_program, digest, stamp)
+from relnet.control.compiled.build import compile_program
+from relnet.control.compiled.cache import Structure, building, claim_slot, copy_built_program
 from relnet.control.compiled.models import (make_controller, make_generators, make_monitors,
                                             make_stopwatch, make_target_schedule,
                                             make_traces, steps_of)
@@ -222,99 +219,6 @@ def _forget_recorded_lengths(*monitors):
         for var in monitor.variables.values():
             if isinstance(getattr(var, "size", None), tuple) and len(var.size) == 2:
                 var.size = (0, var.size[1])
-
-
-_CLOCK_RESET = re.compile(r"^\s*_array_\w*clock_(timestep\[0\] = 0|t\[0\] = 0\.0);$")
-_IDLE_CLOCK = re.compile(r"^\s*\w+\.add\(&\w+, NULL\);$")
-
-
-def _sorted_sets(text):
-    """Put the lines Brian2 writes in a Python set's order (clock resets, idle clocks)
-    into sorted order, so that the same model gives the same ``main.cpp`` in every
-    process."""
-    lines = text.split("\n")
-    out, k = [], 0
-    while k < len(lines):
-        for pattern in (_CLOCK_RESET, _IDLE_CLOCK):
-            end = k
-            while end < len(lines) and pattern.match(lines[end]):
-                end += 1
-            if end > k:
-                out.extend(sorted(lines[k:end]))
-                k = end
-                break
-        else:
-            out.append(lines[k])
-            k += 1
-    return "\n".join(out)
-
-
-_NEURON_LOOP = "    for(int _idx=0; _idx<_N; _idx++)\n"
-#: Brian2's refractoriness test converts times to int64 steps; AVX2 has no vector
-#: double -> int64 conversion, so on a CPU without AVX-512 this one line kept the whole
-#: update scalar. The same test in doubles (the step counts are whole numbers far below
-#: 2**53, so truncation gives the same integers) vectorises on both.
-_REFRACTORY = "_timestep(t - lastspike, dt) >= _timestep(t_refr, dt)"
-_REFRACTORY_SIMD = ("trunc((t - lastspike + 1e-3 * dt) / dt) "
-                    ">= trunc((t_refr + 1e-3 * dt) / dt)")
-
-
-def vectorised(text):
-    """Let gcc vectorise the chip's state update, most of the run time: Brian2 has no
-    switch for it. The loop is marked ``omp simd`` (it is one independent update per
-    neuron), ``exp`` is declared to have SIMD versions (glibc's libmvec, within
-    4 ulp), which the membrane's feedback sigmoid needs, and the refractoriness test is
-    done in doubles (:data:`_REFRACTORY`). Measured (docs/speed.md): per 5 simulated s
-    the update takes 0.65 s instead of 1.06 s on an AVX-512 Xeon, and 0.6 s instead of
-    1.64 s on an AVX2 AMD EPYC, where only the last change lets it vectorise."""
-    if text.count(_NEURON_LOOP) != 1 or "#include<cmath>\n" not in text:
-        return text          # not the template this was written for: leave it alone
-    text = text.replace("#include<cmath>\n", '#include<cmath>\n#pragma omp declare simd '
-                        'notinbranch\nextern "C" double exp(double) throw();\n', 1)
-    text = text.replace(_REFRACTORY, _REFRACTORY_SIMD, 1)
-    return text.replace(_NEURON_LOOP, "    #pragma omp simd\n" + _NEURON_LOOP, 1)
-
-
-def _edit_source(path, edit, before):
-    """Apply ``edit`` to the source ``path`` just written; if the result is what the
-    last build left there, restore that file's time stamp."""
-    if not path.exists():
-        return
-    text = edit(path.read_text())
-    path.write_text(text)
-    if before is not None and before[0] == text:
-        os.utime(path, ns=(before[1].st_atime_ns, before[1].st_mtime_ns))
-
-
-def compile_program(device, directory, chip_name):
-    """Generate and compile the program of the current cpp_standalone device into
-    ``directory`` (inside :func:`relnet.chip.device.standalone_device`), with the
-    chip's state update vectorised and ``main.cpp`` in a stable order; only what
-    changed is recompiled."""
-    directory = Path(directory)
-    # Brian2 rewrites its sources on every build; the two edited here get back their
-    # old time stamps if nothing else changed, so make finds nothing to do
-    edits = {directory / "main.cpp": _sorted_sets,
-             directory / "code_objects" / f"{chip_name}_stateupdater_codeobject.cpp":
-                 vectorised}
-    before = {path: (path.read_text(), path.stat()) for path in edits if path.exists()}
-    device.build(directory=str(directory), compile=False, run=False, with_output=False)
-    for path, edit in edits.items():
-        _edit_source(path, edit, before.get(path))
-    _drop_if_damaged(directory / "main")
-    device.compile_source(str(directory), get_compiler_and_args()[0], debug=False,
-                          clean=False)
-    stamp(directory / "main").write_text(digest(directory / "main"))
-
-
-def _drop_if_damaged(binary):
-    """Remove a compiled program whose bytes are not those it was built with (a
-    damaged cache, an interrupted copy), so that make links it anew; say so."""
-    kept = stamp(binary)
-    if binary.exists() and (not kept.exists() or kept.read_text() != digest(binary)):
-        binary.unlink()
-        print(f"relnet: the compiled program {binary} was damaged (its checksum changed); "
-              f"rebuilding it", file=sys.stderr, flush=True)
 
 
 def _config(structure):

@@ -20,7 +20,7 @@ def compiled_loop(structure, profile, model, progress=False):
     if loop is None or loop.structure != structure:
         if progress:
             print(f"building the compiled loop for trials up to {structure.capacity_s:g} s "
-                  f"on {structure.profile} (the first build compiles, about 25 s)",
+                  f"on {structure.profile} (the first build compiles, about 10 s)",
                   file=sys.stderr, flush=True)
         if loop is not None:
             loop.close()            # another structure: free the old slot
