@@ -1,10 +1,11 @@
 """``relnet reproduce``: every experiment the paper's figures need, then every figure."""
 import time
+from contextlib import ExitStack
 
 from relnet.control.settings import AUTO, ENGINES, LoopSettings
 from relnet.study import experiments, figures, openloop_studies
 from relnet.study.specs import Protocol
-from relnet.study.sweep import cluster_executor
+from relnet.study.sweep import cluster_executor, shared_pool
 from relnet.study.trials import CONSISTENT_STEP, load_trials
 
 
@@ -20,24 +21,40 @@ def _engine(args):
     return engine
 
 
+def _executor(args, engine, stack):
+    """Where the trials run: the dask scheduler given, or for compiled trials one local
+    pool for every experiment (its workers keep their programs), or a pool per
+    experiment (None)."""
+    if args.scheduler:
+        return cluster_executor(args.scheduler)
+    if engine != "runtime" and args.checked.sweep.workers > 1:
+        return stack.enter_context(shared_pool(args.checked.sweep.workers))
+    return None
+
+
+def _experiments(args, engine, trials, executor):
+    sweep = args.checked.sweep
+    # the step protocol under both readings (docs/loop-dynamics.md), then the pursuits
+    for kind, step in (("step", None), ("step", CONSISTENT_STEP), ("dtp", None),
+                       ("sine", None)):
+        protocol = Protocol(kind, trials=trials, chips=sweep.chips, profile=args.profile,
+                            engine=engine, calibrate=not args.raw, step=step)
+        experiments.run_experiment(protocol, args.results, workers=sweep.workers,
+                                   executor=executor)
+    openloop_studies.run_ablation(args.results, seeds=1 if args.quick else 3,
+                                  points=8 if args.quick else 16, workers=sweep.workers,
+                                  executor=executor)
+
+
 def run(args):
     # the chip, engine, sweep and output folders were checked at the front door
-    sweep, out = args.checked.sweep, args.checked.figures
-    pool = sweep.workers
+    out = args.checked.figures
     trials = 1 if args.quick else 3
     t0 = time.perf_counter()
     engine = _engine(args)
     if not args.figures_only:
-        executor = cluster_executor(args.scheduler) if args.scheduler else None
-        # the step protocol under both readings (docs/loop-dynamics.md), then the pursuits
-        for kind, step in (("step", None), ("step", CONSISTENT_STEP), ("dtp", None),
-                           ("sine", None)):
-            protocol = Protocol(kind, trials=trials, chips=sweep.chips, profile=args.profile,
-                                engine=engine, calibrate=not args.raw, step=step)
-            experiments.run_experiment(protocol, args.results, workers=pool, executor=executor)
-        openloop_studies.run_ablation(args.results, seeds=1 if args.quick else 3,
-                                      points=8 if args.quick else 16, workers=pool,
-                                      executor=executor)
+        with ExitStack() as stack:
+            _experiments(args, engine, trials, _executor(args, engine, stack))
     made = figures.make_all(args.results, out, args.profile, engine)
     print(f"made {len(made)} figures and tables in {out}/ from {args.results}/ "
           f"in {time.perf_counter() - t0:.0f} s:")

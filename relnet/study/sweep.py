@@ -147,7 +147,8 @@ def run_trials(trials, directory, workers=1, desc="trials", progress=True, execu
                                            spec_digest(fn, kwargs))
                     bar.update()
             elif todo:
-                if executor is None and before_pool is not None:
+                if before_pool is not None and (executor is None
+                                                or isinstance(executor, LocalPool)):
                     before_pool()
                 _run_pool(todo, directory, results, bar, executor, workers, fresh_processes)
         finally:
@@ -198,6 +199,24 @@ def _only_sweep_on(directory):
             yield
         finally:
             fcntl.flock(lock, fcntl.LOCK_UN)
+
+
+class LocalPool(ProcessPoolExecutor):
+    """Local worker processes, new interpreters ("spawn"), that several sweeps share
+    (:func:`shared_pool`)."""
+
+
+@contextmanager
+def shared_pool(workers: int):
+    """One local pool for every sweep of a run (``relnet reproduce``): each worker
+    imports Brian2 and relnet once and keeps its compiled program from one sweep to the
+    next, where a pool per sweep starts and builds them again each time."""
+    pool = LocalPool(max_workers=max(1, workers),
+                     mp_context=multiprocessing.get_context("spawn"))
+    try:
+        yield pool
+    finally:
+        pool.shutdown(cancel_futures=True)
 
 
 def cluster_executor(address):

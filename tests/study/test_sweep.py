@@ -3,7 +3,7 @@ import json
 
 import pytest
 
-from relnet.study.sweep import prepare_dask_workers, run_trials, spec_digest
+from relnet.study.sweep import prepare_dask_workers, run_trials, shared_pool, spec_digest
 
 CALLS = []
 #: the trial at which square() is interrupted (a Ctrl-C from outside, not an argument)
@@ -108,6 +108,28 @@ def test_parallel_pool_gives_the_same_results(tmp_path):
     serial = run_trials(trials, tmp_path / "a", workers=1, progress=False)
     parallel = run_trials(trials, tmp_path / "b", workers=2, progress=False)
     assert serial == parallel
+
+
+def worker_pid(x):
+    import os
+    return {"x": x, "pid": os.getpid()}
+
+
+def test_sweeps_on_a_shared_pool_run_in_its_processes_and_warm_it_first(tmp_path):
+    warmed = []
+    with shared_pool(2) as pool:
+        first = run_trials([(f"t{x}", worker_pid, {"x": x}) for x in range(4)], tmp_path / "a",
+                           executor=pool, progress=False, before_pool=lambda: warmed.append(1))
+        second = run_trials([(f"t{x}", worker_pid, {"x": x}) for x in range(4)],
+                            tmp_path / "b", executor=pool, progress=False)
+        pids = {r["pid"] for r in first.values()} | {r["pid"] for r in second.values()}
+        assert pids <= {p.pid for p in pool._processes.values()} and len(pids) <= 2
+    assert warmed == [1]
+    assert {r["x"] for r in second.values()} == {0, 1, 2, 3}
+    # done already: nothing to warm for
+    run_trials([("t0", worker_pid, {"x": 0})], tmp_path / "a", executor=pool, progress=False,
+               before_pool=lambda: warmed.append(2))
+    assert warmed == [1]
 
 
 def _loop_trial(seed):
