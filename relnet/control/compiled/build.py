@@ -14,6 +14,7 @@ The edits change how fast the program runs or builds, never what it computes:
 """
 import os
 import re
+import shlex
 import subprocess
 import sys
 from pathlib import Path
@@ -151,8 +152,8 @@ def _precompile_headers(directory):
     lines = [f"#include {name}" for name in _COMMON_HEADERS
              if not name.startswith('"') or (directory / name.strip('"')).exists()]
     (directory / PCH).write_text("\n".join(lines) + "\n")
-    make = prefs.devices.cpp_standalone.make_cmd_unix
-    done = subprocess.run([make, f"{PCH}.gch"], cwd=directory, capture_output=True)
+    make = shlex.split(prefs.devices.cpp_standalone.make_cmd_unix)
+    done = subprocess.run([*make, f"{PCH}.gch"], cwd=directory, capture_output=True)
     if done.returncode != 0:
         (directory / f"{PCH}.gch").unlink(missing_ok=True)
 
