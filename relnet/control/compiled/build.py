@@ -9,8 +9,8 @@ The edits change how fast the program runs or builds, never what it computes:
 - the headers every source includes are compiled once, as a precompiled header, instead
   of once per source (:func:`with_precompiled_header`), and ``objects.cpp``, which only
   allocates, loads and writes the arrays, is compiled at ``-O1``. Together they halve
-  the first build (docs/notes/compiled-speed.md). The code of each object is the same
-  instruction for instruction (``tests/control/test_build.py``).
+  the first build (docs/notes/quick-reproduction.md). The code of each object is the
+  same instruction for instruction (``tests/control/test_build.py``).
 """
 import os
 import re
@@ -166,5 +166,3 @@ def _drop_if_damaged(binary):
         binary.unlink()
         print(f"relnet: the compiled program {binary} was damaged (its checksum changed); "
               f"rebuilding it", file=sys.stderr, flush=True)
-
-
