@@ -1,14 +1,20 @@
 """Shared command line of the experiment scripts (trials, chips, profile, workers)."""
 import argparse
 import sys
+from contextlib import ExitStack
 from pathlib import Path
 
 from relnet.control.settings import SWEEP_ENGINE, LoopSettings
 from relnet.errors import RelnetError
 from relnet.params import add_params, settings_from
-from relnet.study.experiments import run_experiment
+from relnet.study.experiments import resolved, run_experiment
 from relnet.study.specs import Protocol
-from relnet.study.sweep import SweepOptions
+from relnet.study.sweep import SweepOptions, shared_pool
+
+#: The local pool a script's compiled experiments share (as ``relnet reproduce`` does),
+#: closed when the script ends.
+_POOL = {}
+_OPEN = ExitStack()
 
 
 def run(main):
@@ -17,7 +23,8 @@ def run(main):
     traceback; an interrupt keeps every finished trial."""
     name = Path(sys.argv[0]).name
     try:
-        main()
+        with _OPEN:
+            main()
     except RelnetError as err:
         print(f"{name}: error: {err}", file=sys.stderr)
         sys.exit(err.exit_code)
@@ -62,12 +69,21 @@ def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False, cont
     return args
 
 
-def executor(args):
-    """The dask executor of --scheduler, or None for a local process pool."""
-    if not args.scheduler:
+def executor(args, protocol=None):
+    """The dask executor of --scheduler; for a compiled ``protocol`` on several workers,
+    the one local pool every compiled experiment of the script shares; otherwise None
+    (a pool per experiment)."""
+    if args.scheduler:
+        if "dask" not in _POOL:
+            from relnet.study.sweep import cluster_executor
+            _POOL["dask"] = cluster_executor(args.scheduler)
+        return _POOL["dask"]
+    if protocol is None or resolved(protocol).engine == "runtime" or args.workers <= 1:
         return None
-    from relnet.study.sweep import cluster_executor
-    return cluster_executor(args.scheduler)
+    if "local" not in _POOL:
+        _OPEN.callback(_POOL.clear)              # after the pool has shut down
+        _POOL["local"] = _OPEN.enter_context(shared_pool(args.workers))
+    return _POOL["local"]
 
 
 def print_table(table):
@@ -99,4 +115,4 @@ def run_protocol(args, protocol, out=None):
     """Run (or resume) ``protocol`` under ``out`` (default ``--out``) with the scripts'
     workers and scheduler."""
     return run_experiment(protocol, out or args.out, workers=args.workers,
-                          executor=executor(args))
+                          executor=executor(args, protocol))

@@ -164,6 +164,37 @@ def test_the_scripts_share_the_command_lines_defaults():
     assert (chips, trials) == (1, 3)
 
 
+def test_a_scripts_compiled_experiments_share_one_pool_until_it_ends():
+    """As ``relnet reproduce``: one local pool for every compiled experiment of a script
+    on several workers, none for a runtime one, and the pool shut when the script ends."""
+    code = ("import sys, json; sys.path.insert(0, 'experiments')\n"
+            "from argparse import Namespace\n"
+            "import _common\n"
+            "from relnet.study.specs import Protocol\n"
+            "args = Namespace(scheduler=None, workers=2)\n"
+            "seen = []\n"
+            "def main():\n"
+            "    a = _common.executor(args, Protocol('step', engine='standalone'))\n"
+            "    b = _common.executor(args, Protocol('dtp', engine='standalone'))\n"
+            "    seen.append(a)\n"
+            "    print(json.dumps([a is b, a is not None,\n"
+            "        _common.executor(args, Protocol('step', engine='runtime')) is None,\n"
+            "        _common.executor(Namespace(scheduler=None, workers=1),\n"
+            "                         Protocol('step', engine='standalone')) is None]))\n"
+            "_common.run(main)\n"
+            "try:\n"
+            "    seen[0].submit(print)\n"
+            "    closed = False\n"
+            "except RuntimeError:\n"
+            "    closed = True\n"
+            "print(json.dumps([closed, _common._POOL == {}]))\n")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
+                         text=True, check=True)
+    shared, made, runtime_none, one_worker_none = json.loads(out.stdout.splitlines()[0])
+    assert shared and made and runtime_none and one_worker_none
+    assert json.loads(out.stdout.splitlines()[1]) == [True, True]
+
+
 @pytest.mark.slow
 def test_run_step_with_another_noise_seed_runs_chip_1_and_chip_2_when_asked(tmp_path):
     def chip_of(*argv):
