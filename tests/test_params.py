@@ -147,6 +147,13 @@ def test_a_schedule_is_read_from_its_declared_options():
     assert declaration(Step, "start").flag == "--from"
 
 
+def _printed_by(code):
+    """The JSON lines ``code`` prints, run in a new interpreter from the repository."""
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
+                         text=True, check=True)
+    return [json.loads(line) for line in out.stdout.splitlines()]
+
+
 def test_the_scripts_share_the_command_lines_defaults():
     """An experiment script's --workers, --engine and --profile are the CLI's (the
     sweeps' engine: auto, resolved to the one it picks)."""
@@ -156,9 +163,7 @@ def test_the_scripts_share_the_command_lines_defaults():
             " calibrate=True, controller=True)\n"
             "print(json.dumps([a.workers, a.engine, a.profile, a.chips, a.trials, "
             "os.cpu_count()]))")
-    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
-                         text=True, check=True)
-    workers, engine, profile, chips, trials, cores = json.loads(out.stdout)
+    workers, engine, profile, chips, trials, cores = _printed_by(code)[0]
     assert workers == max(1, cores or 1)
     assert (engine, profile) == (LoopSettings(engine=SWEEP_ENGINE).engine, LoopSettings.profile)
     assert (chips, trials) == (1, 3)
@@ -188,11 +193,9 @@ def test_a_scripts_compiled_experiments_share_one_pool_until_it_ends():
             "except RuntimeError:\n"
             "    closed = True\n"
             "print(json.dumps([closed, _common._POOL == {}]))\n")
-    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
-                         text=True, check=True)
-    shared, made, runtime_none, one_worker_none = json.loads(out.stdout.splitlines()[0])
+    (shared, made, runtime_none, one_worker_none), closed = _printed_by(code)
     assert shared and made and runtime_none and one_worker_none
-    assert json.loads(out.stdout.splitlines()[1]) == [True, True]
+    assert closed == [True, True]
 
 
 @pytest.mark.slow
