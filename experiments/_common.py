@@ -9,12 +9,12 @@ from relnet.errors import RelnetError
 from relnet.params import add_params, settings_from
 from relnet.study.experiments import resolved, run_experiment
 from relnet.study.specs import Protocol
-from relnet.study.sweep import SweepOptions, shared_pool
+from relnet.study.sweep import Executors, SweepOptions
 
-#: The local pool a script's compiled experiments share (as ``relnet reproduce`` does),
-#: closed when the script ends.
-_POOL = {}
+#: Where the script's sweeps go (as ``relnet reproduce``'s), made once; closed when the
+#: script ends.
 _OPEN = ExitStack()
+_EXECUTORS = {}
 
 
 def run(main):
@@ -70,20 +70,14 @@ def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False, cont
 
 
 def executor(args, protocol=None):
-    """The dask executor of --scheduler; for a compiled ``protocol`` on several workers,
-    the one local pool every compiled experiment of the script shares; otherwise None
-    (a pool per experiment)."""
-    if args.scheduler:
-        if "dask" not in _POOL:
-            from relnet.study.sweep import cluster_executor
-            _POOL["dask"] = cluster_executor(args.scheduler)
-        return _POOL["dask"]
-    if protocol is None or resolved(protocol).engine == "runtime" or args.workers <= 1:
-        return None
-    if "local" not in _POOL:
-        _OPEN.callback(_POOL.clear)              # after the pool has shut down
-        _POOL["local"] = _OPEN.enter_context(shared_pool(args.workers))
-    return _POOL["local"]
+    """Where a sweep of the script goes (:class:`relnet.study.sweep.Executors`): the
+    dask scheduler of --scheduler; for a compiled ``protocol`` on several workers the
+    local pool all its compiled experiments share; otherwise None."""
+    if "run" not in _EXECUTORS:
+        _OPEN.callback(_EXECUTORS.clear)          # after the pool has shut down
+        _EXECUTORS["run"] = Executors(args.scheduler, args.workers, _OPEN)
+    engine = resolved(protocol).engine if protocol is not None else "runtime"
+    return _EXECUTORS["run"].get(engine)
 
 
 def print_table(table):

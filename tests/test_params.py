@@ -184,17 +184,16 @@ def test_a_scripts_compiled_experiments_share_one_pool_until_it_ends():
             "    seen.append(a)\n"
             "    print(json.dumps([a is b, a is not None,\n"
             "        _common.executor(args, Protocol('step', engine='runtime')) is None,\n"
-            "        _common.executor(Namespace(scheduler=None, workers=1),\n"
-            "                         Protocol('step', engine='standalone')) is None]))\n"
+            "        _common.executor(args) is None]))\n"
             "_common.run(main)\n"
             "try:\n"
             "    seen[0].submit(print)\n"
             "    closed = False\n"
             "except RuntimeError:\n"
             "    closed = True\n"
-            "print(json.dumps([closed, _common._POOL == {}]))\n")
-    (shared, made, runtime_none, one_worker_none), closed = _printed_by(code)
-    assert shared and made and runtime_none and one_worker_none
+            "print(json.dumps([closed, _common._EXECUTORS == {}]))\n")
+    (shared, made, runtime_none, no_protocol_none), closed = _printed_by(code)
+    assert shared and made and runtime_none and no_protocol_none
     assert closed == [True, True]
 
 

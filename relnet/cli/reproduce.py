@@ -5,7 +5,7 @@ from contextlib import ExitStack
 from relnet.control.settings import AUTO, ENGINES, LoopSettings
 from relnet.study import experiments, figures, openloop_studies
 from relnet.study.specs import Protocol
-from relnet.study.sweep import cluster_executor, shared_pool
+from relnet.study.sweep import Executors
 from relnet.study.trials import CONSISTENT_STEP, load_trials
 
 
@@ -19,17 +19,6 @@ def _engine(args):
                 and load_trials(args.results, "step", args.profile, other)):
             return other
     return engine
-
-
-def _executor(args, engine, stack):
-    """Where the trials run: the dask scheduler given, or for compiled trials one local
-    pool for every experiment (its workers keep their programs), or a pool per
-    experiment (None)."""
-    if args.scheduler:
-        return cluster_executor(args.scheduler)
-    if engine != "runtime" and args.checked.sweep.workers > 1:
-        return stack.enter_context(shared_pool(args.checked.sweep.workers))
-    return None
 
 
 def _experiments(args, engine, trials, executor):
@@ -54,7 +43,9 @@ def run(args):
     engine = _engine(args)
     if not args.figures_only:
         with ExitStack() as stack:
-            _experiments(args, engine, trials, _executor(args, engine, stack))
+            # compiled trials share one local pool, whose workers keep their programs
+            executors = Executors(args.scheduler, args.checked.sweep.workers, stack)
+            _experiments(args, engine, trials, executors.get(engine))
     made = figures.make_all(args.results, out, args.profile, engine)
     print(f"made {len(made)} figures and tables in {out}/ from {args.results}/ "
           f"in {time.perf_counter() - t0:.0f} s:")

@@ -13,7 +13,7 @@ import os
 import sys
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
-from contextlib import contextmanager
+from contextlib import ExitStack, contextmanager
 from dataclasses import asdict, dataclass, is_dataclass
 from pathlib import Path
 
@@ -217,6 +217,30 @@ def shared_pool(workers: int):
         yield pool
     finally:
         pool.shutdown(cancel_futures=True)
+
+
+class Executors:
+    """Where the sweeps of one run go (``relnet reproduce``, an experiment script), each
+    made once for the run and closed on ``stack``: the dask scheduler at ``scheduler``;
+    for compiled trials on several workers, one local pool (:func:`shared_pool`); for
+    runtime trials, None (each sweep forks its own pool after warming the Cython cache)."""
+
+    def __init__(self, scheduler: "str | None", workers: int, stack: "ExitStack"):
+        self.scheduler, self.workers, self.stack = scheduler, workers, stack
+        self.made = {}
+
+    def get(self, engine: str):
+        """The executor for a sweep of trials on ``engine`` (resolved, not ``auto``)."""
+        if self.scheduler:
+            kind = "dask"
+        elif engine != "runtime" and self.workers > 1:
+            kind = "local"
+        else:
+            return None
+        if kind not in self.made:
+            self.made[kind] = (cluster_executor(self.scheduler) if kind == "dask"
+                               else self.stack.enter_context(shared_pool(self.workers)))
+        return self.made[kind]
 
 
 def cluster_executor(address):

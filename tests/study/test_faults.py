@@ -130,16 +130,16 @@ def test_the_sweep_lock_refuses_while_held(tmp_path):
 
 
 def test_a_damaged_compiled_program_is_dropped_and_said(tmp_path, capsys):
-    from relnet.control.compiled import build as program
+    from relnet.control.compiled import build
     binary = tmp_path / "main"
     binary.write_bytes(b"\x7fELF a program")
-    program.stamp(binary).write_text(program.digest(binary))
-    program._drop_if_damaged(binary)
+    build.stamp(binary).write_text(build.digest(binary))
+    build._drop_if_damaged(binary)
     assert binary.exists() and capsys.readouterr().err == ""
     binary.write_bytes(b"\x7fELF a prog")                   # truncated
-    program._drop_if_damaged(binary)
+    build._drop_if_damaged(binary)
     assert not binary.exists() and "damaged" in capsys.readouterr().err
     binary.write_bytes(b"\x7fELF unstamped")
-    program.stamp(binary).unlink()
-    program._drop_if_damaged(binary)
+    build.stamp(binary).unlink()
+    build._drop_if_damaged(binary)
     assert not binary.exists()

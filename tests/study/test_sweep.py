@@ -3,7 +3,8 @@ import json
 
 import pytest
 
-from relnet.study.sweep import prepare_dask_workers, run_trials, shared_pool, spec_digest
+from relnet.study.sweep import (Executors, prepare_dask_workers, run_trials, shared_pool,
+                                spec_digest)
 
 CALLS = []
 #: the trial at which square() is interrupted (a Ctrl-C from outside, not an argument)
@@ -130,6 +131,17 @@ def test_sweeps_on_a_shared_pool_run_in_its_processes_and_warm_it_first(tmp_path
     run_trials([("t0", worker_pid, {"x": 0})], tmp_path / "a", executor=pool, progress=False,
                before_pool=lambda: warmed.append(2))
     assert warmed == [1]
+
+
+def test_a_run_has_one_local_pool_for_compiled_sweeps_and_none_for_one_worker():
+    from contextlib import ExitStack
+    with ExitStack() as stack:
+        two = Executors(None, 2, stack)
+        pool = two.get("standalone")
+        assert pool is two.get("standalone") and two.get("runtime") is None
+        assert Executors(None, 1, stack).get("standalone") is None
+    with pytest.raises(RuntimeError):                  # shut with the run
+        pool.submit(print)
 
 
 def _loop_trial(seed):
