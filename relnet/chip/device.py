@@ -6,6 +6,7 @@ program and skips those callbacks silently. A relnet function that needs the com
 device takes it inside :func:`standalone_device` and gives back what was there before,
 so a runtime run after a compiled one, in the same process, works.
 """
+import gc
 from contextlib import contextmanager
 
 from brian2 import get_device, prefs, set_device
@@ -46,6 +47,11 @@ def standalone_device(directory):
     # Brian2 has one cpp_standalone device per process: a new program starts it afresh
     # (a program built on it before can no longer be run)
     all_devices["cpp_standalone"].reinit()
+    # Brian2 names an object after the living ones ("acted_codeobject_2" while an
+    # "acted_codeobject" lives): with the old program's objects collected, a program
+    # gets the names, and so the sources, it has in a new process, and its cached
+    # objects are not compiled again
+    gc.collect()
     try:
         if switched:
             set_device("cpp_standalone", directory=str(directory), build_on_run=False)

@@ -38,6 +38,12 @@ class Built:
     #: index in ``netlist.projections`` -> (Synapses object, slice of its synapses)
     projection_synapses: dict = field(default_factory=dict)
 
+    def release(self):
+        """Let go of the Brian2 objects (the netlist, profile and slices stay), so that
+        the names they hold are free for the next network built in this process."""
+        self.network = self.neurons = self.inputs = self.spikes = None
+        self.views, self.projection_synapses = {}, {}
+
     def brian_objects(self):
         """Number of Brian2 objects that cost time every step (groups, synapses,
         monitors, network operations), i.e. what the network schedules."""

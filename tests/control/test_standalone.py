@@ -158,6 +158,24 @@ def test_a_new_process_reuses_the_compiled_program(compiled):
     assert later["position"] == first["position"]
 
 
+def test_a_process_that_built_another_program_returns_to_this_one_compiling_nothing(
+        compiled):
+    """A worker that ran another structure (here the exponential trace) and comes back:
+    the objects it builds get the names they had, so the sources are the same and no
+    object is compiled again (Brian2 names an object after the living ones: with the
+    other program's objects alive every source was renamed and recompiled, 17 s)."""
+    cache, (first, *_) = compiled
+    program = _programs(cache)[0]
+    built = [program, *program.parent.rglob("*.o")]
+    before = {p: p.stat().st_mtime_ns for p in built}
+    sources = sorted(p.name for p in program.parent.glob("code_objects/*.cpp"))
+    other, back = _standalone([{**BASE, "trace_rule": "exponential"}, dict(BASE)], cache)
+    assert other["measures"]["build_s"] > 0 and len(_structures(cache)) == 2
+    assert sorted(p.name for p in program.parent.glob("code_objects/*.cpp")) == sources
+    assert {p: p.stat().st_mtime_ns for p in built} == before
+    assert back["position"] == first["position"]
+
+
 def test_a_calibrated_chip_runs_compiled_as_on_the_runtime_engine(compiled, tmp_path):
     """A calibration changes weights only: the compiled program of the nominal network
     takes them as run arguments, and follows the runtime loop on the calibrated chip."""

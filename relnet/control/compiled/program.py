@@ -77,10 +77,17 @@ class CompiledLoop:
             compile_program(device, self.directory, self.built.neurons.name)
 
     def close(self):
-        """Free this program's cache slot."""
+        """Free this program's cache slot and its Brian2 objects (those of its
+        :class:`~relnet.network.builder.Built` too, which a trial's series may still
+        hold), so that the next program built in this process takes their names."""
         if self.lock is not None:
             self.lock.close()
             self.lock = None
+        if getattr(self, "built", None) is not None:
+            self.built.release()
+        for name in ("controller", "generators", "target_schedule", "sensed", "acted",
+                     "stopwatch", "readers", "terms", "device"):
+            setattr(self, name, None)
 
     def _create(self):
         s, yaw = self.structure, YawParameters()
