@@ -10,7 +10,9 @@ from tqdm import tqdm
 
 from relnet.chip.device import require_runtime
 from relnet.chip.quantities import require_unit_interval
+from relnet.control.compiled.runner import run_compiled
 from relnet.control.progress import progress_report
+from relnet.control.schedules import HeldPairs
 from relnet.control.results import calibration_note
 from relnet.errors import UsageError
 from relnet.network.prepare import prepare
@@ -45,7 +47,7 @@ class OpenLoopResult:
         s = self.settings
         lines = [f"open loop on {profile_name} (mismatch {'on' if s['mismatch'] else 'off'}, "
                  f"seed {s['seed']}, chip seed {s['chip_seed']}), hold {s['hold_s']} s, "
-                 f"trace tau {s['tau_s']} s"
+                 f"trace tau {s['tau_s']} s, {s['engine']} engine"
                  + (f", without {', '.join(s['without'])}" if s["without"] else "")
                  + calibration_note(s),
                  "", f"  {'a':>6} {'b':>6} {'a-b':>7} {'decoded':>8} {'error':>7}"]
@@ -89,7 +91,12 @@ def run_openloop(points: list, settings: "OpenLoopSettings", profile: "Profile |
         Show a progress bar.
     built : Built, optional
         A network from :func:`relnet.network.prepare.prepare` to reuse (it is run
-        on from where it is).
+        on from where it is). Runtime engine only.
+
+    With ``settings.engine == "standalone"`` the pairs run as the compiled closed loop's
+    program with B fed the held pairs instead of the plant
+    (:func:`relnet.control.compiled.runner.run_compiled`); C is decoded there by the same
+    exponential trace.
 
     Returns
     -------
@@ -98,20 +105,22 @@ def run_openloop(points: list, settings: "OpenLoopSettings", profile: "Profile |
         hold; ``latency_s`` the median time after a change until the decoded value stays
         within one C-neuron spacing of that settled value.
     """
-    for a, b in points:
-        for name, v in (("a", a), ("b", b)):
-            if v is not None:
-                require_unit_interval(v, name)
-    require_runtime("the open-loop run")
+    compiled = _check(points, settings, built)
     profile = profile or settings.chip()
     if built is None:
-        settings = with_kept_calibration(settings, profile, progress=progress)
+        settings = with_kept_calibration(settings, profile, fresh_process=compiled,
+                                         progress=progress)
     t_build = time.perf_counter()
-    built = built or prepare(settings, profile, progress=progress)
-    # after the build: a calibration there draws Poisson spikes of its own
-    brian_seed(settings.seed)
-    start = float(built.network.t / second)
-    t, c, objects = _hold_and_decode(built, points, settings, progress)
+    if compiled:
+        start, (t, c, objects, built, spikes) = 0.0, _compiled(points, settings, profile,
+                                                               progress)
+    else:
+        built = built or prepare(settings, profile, progress=progress)
+        # after the build: a calibration there draws Poisson spikes of its own
+        brian_seed(settings.seed)
+        start = float(built.network.t / second)
+        t, c, objects = _hold_and_decode(built, points, settings, progress)
+        spikes = np.asarray(built.spikes.t_), np.asarray(built.spikes.i_)
     rows, latencies = _settled(t, c, points, start, settings)
     errors = np.asarray([r[2] - (r[0] - r[1]) for r in rows if r[0] is not None])
     finite = errors[np.isfinite(errors)] if errors.size else errors
@@ -122,7 +131,37 @@ def run_openloop(points: list, settings: "OpenLoopSettings", profile: "Profile |
         max_abs_err=float(np.max(np.abs(finite))) if finite.size else float("nan"),
         latency_s=float(np.nanmedian(lat)) if np.any(np.isfinite(lat)) else float("nan"),
         wall_s=time.perf_counter() - t_build, sim_s=len(points) * settings.hold_s,
-        brian_objects=objects, series={"t_s": t, "c_decoded": c, "built": built})
+        brian_objects=objects, series={"t_s": t, "c_decoded": c, "built": built,
+                                       "spike_t": spikes[0], "spike_i": spikes[1]})
+
+
+def _check(points, settings, built):
+    """Refuse what the run cannot do, before any work; True for the compiled engine."""
+    for a, b in points:
+        for name, v in (("a", a), ("b", b)):
+            if v is not None:
+                require_unit_interval(v, name)
+    if settings.engine != "standalone":
+        require_runtime("the open-loop run")
+        return False
+    flag = settings.flag("engine")
+    if built is not None:
+        raise UsageError(f"{flag} standalone compiles its own network; a prebuilt one "
+                         f"needs {flag} runtime")
+    if any(a is None or b is None for a, b in points):
+        raise UsageError(f"silent generators (a pair of None) need {flag} runtime")
+    return True
+
+
+def _compiled(points, settings, profile, progress):
+    """The held pairs as a compiled program: its read times, decoded values, objects,
+    network and spikes (times, indices)."""
+    schedule = HeldPairs(points, settings.hold_s)
+    series, _, _ = run_compiled(schedule, settings.compiled_loop(schedule.duration_s),
+                                profile, progress=progress)
+    built = series["built"]
+    return (series["t_dec"], series["c"], built.brian_objects(), built,
+            (series["spike_t"], series["spike_i"]))
 
 
 def _hold_and_decode(built, points, settings, progress):
@@ -192,10 +231,10 @@ def save(result, directory):
     owner = np.empty(built.netlist.neurons, dtype=np.int16)
     for k, name in enumerate(names):
         owner[built.neuron_slices[name]] = k
-    idx = np.asarray(built.spikes.i_)
+    idx = np.asarray(result.series["spike_i"], dtype=int)
     local = idx - np.asarray([built.neuron_slices[names[o]].start for o in owner[idx]],
                              dtype=int) if idx.size else idx
-    save_npz_atomic(directory / "spikes.npz", t_s=np.asarray(built.spikes.t_), index=local,
+    save_npz_atomic(directory / "spikes.npz", t_s=result.series["spike_t"], index=local,
                     population=owner[idx], population_names=np.asarray(names))
     pts = np.asarray([[np.nan if v is None else v for v in p] for p in result.points], float)
     save_npz_atomic(directory / "decoded.npz", t_s=result.series["t_s"],

@@ -114,5 +114,7 @@ def run_runtime(schedule, settings, profile, plant=None, progress=True, built=No
     run_wall = time.perf_counter() - tick
     series = {k: np.asarray(v, dtype=float) for k, v in loop.rec.items()}
     series["built"] = built
+    # read once, as the compiled engine's are: the series holds the run's spikes
+    series["spike_t"], series["spike_i"] = np.asarray(built.spikes.t_), np.asarray(built.spikes.i_)
     saturated = loop.plant.saturated_steps / max(1, loop.plant.steps)
     return series, {"saturated_fraction": saturated}, run_wall

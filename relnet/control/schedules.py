@@ -1,4 +1,5 @@
-"""Target schedules a(t) of the paper's closed-loop experiments (its Sec. III)."""
+"""Target schedules a(t) of the paper's closed-loop experiments (its Sec. III), and the
+open loop's held pairs (a, b)."""
 import math
 from dataclasses import dataclass
 
@@ -92,6 +93,38 @@ class Sine:
 
     def __call__(self, t):
         return self.centre + self.amplitude * math.sin(2 * math.pi * t / self.period_s)
+
+
+@dataclass
+class HeldPairs:
+    """The open loop's schedule: each ``(a, b)`` of ``points`` held for ``hold_s``, one
+    after another; ``a(t)`` is the target, :meth:`b` the value B's generators encode in
+    place of the plant's position."""
+
+    points: tuple
+    hold_s: float
+    onset_s: float = 0.0
+    kind: str = "held"
+
+    def __post_init__(self):
+        self.points = tuple((float(a), float(b)) for a, b in self.points)
+        for a, b in self.points:
+            require_unit_interval(a, "a")
+            require_unit_interval(b, "b")
+
+    @property
+    def duration_s(self):
+        return len(self.points) * self.hold_s
+
+    def index(self, t):
+        """The pair held at ``t`` (as the runtime open loop's encoder counts holds)."""
+        return min(int(t / self.hold_s + 1e-9), len(self.points) - 1)
+
+    def __call__(self, t):
+        return self.points[self.index(t)][0]
+
+    def b(self, t):
+        return self.points[self.index(t)][1]
 
 
 def make_schedule(kind, **kw):

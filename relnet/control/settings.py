@@ -1,7 +1,7 @@
 """The settings of an open-loop and of a closed-loop run: the chip core
 (:class:`~relnet.network.chip_settings.ChipSettings`) plus what each experiment adds."""
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 from relnet.chip.compiler import compiler_works
 from relnet.control.measures import RMSE_WINDOW_S
@@ -51,14 +51,57 @@ _TORQUE_CAP = YawParameters().torque_cap_n_m
 _POSITIVE = dict(low=0.0, low_open=True)
 
 
+def _engine_param(default):
+    """``--engine``, declared once for the open and the closed loop."""
+    return param(default, "--engine", "runtime (Brian2's runtime device, with the encoder, "
+                 "decoder and pymunk plant in Python: the reference), standalone (network, "
+                 "encoder, decoder and plant compiled by Brian2's cpp_standalone; compiles "
+                 "once, about 10 s, then runs about 5x faster) or auto (standalone where a "
+                 "C++ compiler works and the run allows it, else runtime)", kind=str,
+                 choices=ENGINES + (AUTO,), metavar="ENGINE")
+
+
+def resolve_engine(settings: ChipSettings, runtime_only: bool) -> None:
+    """Resolve ``settings.engine`` of ``auto``: the compiled engine where a C++ compiler
+    works, unless ``runtime_only`` (the run needs Python: a ``fresh`` calibration, the
+    reference terms); refuse a ``fresh`` calibration on the compiled engine."""
+    if settings.engine == AUTO:
+        settings.engine = "standalone" if not runtime_only and compiler_works() else "runtime"
+    flag = settings.flag
+    if settings.calibration == FRESH and settings.engine != "runtime":
+        raise UsageError(f"{flag('calibration')} fresh needs {flag('engine')} runtime: the "
+                         f"calibration runs Brian2's runtime device; for the compiled "
+                         f"engine use the kept one (auto) or calibrate first (relnet "
+                         f"calibrate --save FILE) and give {flag('calibration')} FILE")
+
+
+#: The trace rule of the open loop's decoder (its TraceDecoder's default).
+OPEN_LOOP_TRACE_RULE = "exponential"
+
+
 @dataclass
 class OpenLoopSettings(ChipSettings):
-    """An open-loop run: each (a, b) held for ``hold_s``, C decoded with trace ``tau_s``."""
+    """An open-loop run: each (a, b) held for ``hold_s``, C decoded with trace ``tau_s``
+    (the :data:`OPEN_LOOP_TRACE_RULE`), on either engine."""
 
     hold_s: float = param(1.0, "--hold", "seconds each pair is held", unit="s",
                           metavar="S", high=MAX_DURATION_S, **_POSITIVE)
     tau_s: float = param(0.1, "--tau", "decoder trace time constant", unit="s",
                          metavar="S", high=MAX_DURATION_S, **_POSITIVE)
+    engine: str = _engine_param("runtime")
+
+    def __post_init__(self):
+        super().__post_init__()
+        resolve_engine(self, runtime_only=self.calibration == FRESH)
+
+    def compiled_loop(self, duration_s: float) -> "LoopSettings":
+        """The settings of the compiled program that runs this open loop for
+        ``duration_s``: the closed loop's program, B fed a held schedule instead of the
+        plant (:class:`~relnet.control.schedules.HeldPairs`)."""
+        chip = {f.name: getattr(self, f.name) for f in fields(ChipSettings)}
+        return LoopSettings(**chip, tau_s=self.tau_s, duration_s=duration_s,
+                            trace_rule=OPEN_LOOP_TRACE_RULE, engine="standalone",
+                            long_run=duration_s > MAX_DURATION_S)
 
 
 @dataclass
@@ -86,12 +129,7 @@ class LoopSettings(ChipSettings):
     start: float = param(None, "--head-start", "initial head position, normalised (default:"
                          " the first target)", low=0.0, high=1.0, optional=True,
                          metavar="B0")
-    engine: str = param("runtime", "--engine", "runtime (Python loop with the pymunk "
-                        "plant, the reference), standalone (the whole loop compiled by "
-                        "Brian2's cpp_standalone; compiles once, about 10 s, then runs "
-                        "about 5x faster) or auto (standalone where a C++ compiler works "
-                        "and the run allows it, else runtime)", kind=str,
-                        choices=ENGINES + (AUTO,), metavar="ENGINE")
+    engine: str = _engine_param("runtime")
     #: "paper": Eq. 2 read literally (the default: its lag is 0.3 s where the exponential
     #: trace's is 0.5 s, docs/loop-dynamics.md), or "exponential" (encoding.TRACE_RULES)
     trace_rule: str = param("paper", "--trace-rule", "how C's traces decay: paper (Eq. 2 "
@@ -146,15 +184,8 @@ class LoopSettings(ChipSettings):
     def __post_init__(self):
         super().__post_init__()
         flag = self.flag
-        if self.engine == AUTO:
-            runtime_only = self.calibration == FRESH or self.terms == "reference"
-            self.engine = ("standalone" if not runtime_only and compiler_works()
-                           else "runtime")
-        if self.calibration == FRESH and self.engine != "runtime":
-            raise UsageError(f"{flag('calibration')} fresh needs {flag('engine')} runtime: the "
-                             f"calibration runs Brian2's runtime device; for the compiled "
-                             f"loop use the kept one (auto) or calibrate first (relnet "
-                             f"calibrate --save FILE) and give {flag('calibration')} FILE")
+        resolve_engine(self, runtime_only=self.calibration == FRESH
+                       or self.terms == "reference")
         if self.disturbance_from_s is not None and not (self.disturbance_deg_s
                                                         or self.load_torque_n_m):
             raise UsageError(f"{flag('disturbance_from_s')} {self.disturbance_from_s:g}: "

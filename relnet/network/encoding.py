@@ -56,13 +56,16 @@ reads_plant : 1 (constant)   # 1: encodes the plant's position (B_in); 0: the ta
 encodes : 1 (constant)       # 0 for a generator outside A_in and B_in (kept silent)
 theta_plant : 1 (linked)     # the plant's angle (rad)
 rate_max : Hz (shared, constant)
+holds_b : 1 (shared, constant)  # 1: B_in encodes the held schedule (open loop), not the plant
 """
 GENERATOR_THRESHOLD = "rand() < rate * dt"
 
 #: Paper Eq. 1, with the plant's angle read as the encoder does (normalised, within the
-#: joint's range) and the target from the schedule's TimedArray.
+#: joint's range) and the target from the schedule's TimedArray; in the open loop B
+#: encodes its own held schedule instead of the plant.
 ENCODE = """
-value = reads_plant * clip((theta_plant * 180 / pi + limit_deg) / (2 * limit_deg), 0, 1) + (1 - reads_plant) * target_schedule(t)
+b_value = holds_b * held_b(t) + (1 - holds_b) * clip((theta_plant * 180 / pi + limit_deg) / (2 * limit_deg), 0, 1)
+value = reads_plant * b_value + (1 - reads_plant) * target_schedule(t)
 rate = encodes * rate_max * exp(-(k_in - value * (n_in - 1))**2 / (2 * sigma**2))
 """
 

@@ -65,10 +65,7 @@ def save_trial_arrays(result, path, save_spikes=True):
     arrays = {k: s[k] for k in ("t", "target", "position", "t_dec", "c", "command", "i", "d")
               if k in s}
     if save_spikes:
-        built = s["built"]
-        # a compiled program's monitors are read once, into the series
-        i = s["spike_i"] if "spike_i" in s else np.asarray(built.spikes.i_)
-        t = s["spike_t"] if "spike_t" in s else np.asarray(built.spikes.t_)
+        built, i, t = s["built"], s["spike_i"], s["spike_t"]
         for name in ("A", "B", "C"):
             sl = built.neuron_slices[name]
             mine = (i >= sl.start) & (i < sl.stop)

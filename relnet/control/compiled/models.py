@@ -10,7 +10,8 @@ Brian2 object built from the model string that stands beside its Python twin:
 * the generators (:data:`relnet.network.encoding.GENERATOR_MODEL`): a NeuronGroup that
   fires with probability ``rate * dt`` per step, as a PoissonGroup does; every 20 ms
   :data:`~relnet.network.encoding.ENCODE` sets their rates by Eq. 1 from the target (a
-  TimedArray of the schedule) and from the plant's angle (a linked variable);
+  TimedArray of the schedule) and from the plant's angle (a linked variable), or, in
+  the open loop, from a second TimedArray that holds b pair by pair;
 * the traces (:data:`~relnet.network.encoding.TRACE_MODEL`): one synapse per C neuron onto
   the controller, which sums them (Eq. 3) and every 60 ms commands the plant
   (:data:`~relnet.control.controller.DECODE`).
@@ -45,23 +46,26 @@ def make_controller(structure, yaw=None):
     return controller
 
 
-def make_target_schedule(structure):
-    """The target a(t), one value per encoder period: a run-time argument."""
+def make_schedule(structure, name):
+    """A value per encoder period, given as a run-time argument: the target a(t)
+    (``target_schedule``) or the open loop's held b(t) (``held_b``)."""
     steps = int(round(structure.capacity_s / structure.encode_period_s)) + 1
-    return TimedArray(np.zeros(steps), dt=structure.encode_period_s * second,
-                      name="target_schedule")
+    return TimedArray(np.zeros(steps), dt=structure.encode_period_s * second, name=name)
 
 
-def make_generators(structure, netlist, controller, target_schedule, yaw=None):
+def make_generators(structure, netlist, controller, schedules, yaw=None):
     """The input generators of ``netlist``: A_in encodes the target, B_in the plant's
-    angle (read through a linked variable), every other one is silent."""
+    angle (read through a linked variable) or, with ``holds_b``, the held b; every other
+    one is silent. ``schedules``: the two TimedArrays of :func:`make_schedule`."""
     yaw = yaw or YawParameters()
+    target_schedule, held_b = schedules
     n, offsets = structure.n, netlist.offsets()
     size = max(netlist.inputs, 1)
     generators = NeuronGroup(size, GENERATOR_MODEL, threshold=GENERATOR_THRESHOLD,
                              dt=structure.dt_ms * ms, name="generators",
                              namespace={"limit_deg": yaw.limit_deg, "n_in": n,
-                                        "sigma": SIGMA, "target_schedule": target_schedule})
+                                        "sigma": SIGMA, "target_schedule": target_schedule,
+                                        "held_b": held_b})
     k_in, reads, encodes = (np.zeros(size) for _ in range(3))
     for name, is_b in (("A_in", 0), ("B_in", 1)):
         sl = slice(offsets[name], offsets[name] + n)

@@ -22,8 +22,8 @@ from relnet.chip.groups import derived_values, neuron_parameters
 from relnet.control.compiled.build import compile_program
 from relnet.control.compiled.cache import Structure, building, claim_slot, copy_built_program
 from relnet.control.compiled.models import (make_controller, make_generators, make_monitors,
-                                            make_stopwatch, make_target_schedule,
-                                            make_traces, steps_of)
+                                            make_schedule, make_stopwatch, make_traces,
+                                            steps_of)
 from relnet.control.plant import YawParameters, servo_values
 from relnet.errors import SimulationError, UsageError
 from relnet.network.builder import build, core_parameters
@@ -85,8 +85,8 @@ class CompiledLoop:
             self.lock = None
         if getattr(self, "built", None) is not None:
             self.built.release()
-        for name in ("controller", "generators", "target_schedule", "sensed", "acted",
-                     "stopwatch", "readers", "terms", "device"):
+        for name in ("controller", "generators", "target_schedule", "held_b", "sensed",
+                     "acted", "stopwatch", "readers", "terms", "device"):
             setattr(self, name, None)
 
     def _create(self):
@@ -96,9 +96,10 @@ class CompiledLoop:
         if self.terms is not None:
             self.netlist = self.terms.populations(self.netlist, self.profile, s.controller)
         self.controller = make_controller(s, yaw)
-        self.target_schedule = make_target_schedule(s)
+        self.target_schedule = make_schedule(s, "target_schedule")
+        self.held_b = make_schedule(s, "held_b")
         self.generators = make_generators(s, self.netlist, self.controller,
-                                          self.target_schedule, yaw)
+                                          (self.target_schedule, self.held_b), yaw)
         self.built = build(self.netlist, self.profile, seed=None, dt_ms=s.dt_ms,
                            inputs=self.generators, model=self.model)
         traces = make_traces(s, self.built.views["C"], self.controller)
@@ -120,7 +121,9 @@ class CompiledLoop:
         self.built.network.run(s.capacity_s * second, namespace={})
 
     def run_args(self, schedule, settings):
-        """The program's arguments for one trial (see :meth:`run`)."""
+        """The program's arguments for one trial (see :meth:`run`). A schedule that
+        holds b as well (:class:`~relnet.control.schedules.HeldPairs`) opens the loop:
+        B encodes it, and the plant, commanded with Kp 0, stays where it is."""
         s = self.structure
         if Structure.of(settings, self.profile, self.model) != s:
             raise UsageError(f"settings {Structure.of(settings, self.profile, self.model)} do not "
@@ -137,18 +140,17 @@ class CompiledLoop:
         for key, value in derived_values(values, self.profile, self.model).items():
             view = getattr(neurons, key)
             args[view] = value * get_unit(view.dim)
-        # the schedule over the trial, then held to the program's end (never reached)
-        reads = steps_of(settings.duration_s, s.encode_period_s) + 1
-        times = np.arange(reads) * s.encode_period_s
-        target = np.full(len(self.target_schedule.values), float(schedule(times[-1])))
-        target[:len(times)] = [schedule(t) for t in times]
+        times = np.arange(steps_of(settings.duration_s, s.encode_period_s) + 1) * s.encode_period_s
+        held_b = getattr(schedule, "b", None)
         start = settings.start if settings.start is not None else schedule(0.0)
         yaw = YawParameters()
         ctl = self.controller
         args.update({
-            self.target_schedule: target,
+            self.target_schedule: self._per_read(schedule, times),
+            self.held_b: self._per_read(held_b, times),
+            self.generators.holds_b: float(held_b is not None),
             ctl.theta: math.radians(yaw.angle(start)),
-            ctl.kp: float(settings.kp),
+            ctl.kp: 0.0 if held_b is not None else float(settings.kp),
             ctl.ki: float(settings.ki),
             ctl.kd: float(settings.kd),
             ctl.scale: math.radians(settings.scale_deg_s) * Hz,
@@ -166,6 +168,16 @@ class CompiledLoop:
         if self.terms is not None:
             args.update(self.terms.compiled_arguments(self.readers, self.netlist, settings))
         return args
+
+    def _per_read(self, values, times):
+        """``values(t)`` at each encoder read of a trial (0 without ``values``), then
+        held to the program's end (never reached)."""
+        size = len(self.target_schedule.values)
+        if values is None:
+            return np.zeros(size)
+        out = np.full(size, float(values(times[-1])))
+        out[:len(times)] = [values(t) for t in times]
+        return out
 
     def calibrated_weights(self, path, chip_seed):
         """Run arguments that give every synapse the CAM count the calibration file
