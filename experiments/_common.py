@@ -69,14 +69,13 @@ def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False, cont
     return args
 
 
-def executor(args, protocol=None):
+def executor(args, engine="runtime"):
     """Where a sweep of the script goes (:class:`relnet.study.sweep.Executors`): the
-    dask scheduler of --scheduler; for a compiled ``protocol`` on several workers the
-    local pool all its compiled experiments share; otherwise None."""
+    dask scheduler of --scheduler; for compiled trials (``engine``) on several workers
+    the local pool all its compiled sweeps share; otherwise None."""
     if "run" not in _EXECUTORS:
         _OPEN.callback(_EXECUTORS.clear)          # after the pool has shut down
         _EXECUTORS["run"] = Executors(args.scheduler, args.workers, _OPEN)
-    engine = resolved(protocol).engine if protocol is not None else "runtime"
     return _EXECUTORS["run"].get(engine)
 
 
@@ -109,4 +108,4 @@ def run_protocol(args, protocol, out=None):
     """Run (or resume) ``protocol`` under ``out`` (default ``--out``) with the scripts'
     workers and scheduler."""
     return run_experiment(protocol, out or args.out, workers=args.workers,
-                          executor=executor(args, protocol))
+                          executor=executor(args, resolved(protocol).engine))

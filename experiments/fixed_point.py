@@ -10,6 +10,7 @@ for both runs, and its calibration kept in results/calibrations/ (which the othe
 experiments' --calibrate reuse). Results per chip under results/fixed_point/ (resumable).
 
     python experiments/fixed_point.py [--chips 5] [--profile dynapse1_mm10] [--calibrate]
+                                      [--engine auto|runtime|standalone]
 """
 from pathlib import Path
 
@@ -29,17 +30,18 @@ FIGURES = ()
 
 
 def main():
-    # one Poisson seed per chip, and the open-loop sweep needs the runtime engine
-    args = parse(__doc__, trials=None, chips=5, engine=False, calibrate=True)
+    # one Poisson seed per chip
+    args = parse(__doc__, trials=None, chips=5, calibrate=True)
     profile = load_profile(args.profile)           # a bad name fails here, in one line
     tag = "_calibrated" if args.calibrate else ""
     trials = [(f"{args.profile}_chip{chip}{tag}", fixed_point_trial, dict(
         spec=FixedPointTrial(profile=args.profile, chip_seed=chip, calibrate=args.calibrate,
                              calibration=str(calibration_file(args.out, args.profile, chip))
-                             if args.calibrate else None)))
+                             if args.calibrate else None, engine=args.engine)))
               for chip in range(1, args.chips + 1)]
     results = run_trials(trials, Path(args.out) / "fixed_point", workers=args.workers,
-                         desc="fixed point", executor=executor(args), before_pool=warm_cache)
+                         desc="fixed point", executor=executor(args, args.engine),
+                         before_pool=warm_cache)
     rows = [results[key] for key, _, _ in trials]
     write_json_atomic(Path(args.out) / f"fixed_point_{profile.name}{tag}.json",
                       {"profile": args.profile, "calibrate": args.calibrate, "rows": rows})

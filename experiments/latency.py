@@ -11,6 +11,7 @@ seeds each (--trials). Resumable; a table per loop is printed and kept beside th
 
     python experiments/latency.py [--trials 3] [--chips 3] [--profile dynapse1_mm10]
                                   [--kp 50] [--trace-rule paper|exponential]
+                                  [--engine auto|runtime|standalone]
 """
 from dataclasses import replace
 from pathlib import Path
@@ -48,7 +49,7 @@ def _trials(args):
         for seed in range(1, args.trials + 1):
             tag = f"{profile}_chip{chip}_seed{seed}" + ("_calibrated" if kept else "")
             spec = LatencyTrial(profile=profile, chip_seed=chip, seed=1000 * chip + seed,
-                                calibration=kept)
+                                calibration=kept, engine=args.engine)
             out.append((f"open_{tag}", openloop_trial, {"spec": spec}))
             # the literal trace is the default; another rule's trials sit beside them
             suffix = "" if args.trace_rule == LoopSettings.trace_rule else f"_{args.trace_rule}"
@@ -84,13 +85,14 @@ def table(results, loop):
 
 
 def main():
-    args = parse(__doc__, trials=3, chips=3, engine=False, extra=_options)
+    args = parse(__doc__, trials=3, chips=3, extra=_options)
     trials = _trials(args)
     measure_calibrations(load_profile(args.profile), {
         (kw["spec"].calibration, kw["spec"].chip_seed, None) for _, _, kw in trials
         if kw["spec"].calibration})
     results = run_trials(trials, Path(args.out) / "latency", workers=args.workers,
-                         desc="latency", executor=executor(args), before_pool=warm_cache)
+                         desc="latency", executor=executor(args, args.engine),
+                         before_pool=warm_cache)
     tables = {loop: table(results, loop) for loop in ("open", "closed")}
     write_json_atomic(Path(args.out) / "latency" / "tables.json", tables)
     for loop, text in tables.items():

@@ -11,11 +11,15 @@ rerun skips finished runs. Prints the table as Markdown. With --calibrate, the s
 chips calibrated first (relnet.network.calibration), each variant calibrated as built.
 
     python experiments/openloop_accuracy.py [--points 16] [--seeds 3] [--calibrate]
-                                            [--figures DIR]
+                                            [--figures DIR] [--engine auto|runtime|standalone]
+
+--engine auto (the default) compiles a variant's trials where that pays
+(relnet.study.openloop_studies.engine_for).
 """
 import argparse
 from pathlib import Path
 
+from relnet.control.settings import SWEEP_ENGINE, OpenLoopSettings
 from relnet.params import add_params, settings_from
 from relnet.storage import require_writable
 from relnet.study.figures import fig_ablation
@@ -35,6 +39,7 @@ def main():
     parser.add_argument("--points", type=int, default=16)
     parser.add_argument("--seeds", type=int, default=3)
     add_params(parser, SweepOptions, only=("workers", "out"))
+    add_params(parser, OpenLoopSettings, only=("engine",), defaults={"engine": SWEEP_ENGINE})
     parser.add_argument("--figures", metavar="DIR", help="where the table and figure go "
                         "(default OUT/figures; --figures figures replaces the published)")
     parser.add_argument("--calibrate", action="store_true",
@@ -45,7 +50,7 @@ def main():
     figures = Path(args.figures) if args.figures else Path(args.out) / "figures"
     require_writable(figures, "--figures")
     run_ablation(args.out, seeds=args.seeds, points=args.points, workers=sweep.workers,
-                 calibrate=args.calibrate)
+                 calibrate=args.calibrate, engine=args.engine)
     fig_ablation(args.out, figures, calibrated=args.calibrate)
     name = "ablation_calibrated" if args.calibrate else "ablation"
     print((figures / f"{name}.md").read_text())

@@ -175,15 +175,14 @@ def test_a_scripts_compiled_experiments_share_one_pool_until_it_ends():
     code = ("import sys, json; sys.path.insert(0, 'experiments')\n"
             "from argparse import Namespace\n"
             "import _common\n"
-            "from relnet.study.specs import Protocol\n"
             "args = Namespace(scheduler=None, workers=2)\n"
             "seen = []\n"
             "def main():\n"
-            "    a = _common.executor(args, Protocol('step', engine='standalone'))\n"
-            "    b = _common.executor(args, Protocol('dtp', engine='standalone'))\n"
+            "    a = _common.executor(args, 'standalone')\n"
+            "    b = _common.executor(args, 'standalone')\n"
             "    seen.append(a)\n"
             "    print(json.dumps([a is b, a is not None,\n"
-            "        _common.executor(args, Protocol('step', engine='runtime')) is None,\n"
+            "        _common.executor(args, 'runtime') is None,\n"
             "        _common.executor(args) is None]))\n"
             "_common.run(main)\n"
             "try:\n"
@@ -192,8 +191,8 @@ def test_a_scripts_compiled_experiments_share_one_pool_until_it_ends():
             "except RuntimeError:\n"
             "    closed = True\n"
             "print(json.dumps([closed, _common._EXECUTORS == {}]))\n")
-    (shared, made, runtime_none, no_protocol_none), closed = _printed_by(code)
-    assert shared and made and runtime_none and no_protocol_none
+    (shared, made, runtime_none, default_none), closed = _printed_by(code)
+    assert shared and made and runtime_none and default_none
     assert closed == [True, True]
 
 

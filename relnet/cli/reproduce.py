@@ -30,9 +30,10 @@ def _experiments(args, engine, trials, executor):
                             engine=engine, calibrate=not args.raw, step=step)
         experiments.run_experiment(protocol, args.results, workers=sweep.workers,
                                    executor=executor)
+    # auto: each variant's trials compiled where that pays (openloop_studies.engine_for)
     openloop_studies.run_ablation(args.results, seeds=1 if args.quick else 3,
                                   points=8 if args.quick else 16, workers=sweep.workers,
-                                  executor=executor)
+                                  executor=executor, engine=args.engine)
 
 
 def run(args):

@@ -150,10 +150,9 @@ def openloop_trial(spec: LatencyTrial) -> dict:
     a0, a1, b, hold_s = spec.a0, spec.a1, spec.b, spec.hold_s
     settings = OpenLoopSettings(profile=spec.profile, seed=spec.seed,
                                 chip_seed=spec.chip_seed, hold_s=hold_s,
-                                calibration=spec.calibration or AUTO)
+                                calibration=spec.calibration or AUTO, engine=spec.engine)
     result = run_openloop([(a0, b), (a1, b)], settings, progress=False)
-    built = result.series["built"]
-    t_spk, i_spk = np.asarray(built.spikes.t_), np.asarray(built.spikes.i_)
+    built, t_spk, i_spk = (result.series[k] for k in ("built", "spike_t", "spike_i"))
     times = np.arange(0.0, 2 * hold_s, 0.005)
     values = stage_values(t_spk, i_spk, built.neuron_slices, settings.n, times,
                           spec.window_s)
@@ -175,11 +174,12 @@ def closed_loop_trial(spec: LatencyTrial) -> dict:
     onset_s = spec.onset_s
     settings = LoopSettings(kp=spec.kp, tau_s=spec.tau_s, duration_s=onset_s + spec.after_s,
                             profile=spec.profile, seed=spec.seed, chip_seed=spec.chip_seed,
-                            calibration=spec.calibration or AUTO, trace_rule=spec.trace_rule)
+                            calibration=spec.calibration or AUTO, trace_rule=spec.trace_rule,
+                            engine=spec.engine)
     result = run_closed_loop(Step(spec.a0, spec.a1, onset_s=onset_s), settings,
                              progress=False)
-    s, built = result.series, result.series["built"]
-    t_spk, i_spk = np.asarray(built.spikes.t_), np.asarray(built.spikes.i_)
+    s = result.series
+    built, t_spk, i_spk = s["built"], s["spike_t"], s["spike_i"]
     times = np.arange(0.0, settings.duration_s, 0.005)
     truth = {"A": s["target"], "B": s["position"], "H": s["target"] - s["position"],
              "C": s["target"] - s["position"]}

@@ -1,17 +1,19 @@
 """Open-loop studies of the network on a chip: the counter-measure ablation and where
-each chip's P controller should come to rest."""
+each chip's P controller should come to rest, on either engine (:func:`engine_for`
+says when compiling pays)."""
 import math
 from pathlib import Path
 
 import numpy as np
 
+from relnet.chip.compiler import compiler_works
 from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.chip.profiles import load_profile
 from relnet.control.closed_loop import run_closed_loop
 from relnet.control.measures import zero_crossing
 from relnet.control.openloop import grid_points, random_points, run_openloop
 from relnet.control.schedules import Step
-from relnet.control.settings import LoopSettings, OpenLoopSettings
+from relnet.control.settings import AUTO, LoopSettings, OpenLoopSettings
 from relnet.network.chip_settings import FRESH, RAW
 from relnet.network.kept_calibration import keep_calibration
 from relnet.study.experiments import calibration_file, warm_cache
@@ -19,17 +21,39 @@ from relnet.study.specs import ABLATION_VARIANTS, FixedPointTrial
 from relnet.study.sweep import run_trials
 
 
-def ablation_trial(profile, without, seed, points, hold_s=1.0, grid=None, dt_ms=None,
-                   calibration=None):
+#: Simulated seconds of one program's trials from which ``auto`` compiles them. On two
+#: workers a program costs about 10 s of wall time (its build, which the other worker
+#: waits for, then copies), and each simulated second 0.27 s on the runtime engine
+#: against 0.06 s compiled: even at about 47 s (docs/notes/quick-reproduction.md).
+COMPILE_PAYS_S = 50.0
+
+
+def engine_for(engine: str, simulated_s: float) -> str:
+    """The engine of one program's trials that simulate ``simulated_s`` in all:
+    ``engine``, or for ``auto`` the compiled one from :data:`COMPILE_PAYS_S` on (where a
+    C++ compiler works), the runtime one below."""
+    if engine != AUTO:
+        return engine
+    return "standalone" if simulated_s >= COMPILE_PAYS_S and compiler_works() else "runtime"
+
+
+#: Seconds each pair of the ablation is held.
+ABLATION_HOLD_S = 1.0
+
+
+def ablation_trial(profile, without, seed, points, hold_s=ABLATION_HOLD_S, grid=None,
+                   dt_ms=None, calibration=None, engine="runtime"):
     """Open-loop decode error of ``points`` random pairs (or of the ``grid x grid``
     neuron-centred pairs) on chip ``seed`` (module-level so that a pool can run it);
     with ``calibration`` (a file, measured there if missing), on the calibrated chip."""
     settings = OpenLoopSettings(profile=profile, seed=seed, chip_seed=seed, hold_s=hold_s,
                                 without=tuple(without),
                                 dt_ms=DEFAULT_DT_MS if dt_ms is None else float(dt_ms),
-                                calibration=RAW if calibration is None else calibration)
+                                calibration=RAW if calibration is None else calibration,
+                                engine=engine)
     if calibration is not None:
-        keep_calibration(settings, calibration)
+        # a compiled run must not follow the runtime device in its process
+        keep_calibration(settings, calibration, fresh_process=engine == "standalone")
     pairs = grid_points(grid) if grid else random_points(points, 1000 + seed)
     result = run_openloop(pairs, settings, load_profile(profile), progress=False)
     return {"profile": profile, "without": list(without), "seed": seed,
@@ -53,20 +77,21 @@ def fixed_point_trial(spec: FixedPointTrial) -> dict:
     mode = (s.calibration or FRESH) if s.calibrate else (s.calibration or RAW)
     if s.calibrate and s.calibration:
         keep_calibration(OpenLoopSettings(profile=s.profile, chip_seed=s.chip_seed, dt_ms=dt),
-                         s.calibration)
+                         s.calibration, fresh_process=s.engine == "standalone")
     chip = load_profile(s.profile)
     b = np.linspace(s.target - s.half_width, s.target + s.half_width, s.points)
     b = b[(b >= 0) & (b <= 1)]
     swept = run_openloop([(s.target, float(v)) for v in b],
                          OpenLoopSettings(profile=s.profile, chip_seed=s.chip_seed, seed=s.seed,
                                           hold_s=s.hold_s, tau_s=s.tau_s, dt_ms=dt,
-                                          calibration=mode),
+                                          calibration=mode, engine=s.engine),
                          chip, progress=False)
     c = [row[2] for row in swept.points]
     rest = zero_crossing(b, c)
     loop = run_closed_loop(Step(0.3, s.target, onset_s=1.0),
                            LoopSettings(kp=s.kp, tau_s=s.tau_s, profile=s.profile, seed=s.seed,
-                                        chip_seed=s.chip_seed, dt_ms=dt, calibration=mode),
+                                        chip_seed=s.chip_seed, dt_ms=dt, calibration=mode,
+                                        engine=s.engine),
                            chip, progress=False)
     tail = loop.series["t"] >= loop.series["t"][-1] - 5.0
     return {"profile": s.profile, "chip_seed": s.chip_seed, "target": s.target,
@@ -75,22 +100,26 @@ def fixed_point_trial(spec: FixedPointTrial) -> dict:
             "rest_closed_loop": float(np.mean(loop.series["position"][tail])),
             "closed_loop_steady_state_error": loop.measures["steady_state_error"],
             "kp": s.kp, "tau_s": s.tau_s, "seed": s.seed, "hold_s": s.hold_s, "dt_ms": dt,
-            "calibrate": s.calibrate, "calibration": s.calibration,
+            "calibrate": s.calibrate, "calibration": s.calibration, "engine": s.engine,
             "settling_time_s": loop.measures["settling_time_s"]}
 
 
 def run_ablation(out_dir, profiles=("dynapse1", "dynapse1_mm10", "ideal"), seeds=3, points=16,
-                 workers=1, executor=None, progress=True, calibrate=False):
+                 workers=1, executor=None, progress=True, calibrate=False, engine=AUTO):
     """Run (or resume) the counter-measure ablation; return ``{key: result}``. With
     ``calibrate``, each variant on each chip is calibrated first (its calibration kept in
-    :func:`calibration_file`), and the trials carry ``_calibrated`` in their key."""
+    :func:`calibration_file`), and the trials carry ``_calibrated`` in their key. Each
+    variant on each profile is one program: ``engine`` (``auto``: :func:`engine_for`
+    its seeds' simulated seconds)."""
     trials = []
     for profile in profiles:
         load_profile(profile)
+        # the ideal chip has no mismatch: one chip says all
+        chips = 1 if profile == "ideal" else seeds
+        on = engine_for(engine, chips * points * ABLATION_HOLD_S)
         for variant in ABLATION_VARIANTS:
             without = [] if variant == "full" else [variant]
-            # the ideal chip has no mismatch: one chip says all
-            for seed in range(1, (1 if profile == "ideal" else seeds) + 1):
+            for seed in range(1, chips + 1):
                 key = f"{profile}_{variant}_seed{seed}_p{points}"
                 kept = None
                 if calibrate:
@@ -98,7 +127,7 @@ def run_ablation(out_dir, profiles=("dynapse1", "dynapse1_mm10", "ideal"), seeds
                     kept = str(calibration_file(out_dir, profile, seed, without=without))
                 trials.append((key, ablation_trial, dict(profile=profile, without=without,
                                                          seed=seed, points=points,
-                                                         calibration=kept)))
+                                                         calibration=kept, engine=on)))
     return run_trials(trials, Path(out_dir) / "openloop_accuracy", workers=workers,
                       desc="ablation", progress=progress, executor=executor,
                       before_pool=warm_cache)

@@ -66,7 +66,8 @@ class LatencyTrial:
     """One probe of the loop's latency on chip ``chip_seed`` with noise ``seed``: a step
     of a (``a0 -> a1``) with b held at ``b`` for ``hold_s`` each (open loop), or the step
     at Kp ``kp`` from ``onset_s``, followed for ``after_s`` (closed loop); C's spikes
-    decoded under each of ``rules`` at each of ``taus``, stages read over ``window_s``."""
+    decoded under each of ``rules`` at each of ``taus``, stages read over ``window_s``;
+    on ``engine`` (runtime or standalone)."""
 
     profile: str
     chip_seed: int
@@ -84,6 +85,7 @@ class LatencyTrial:
     taus: Tuple[float, ...] = LATENCY_TAUS
     rules: Tuple[str, ...] = ("exponential", "paper")
     window_s: float = 0.05
+    engine: str = "runtime"
 
 
 @dataclass(frozen=True)
@@ -92,7 +94,7 @@ class FixedPointTrial:
     at ``target``, b swept over ``target +- half_width`` in ``points`` holds of
     ``hold_s``), and where it does (the step to ``target`` at Kp ``kp``); decoder tau
     ``tau_s``. ``calibrate``: on the chip calibrated first (kept in ``calibration`` if
-    given, or read from it)."""
+    given, or read from it). Both runs on ``engine`` (runtime or standalone)."""
 
     profile: str
     chip_seed: int
@@ -106,3 +108,4 @@ class FixedPointTrial:
     dt_ms: Optional[float] = None
     calibrate: bool = False
     calibration: Optional[str] = None
+    engine: str = "runtime"

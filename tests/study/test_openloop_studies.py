@@ -1,0 +1,55 @@
+"""Which engine the open-loop studies run on, and that each trial is given it."""
+import pytest
+
+from relnet.study import openloop_studies
+from relnet.study.openloop_studies import COMPILE_PAYS_S, engine_for, run_ablation
+from relnet.study.specs import ABLATION_VARIANTS
+
+
+@pytest.fixture
+def compiler(monkeypatch):
+    """Set whether this machine's C++ compiler works."""
+    def works(yes):
+        monkeypatch.setattr(openloop_studies, "compiler_works", lambda: yes)
+    return works
+
+
+def test_auto_compiles_a_programs_trials_from_the_seconds_where_that_pays(compiler):
+    compiler(True)
+    assert engine_for("auto", COMPILE_PAYS_S) == "standalone"
+    assert engine_for("auto", COMPILE_PAYS_S - 1) == "runtime"
+    assert engine_for("runtime", 1e6) == "runtime"
+    assert engine_for("standalone", 1.0) == "standalone"
+    compiler(False)
+    assert engine_for("auto", 1e6) == "runtime"
+
+
+def _ablation_engines(monkeypatch, tmp_path, **kw):
+    """``{(profile, variant): engines of its trials}`` of the ablation ``kw`` asks for,
+    from the trials handed to the sweep (none run)."""
+    handed = []
+    monkeypatch.setattr(openloop_studies, "run_trials",
+                        lambda trials, *a, **k: handed.extend(trials) or {})
+    run_ablation(tmp_path, progress=False, **kw)
+    engines = {}
+    for key, fn, kwargs in handed:
+        variant = "full" if not kwargs["without"] else kwargs["without"][0]
+        engines.setdefault((kwargs["profile"], variant), set()).add(kwargs["engine"])
+    return engines
+
+
+def test_auto_compiles_an_ablations_variants_from_five_mismatched_chips(
+        compiler, monkeypatch, tmp_path):
+    """Five chips of 16 pairs (80 s a program) are compiled, the ideal chip's one run
+    (16 s) is not; nor are the published ablation's three chips (48 s) or the quick
+    one's single chip of 8 pairs."""
+    compiler(True)
+    many = _ablation_engines(monkeypatch, tmp_path, seeds=5, points=16)
+    assert len(many) == 3 * len(ABLATION_VARIANTS)
+    for (profile, _), engines in many.items():
+        assert engines == ({"runtime"} if profile == "ideal" else {"standalone"}), profile
+    for seeds, points in ((3, 16), (1, 8)):
+        made = _ablation_engines(monkeypatch, tmp_path, seeds=seeds, points=points)
+        assert set().union(*made.values()) == {"runtime"}
+    forced = _ablation_engines(monkeypatch, tmp_path, seeds=1, points=8, engine="standalone")
+    assert set().union(*forced.values()) == {"standalone"}
