@@ -110,16 +110,17 @@ def run_ablation(out_dir, profiles=("dynapse1", "dynapse1_mm10", "ideal"), seeds
     ``calibrate``, each variant on each chip is calibrated first (its calibration kept in
     :func:`calibration_file`), and the trials carry ``_calibrated`` in their key. Each
     variant on each profile is one program: ``engine`` (``auto``: :func:`engine_for`
-    its seeds' simulated seconds)."""
+    the seconds a variant simulates on all the profiles, which share its program:
+    :func:`relnet.control.compiled.cache.seed_from_sibling`)."""
+    # the ideal chip has no mismatch: one chip says all
+    chips = {profile: 1 if profile == "ideal" else seeds for profile in profiles}
+    on = engine_for(engine, sum(chips.values()) * points * ABLATION_HOLD_S)
     trials = []
     for profile in profiles:
         load_profile(profile)
-        # the ideal chip has no mismatch: one chip says all
-        chips = 1 if profile == "ideal" else seeds
-        on = engine_for(engine, chips * points * ABLATION_HOLD_S)
         for variant in ABLATION_VARIANTS:
             without = [] if variant == "full" else [variant]
-            for seed in range(1, chips + 1):
+            for seed in range(1, chips[profile] + 1):
                 key = f"{profile}_{variant}_seed{seed}_p{points}"
                 kept = None
                 if calibrate:

@@ -118,3 +118,47 @@ def test_auto_without_a_compiler_runs_the_runtime_engine_and_says_so_once(monkey
     assert LoopSettings(engine="auto", kp=50).engine == "runtime"
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "relnet-no-such-compiler not found" in err
+
+
+def _built_slot(root, structure, text="built"):
+    """A structure's folder as claim_slot leaves it, with one whole program in slot0."""
+    folder = root / structure.key()
+    (folder / "slot0" / "code_objects").mkdir(parents=True)
+    (folder / "structure.json").write_text(json.dumps(structure.__dict__, default=list))
+    (folder / "slot0" / "code_objects" / "a.o").write_text(text)
+    program = folder / "slot0" / "main"
+    program.write_text(text)
+    cache.stamp(program).write_text(cache.digest(program))
+    return folder
+
+
+def test_a_new_profiles_program_starts_from_another_profiles_build(tmp_path):
+    """The profile's numbers are run arguments, so a program of the same network on
+    another profile is copied in (time stamps kept) and the compiler redoes only what
+    differs; another network, a damaged program or one being built is not copied."""
+    model = load_model(None)
+    settings = LoopSettings(profile="ideal", duration_s=1.0)
+    ideal = cache.Structure.of(settings, load_profile("ideal"), model)
+    mm10 = cache.Structure.of(settings, load_profile("dynapse1_mm10"), model)
+    other_net = cache.Structure.of(LoopSettings(profile="ideal", n=8), load_profile("ideal"),
+                                   model)
+    source = _built_slot(tmp_path, ideal)
+    _built_slot(tmp_path, other_net, text="another network")
+    slot = tmp_path / mm10.key() / "slot0"
+    assert cache.seed_from_sibling(slot, mm10, root=tmp_path)
+    assert (slot / "main").read_text() == "built"
+    made = source / "slot0" / "code_objects" / "a.o"
+    assert (slot / "code_objects" / "a.o").stat().st_mtime_ns == made.stat().st_mtime_ns
+    assert not cache.seed_from_sibling(slot, mm10, root=tmp_path)       # already filled
+    # another network is no sibling
+    alone = tmp_path / "elsewhere"
+    _built_slot(alone, other_net)
+    assert not cache.seed_from_sibling(alone / mm10.key() / "slot0", mm10, root=alone)
+    # a sibling being built (its build lock held) is passed over
+    with open(source / "build.lock", "w") as held:
+        fcntl.flock(held, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        assert not cache.seed_from_sibling(tmp_path / mm10.key() / "slot1", mm10,
+                                           root=tmp_path)
+    # a damaged program (its checksum does not hold) is not copied
+    (source / "slot0" / "main").write_text("damaged")
+    assert not cache.seed_from_sibling(tmp_path / mm10.key() / "slot2", mm10, root=tmp_path)

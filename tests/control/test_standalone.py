@@ -3,6 +3,7 @@ import fcntl
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -159,12 +160,14 @@ def test_a_new_process_reuses_the_compiled_program(compiled):
 
 
 def test_a_process_that_built_another_program_returns_to_this_one_compiling_nothing(
-        compiled):
+        compiled, tmp_path):
     """A worker that ran another structure (here the exponential trace) and comes back:
     the objects it builds get the names they had, so the sources are the same and no
     object is compiled again (Brian2 names an object after the living ones: with the
     other program's objects alive every source was renamed and recompiled, 17 s)."""
-    cache, (first, *_) = compiled
+    shared, (first, *_) = compiled
+    cache = tmp_path / "programs"                 # the module's cache keeps one structure
+    shutil.copytree(shared, cache, ignore=shutil.ignore_patterns("*.lock"))
     program = _programs(cache)[0]
     built = [program, *program.parent.rglob("*.o")]
     before = {p: p.stat().st_mtime_ns for p in built}

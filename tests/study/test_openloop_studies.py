@@ -38,18 +38,16 @@ def _ablation_engines(monkeypatch, tmp_path, **kw):
     return engines
 
 
-def test_auto_compiles_an_ablations_variants_from_five_mismatched_chips(
-        compiler, monkeypatch, tmp_path):
-    """Five chips of 16 pairs (80 s a program) are compiled, the ideal chip's one run
-    (16 s) is not; nor are the published ablation's three chips (48 s) or the quick
-    one's single chip of 8 pairs."""
+def test_auto_compiles_the_published_ablation_not_the_quick_one(compiler, monkeypatch,
+                                                                tmp_path):
+    """A variant's program serves all three profiles: the published ablation's 7 chips
+    of 16 pairs (112 s a program) are compiled, the quick one's 3 chips of 8 pairs
+    (24 s) are not, and a given engine is taken as given."""
     compiler(True)
-    many = _ablation_engines(monkeypatch, tmp_path, seeds=5, points=16)
-    assert len(many) == 3 * len(ABLATION_VARIANTS)
-    for (profile, _), engines in many.items():
-        assert engines == ({"runtime"} if profile == "ideal" else {"standalone"}), profile
-    for seeds, points in ((3, 16), (1, 8)):
-        made = _ablation_engines(monkeypatch, tmp_path, seeds=seeds, points=points)
-        assert set().union(*made.values()) == {"runtime"}
+    published = _ablation_engines(monkeypatch, tmp_path, seeds=3, points=16)
+    assert len(published) == 3 * len(ABLATION_VARIANTS)
+    assert set().union(*published.values()) == {"standalone"}
+    quick = _ablation_engines(monkeypatch, tmp_path, seeds=1, points=8)
+    assert set().union(*quick.values()) == {"runtime"}
     forced = _ablation_engines(monkeypatch, tmp_path, seeds=1, points=8, engine="standalone")
     assert set().union(*forced.values()) == {"standalone"}

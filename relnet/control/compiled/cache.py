@@ -122,9 +122,50 @@ def copy_built_program(slot):
     its structure whose program is whole (its checksum holds); True if one was copied.
     Time stamps are kept, so the compiler then finds nothing to redo."""
     slot = Path(slot)
+    return not (slot / "main").exists() and _copy_whole(slot.parent.glob("slot*/"), slot)
+
+
+def seed_from_sibling(slot, structure, root=None):
+    """Fill the empty ``slot`` with the built program of a structure that differs from
+    ``structure`` in its profile only; True if one was copied. The profile's numbers are
+    run arguments, so the generated sources are the same (the relational network's are
+    byte for byte on dynapse1, dynapse1_mm10 and ideal) and the compiler redoes only
+    those that differ. A sibling that another process is building is passed over."""
+    slot = Path(slot)
     if (slot / "main").exists():
         return False
-    for other in sorted(slot.parent.glob("slot*/")):
+    root = Path(root or cache_dir())
+    for folder in sorted(p for p in root.iterdir() if p.is_dir() and p != slot.parent):
+        if not _same_but_profile(folder / "structure.json", structure):
+            continue
+        with open(folder / "build.lock", "a") as handle:
+            try:
+                fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError:
+                continue
+            if _copy_whole(folder.glob("slot*/"), slot):
+                return True
+    return False
+
+
+def _same_but_profile(meta, structure):
+    try:
+        other = json.loads(meta.read_text())
+    except (OSError, ValueError):
+        return False
+    ours = json.loads(json.dumps(structure.__dict__, default=list))
+    return ({k: v for k, v in other.items() if k not in _PROFILE_FIELDS}
+            == {k: v for k, v in ours.items() if k not in _PROFILE_FIELDS})
+
+
+#: The fields of a :class:`Structure` that name its profile.
+_PROFILE_FIELDS = ("profile", "profile_digest")
+
+
+def _copy_whole(slots, slot):
+    """Copy into ``slot`` the first of ``slots`` whose program is whole (its checksum
+    holds), time stamps kept; True if one was copied."""
+    for other in sorted(slots):
         program = other / "main"
         if other == slot or not program.exists() or not stamp(program).exists():
             continue

@@ -20,7 +20,8 @@ from relnet.chip import equations
 from relnet.chip.device import standalone_device
 from relnet.chip.groups import derived_values, neuron_parameters
 from relnet.control.compiled.build import compile_program
-from relnet.control.compiled.cache import Structure, building, claim_slot, copy_built_program
+from relnet.control.compiled.cache import (Structure, building, claim_slot,
+                                           copy_built_program, seed_from_sibling)
 from relnet.control.compiled.models import (make_controller, make_generators, make_monitors,
                                             make_schedule, make_stopwatch, make_traces,
                                             steps_of)
@@ -62,7 +63,8 @@ class CompiledLoop:
         if self.directory is None:
             self.directory, self.lock = claim_slot(self.structure)
             with building(self.directory):
-                copy_built_program(self.directory)
+                (copy_built_program(self.directory)
+                 or seed_from_sibling(self.directory, self.structure))
                 self._build()
         else:
             self._build()
