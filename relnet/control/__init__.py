@@ -1,6 +1,6 @@
 """The loop around the network: the plant (the head's yaw), the target schedules, the
-controller, and the runs: open loop, closed loop on the runtime device, and the closed
-loop compiled into one program.
+controller, and the runs: open and closed loop, on the runtime device or compiled into
+one program.
 
 Fourth room of the data flow (chip -> netlist -> network -> control -> study).
 
@@ -11,7 +11,8 @@ A closed-loop trial is a contract between three parts, as in Cleo: the network
 
 - :mod:`~relnet.control.plant`: the plant interface, the pymunk yaw joint and its
   Brian2 twin
-- :mod:`~relnet.control.schedules`: step, discrete target pursuit, sine
+- :mod:`~relnet.control.schedules`: step, discrete target pursuit, sine; the open
+  loop's held pairs
 - :mod:`~relnet.control.settings`: open- and closed-loop settings
 - :mod:`~relnet.control.controller`: the command ``scale (Kp c + Ki i + Kd d)``; the
   I and D terms come from an extension (:mod:`relnet.pid`)
