@@ -47,7 +47,7 @@ def standalone_device(directory):
     # Brian2 has one cpp_standalone device per process: a new program starts it afresh
     # (a program built on it before can no longer be run)
     all_devices["cpp_standalone"].reinit()
-    # Brian2 names an object after the living ones ("acted_codeobject_2" while an
+    # Brian2 names an object after the living ones ("acted_codeobject_1" while an
     # "acted_codeobject" lives): with the old program's objects collected, a program
     # gets the names, and so the sources, it has in a new process, and its cached
     # objects are not compiled again

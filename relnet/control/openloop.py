@@ -12,8 +12,8 @@ from relnet.chip.device import require_runtime
 from relnet.chip.quantities import require_unit_interval
 from relnet.control.compiled.runner import run_compiled
 from relnet.control.progress import progress_report
-from relnet.control.schedules import HeldPairs
 from relnet.control.results import calibration_note
+from relnet.control.schedules import HeldPairs
 from relnet.errors import UsageError
 from relnet.network.prepare import prepare
 from relnet.network.kept_calibration import with_kept_calibration
