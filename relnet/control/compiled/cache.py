@@ -5,8 +5,10 @@ A program depends on its :class:`Structure` only (network size, ablation, dt, th
 longest trial it can run, periods, the profile's and the neuron model's contents, the
 trace rule); every other setting is a run-time argument. Each process compiles into its
 own slot of a structure's folder, under a lock held while it uses the slot, so parallel
-workers never write into a program another one is running. ``relnet cache`` lists and
-clears the cache.
+workers never write into a program another one is running. A new slot starts from a
+whole program of its own structure, or else of one that differs in its profile only
+(whose sources are the same), so the compiler redoes only what differs. ``relnet
+cache`` lists and clears the cache.
 """
 import fcntl
 import hashlib
