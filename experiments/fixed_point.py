@@ -16,7 +16,7 @@ from pathlib import Path
 
 from relnet.chip.profiles import load_profile
 from relnet.storage import write_json_atomic
-from relnet.study.experiments import calibration_file, warm_cache
+from relnet.study.experiments import calibration_file, pool_options
 from relnet.study.openloop_studies import fixed_point_trial
 from relnet.study.specs import FixedPointTrial
 from relnet.study.sweep import run_trials
@@ -41,7 +41,7 @@ def main():
               for chip in range(1, args.chips + 1)]
     results = run_trials(trials, Path(args.out) / "fixed_point", workers=args.workers,
                          desc="fixed point", executor=executor(args, args.engine),
-                         before_pool=warm_cache)
+                         **pool_options(args.engine))
     rows = [results[key] for key, _, _ in trials]
     write_json_atomic(Path(args.out) / f"fixed_point_{profile.name}{tag}.json",
                       {"profile": args.profile, "calibrate": args.calibrate, "rows": rows})

@@ -23,7 +23,7 @@ from relnet.chip.profiles import load_profile
 from relnet.control.settings import LoopSettings
 from relnet.params import add_params
 from relnet.storage import write_json_atomic
-from relnet.study.experiments import calibration_file, measure_calibrations, warm_cache
+from relnet.study.experiments import calibration_file, measure_calibrations, pool_options
 from relnet.study.latency import closed_loop_trial, openloop_trial
 from relnet.study.specs import LatencyTrial
 from relnet.study.sweep import run_trials
@@ -92,7 +92,7 @@ def main():
         if kw["spec"].calibration})
     results = run_trials(trials, Path(args.out) / "latency", workers=args.workers,
                          desc="latency", executor=executor(args, args.engine),
-                         before_pool=warm_cache)
+                         **pool_options(args.engine))
     tables = {loop: table(results, loop) for loop in ("open", "closed")}
     write_json_atomic(Path(args.out) / "latency" / "tables.json", tables)
     for loop, text in tables.items():

@@ -9,11 +9,11 @@ from brian2 import seed as brian_seed
 from tqdm import tqdm
 
 from relnet.chip.device import require_runtime
-from relnet.chip.quantities import require_unit_interval
 from relnet.control.compiled.runner import run_compiled
 from relnet.control.progress import progress_report
 from relnet.control.results import calibration_note
 from relnet.control.schedules import HeldPairs
+from relnet.control.settings import OPEN_LOOP_TRACE_RULE
 from relnet.errors import UsageError
 from relnet.network.prepare import prepare
 from relnet.network.kept_calibration import with_kept_calibration
@@ -105,21 +105,22 @@ def run_openloop(points: list, settings: "OpenLoopSettings", profile: "Profile |
         hold; ``latency_s`` the median time after a change until the decoded value stays
         within one C-neuron spacing of that settled value.
     """
-    compiled = _check(points, settings, built)
+    schedule = HeldPairs(points, settings.hold_s)
+    compiled = _check(schedule, settings, built)
     profile = profile or settings.chip()
     if built is None:
         settings = with_kept_calibration(settings, profile, fresh_process=compiled,
                                          progress=progress)
     t_build = time.perf_counter()
     if compiled:
-        start, (t, c, objects, built, spikes) = 0.0, _compiled(points, settings, profile,
+        start, (t, c, objects, built, spikes) = 0.0, _compiled(schedule, settings, profile,
                                                                progress)
     else:
         built = built or prepare(settings, profile, progress=progress)
         # after the build: a calibration there draws Poisson spikes of its own
         brian_seed(settings.seed)
         start = float(built.network.t / second)
-        t, c, objects = _hold_and_decode(built, points, settings, progress)
+        t, c, objects = _hold_and_decode(built, schedule, settings, progress)
         spikes = np.asarray(built.spikes.t_), np.asarray(built.spikes.i_)
     rows, latencies = _settled(t, c, points, start, settings)
     errors = np.asarray([r[2] - (r[0] - r[1]) for r in rows if r[0] is not None])
@@ -135,12 +136,9 @@ def run_openloop(points: list, settings: "OpenLoopSettings", profile: "Profile |
                                        "spike_t": spikes[0], "spike_i": spikes[1]})
 
 
-def _check(points, settings, built):
-    """Refuse what the run cannot do, before any work; True for the compiled engine."""
-    for a, b in points:
-        for name, v in (("a", a), ("b", b)):
-            if v is not None:
-                require_unit_interval(v, name)
+def _check(schedule, settings, built):
+    """Refuse what the run cannot do, before any work (the values were checked by the
+    ``schedule``); True for the compiled engine."""
     if settings.engine != "standalone":
         require_runtime("the open-loop run")
         return False
@@ -148,15 +146,14 @@ def _check(points, settings, built):
     if built is not None:
         raise UsageError(f"{flag} standalone compiles its own network; a prebuilt one "
                          f"needs {flag} runtime")
-    if any(a is None or b is None for a, b in points):
+    if schedule.silent():
         raise UsageError(f"silent generators (a pair of None) need {flag} runtime")
     return True
 
 
-def _compiled(points, settings, profile, progress):
+def _compiled(schedule, settings, profile, progress):
     """The held pairs as a compiled program: its read times, decoded values, objects,
     network and spikes (times, indices)."""
-    schedule = HeldPairs(points, settings.hold_s)
     series, _, _ = run_compiled(schedule, settings.compiled_loop(schedule.duration_s),
                                 profile, progress=progress)
     built = series["built"]
@@ -164,11 +161,12 @@ def _compiled(points, settings, profile, progress):
             (series["spike_t"], series["spike_i"]))
 
 
-def _hold_and_decode(built, points, settings, progress):
-    """Run the network through ``points``, one Network.run with each pair held for
-    ``hold_s``; return the read times, the decoded values and the objects scheduled."""
+def _hold_and_decode(built, schedule, settings, progress):
+    """Run the network through ``schedule``'s pairs in one Network.run; return the read
+    times, the decoded values and the objects scheduled."""
     encoder = Encoder(built, settings.n, settings.rate_max_hz)
-    decoder = TraceDecoder(built.spikes, built.neuron_slices["C"], settings.tau_s)
+    decoder = TraceDecoder(built.spikes, built.neuron_slices["C"], settings.tau_s,
+                           rule=OPEN_LOOP_TRACE_RULE)
     decoded_t, decoded_c = [], []
     start = float(built.network.t / second)
     held = [-1]                    # index of the pair the generators encode
@@ -179,22 +177,23 @@ def _hold_and_decode(built, points, settings, progress):
         decoded_c.append(decoder.read(t))
 
     def encode():
-        k = int((float(built.network.t / second) - start) / settings.hold_s + 1e-9)
-        if k != held[0] and k < len(points):
+        k = schedule.index(float(built.network.t / second) - start)
+        if k != held[0]:
             held[0] = k
-            encoder.set(*points[k])
+            encoder.set(*schedule.points[k])
         encoder.apply()
 
     ops = [built.every(settings.encode_period_s, encode, when="start", name="encoder"),
            built.every(settings.decode_period_s, decode, when="end", name="decoder")]
     built.network.add(*ops)
     objects = built.brian_objects()
-    bar = tqdm(total=len(points), desc="open loop", unit="point", disable=not progress,
+    pairs = len(schedule.points)
+    bar = tqdm(total=pairs, desc="open loop", unit="point", disable=not progress,
                leave=False,
                bar_format="{l_bar}{bar}| {n:.0f}/{total} points [{elapsed}<{remaining}]")
     try:
-        built.network.run(len(points) * settings.hold_s * second,
-                          report=progress_report(bar, len(points)) if progress else None,
+        built.network.run(schedule.duration_s * second,
+                          report=progress_report(bar, pairs) if progress else None,
                           report_period=1 * second)
     finally:
         bar.close()

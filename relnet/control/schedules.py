@@ -99,7 +99,7 @@ class Sine:
 class HeldPairs:
     """The open loop's schedule: each ``(a, b)`` of ``points`` held for ``hold_s``, one
     after another; ``a(t)`` is the target, :meth:`b` the value B's generators encode in
-    place of the plant's position."""
+    place of the plant's position (``None``: that population's generators are silent)."""
 
     points: tuple
     hold_s: float
@@ -107,17 +107,23 @@ class HeldPairs:
     kind: str = "held"
 
     def __post_init__(self):
-        self.points = tuple((float(a), float(b)) for a, b in self.points)
-        for a, b in self.points:
-            require_unit_interval(a, "a")
-            require_unit_interval(b, "b")
+        self.points = tuple(tuple(None if v is None else float(v) for v in pair)
+                            for pair in self.points)
+        for pair in self.points:
+            for name, v in zip("ab", pair):
+                if v is not None:
+                    require_unit_interval(v, name)
+
+    def silent(self):
+        """Whether some pair holds a population's generators silent."""
+        return any(v is None for pair in self.points for v in pair)
 
     @property
     def duration_s(self):
         return len(self.points) * self.hold_s
 
     def index(self, t):
-        """The pair held at ``t`` (as the runtime open loop's encoder counts holds)."""
+        """The index of the pair held at ``t`` (s from the schedule's start)."""
         return min(int(t / self.hold_s + 1e-9), len(self.points) - 1)
 
     def __call__(self, t):

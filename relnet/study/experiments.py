@@ -206,12 +206,17 @@ def run_experiment(p: Protocol, out_dir: str, workers: int = 1, executor: Any = 
             for s in specs if s.settings["calibration"] not in CALIBRATION_MODES}
     if kept:
         measure_calibrations(chip, kept, progress)
-    # a compiled program needs a fresh process (Brian2 picks its device once per
-    # process) and no warm Cython cache
     return run_trials([task(s, directory) for s in specs], directory, workers=workers,
                       desc=f"{p.kind} ({p.engine})", progress=progress, executor=executor,
-                      before_pool=warm_cache if p.engine == "runtime" else None,
-                      fresh_processes=p.engine != "runtime")
+                      **pool_options(p.engine))
+
+
+def pool_options(engine: str) -> dict:
+    """How :func:`~relnet.study.sweep.run_trials` starts its local workers for trials
+    on ``engine``: compiled trials in new interpreters (Brian2 picks its device once per
+    process) with no Cython cache to warm, runtime ones forked after warming it."""
+    compiled = engine != "runtime"
+    return {"before_pool": None if compiled else warm_cache, "fresh_processes": compiled}
 
 
 def _recorded_controller(settings):

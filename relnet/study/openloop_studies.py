@@ -16,7 +16,7 @@ from relnet.control.schedules import Step
 from relnet.control.settings import AUTO, LoopSettings, OpenLoopSettings
 from relnet.network.chip_settings import FRESH, RAW
 from relnet.network.kept_calibration import keep_calibration
-from relnet.study.experiments import calibration_file, warm_cache
+from relnet.study.experiments import calibration_file, pool_options
 from relnet.study.specs import ABLATION_VARIANTS, FixedPointTrial
 from relnet.study.sweep import run_trials
 
@@ -131,4 +131,4 @@ def run_ablation(out_dir, profiles=("dynapse1", "dynapse1_mm10", "ideal"), seeds
                                                          calibration=kept, engine=on)))
     return run_trials(trials, Path(out_dir) / "openloop_accuracy", workers=workers,
                       desc="ablation", progress=progress, executor=executor,
-                      before_pool=warm_cache)
+                      **pool_options(on))

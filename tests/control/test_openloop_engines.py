@@ -20,15 +20,16 @@ RUN = ["--profile", "dynapse1_mm10", "--raw", "--chip", "2", "--seed", "5",
        "--random", "6", "--hold", "0.6"]
 
 
-def test_held_pairs_switch_where_the_runtime_encoder_does():
-    """The encoder counts holds as ``int(t / hold + 1e-9)``: at a hold's end the next
-    pair is on, and the last pair stays on past the schedule."""
+def test_held_pairs_switch_at_each_holds_end():
+    """Both engines' encoders count holds by it: at a hold's end the next pair is on,
+    and the last pair stays on past the schedule."""
     held = HeldPairs([(0.1, 0.9), (0.5, 0.2), (0.7, 0.7)], hold_s=0.6)
     assert held.duration_s == pytest.approx(1.8)
     assert [held(t) for t in (0.0, 0.58, 0.6, 1.2, 5.0)] == [0.1, 0.1, 0.5, 0.7, 0.7]
     assert [held.b(t) for t in (0.0, 0.6, 1.2)] == [0.9, 0.2, 0.7]
     with pytest.raises(UsageError, match="b"):
         HeldPairs([(0.1, 1.5)], hold_s=1.0)
+    assert not held.silent() and HeldPairs([(0.1, None)], hold_s=1.0).silent()
 
 
 def test_the_compiled_open_loop_is_the_closed_loops_program_with_the_chip_unchanged():
