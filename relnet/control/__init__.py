@@ -5,7 +5,7 @@ one program.
 Fourth room of the data flow (chip -> netlist -> network -> control -> study).
 
 A closed-loop trial is a contract between three parts, as in Cleo: the network
-(:func:`relnet.network.prepare`), a :class:`~relnet.control.plant.Plant` (``advance``,
+(:func:`loop_network`), a :class:`~relnet.control.plant.Plant` (``advance``,
 ``command``, ``position``) and the controller (decoded error -> velocity command).
 :func:`run_closed_loop` runs one trial on the engine its :class:`LoopSettings` name.
 
@@ -24,6 +24,7 @@ A closed-loop trial is a contract between three parts, as in Cleo: the network
 from relnet.lazy import exports
 
 _EXPORTS = {
+    "loop_network": "relnet.control.closed_loop",
     "run_closed_loop": "relnet.control.closed_loop",
     "OpenLoopResult": "relnet.control.openloop",
     "grid_points": "relnet.control.openloop",

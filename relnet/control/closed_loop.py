@@ -1,12 +1,14 @@
 """One closed-loop trial, on the engine its settings name."""
 import time
+from dataclasses import replace
 
 from relnet.control.compiled.runner import run_compiled
 from relnet.control.measures import measure
 from relnet.control.results import LoopResult
 from relnet.control.runtime_loop import run_runtime
 from relnet.errors import UsageError
-from relnet.network.kept_calibration import with_kept
+from relnet.network.kept_calibration import with_kept_calibration
+from relnet.network.prepare import build_chip, resolve_chip
 from relnet.storage import fields_json
 
 
@@ -34,10 +36,7 @@ def run_closed_loop(schedule: "Step | DiscretePursuit | Sine", settings: "LoopSe
     With ``settings.engine == "standalone"`` the loop runs as a compiled program
     (:func:`relnet.control.compiled.runner.run_compiled`), which brings its own plant and
     network; the process's Brian2 device is the runtime one again afterwards.
-    A mismatched chip with no calibration asked for is calibrated on first use and kept
-    with what its controller keeps beside the calibration
-    (:func:`~relnet.network.kept_calibration.with_kept`), when
-    ``settings.calibration`` is ``auto``; the result's settings name the files.
+    The trial's chip is resolved once (:func:`trial_chip`) and both engines run it.
 
     Returns
     -------
@@ -53,16 +52,46 @@ def run_closed_loop(schedule: "Step | DiscretePursuit | Sine", settings: "LoopSe
     if compiled and (plant is not None or built is not None):
         raise UsageError("the standalone engine compiles its own plant and network; "
                          "a Python plant or a prebuilt network needs --engine runtime")
+    chip = None
     if built is None:
-        settings = with_kept(settings, profile, fresh_process=compiled, progress=progress)
+        settings, chip = trial_chip(settings, profile, fresh_process=compiled,
+                                    progress=progress)
     wall0 = time.perf_counter()
     if compiled:
-        series, own, run_wall = run_compiled(schedule, settings, profile, progress=progress)
+        series, own, run_wall = run_compiled(schedule, settings, chip, progress=progress)
     else:
-        series, own, run_wall = run_runtime(schedule, settings, profile, plant=plant,
+        series, own, run_wall = run_runtime(schedule, settings, chip, plant=plant,
                                             progress=progress, built=built)
     # the same measures of the same series, whichever engine made them
     measures = {**measure(schedule, series, settings.rmse_window_s), **own}
     return LoopResult(settings=settings.to_json(), schedule=fields_json(schedule),
                       measures=measures, series=series, wall_s=time.perf_counter() - wall0,
                       run_wall_s=run_wall)
+
+
+def trial_chip(settings: "LoopSettings", profile: "Profile", fresh_process: bool = False,
+               progress: bool = False) -> "tuple[LoopSettings, RunChip]":
+    """The settings of a trial with every kept file they read, and the trial's chip.
+
+    A mismatched chip with ``calibration`` ``auto`` is calibrated on first use and kept
+    (:func:`~relnet.network.kept_calibration.with_kept_calibration`); the chip is
+    resolved on that calibration, checked against it
+    (:func:`~relnet.network.prepare.resolve_chip`: a wrong file fails here, before
+    anything else is measured); then what the controller keeps beside the calibration
+    (the PID terms' D readout trim, :meth:`LoopSettings.with_kept`) is kept or measured,
+    and its populations are added. The settings returned name the files.
+    ``fresh_process`` measures in a new interpreter (before a compiled run).
+    """
+    settings = with_kept_calibration(settings, profile, fresh_process=fresh_process,
+                                     progress=progress)
+    chip = resolve_chip(settings, profile, progress)
+    settings = settings.with_kept(profile, fresh_process=fresh_process, progress=progress)
+    return settings, replace(chip, netlist=settings.with_controller(chip.netlist, profile))
+
+
+def loop_network(settings: "LoopSettings", profile: "Profile | None" = None,
+                 progress: bool = False) -> "Built":
+    """The network of a closed loop's ``settings`` as they are (no kept file made),
+    with the populations of their controller (:meth:`LoopSettings.with_controller`);
+    :func:`relnet.network.prepare.prepare` builds the relational network alone."""
+    return build_chip(resolve_chip(settings, profile, progress, add=settings.with_controller))

@@ -15,7 +15,7 @@ from relnet.control.results import calibration_note
 from relnet.control.schedules import HeldPairs
 from relnet.control.settings import OPEN_LOOP_TRACE_RULE
 from relnet.errors import UsageError
-from relnet.network.prepare import prepare
+from relnet.network.prepare import prepare, resolve_chip
 from relnet.network.kept_calibration import with_kept_calibration
 from relnet.network.encoding import Encoder, TraceDecoder, neuron_value
 from relnet.storage import save_npz_atomic, write_json_atomic
@@ -154,8 +154,9 @@ def _check(schedule, settings, built):
 def _compiled(schedule, settings, profile, progress):
     """The held pairs as a compiled program: its read times, decoded values, objects,
     network and spikes (times, indices)."""
-    series, _, _ = run_compiled(schedule, settings.compiled_loop(schedule.duration_s),
-                                profile, progress=progress)
+    loop = settings.compiled_loop(schedule.duration_s)
+    series, _, _ = run_compiled(schedule, loop, resolve_chip(loop, profile, progress),
+                                progress=progress)
     built = series["built"]
     return (series["t_dec"], series["c"], built.brian_objects(), built,
             (series["spike_t"], series["spike_i"]))

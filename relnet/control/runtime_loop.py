@@ -22,7 +22,7 @@ from relnet.control.progress import progress_report
 from relnet.errors import SimulationError
 from relnet.network.encoding import Encoder, TraceDecoder
 from relnet.network.extensions import extension
-from relnet.network.prepare import prepare
+from relnet.network.prepare import build_chip
 
 
 def _plant_of(schedule, settings):
@@ -87,12 +87,13 @@ class _Loop:
                 self.built.every(s.decode_period_s, self.act, when="end", name="loop_act")]
 
 
-def run_runtime(schedule, settings, profile, plant=None, progress=True, built=None):
-    """Run one closed-loop trial on the runtime device (see
+def run_runtime(schedule, settings, chip, plant=None, progress=True, built=None):
+    """Run one closed-loop trial on the runtime device, on ``chip`` (a
+    :class:`~relnet.network.prepare.RunChip`) or on the network ``built`` from one (see
     :func:`relnet.control.closed_loop.run_closed_loop`); return its series, the
     engine's own measures and the seconds spent in ``Network.run``."""
     require_runtime("the closed loop")
-    built = built or prepare(settings, profile, progress=progress)
+    built = built or build_chip(chip)
     # after the build: a calibration there draws Poisson spikes of its own
     brian_seed(settings.seed)
     loop = _Loop(built, schedule, settings, plant)

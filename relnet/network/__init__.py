@@ -14,7 +14,7 @@ imports from :mod:`relnet.chip` and :mod:`relnet.netlist`.
   packages that provide them (the PID terms: :mod:`relnet.pid`)
 - :mod:`~relnet.network.chip_settings`: what every run on a chip shares, each a
   declared parameter
-- :mod:`~relnet.network.prepare`: those settings built into a network
+- :mod:`~relnet.network.prepare`: those settings resolved into a run's chip, then built
 - :mod:`~relnet.network.kept_calibration`: a chip's calibration measured on first use
   and kept
 """
@@ -28,8 +28,11 @@ _EXPORTS = {
     "calibrated": "relnet.network.calibration",
     "Calibration": "relnet.network.calibration_record",
     "ChipSettings": "relnet.network.chip_settings",
+    "RunChip": "relnet.network.prepare",
+    "build_chip": "relnet.network.prepare",
     "placed_netlist": "relnet.network.prepare",
     "prepare": "relnet.network.prepare",
+    "resolve_chip": "relnet.network.prepare",
     "Encoder": "relnet.network.encoding",
     "TraceDecoder": "relnet.network.encoding",
     "gaussian_rates": "relnet.network.encoding",

@@ -293,19 +293,41 @@ def calibrated(netlist, profile, chip_seed, dt_ms=None, progress=False, path=Non
         neuron's weights are chosen within its CAM budget; this guards that).
     """
     model = load_model(model)
-    key = (profile.digest, model.digest, chip_seed, netlist.name, dt_ms)
     if path is not None and (Calibration.file(path).exists() or not measure):
-        chosen = Calibration.load(path)
-        chosen.require_chip(profile.name, chip_seed, netlist.name,
-                            where=str(Calibration.file(path)), digest=profile.digest,
-                            model_digest=model.digest)
+        chosen = checked_file(path, profile, chip_seed, netlist.name, model.digest)
     else:
-        if key not in _DONE:
-            _DONE[key] = calibrate(netlist, profile, chip_seed, dt_ms=dt_ms,
-                                   progress=progress, model=model)
-        chosen = _DONE[key]
+        chosen = measured(netlist, profile, chip_seed, dt_ms, progress, model)
         if path is not None:
             chosen.save(path)
+    return applied(chosen, netlist, profile)
+
+
+def checked_file(path, profile: "Profile", chip_seed: "int | None", netlist_name: str,
+                 model_digest: str) -> "Calibration":
+    """The calibration in the file ``path``, checked to belong to the chip
+    ``(profile, chip_seed)``, the network ``netlist_name`` and the neuron model
+    ``model_digest``; a UsageError naming the file otherwise."""
+    chosen = Calibration.load(path)
+    chosen.require_chip(profile.name, chip_seed, netlist_name,
+                        where=str(Calibration.file(path)), digest=profile.digest,
+                        model_digest=model_digest)
+    return chosen
+
+
+def measured(netlist: "Netlist", profile: "Profile", chip_seed: "int | None",
+             dt_ms: "float | None", progress: bool, model: "NeuronModel") -> "Calibration":
+    """The calibration of ``netlist`` on the chip ``(profile, chip_seed)``, measured the
+    first time this process asks (:func:`calibrate`) and reused after."""
+    key = (profile.digest, model.digest, chip_seed, netlist.name, dt_ms)
+    if key not in _DONE:
+        _DONE[key] = calibrate(netlist, profile, chip_seed, dt_ms=dt_ms, progress=progress,
+                               model=model)
+    return _DONE[key]
+
+
+def applied(chosen: "Calibration", netlist: "Netlist", profile: "Profile") -> "Netlist":
+    """``netlist`` with the multiplicities of ``chosen``, checked to fit ``profile``
+    (a PlacementError otherwise)."""
     out = chosen.apply(netlist)
     if netlist.placement:
         report = check(out, out.placement, profile)

@@ -2,9 +2,9 @@
 
 :class:`ChipSettings` is the core of the open-loop and the closed-loop settings (they
 add what their experiment needs), each field a declared parameter
-(:mod:`relnet.params`); :func:`relnet.network.prepare.prepare` turns it into a built
-network. This module imports no simulator, so that the command line builds its options
-from these declarations at once.
+(:mod:`relnet.params`); :func:`relnet.network.prepare.resolve_chip` turns it into the
+run's chip. It knows no controller. This module imports no simulator, so that the
+command line builds its options from these declarations at once.
 """
 from dataclasses import dataclass
 from typing import Optional
@@ -102,18 +102,6 @@ class ChipSettings:
     def network(self) -> RelationalConfig:
         """The :class:`RelationalConfig` of ``n`` and ``without``."""
         return RelationalConfig(n=self.n, without=tuple(self.without))
-
-    def with_controller(self, netlist: "Netlist", profile: "Profile") -> "Netlist":
-        """``netlist`` with what the run's controller adds to the chip: nothing here (the
-        closed loop's settings add an extension's populations,
-        :meth:`relnet.control.settings.LoopSettings.with_controller`)."""
-        return netlist
-
-    def with_kept(self, profile: "Profile", say: object = None, fresh_process: bool = False,
-                  progress: bool = False) -> "ChipSettings":
-        """These settings with what their controller keeps beside the chip's
-        calibration: nothing here."""
-        return self
 
     def mismatch_seed(self, profile: "Profile | None" = None) -> "int | None":
         """The seed of this chip's mismatch (``None``: a chip without mismatch)."""

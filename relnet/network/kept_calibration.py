@@ -9,8 +9,8 @@ calibrated anew. Two processes that need the same chip at once measure it once: 
 second waits on a lock and reads what the first wrote.
 
 A controller from an extension (:mod:`relnet.network.extensions`) may keep files of its
-own that follow the calibration (the PID terms' D readout trim, :mod:`relnet.pid`):
-:func:`with_kept` makes both, the calibration first, in one call.
+own that follow the calibration (the PID terms' D readout trim, :mod:`relnet.pid`); the
+closed loop asks for those after this (:mod:`relnet.control.closed_loop`).
 """
 import functools
 import hashlib
@@ -72,8 +72,7 @@ def with_kept_calibration(settings, profile=None, say=None, fresh_process=False,
     Returns
     -------
     ChipSettings
-        A copy whose ``calibration`` names the kept file (what a controller keeps
-        beside it, the closed loop asks the settings for: ``settings.with_kept``).
+        A copy whose ``calibration`` names the kept file.
     """
     profile = profile or settings.chip()
     if needs_kept(settings, profile):
@@ -81,24 +80,6 @@ def with_kept_calibration(settings, profile=None, say=None, fresh_process=False,
         keep_calibration(settings, path, profile, say, fresh_process, progress)
         settings = replace(settings, calibration=str(path))
     return settings
-
-
-def with_kept(settings, profile=None, say=None, fresh_process=False, progress=False):
-    """``settings`` with every kept file their run reads: the chip's calibration
-    (:func:`with_kept_calibration`), then what the settings' controller keeps beside it
-    (``settings.with_kept``: the PID terms' D readout trim), each made here if missing.
-    The arguments are :func:`with_kept_calibration`'s; a calibration file that cannot
-    serve this chip is a UsageError, raised before anything is measured."""
-    profile = profile or settings.chip()
-    settings = with_kept_calibration(settings, profile, say, fresh_process, progress)
-    if settings.calibration_file():
-        # a wrong or missing file fails here, before any build or run
-        path = settings.calibration_file()
-        Calibration.load(path).require_chip(
-            profile.name, settings.mismatch_seed(profile), settings.network().netlist_name(),
-            where=str(Calibration.file(path)), digest=profile.digest,
-            model_digest=neuron_model(settings).digest)
-    return settings.with_kept(profile, say, fresh_process, progress)
 
 
 def keep_calibration(settings, path, profile=None, say=None, fresh_process=False,

@@ -1,13 +1,49 @@
-"""A run's settings made into a built network: the relational netlist, placed on the
-profile, calibrated if asked, with what the settings' controller adds to the chip (an
-extension's populations: :meth:`ChipSettings.with_controller`), built with the chip's
-mismatch (:func:`prepare`)."""
+"""A run's settings made into its chip, once (:func:`resolve_chip`): the profile and the
+neuron model loaded, the relational netlist placed on the profile and calibrated as the
+settings say, with what the run's controller adds; then built with the chip's mismatch
+(:func:`build_chip`; :func:`prepare` does both).
+
+The engines take the resolved :class:`RunChip` and read nothing of the settings' chip
+again: the profile, the model and the calibration file are each read once a run.
+"""
+from dataclasses import dataclass
+from typing import Callable, Optional
+
 from relnet.chip.model import load_model
 from relnet.netlist.placement import place
 from relnet.network.builder import build
-from relnet.network.calibration import calibrated
+from relnet.network.calibration import applied, checked_file, measured
 from relnet.network.chip_settings import FRESH
 from relnet.network.relational import relational_netlist
+
+#: What a run's controller adds to the chip: ``add(netlist, profile) -> netlist`` (the
+#: closed loop's :meth:`relnet.control.settings.LoopSettings.with_controller`).
+Addition = Callable[["Netlist", "Profile"], "Netlist"]
+
+
+@dataclass(frozen=True)
+class RunChip:
+    """The chip of one run, resolved from its settings by :func:`resolve_chip`.
+
+    Attributes
+    ----------
+    profile : Profile
+    model : NeuronModel
+    mismatch_seed : int or None
+        The seed of the chip's mismatch (None: a chip without mismatch).
+    netlist : Netlist
+        Placed, calibrated as the settings say, with what the controller adds.
+    calibration : Calibration or None
+        The calibration applied (checked against this chip), if any.
+    dt_ms : float
+    """
+
+    profile: "Profile"
+    model: "NeuronModel"
+    mismatch_seed: Optional[int]
+    netlist: "Netlist"
+    calibration: Optional["Calibration"]
+    dt_ms: float
 
 
 def neuron_model(settings: "ChipSettings") -> "NeuronModel":
@@ -26,23 +62,44 @@ def placed_netlist(profile: "Profile", config: "RelationalConfig | None" = None)
     return netlist
 
 
-def prepare(settings: "ChipSettings", profile: "Profile | None" = None,
-            progress: bool = False) -> "Built":
-    """Build the network for ``settings``: placed on its profile, calibrated as
-    ``settings.calibration`` says (``fresh``: measured first; a file: that file's
-    calibration; ``raw``, and ``auto`` not yet resolved to a kept file by
-    :func:`relnet.network.kept_calibration.with_kept_calibration`: as it comes).
+def resolve_chip(settings: "ChipSettings", profile: "Profile | None" = None,
+                 progress: bool = False, add: Optional[Addition] = None) -> RunChip:
+    """The chip of ``settings``, calibrated as ``settings.calibration`` says (``fresh``:
+    measured first; a file: that file's calibration, checked against this chip; ``raw``,
+    and ``auto`` not yet resolved to a kept file by
+    :func:`relnet.network.kept_calibration.with_kept_calibration`: as it comes), then
+    given what ``add`` adds (the run's controller; nothing by default).
 
-    Brian2's random state is left as the calibration left it: seed it after this.
+    Brian2's random state is left as a ``fresh`` calibration left it: seed it after this.
     """
     profile = profile or settings.chip()
     model = neuron_model(settings)
     netlist = placed_netlist(profile, settings.network())
     mismatch_seed = settings.mismatch_seed(profile)
-    fresh = settings.calibration == FRESH
-    if fresh or settings.calibration_file():
-        netlist = calibrated(netlist, profile, mismatch_seed, dt_ms=settings.dt_ms,
-                             progress=progress, path=settings.calibration_file(),
-                             measure=fresh, model=model)
-    netlist = settings.with_controller(netlist, profile)
-    return build(netlist, profile, seed=mismatch_seed, dt_ms=settings.dt_ms, model=model)
+    calibration = None
+    if settings.calibration == FRESH:
+        calibration = measured(netlist, profile, mismatch_seed, settings.dt_ms, progress,
+                               model)
+    elif settings.calibration_file():
+        calibration = checked_file(settings.calibration_file(), profile, mismatch_seed,
+                                   netlist.name, model.digest)
+    if calibration is not None:
+        netlist = applied(calibration, netlist, profile)
+    if add is not None:
+        netlist = add(netlist, profile)
+    return RunChip(profile, model, mismatch_seed, netlist, calibration, settings.dt_ms)
+
+
+def build_chip(chip: RunChip) -> "Built":
+    """The Brian2 network of ``chip``, with its mismatch."""
+    return build(chip.netlist, chip.profile, seed=chip.mismatch_seed, dt_ms=chip.dt_ms,
+                 model=chip.model)
+
+
+def prepare(settings: "ChipSettings", profile: "Profile | None" = None,
+            progress: bool = False, add: Optional[Addition] = None) -> "Built":
+    """Build the network of ``settings`` (:func:`resolve_chip`, then :func:`build_chip`).
+
+    Brian2's random state is left as the calibration left it: seed it after this.
+    """
+    return build_chip(resolve_chip(settings, profile, progress, add))

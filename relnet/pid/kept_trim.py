@@ -9,10 +9,10 @@ from pathlib import Path
 
 from brian2 import seed
 
+from relnet.control.closed_loop import loop_network
 from relnet.errors import UsageError
 from relnet.network.calibration_record import Calibration, calibration_dir
 from relnet.network.kept_calibration import file_digest, kept_path, measure_file, say_on_stderr
-from relnet.network.prepare import prepare
 from relnet.pid.term_trim import PROTOCOL, lag_gains, measure_rates, trim_record
 from relnet.pid.terms import TermsConfig
 from relnet.storage import KeptFile, read_json, write_json_atomic
@@ -71,7 +71,7 @@ def measure_trim_into(settings, path, profile=None, progress=False):
     """Measure the D readout trim of ``settings``' calibrated chip (``settings.calibration``
     names its calibration) and write it to ``path``."""
     profile = profile or settings.chip()
-    built = prepare(replace(settings, term_trim=None), profile)
+    built = loop_network(replace(settings, term_trim=None), profile)
     seed(settings.mismatch_seed(profile))
     rates, errors = measure_rates(built, settings.n, settings.rate_max_hz, progress=progress)
     calibration = Calibration.file(settings.calibration_file())

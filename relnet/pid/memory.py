@@ -16,10 +16,10 @@ from brian2 import second, seed
 
 from relnet.chip.characterise import characterise
 from relnet.chip.equations import SYNAPSE_TYPES
+from relnet.control.closed_loop import loop_network
 from relnet.control.settings import LoopSettings
 from relnet.network.encoding import Encoder
 from relnet.network.kept_calibration import with_kept_calibration
-from relnet.network.prepare import prepare
 
 
 def slowest_leak(profile) -> float:
@@ -83,7 +83,7 @@ def memory_trial(profile: str, chip_seed: int, e: float = 0.1) -> dict:
     PI populations (module-level, so that a process pool can run it)."""
     settings = with_kept_calibration(LoopSettings(profile=profile, chip_seed=chip_seed,
                                                   controller="pi"))
-    built = prepare(settings)
+    built = loop_network(settings)
     seed(1000 * chip_seed + 1)
     out = integrator_memory(built, settings.n, settings.rate_max_hz, e=e)
     return {"profile": profile, "chip_seed": chip_seed, "e": e, **out}

@@ -223,7 +223,7 @@ def test_a_calibration_file_that_cannot_serve_the_chip_is_refused_before_any_bui
     def never(*args, **kwargs):
         raise AssertionError("built a network for a calibration it cannot use")
     monkeypatch.setattr(runner, "compiled_loop", never)
-    monkeypatch.setattr(runtime_loop, "prepare", never)
+    monkeypatch.setattr(runtime_loop, "build_chip", never)
     damaged = tmp_path / "chip1.npz"
     damaged.write_bytes(b"not numpy")
     for path, why in ((tmp_path / "none.npz", "no such calibration"),

@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 from brian2 import seed
 
+from relnet.control.closed_loop import loop_network
 from relnet.control.settings import LoopSettings, OpenLoopSettings
 from relnet.errors import UsageError
 from relnet.network import kept_calibration
-from relnet.network.prepare import prepare
 from relnet.network.relational import relational_netlist
 from relnet.pid import kept_trim
 from relnet.pid.extension import with_trim
@@ -98,7 +98,7 @@ def test_the_trim_brings_a_held_errors_d_term_toward_zero_on_a_mismatched_chip()
                             controller="pd")
     runs = []
     for noise in (1, 2):
-        built = prepare(replace(settings, seed=noise))
+        built = loop_network(replace(settings, seed=noise))
         seed(noise)
         runs.append(measure_rates(built, settings.n, settings.rate_max_hz, levels=(0.2,),
                                   settle_s=1.0, count_s=2.0)[0])

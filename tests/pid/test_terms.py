@@ -9,7 +9,8 @@ from brian2 import second, seed
 from relnet.cli.main import main
 from relnet.control.settings import LoopSettings
 from relnet.errors import UsageError
-from relnet.network.prepare import placed_netlist, prepare
+from relnet.control.closed_loop import loop_network
+from relnet.network.prepare import placed_netlist
 from relnet.network.encoding import Encoder
 from relnet.network.relational import relational_netlist
 from relnet.pid.extension import with_terms
@@ -104,7 +105,7 @@ def test_the_populations_integrate_the_error_and_see_it_change():
     I sides' rate difference up and keeps it there after the error is gone; a negative
     one brings it down; while the error grows, E (C read as a rate) leads its lagged
     copy L, and once it is held they agree."""
-    built = prepare(LoopSettings(profile="ideal", calibration="raw", controller="pid"))
+    built = loop_network(LoopSettings(profile="ideal", calibration="raw", controller="pid"))
     seed(3)
     encoder = Encoder(built, 16, 250.0)
     names = ["I_pos", "I_neg", *D_POPS]

@@ -28,7 +28,7 @@ from relnet.control.compiled.models import (make_controller, make_generators, ma
 from relnet.control.plant import YawParameters, servo_values
 from relnet.errors import SimulationError, UsageError
 from relnet.network.builder import build, core_parameters
-from relnet.network.calibration import calibrated
+from relnet.network.calibration import applied
 from relnet.network.extensions import extension
 from relnet.network.prepare import placed_netlist
 from relnet.network.relational import RelationalConfig
@@ -122,7 +122,7 @@ class CompiledLoop:
         # every constant comes from a group's namespace, none from this function's locals
         self.built.network.run(s.capacity_s * second, namespace={})
 
-    def run_args(self, schedule, settings):
+    def run_args(self, schedule, settings, calibration):
         """The program's arguments for one trial (see :meth:`run`). A schedule that
         holds b as well (:class:`~relnet.control.schedules.HeldPairs`) opens the loop:
         B encodes it, and the plant, commanded with Kp 0, stays where it is."""
@@ -165,8 +165,8 @@ class CompiledLoop:
         })
         servo = servo_values(settings.load_torque_n_m, settings.friction_n_m, yaw)
         args.update({getattr(ctl, key): value for key, value in servo.items()})
-        if settings.calibration_file():
-            args.update(self.calibrated_weights(settings.calibration_file(), mismatch_seed))
+        if calibration is not None:
+            args.update(self.calibrated_weights(calibration))
         if self.terms is not None:
             args.update(self.terms.compiled_arguments(self.readers, self.netlist, settings))
         return args
@@ -181,12 +181,11 @@ class CompiledLoop:
         out[:len(times)] = [values(t) for t in times]
         return out
 
-    def calibrated_weights(self, path, chip_seed):
-        """Run arguments that give every synapse the CAM count the calibration file
-        ``path`` sets for the chip ``chip_seed`` (a calibration changes weights only, so
-        the program is the nominal network's)."""
-        netlist = calibrated(self.netlist, self.profile, chip_seed, path=path, measure=False,
-                             model=self.model)
+    def calibrated_weights(self, calibration):
+        """Run arguments that give every synapse the CAM count ``calibration`` (checked
+        against the trial's chip) sets (a calibration changes weights only, so the
+        program is the nominal network's)."""
+        netlist = applied(calibration, self.netlist, self.profile)
         where = self.built.projection_synapses
         sizes = {}
         for syn, sl in where.values():
@@ -197,10 +196,11 @@ class CompiledLoop:
             counts[syn][sl] = proj.multiplicity
         return {syn.multiplicity: values for syn, values in counts.items()}
 
-    def run(self, schedule, settings):
-        """Run one trial; return the runtime loop's series (``t``, ``target``,
-        ``position``, ``t_dec``, ``c``, ``command``) and the run's wall time."""
-        args = self.run_args(schedule, settings)
+    def run(self, schedule, settings, calibration):
+        """Run one trial (on the chip calibrated by ``calibration``, or None); return the
+        runtime loop's series (``t``, ``target``, ``position``, ``t_dec``, ``c``,
+        ``command``) and the run's wall time."""
+        args = self.run_args(schedule, settings, calibration)
         results = f"results_{os.getpid()}_{self.runs}"
         self.runs += 1
         tick = time.perf_counter()

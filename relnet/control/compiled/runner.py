@@ -7,7 +7,6 @@ import numpy as np
 from relnet.control.compiled.cache import Structure
 from relnet.control.compiled.program import CompiledLoop
 from relnet.control.plant import YawParameters
-from relnet.network.prepare import neuron_model
 
 #: This process's compiled loop (Brian2 has one cpp_standalone device per process).
 _CURRENT = {}
@@ -29,19 +28,18 @@ def compiled_loop(structure, profile, model, progress=False):
     return loop
 
 
-def run_compiled(schedule, settings, profile, progress=True):
-    """Run one closed-loop trial as a compiled program; the standalone twin of
+def run_compiled(schedule, settings, chip, progress=True):
+    """Run one closed-loop trial on ``chip`` (a :class:`~relnet.network.prepare.RunChip`)
+    as a compiled program; the standalone twin of
     :func:`relnet.control.runtime_loop.run_runtime`: its series (``series["built"]`` is
     the program's network), its own measures (``build_s``: the time spent generating
     and compiling the program in this call, 0 when it was reused) and the seconds the
-    program ran. A calibration file is checked before (by
-    :func:`relnet.network.kept_calibration.with_kept`, as the closed loop does)."""
-    model = neuron_model(settings)
+    program ran."""
     fresh = _CURRENT.get("loop")
-    loop = compiled_loop(Structure.of(settings, profile, model), profile, model,
-                         progress=progress)
+    loop = compiled_loop(Structure.of(settings, chip.profile, chip.model), chip.profile,
+                         chip.model, progress=progress)
     build_s = loop.build_s if loop is not fresh else 0.0
-    series, run_wall = loop.run(schedule, settings)
+    series, run_wall = loop.run(schedule, settings, chip.calibration)
     series["built"] = loop.built
     cap = YawParameters().velocity_limit_deg_s
     return series, {"saturated_fraction": float(np.mean(np.abs(series["command"]) > cap)),

@@ -1,0 +1,66 @@
+"""A trial's chip resolved once (relnet.control.closed_loop.trial_chip), and run by the
+engine on what was resolved."""
+import numpy as np
+import pytest
+
+from relnet.control import closed_loop
+from relnet.control.schedules import Step
+from relnet.control.settings import LoopSettings
+from relnet.errors import UsageError
+from relnet.network import calibration
+from relnet.network.calibration_record import Calibration
+from relnet.network.prepare import placed_netlist
+from relnet.pid import kept_trim
+
+N = 6
+
+
+@pytest.fixture
+def chip2_file(tmp_path, dynapse1, quick_calibration):
+    """A calibration file of dynapse1's chip 2 (the smallest calibration)."""
+    settings = LoopSettings(n=N, chip_seed=2)
+    netlist = placed_netlist(dynapse1, settings.network())
+    path = tmp_path / "chip2.npz"
+    calibration.calibrated(netlist, dynapse1, settings.mismatch_seed(dynapse1), path=path,
+                           progress=False)
+    return path
+
+
+def _counting(monkeypatch, module, name):
+    calls = []
+    real = getattr(module, name)
+
+    def counted(*args, **kwargs):
+        calls.append(args)
+        return real(*args, **kwargs)
+    monkeypatch.setattr(module, name, counted)
+    return calls
+
+
+def test_a_trial_reads_its_calibration_file_once_and_runs_its_weights(dynapse1, chip2_file,
+                                                                      monkeypatch):
+    loads = _counting(monkeypatch, Calibration, "load")
+    settings = LoopSettings(n=N, chip_seed=2, calibration=str(chip2_file), duration_s=0.3)
+    result = closed_loop.run_closed_loop(Step(0.3, 0.8, onset_s=0.1), settings, dynapse1,
+                                         progress=False)
+    assert len(loads) == 1
+    # the network that ran carries the file's multiplicities, not the nominal ones
+    ran = result.series["built"].netlist
+    nominal = placed_netlist(dynapse1, settings.network())
+    chosen = Calibration.load(chip2_file).apply(nominal)
+    ours = [np.asarray(p.multiplicity) for p in ran.projections]
+    assert all(np.array_equal(a, np.asarray(b.multiplicity))
+               for a, b in zip(ours, chosen.projections))
+    assert not all(np.array_equal(a, np.asarray(b.multiplicity))
+                   for a, b in zip(ours, nominal.projections))
+
+
+def test_another_chips_file_is_refused_before_the_d_trim_is_measured(dynapse1, chip2_file,
+                                                                    monkeypatch):
+    def no_trim(*args, **kwargs):
+        raise AssertionError("the D trim was measured on a refused calibration")
+    monkeypatch.setattr(kept_trim, "measure_trim_into", no_trim)
+    settings = LoopSettings(n=N, chip_seed=1, calibration=str(chip2_file), controller="pd",
+                            duration_s=0.3)
+    with pytest.raises(UsageError, match=r"chip2\.npz.*chip_seed"):
+        closed_loop.trial_chip(settings, dynapse1)
