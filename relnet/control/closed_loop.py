@@ -86,7 +86,7 @@ def trial_chip(settings: "LoopSettings", profile: "Profile", fresh_process: bool
                                      progress=progress)
     chip = resolve_chip(settings, profile, progress)
     settings = settings.with_kept(profile, fresh_process=fresh_process, progress=progress)
-    return settings, replace(chip, netlist=settings.with_controller(chip.netlist, profile))
+    return settings, replace(chip, add=settings.with_controller)
 
 
 def loop_network(settings: "LoopSettings", profile: "Profile | None" = None,

@@ -1,12 +1,14 @@
 """A run's settings made into its chip, once (:func:`resolve_chip`): the profile and the
-neuron model loaded, the relational netlist placed on the profile and calibrated as the
-settings say, with what the run's controller adds; then built with the chip's mismatch
+neuron model loaded, the calibration the settings name read and checked (or measured);
+the relational netlist placed on the profile and calibrated, with what the run's
+controller adds (:attr:`RunChip.netlist`); then built with the chip's mismatch
 (:func:`build_chip`; :func:`prepare` does both).
 
 The engines take the resolved :class:`RunChip` and read nothing of the settings' chip
 again: the profile, the model and the calibration file are each read once a run.
 """
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Callable, Optional
 
 from relnet.chip.model import load_model
@@ -31,19 +33,32 @@ class RunChip:
     model : NeuronModel
     mismatch_seed : int or None
         The seed of the chip's mismatch (None: a chip without mismatch).
-    netlist : Netlist
-        Placed, calibrated as the settings say, with what the controller adds.
     calibration : Calibration or None
-        The calibration applied (checked against this chip), if any.
+        The calibration to apply (checked against this chip), if any.
+    config : RelationalConfig
+        The relational network on the chip.
     dt_ms : float
+    add : callable, optional
+        What the run's controller adds to the netlist (an :data:`Addition`).
     """
 
     profile: "Profile"
     model: "NeuronModel"
     mismatch_seed: Optional[int]
-    netlist: "Netlist"
     calibration: Optional["Calibration"]
+    config: "RelationalConfig"
     dt_ms: float
+    add: Optional[Addition] = None
+
+    @cached_property
+    def netlist(self) -> "Netlist":
+        """The relational netlist placed on the profile, with the calibration's weights
+        (checked to fit) and what ``add`` adds; made when first asked for (the compiled
+        engine places its own, once a program, and asks only for the calibration)."""
+        netlist = placed_netlist(self.profile, self.config)
+        if self.calibration is not None:
+            netlist = applied(self.calibration, netlist, self.profile)
+        return netlist if self.add is None else self.add(netlist, self.profile)
 
 
 def neuron_model(settings: "ChipSettings") -> "NeuronModel":
@@ -67,27 +82,24 @@ def resolve_chip(settings: "ChipSettings", profile: "Profile | None" = None,
     """The chip of ``settings``, calibrated as ``settings.calibration`` says (``fresh``:
     measured first; a file: that file's calibration, checked against this chip; ``raw``,
     and ``auto`` not yet resolved to a kept file by
-    :func:`relnet.network.kept_calibration.with_kept_calibration`: as it comes), then
-    given what ``add`` adds (the run's controller; nothing by default).
+    :func:`relnet.network.kept_calibration.with_kept_calibration`: as it comes). Its
+    netlist, given what ``add`` adds (the run's controller; nothing by default), is
+    placed when first asked for (:attr:`RunChip.netlist`).
 
     Brian2's random state is left as a ``fresh`` calibration left it: seed it after this.
     """
     profile = profile or settings.chip()
     model = neuron_model(settings)
-    netlist = placed_netlist(profile, settings.network())
+    config = settings.network()
     mismatch_seed = settings.mismatch_seed(profile)
     calibration = None
     if settings.calibration == FRESH:
-        calibration = measured(netlist, profile, mismatch_seed, settings.dt_ms, progress,
-                               model)
+        calibration = measured(placed_netlist(profile, config), profile, mismatch_seed,
+                               settings.dt_ms, progress, model)
     elif settings.calibration_file():
         calibration = checked_file(settings.calibration_file(), profile, mismatch_seed,
-                                   netlist.name, model.digest)
-    if calibration is not None:
-        netlist = applied(calibration, netlist, profile)
-    if add is not None:
-        netlist = add(netlist, profile)
-    return RunChip(profile, model, mismatch_seed, netlist, calibration, settings.dt_ms)
+                                   config.netlist_name(), model.digest)
+    return RunChip(profile, model, mismatch_seed, calibration, config, settings.dt_ms, add)
 
 
 def build_chip(chip: RunChip) -> "Built":

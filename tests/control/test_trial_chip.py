@@ -64,3 +64,18 @@ def test_another_chips_file_is_refused_before_the_d_trim_is_measured(dynapse1, c
                             duration_s=0.3)
     with pytest.raises(UsageError, match=r"chip2\.npz.*chip_seed"):
         closed_loop.trial_chip(settings, dynapse1)
+
+
+def test_the_chip_is_placed_only_when_its_netlist_is_asked_for(dynapse1, chip2_file,
+                                                              monkeypatch):
+    """The compiled engine places its own netlist once a program: resolving a trial's
+    chip places nothing; the runtime engine's first look at the netlist places it once."""
+    from relnet.network import prepare
+    placed = _counting(monkeypatch, prepare, "placed_netlist")
+    settings = LoopSettings(n=N, chip_seed=2, calibration=str(chip2_file), controller="pi")
+    settings, chip = closed_loop.trial_chip(settings, dynapse1)
+    assert chip.calibration is not None and placed == []
+    names = {p.name for p in chip.netlist.populations}
+    assert len(placed) == 1 and chip.netlist is chip.netlist and len(placed) == 1
+    # the controller's populations are added to the calibrated relational network
+    assert names > {p.name for p in prepare.placed_netlist(dynapse1, settings.network()).populations}
