@@ -44,8 +44,9 @@ TRIMMED = {"L_pos": "E_pos", "L_neg": "E_neg"}
 
 def trim_levels(netlist, n):
     """The held errors (one sign): multiples of :data:`LEVEL_STEP` up to the first at
-    which E's last neuron fires (C's bump at d >= its index, one C neuron 1/(n - 1))."""
-    top = (netlist.population("E_pos").size - 0.5) / (n - 1)
+    which E's last neuron fires (C's bump at d >= its index, one C neuron 1/(n - 1)),
+    and at most 1, the largest error a and b can encode (E outlasts it below n = 11)."""
+    top = min(1.0, (netlist.population("E_pos").size - 0.5) / (n - 1))
     return tuple(round(LEVEL_STEP * k, 10)
                  for k in range(1, math.ceil(top / LEVEL_STEP - 1e-9) + 1))
 

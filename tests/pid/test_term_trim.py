@@ -35,6 +35,9 @@ def test_the_held_errors_reach_every_e_neuron():
     assert trim_levels(netlist, 16) == (0.1, 0.2, 0.3)       # E[4] fires from d = 4
     netlist = SimpleNamespace(population=lambda name: SimpleNamespace(size=8))
     assert trim_levels(netlist, 16) == (0.1, 0.2, 0.3, 0.4, 0.5)
+    # a small network's E outlasts the largest error a and b can encode: held up to 1
+    for n in (4, 6, 8):
+        assert trim_levels(netlist, n)[-1] == 1.0
 
 
 def test_a_trim_file_that_is_not_one_is_refused_naming_file_and_key(tmp_path):
