@@ -107,6 +107,21 @@ def test_every_subpackage_states_its_place_and_exports_names():
             assert not hasattr(value, "__path__") and value is not None, (room, name)
 
 
+def test_no_export_is_shadowed_by_a_module_of_its_package():
+    """An export named as a module of its package is that module once anything has
+    imported it (Python sets the attribute on import): it must not be exported there."""
+    import importlib
+    import inspect
+    import pkgutil
+    for room in ("chip", "netlist", "network", "control", "study", "pid"):
+        package = importlib.import_module(f"relnet.{room}")
+        modules = {info.name for info in pkgutil.iter_modules(package.__path__)}
+        assert not modules & set(package.__all__), room
+        for name in modules:
+            importlib.import_module(f"relnet.{room}.{name}")
+        assert not [n for n in package.__all__ if inspect.ismodule(getattr(package, n))], room
+
+
 def test_the_command_line_answers_help_without_importing_brian2():
     code = ("import sys\nfrom relnet.cli.parsers import build_parser\n"
             "build_parser().format_help()\nprint(sorted(m for m in ('brian2', 'pymunk', "

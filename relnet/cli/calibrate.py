@@ -5,7 +5,7 @@ from relnet.chip.quantities import require_positive, require_seed
 from relnet.cli.options import network_config, report, time_step
 from relnet.network.calibration import CalibrationSettings, calibrate
 from relnet.network.calibration_record import Calibration
-from relnet.network.prepare import placed_netlist
+from relnet.network.run_chip import placed_netlist
 
 
 def run(args):

@@ -6,9 +6,9 @@ from relnet.errors import PlacementError, UsageError
 from relnet.netlist import netlist as nl
 from relnet.netlist.checker import Report, bias_violations, check
 from relnet.netlist.placement import place
-from relnet.network.prepare import placed_netlist
-from relnet.network.relational import relational_netlist
 from relnet.network.extensions import extension
+from relnet.network.relational import relational_netlist
+from relnet.network.run_chip import placed_netlist
 
 
 def run_check(args):

@@ -7,8 +7,7 @@ from relnet.control.measures import measure
 from relnet.control.results import LoopResult
 from relnet.control.runtime_loop import run_runtime
 from relnet.errors import UsageError
-from relnet.network.kept_calibration import with_kept_calibration
-from relnet.network.prepare import build_chip, resolve_chip
+from relnet.network.prepare import build_chip, recorded, resolve_chip
 from relnet.storage import fields_json
 
 
@@ -73,25 +72,24 @@ def trial_chip(settings: "LoopSettings", profile: "Profile", fresh_process: bool
                progress: bool = False) -> "tuple[LoopSettings, RunChip]":
     """The settings of a trial with every kept file they read, and the trial's chip.
 
-    A mismatched chip with ``calibration`` ``auto`` is calibrated on first use and kept
-    (:func:`~relnet.network.kept_calibration.with_kept_calibration`); the chip is
-    resolved on that calibration, checked against it
-    (:func:`~relnet.network.prepare.resolve_chip`: a wrong file fails here, before
-    anything else is measured); then what the controller keeps beside the calibration
-    (the PID terms' D readout trim, :meth:`LoopSettings.with_kept`) is kept or measured,
-    and its populations are added. The settings returned name the files.
+    The chip is resolved on its calibration (:func:`~relnet.network.prepare.resolve_chip`:
+    with ``auto``, a mismatched chip's kept one, measured on first use; a file is
+    checked against the chip, so a wrong one fails here, before anything else is
+    measured); then what the controller keeps beside the calibration (the PID terms' D
+    readout trim, :meth:`LoopSettings.with_kept`) is kept or measured, and its
+    populations are added. The settings returned name the files.
     ``fresh_process`` measures in a new interpreter (before a compiled run).
     """
-    settings = with_kept_calibration(settings, profile, fresh_process=fresh_process,
-                                     progress=progress)
-    chip = resolve_chip(settings, profile, progress)
-    settings = settings.with_kept(profile, fresh_process=fresh_process, progress=progress)
+    chip = resolve_chip(settings, profile, progress, fresh_process=fresh_process)
+    settings = recorded(settings, chip).with_kept(profile, fresh_process=fresh_process,
+                                                  progress=progress)
     return settings, replace(chip, add=settings.with_controller)
 
 
 def loop_network(settings: "LoopSettings", profile: "Profile | None" = None,
                  progress: bool = False) -> "Built":
-    """The network of a closed loop's ``settings`` as they are (no kept file made),
-    with the populations of their controller (:meth:`LoopSettings.with_controller`);
+    """The network of a closed loop's ``settings`` (its calibration as
+    :func:`~relnet.network.prepare.resolve_chip` resolves it; no trim of the controller's
+    made) with the populations of their controller (:meth:`LoopSettings.with_controller`);
     :func:`relnet.network.prepare.prepare` builds the relational network alone."""
     return build_chip(resolve_chip(settings, profile, progress, add=settings.with_controller))

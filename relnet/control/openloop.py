@@ -15,8 +15,7 @@ from relnet.control.results import calibration_note
 from relnet.control.schedules import HeldPairs
 from relnet.control.settings import OPEN_LOOP_TRACE_RULE
 from relnet.errors import UsageError
-from relnet.network.prepare import prepare, resolve_chip
-from relnet.network.kept_calibration import with_kept_calibration
+from relnet.network.prepare import build_chip, recorded, resolve_chip
 from relnet.network.encoding import Encoder, TraceDecoder, neuron_value
 from relnet.storage import save_npz_atomic, write_json_atomic
 
@@ -107,16 +106,16 @@ def run_openloop(points: list, settings: "OpenLoopSettings", profile: "Profile |
     """
     schedule = HeldPairs(points, settings.hold_s)
     compiled = _check(schedule, settings, built)
-    profile = profile or settings.chip()
+    chip = None
     if built is None:
-        settings = with_kept_calibration(settings, profile, fresh_process=compiled,
-                                         progress=progress)
+        chip = resolve_chip(settings, profile, progress, fresh_process=compiled)
+        settings = recorded(settings, chip)
     t_build = time.perf_counter()
     if compiled:
-        start, (t, c, objects, built, spikes) = 0.0, _compiled(schedule, settings, profile,
+        start, (t, c, objects, built, spikes) = 0.0, _compiled(schedule, settings, chip,
                                                                progress)
     else:
-        built = built or prepare(settings, profile, progress=progress)
+        built = built or build_chip(chip)
         # after the build: a calibration there draws Poisson spikes of its own
         brian_seed(settings.seed)
         start = float(built.network.t / second)
@@ -151,11 +150,10 @@ def _check(schedule, settings, built):
     return True
 
 
-def _compiled(schedule, settings, profile, progress):
-    """The held pairs as a compiled program: its read times, decoded values, objects,
-    network and spikes (times, indices)."""
-    loop = settings.compiled_loop(schedule.duration_s)
-    series, _, _ = run_compiled(schedule, loop, resolve_chip(loop, profile, progress),
+def _compiled(schedule, settings, chip, progress):
+    """The held pairs as a compiled program on ``chip``: its read times, decoded values,
+    objects, network and spikes (times, indices)."""
+    series, _, _ = run_compiled(schedule, settings.compiled_loop(schedule.duration_s), chip,
                                 progress=progress)
     built = series["built"]
     return (series["t_dec"], series["c"], built.brian_objects(), built,

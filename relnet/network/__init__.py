@@ -14,7 +14,8 @@ imports from :mod:`relnet.chip` and :mod:`relnet.netlist`.
   packages that provide them (the PID terms: :mod:`relnet.pid`)
 - :mod:`~relnet.network.chip_settings`: what every run on a chip shares, each a
   declared parameter
-- :mod:`~relnet.network.prepare`: those settings resolved into a run's chip, then built
+- :mod:`~relnet.network.run_chip`, :mod:`~relnet.network.prepare`: those settings
+  resolved into a run's chip, then built
 - :mod:`~relnet.network.kept_calibration`: a chip's calibration measured on first use
   and kept
 """
@@ -28,10 +29,9 @@ _EXPORTS = {
     "calibrated": "relnet.network.calibration",
     "Calibration": "relnet.network.calibration_record",
     "ChipSettings": "relnet.network.chip_settings",
-    "RunChip": "relnet.network.prepare",
+    "RunChip": "relnet.network.run_chip",
     "build_chip": "relnet.network.prepare",
-    "placed_netlist": "relnet.network.prepare",
-    "prepare": "relnet.network.prepare",
+    "placed_netlist": "relnet.network.run_chip",
     "resolve_chip": "relnet.network.prepare",
     "Encoder": "relnet.network.encoding",
     "TraceDecoder": "relnet.network.encoding",

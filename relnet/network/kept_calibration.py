@@ -25,7 +25,7 @@ from relnet.errors import UsageError
 from relnet.network.calibration import calibrated
 from relnet.network.calibration_record import Calibration, calibration_dir
 from relnet.network.chip_settings import AUTO
-from relnet.network.prepare import neuron_model, placed_netlist
+from relnet.network.run_chip import neuron_model, placed_netlist
 from relnet.storage import KeptFile
 from relnet.storage import keep as keep_file
 

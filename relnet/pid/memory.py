@@ -19,7 +19,6 @@ from relnet.chip.equations import SYNAPSE_TYPES
 from relnet.control.closed_loop import loop_network
 from relnet.control.settings import LoopSettings
 from relnet.network.encoding import Encoder
-from relnet.network.kept_calibration import with_kept_calibration
 
 
 def slowest_leak(profile) -> float:
@@ -81,8 +80,7 @@ def _rate(t, idx, population, edges, bin_s):
 def memory_trial(profile: str, chip_seed: int, e: float = 0.1) -> dict:
     """:func:`integrator_memory` on calibrated chip ``chip_seed`` of ``profile`` with the
     PI populations (module-level, so that a process pool can run it)."""
-    settings = with_kept_calibration(LoopSettings(profile=profile, chip_seed=chip_seed,
-                                                  controller="pi"))
+    settings = LoopSettings(profile=profile, chip_seed=chip_seed, controller="pi")
     built = loop_network(settings)
     seed(1000 * chip_seed + 1)
     out = integrator_memory(built, settings.n, settings.rate_max_hz, e=e)

@@ -281,7 +281,7 @@ def calibration_file(tmp_path_factory):
     """A valid calibration of a small network (n = 4) on dynapse1 chip 1."""
     from relnet.chip.profiles import load_profile
     from relnet.network import calibration
-    from relnet.network.prepare import placed_netlist
+    from relnet.network.run_chip import placed_netlist
     from relnet.network.relational import RelationalConfig
     profile = load_profile("dynapse1")
     net = placed_netlist(profile, RelationalConfig(n=4))
@@ -331,7 +331,7 @@ def test_a_broken_calibration_file_is_refused_in_one_line(data, calibration_file
     from relnet.chip.profiles import load_profile
     from relnet.errors import RelnetError
     from relnet.network.calibration_record import Calibration
-    from relnet.network.prepare import placed_netlist
+    from relnet.network.run_chip import placed_netlist
     from relnet.network.relational import RelationalConfig
     path = tmp_path_factory.mktemp("broken") / "chip1.npz"
     how = _broken_calibration(data, calibration_file, path)

@@ -9,7 +9,7 @@ from relnet.control.settings import LoopSettings
 from relnet.errors import UsageError
 from relnet.network import calibration
 from relnet.network.calibration_record import Calibration
-from relnet.network.prepare import placed_netlist
+from relnet.network.run_chip import placed_netlist
 from relnet.pid import kept_trim
 
 N = 6
@@ -70,12 +70,12 @@ def test_the_chip_is_placed_only_when_its_netlist_is_asked_for(dynapse1, chip2_f
                                                               monkeypatch):
     """The compiled engine places its own netlist once a program: resolving a trial's
     chip places nothing; the runtime engine's first look at the netlist places it once."""
-    from relnet.network import prepare
-    placed = _counting(monkeypatch, prepare, "placed_netlist")
+    from relnet.network import run_chip
+    placed = _counting(monkeypatch, run_chip, "placed_netlist")
     settings = LoopSettings(n=N, chip_seed=2, calibration=str(chip2_file), controller="pi")
     settings, chip = closed_loop.trial_chip(settings, dynapse1)
     assert chip.calibration is not None and placed == []
     names = {p.name for p in chip.netlist.populations}
     assert len(placed) == 1 and chip.netlist is chip.netlist and len(placed) == 1
     # the controller's populations are added to the calibrated relational network
-    assert names > {p.name for p in prepare.placed_netlist(dynapse1, settings.network()).populations}
+    assert names > {p.name for p in placed_netlist(dynapse1, settings.network()).populations}

@@ -11,7 +11,7 @@ from relnet.chip.biases import TOLERANCE
 from relnet.netlist import hardware_config as hc
 from relnet.netlist.checker import KINDS
 from relnet.network.builder import build
-from relnet.network.prepare import placed_netlist
+from relnet.network.run_chip import placed_netlist
 
 
 @pytest.fixture(scope="module")

@@ -10,7 +10,7 @@ samna = pytest.importorskip("samna")
 from relnet.cli.main import main                                    # noqa: E402
 from relnet.netlist import hardware_config as hc                    # noqa: E402
 from relnet.netlist import samna_config                             # noqa: E402
-from relnet.network.prepare import placed_netlist                   # noqa: E402
+from relnet.network.run_chip import placed_netlist                   # noqa: E402
 
 
 @pytest.fixture(scope="module")

@@ -10,8 +10,8 @@ from relnet.network.builder import build
 from relnet.network.calibration import CalibrationSettings
 from relnet.network.calibration_bench import Bench
 from relnet.network.calibration_record import hidden_projections
-from relnet.network.prepare import placed_netlist
 from relnet.network.relational import RelationalConfig
+from relnet.network.run_chip import placed_netlist
 
 CHIP = 2
 

@@ -9,6 +9,8 @@ from relnet.control.settings import LoopSettings, OpenLoopSettings
 from relnet.network import calibration, kept_calibration
 from relnet.network.calibration_record import Calibration
 from relnet.network.calibration_record import CALIBRATION_ENV
+from relnet.network.prepare import prepare, resolve_chip
+from relnet.network.run_chip import placed_netlist
 
 N = 6
 POINTS = [(0.8, 0.2), (0.2, 0.6)]
@@ -106,6 +108,24 @@ def test_a_damaged_kept_calibration_is_said_and_measured_again(dynapse1, kept_di
     assert Calibration.load(got.calibration).chip_seed == 1
     kept_calibration.with_kept_calibration(settings, dynapse1)
     assert "calibrated as kept" in capsys.readouterr().err
+
+
+def test_a_network_prepared_with_auto_is_the_kept_calibrations_as_a_run_is(
+        dynapse1, ideal, kept_dir, capsys, quick_calibration):
+    """``prepare`` resolves ``auto`` as a run does: a mismatched chip gets its kept
+    calibration (measured on first use, then read), a chip without mismatch none."""
+    settings = OpenLoopSettings(n=4, chip_seed=1)
+    built = prepare(settings, dynapse1)
+    assert "calibrated on first use" in capsys.readouterr().err
+    chip = resolve_chip(settings, dynapse1)
+    assert "calibrated as kept" in capsys.readouterr().err
+    kept = kept_calibration.kept_path(settings, dynapse1)
+    assert chip.calibration_file == str(kept)
+    nominal = placed_netlist(dynapse1, settings.network())
+    chosen = Calibration.load(kept).apply(nominal)
+    assert [list(p.multiplicity) for p in built.netlist.projections] == \
+        [list(p.multiplicity) for p in chosen.projections]
+    assert resolve_chip(settings, ideal).calibration is None
 
 
 @pytest.mark.slow

@@ -122,7 +122,7 @@ def test_a_pd_run_given_its_calibration_file_gets_its_d_trim(tmp_path, monkeypat
     from relnet.chip.profiles import load_profile
     from relnet.cli.main import main
     from relnet.network import calibration
-    from relnet.network.prepare import placed_netlist
+    from relnet.network.run_chip import placed_netlist
     monkeypatch.setattr(kept_trim, "measure_rates", functools.partial(
         measure_rates, levels=(0.3,), settle_s=0.2, count_s=0.3))
     profile = load_profile("dynapse1_mm10")

@@ -7,11 +7,11 @@ import pytest
 from brian2 import second, seed
 
 from relnet.cli.main import main
+from relnet.control.closed_loop import loop_network
 from relnet.control.settings import LoopSettings
 from relnet.errors import UsageError
-from relnet.control.closed_loop import loop_network
-from relnet.network.prepare import placed_netlist
 from relnet.network.encoding import Encoder
+from relnet.network.run_chip import placed_netlist
 from relnet.network.relational import relational_netlist
 from relnet.pid.extension import with_terms
 from relnet.pid.readers import TERM_UNIT_HZ

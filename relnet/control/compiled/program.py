@@ -30,8 +30,8 @@ from relnet.errors import SimulationError, UsageError
 from relnet.network.builder import build, core_parameters
 from relnet.network.calibration import applied
 from relnet.network.extensions import extension
-from relnet.network.prepare import placed_netlist
 from relnet.network.relational import RelationalConfig
+from relnet.network.run_chip import placed_netlist
 
 
 class CompiledLoop:
