@@ -17,6 +17,7 @@ from relnet.network.chip_settings import AUTO, FRESH
 from relnet.network.kept_calibration import with_kept_calibration
 from relnet.network.run_chip import Addition, RunChip, neuron_model, placed_netlist
 
+
 def resolve_chip(settings: "ChipSettings", profile: "Profile | None" = None,
                  progress: bool = False, add: Optional[Addition] = None,
                  fresh_process: bool = False) -> RunChip:

@@ -122,18 +122,17 @@ class CompiledLoop:
         # every constant comes from a group's namespace, none from this function's locals
         self.built.network.run(s.capacity_s * second, namespace={})
 
-    def run_args(self, schedule, settings, calibration):
+    def run_args(self, schedule, settings, chip):
         """The program's arguments for one trial (see :meth:`run`). A schedule that
         holds b as well (:class:`~relnet.control.schedules.HeldPairs`) opens the loop:
         B encodes it, and the plant, commanded with Kp 0, stays where it is."""
         s = self.structure
-        if Structure.of(settings, self.profile, self.model) != s:
-            raise UsageError(f"settings {Structure.of(settings, self.profile, self.model)} do not "
-                             f"match the compiled program's {s}")
-        mismatch_seed = self.profile.mismatch_seed(settings.chip_seed, settings.mismatch)
+        trial = Structure.of(settings, chip.profile, chip.model)
+        if trial != s:
+            raise UsageError(f"settings {trial} do not match the compiled program's {s}")
         values = neuron_parameters(self.built.netlist.neurons, self.profile,
                                    core_parameters(self.built.netlist, self.profile),
-                                   seed=mismatch_seed,
+                                   seed=chip.mismatch_seed,
                                    blocks=self.built.netlist.mismatch_blocks())
         neurons = self.built.neurons
         args = {getattr(neurons, key): value * (amp if key in equations.PARAMETERS["currents"]
@@ -165,8 +164,8 @@ class CompiledLoop:
         })
         servo = servo_values(settings.load_torque_n_m, settings.friction_n_m, yaw)
         args.update({getattr(ctl, key): value for key, value in servo.items()})
-        if calibration is not None:
-            args.update(self.calibrated_weights(calibration))
+        if chip.calibration is not None:
+            args.update(self.calibrated_weights(chip.calibration))
         if self.terms is not None:
             args.update(self.terms.compiled_arguments(self.readers, self.netlist, settings))
         return args
@@ -196,11 +195,11 @@ class CompiledLoop:
             counts[syn][sl] = proj.multiplicity
         return {syn.multiplicity: values for syn, values in counts.items()}
 
-    def run(self, schedule, settings, calibration):
-        """Run one trial (on the chip calibrated by ``calibration``, or None); return the
+    def run(self, schedule, settings, chip):
+        """Run one trial on ``chip`` (its mismatch and calibration); return the
         runtime loop's series (``t``, ``target``, ``position``, ``t_dec``, ``c``,
         ``command``) and the run's wall time."""
-        args = self.run_args(schedule, settings, calibration)
+        args = self.run_args(schedule, settings, chip)
         results = f"results_{os.getpid()}_{self.runs}"
         self.runs += 1
         tick = time.perf_counter()

@@ -39,7 +39,7 @@ def run_compiled(schedule, settings, chip, progress=True):
     loop = compiled_loop(Structure.of(settings, chip.profile, chip.model), chip.profile,
                          chip.model, progress=progress)
     build_s = loop.build_s if loop is not fresh else 0.0
-    series, run_wall = loop.run(schedule, settings, chip.calibration)
+    series, run_wall = loop.run(schedule, settings, chip)
     series["built"] = loop.built
     cap = YawParameters().velocity_limit_deg_s
     return series, {"saturated_fraction": float(np.mean(np.abs(series["command"]) > cap)),
