@@ -83,7 +83,8 @@ def trial_chip(settings: "LoopSettings", profile: "Profile", fresh_process: bool
     chip = resolve_chip(settings, profile, progress, fresh_process=fresh_process)
     settings = recorded(settings, chip).with_kept(profile, fresh_process=fresh_process,
                                                   progress=progress)
-    return settings, replace(chip, add=settings.with_controller)
+    # the controller's copy of the settings carries the chip's model again
+    return recorded(settings, chip), replace(chip, add=settings.with_controller)
 
 
 def loop_network(settings: "LoopSettings", profile: "Profile | None" = None,

@@ -89,7 +89,7 @@ class _Loop:
 
 def run_runtime(schedule, settings, chip, plant=None, progress=True, built=None):
     """Run one closed-loop trial on the runtime device, on ``chip`` (a
-    :class:`~relnet.network.prepare.RunChip`) or on the network ``built`` from one (see
+    :class:`~relnet.network.run_chip.RunChip`) or on the network ``built`` from one (see
     :func:`relnet.control.closed_loop.run_closed_loop`); return its series, the
     engine's own measures and the seconds spent in ``Network.run``."""
     require_runtime("the closed loop")

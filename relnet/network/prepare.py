@@ -15,7 +15,8 @@ from relnet.network.builder import build
 from relnet.network.calibration import checked_file, measured
 from relnet.network.chip_settings import AUTO, FRESH
 from relnet.network.kept_calibration import with_kept_calibration
-from relnet.network.run_chip import Addition, RunChip, neuron_model, placed_netlist
+from relnet.network.run_chip import (Addition, RunChip, neuron_model, placed_netlist,
+                                     remember_model)
 
 
 def resolve_chip(settings: "ChipSettings", profile: "Profile | None" = None,
@@ -31,11 +32,11 @@ def resolve_chip(settings: "ChipSettings", profile: "Profile | None" = None,
 
     Brian2's random state is left as a ``fresh`` calibration left it: seed it after this.
     """
-    profile = profile or settings.chip()
+    profile, model = profile or settings.chip(), neuron_model(settings)
     settings = with_kept_calibration(settings, profile, fresh_process=fresh_process,
                                      progress=progress)
     config, path = settings.network(), settings.calibration_file()
-    model, mismatch_seed = neuron_model(settings), settings.mismatch_seed(profile)
+    mismatch_seed = settings.mismatch_seed(profile)
     calibration = None
     if settings.calibration == FRESH:
         calibration = measured(placed_netlist(profile, config), profile, mismatch_seed,
@@ -49,9 +50,11 @@ def resolve_chip(settings: "ChipSettings", profile: "Profile | None" = None,
 
 def recorded(settings: "ChipSettings", chip: RunChip) -> "ChipSettings":
     """``settings`` as a run on ``chip`` records them: an ``auto`` calibration named by
-    the file kept for the chip."""
+    the file kept for the chip, and the chip's model carried (a copy made by
+    ``dataclasses.replace`` carries none)."""
     if settings.calibration == AUTO and chip.calibration_file:
-        return replace(settings, calibration=chip.calibration_file)
+        settings = replace(settings, calibration=chip.calibration_file)
+    remember_model(settings, chip.model)
     return settings
 
 

@@ -79,3 +79,19 @@ def test_the_chip_is_placed_only_when_its_netlist_is_asked_for(dynapse1, chip2_f
     assert len(placed) == 1 and chip.netlist is chip.netlist and len(placed) == 1
     # the controller's populations are added to the calibrated relational network
     assert names > {p.name for p in placed_netlist(dynapse1, settings.network()).populations}
+
+
+def test_a_kept_calibrations_run_records_a_model_given_as_an_object(dynapse1, tmp_path,
+                                                                   monkeypatch,
+                                                                   quick_calibration):
+    """The settings a run returns are copies (the kept file named in them): they still
+    name a model given as an object by its source and digest."""
+    from relnet.chip.model import load_model
+    from relnet.network.calibration_record import CALIBRATION_ENV
+    monkeypatch.setenv(CALIBRATION_ENV, str(tmp_path / "kept"))
+    model = load_model(None)
+    settings = LoopSettings(n=N, chip_seed=1, model=model, duration_s=0.3)
+    result = closed_loop.run_closed_loop(Step(0.3, 0.8, onset_s=0.1), settings, dynapse1,
+                                         progress=False)
+    assert result.settings["calibration"].startswith(str(tmp_path / "kept"))
+    assert result.settings["model"] == f"{model.source} ({model.digest})"

@@ -29,7 +29,7 @@ def compiled_loop(structure, profile, model, progress=False):
 
 
 def run_compiled(schedule, settings, chip, progress=True):
-    """Run one closed-loop trial on ``chip`` (a :class:`~relnet.network.prepare.RunChip`)
+    """Run one closed-loop trial on ``chip`` (a :class:`~relnet.network.run_chip.RunChip`)
     as a compiled program; the standalone twin of
     :func:`relnet.control.runtime_loop.run_runtime`: its series (``series["built"]`` is
     the program's network), its own measures (``build_s``: the time spent generating
