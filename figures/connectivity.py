@@ -1,6 +1,6 @@
 """The wiring of the relational network drawn from its netlist (paper Fig. net).
 
-    python figures/connectivity.py [--results results] [--out figures] [--profile P]
+    python figures/connectivity.py [--results results] [--out DIR] [--profile P] [--raw]
 """
 from make_figure import main
 

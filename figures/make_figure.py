@@ -1,37 +1,44 @@
 """Make one figure (or all) of the paper from stored results.
 
-    python figures/make_figure.py NAME [--results results] [--out figures] [--profile P]
-                                     [--engine runtime|standalone]
+    python figures/make_figure.py NAME [--results results] [--out DIR] [--profile P]
+                                     [--engine auto|runtime|standalone] [--raw]
 
 NAME is one of: connectivity, tuning_curves, raster_dtp, raster_sine, step_kp, step_tau,
 dtp_kp, sine_trajectories, rmse_vs_kp, rmse_vs_tau, rise_time_tables, ablation,
 ablation_calibrated, all.
 Each figure is written as PNG and PDF with a sidecar NAME.sources.json listing the result
-files it was made from. A missing result is named, with the command that makes it.
+files it was made from, into RESULTS/figures unless --out says (the published figures are
+the ones in figures/: --out figures replaces them). It draws the trials `relnet reproduce`
+left: the engine's that --engine auto runs on, or the other's where only they are there;
+--raw the trials of chips run as they came. A missing result is named, with the command
+that makes it.
 """
 import argparse
 import sys
 
-from relnet.control.settings import LoopSettings
+from pathlib import Path
+
+from relnet.control.settings import AUTO, SWEEP_ENGINE, LoopSettings
 from relnet.errors import RelnetError
 from relnet.params import add_params
 from relnet.study import figures
+from relnet.study.trials import Selection, stored_engine
 
 MAKERS = {
     "connectivity": lambda a: figures.fig_connectivity(a.out),
     "tuning_curves": lambda a: figures.fig_tuning(a.out),
-    "raster_dtp": lambda a: figures.fig_raster_dtp(a.results, a.out, a.profile, a.engine),
-    "raster_sine": lambda a: figures.fig_raster_sine(a.results, a.out, a.profile, a.engine),
-    "step_kp": lambda a: figures.fig_step_kp(a.results, a.out, a.profile, a.engine),
-    "step_tau": lambda a: figures.fig_step_tau(a.results, a.out, a.profile, a.engine),
-    "dtp_kp": lambda a: figures.fig_dtp_kp(a.results, a.out, a.profile, a.engine),
-    "sine_trajectories": lambda a: figures.fig_sine(a.results, a.out, a.profile, a.engine),
-    "rmse_vs_kp": lambda a: figures.fig_rmse_kp(a.results, a.out, a.profile, a.engine),
-    "rmse_vs_tau": lambda a: figures.fig_rmse_tau(a.results, a.out, a.profile, a.engine),
-    "rise_time_tables": lambda a: figures.rise_time_tables(a.results, a.out, a.profile, a.engine),
+    "raster_dtp": lambda a: figures.fig_raster_dtp(a.results, a.out, a.which),
+    "raster_sine": lambda a: figures.fig_raster_sine(a.results, a.out, a.which),
+    "step_kp": lambda a: figures.fig_step_kp(a.results, a.out, a.which),
+    "step_tau": lambda a: figures.fig_step_tau(a.results, a.out, a.which),
+    "dtp_kp": lambda a: figures.fig_dtp_kp(a.results, a.out, a.which),
+    "sine_trajectories": lambda a: figures.fig_sine(a.results, a.out, a.which),
+    "rmse_vs_kp": lambda a: figures.fig_rmse_kp(a.results, a.out, a.which),
+    "rmse_vs_tau": lambda a: figures.fig_rmse_tau(a.results, a.out, a.which),
+    "rise_time_tables": lambda a: figures.rise_time_tables(a.results, a.out, a.which),
     "ablation": lambda a: figures.fig_ablation(a.results, a.out),
     "ablation_calibrated": lambda a: figures.fig_ablation(a.results, a.out, calibrated=True),
-    "all": lambda a: figures.make_all(a.results, a.out, a.profile, a.engine),
+    "all": lambda a: figures.make_all(a.results, a.out, a.which),
 }
 
 
@@ -42,15 +49,24 @@ def main(name=None):
         parser.add_argument("name", choices=sorted(MAKERS))
     parser.add_argument("--results", default="results", metavar="DIR",
                         help="the stored results (default results)")
-    parser.add_argument("--out", default="figures", metavar="DIR",
-                        help="where the figure goes (default figures)")
+    parser.add_argument("--out", default=None, metavar="DIR",
+                        help="where the figure goes (default RESULTS/figures; --out "
+                        "figures replaces the published one)")
     # the chip and engine whose trials to draw, declared as the runs declare them
-    add_params(parser, LoopSettings, only=("profile", "engine"))
+    add_params(parser, LoopSettings, only=("profile", "engine"),
+               defaults={"engine": SWEEP_ENGINE})
+    parser.add_argument("--raw", action="store_true",
+                        help="draw the trials of chips run as they came (made with --raw)")
     args = parser.parse_args()
     if name is not None:
         args.name = name
+    args.out = args.out or str(Path(args.results) / "figures")
     try:
-        LoopSettings(profile=args.profile, engine=args.engine)    # checked as the runs are
+        # checked as the runs are; auto draws the trials that are there
+        engine = LoopSettings(profile=args.profile, engine=args.engine).engine
+        args.which = Selection(args.profile, engine, calibrated=False if args.raw else None)
+        if args.engine == AUTO:
+            args.which = stored_engine(args.results, args.which, engine)
         print(MAKERS[args.name](args))
     except RelnetError as err:
         print(f"{args.name}: {err}", file=sys.stderr)

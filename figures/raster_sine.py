@@ -1,6 +1,6 @@
 """Raster of A, B and C during sinusoidal pursuit (paper Fig. raster_sin).
 
-    python figures/raster_sine.py [--results results] [--out figures] [--profile P]
+    python figures/raster_sine.py [--results results] [--out DIR] [--profile P] [--raw]
 """
 from make_figure import main
 

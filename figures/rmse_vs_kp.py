@@ -1,6 +1,6 @@
 """RMSE vs Kp, step and pursuit, mean +- std (paper Fig. Kp_mse).
 
-    python figures/rmse_vs_kp.py [--results results] [--out figures] [--profile P]
+    python figures/rmse_vs_kp.py [--results results] [--out DIR] [--profile P] [--raw]
 """
 from make_figure import main
 

@@ -1,6 +1,6 @@
 """Step responses for trace tau = 0.005, 0.75, 5 s (paper Fig. traceTau_fixed).
 
-    python figures/step_tau.py [--results results] [--out figures] [--profile P]
+    python figures/step_tau.py [--results results] [--out DIR] [--profile P] [--raw]
 """
 from make_figure import main
 

@@ -2,23 +2,23 @@
 import time
 from contextlib import ExitStack
 
-from relnet.control.settings import AUTO, ENGINES, LoopSettings
+from relnet.cli.options import report
+from relnet.control.settings import AUTO, LoopSettings
 from relnet.study import experiments, figures, openloop_studies
 from relnet.study.specs import Protocol
 from relnet.study.sweep import Executors
-from relnet.study.trials import CONSISTENT_STEP, load_trials
+from relnet.study.trials import CONSISTENT_STEP, Selection, stored_engine
 
 
-def _engine(args):
-    """The engine of this reproduction, ``auto`` resolved once. Redrawing only, ``auto``
-    reads the results the other engine left when the one it picks left none."""
-    engine = LoopSettings(engine=args.engine).engine
+def _selection(args):
+    """The trials this reproduction runs and draws: its chip, its engine (``auto``
+    resolved once; redrawing only, the other engine's trials where the one it picks left
+    none) and, with ``--raw``, the chips as they came."""
+    which = Selection(args.profile, LoopSettings(engine=args.engine).engine,
+                      calibrated=False if args.raw else None)
     if args.figures_only and args.engine == AUTO:
-        other = next(e for e in ENGINES if e != engine)
-        if (not load_trials(args.results, "step", args.profile, engine)
-                and load_trials(args.results, "step", args.profile, other)):
-            return other
-    return engine
+        return stored_engine(args.results, which, which.engine)
+    return which
 
 
 def _experiments(args, engine, trials, executor):
@@ -41,15 +41,17 @@ def run(args):
     out = args.checked.figures
     trials = 1 if args.quick else 3
     t0 = time.perf_counter()
-    engine = _engine(args)
+    which = _selection(args)
     if not args.figures_only:
         with ExitStack() as stack:
             # compiled trials share one local pool, whose workers keep their programs
             executors = Executors(args.scheduler, args.checked.sweep.workers, stack)
-            _experiments(args, engine, trials, executors.get(engine))
-    made = figures.make_all(args.results, out, args.profile, engine)
-    print(f"made {len(made)} figures and tables in {out}/ from {args.results}/ "
-          f"in {time.perf_counter() - t0:.0f} s:")
-    for path in made:
-        print(f"  {path}")
-    return 0
+            _experiments(args, which.engine, trials, executors.get(which.engine))
+    made = figures.make_all(args.results, out, which)
+    wall = time.perf_counter() - t0
+    data = {"results": str(args.results), "figures": str(out), "profile": which.profile,
+            "engine": which.engine, "calibrated": which.calibrated is not False,
+            "trials_per_setting": trials, "made": [str(p) for p in made], "wall_s": wall}
+    lines = [f"made {len(made)} figures and tables in {out}/ from {args.results}/ in "
+             f"{wall:.0f} s:"] + [f"  {path}" for path in made]
+    return report(args, data, "\n".join(lines))

@@ -22,7 +22,7 @@ from relnet.storage import write_json_atomic, write_text_atomic
 from relnet.study.experiments import KP_FOR_TAU, PAPER, TAU_FOR_KP, summarise
 from relnet.study.specs import ABLATION_VARIANTS, KP_SWEEP, TAU_SWEEP
 from relnet.study.tables import rise_time_tables
-from relnet.study.trials import MissingResults, load_trials, require
+from relnet.study.trials import MissingResults, Selection, load_trials, require
 
 #: The paper names black for the expected value and purple for the decoded one, grey for
 #: the +-5 % band.
@@ -170,19 +170,19 @@ def _raster(trial, out_dir, name, title):
 
 
 @_styled
-def fig_raster_dtp(results_dir, out_dir, profile, engine="runtime"):
-    trials = load_trials(results_dir, "dtp", profile, engine)
-    require(trials, "dtp", [(KP_FOR_TAU, TAU_FOR_KP)], results_dir, profile, engine)
+def fig_raster_dtp(results_dir, out_dir, which: Selection):
+    trials = load_trials(results_dir, "dtp", which)
+    require(trials, "dtp", [(KP_FOR_TAU, TAU_FOR_KP)], results_dir, which)
     return _raster(_pick(trials, KP_FOR_TAU, TAU_FOR_KP), out_dir, "raster_dtp",
-                   f"Discrete target pursuit, Kp = {KP_FOR_TAU:g}, tau = {TAU_FOR_KP} s ({profile})")
+                   f"Discrete target pursuit, Kp = {KP_FOR_TAU:g}, tau = {TAU_FOR_KP} s ({which.profile})")
 
 
 @_styled
-def fig_raster_sine(results_dir, out_dir, profile, engine="runtime"):
-    trials = load_trials(results_dir, "sine", profile, engine)
-    require(trials, "sine", [(100.0, TAU_FOR_KP)], results_dir, profile, engine)
+def fig_raster_sine(results_dir, out_dir, which: Selection):
+    trials = load_trials(results_dir, "sine", which)
+    require(trials, "sine", [(100.0, TAU_FOR_KP)], results_dir, which)
     return _raster(_pick(trials, 100.0, TAU_FOR_KP), out_dir, "raster_sine",
-                   f"Sinusoidal pursuit (12 s), Kp = 100, tau = {TAU_FOR_KP} s ({profile})")
+                   f"Sinusoidal pursuit (12 s), Kp = 100, tau = {TAU_FOR_KP} s ({which.profile})")
 
 
 class _Panel(NamedTuple):
@@ -198,11 +198,11 @@ class _Panel(NamedTuple):
     band: bool = False
 
 
-def _trajectories(results_dir, out_dir, profile, panel, engine="runtime"):
+def _trajectories(results_dir, out_dir, which: Selection, panel):
     plt = _plt()
     kind, combos = panel.kind, panel.combos
-    trials = load_trials(results_dir, kind, profile, engine)
-    require(trials, kind, combos, results_dir, profile, engine)
+    trials = load_trials(results_dir, kind, which)
+    require(trials, kind, combos, results_dir, which)
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.4), constrained_layout=True)
     sources = []
     for (kp, tau) in combos:
@@ -224,43 +224,42 @@ def _trajectories(results_dir, out_dir, profile, panel, engine="runtime"):
 
 
 @_styled
-def fig_step_kp(results_dir, out_dir, profile, engine="runtime"):
-    return _trajectories(results_dir, out_dir, profile, _Panel(
+def fig_step_kp(results_dir, out_dir, which: Selection):
+    return _trajectories(results_dir, out_dir, which, _Panel(
         "step", [(kp, TAU_FOR_KP) for kp in KP_SWEEP], KP_COLOURS, "Kp", "step_kp",
-        f"Step response, tau = {TAU_FOR_KP} s ({profile})", band=True), engine)
+        f"Step response, tau = {TAU_FOR_KP} s ({which.profile})", band=True))
 
 
 @_styled
-def fig_step_tau(results_dir, out_dir, profile, engine="runtime"):
-    return _trajectories(results_dir, out_dir, profile, _Panel(
+def fig_step_tau(results_dir, out_dir, which: Selection):
+    return _trajectories(results_dir, out_dir, which, _Panel(
         "step", [(KP_FOR_TAU, tau) for tau in TAU_SWEEP], TAU_COLOURS, "tau", "step_tau",
-        f"Step response, Kp = {KP_FOR_TAU:g} ({profile})", band=True), engine)
+        f"Step response, Kp = {KP_FOR_TAU:g} ({which.profile})", band=True))
 
 
 @_styled
-def fig_dtp_kp(results_dir, out_dir, profile, engine="runtime"):
-    return _trajectories(results_dir, out_dir, profile, _Panel(
+def fig_dtp_kp(results_dir, out_dir, which: Selection):
+    return _trajectories(results_dir, out_dir, which, _Panel(
         "dtp", [(kp, TAU_FOR_KP) for kp in KP_SWEEP], KP_COLOURS, "Kp", "dtp_kp",
-        f"Discrete target pursuit, tau = {TAU_FOR_KP} s ({profile})"), engine)
+        f"Discrete target pursuit, tau = {TAU_FOR_KP} s ({which.profile})"))
 
 
 @_styled
-def fig_sine(results_dir, out_dir, profile, engine="runtime"):
-    return _trajectories(results_dir, out_dir, profile, _Panel(
+def fig_sine(results_dir, out_dir, which: Selection):
+    return _trajectories(results_dir, out_dir, which, _Panel(
         "sine", [(kp, TAU_FOR_KP) for kp in KP_SWEEP], KP_COLOURS, "Kp",
-        "sine_trajectories", f"Sinusoidal pursuit, tau = {TAU_FOR_KP} s ({profile})"),
-        engine)
+        "sine_trajectories", f"Sinusoidal pursuit, tau = {TAU_FOR_KP} s ({which.profile})"))
 
 
-def _rmse_vs(results_dir, out_dir, profile, which, engine="runtime"):
+def _rmse_vs(results_dir, out_dir, chips: Selection, which):
     plt = _plt()
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.2), constrained_layout=True)
     sources = []
     for kind, marker in (("step", "o"), ("dtp", "s")):
-        trials = load_trials(results_dir, kind, profile, engine)
+        trials = load_trials(results_dir, kind, chips)
         combos = ([(kp, TAU_FOR_KP) for kp in KP_SWEEP] if which == "kp"
                   else [(KP_FOR_TAU, tau) for tau in TAU_SWEEP])
-        require(trials, kind, combos, results_dir, profile, engine)
+        require(trials, kind, combos, results_dir, chips)
         sources += [t["_path"] for t in trials.values()]
         table = {(r["kp"], r["tau_s"]): r for r in summarise(trials)}
         xs = list(range(len(combos)))
@@ -275,19 +274,19 @@ def _rmse_vs(results_dir, out_dir, profile, which, engine="runtime"):
     labels = [f"{c[0]:g}" for c in combos] if which == "kp" else [f"{c[1]:g}" for c in combos]
     ax.set_xticks(range(len(combos)), labels)
     ax.set(xlabel="Kp" if which == "kp" else "trace tau (s)", ylabel="RMSE (mean +- std)",
-           title=f"RMSE vs {'Kp' if which == 'kp' else 'tau'} ({profile})")
+           title=f"RMSE vs {'Kp' if which == 'kp' else 'tau'} ({chips.profile})")
     ax.legend(frameon=False, fontsize=6)
     return _save(fig, out_dir, f"rmse_vs_{which}", sources)
 
 
 @_styled
-def fig_rmse_kp(results_dir, out_dir, profile, engine="runtime"):
-    return _rmse_vs(results_dir, out_dir, profile, "kp", engine)
+def fig_rmse_kp(results_dir, out_dir, which: Selection):
+    return _rmse_vs(results_dir, out_dir, which, "kp")
 
 
 @_styled
-def fig_rmse_tau(results_dir, out_dir, profile, engine="runtime"):
-    return _rmse_vs(results_dir, out_dir, profile, "tau", engine)
+def fig_rmse_tau(results_dir, out_dir, which: Selection):
+    return _rmse_vs(results_dir, out_dir, which, "tau")
 
 
 @_styled
@@ -337,14 +336,14 @@ def fig_ablation(results_dir, out_dir, calibrated=False):
     return _save(fig, out_dir, name, [str(p) for p in files])
 
 
-def make_all(results_dir, out_dir, profile, engine="runtime"):
-    """Every figure and table, the closed-loop ones from the trials of ``engine``;
+def make_all(results_dir, out_dir, which: Selection):
+    """Every figure and table, the closed-loop ones from the trials ``which`` selects;
     returns the paths written."""
     made = [fig_connectivity(out_dir), fig_tuning(out_dir)]
     for fn in (fig_raster_dtp, fig_raster_sine, fig_step_kp, fig_step_tau, fig_dtp_kp,
                fig_sine, fig_rmse_kp, fig_rmse_tau):
-        made.append(fn(results_dir, out_dir, profile, engine))
-    made += rise_time_tables(results_dir, out_dir, profile, engine)
+        made.append(fn(results_dir, out_dir, which))
+    made += rise_time_tables(results_dir, out_dir, which)
     made.append(fig_ablation(results_dir, out_dir))
     try:
         made.append(fig_ablation(results_dir, out_dir, calibrated=True))

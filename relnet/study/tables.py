@@ -8,19 +8,19 @@ from relnet.control.reduced import rmse_floor
 from relnet.storage import write_json_atomic, write_text_atomic
 from relnet.study.experiments import KP_FOR_TAU, PAPER, TAU_FOR_KP, summarise
 from relnet.study.specs import KP_SWEEP, TAU_SWEEP
-from relnet.study.trials import CONSISTENT_STEP, PAPERS_STEP, load_trials, require
+from relnet.study.trials import CONSISTENT_STEP, PAPERS_STEP, Selection, load_trials, require
 
 
-def rise_time_tables(results_dir, out_dir, profile, engine="runtime"):
+def rise_time_tables(results_dir, out_dir, chips: Selection):
     """Tables I and II as Markdown and CSV: for each setting, the paper's rise time and
     RMSE, ours under the paper's step (0.3 -> 0.85) with the RMSE floor of a response
     with our rise time (:func:`relnet.control.reduced.rmse_floor`), and, where its trials
     are there, the same under :data:`~relnet.study.trials.CONSISTENT_STEP`."""
     kp_combos = [(kp, TAU_FOR_KP) for kp in KP_SWEEP]
     tau_combos = [(KP_FOR_TAU, tau) for tau in TAU_SWEEP]
-    trials = load_trials(results_dir, "step", profile, engine)
-    require(trials, "step", kp_combos + tau_combos, results_dir, profile, engine)
-    other = load_trials(results_dir, "step", profile, engine, step=CONSISTENT_STEP)
+    trials = load_trials(results_dir, "step", chips)
+    require(trials, "step", kp_combos + tau_combos, results_dir, chips)
+    other = load_trials(results_dir, "step", chips, step=CONSISTENT_STEP)
     readings = [(PAPERS_STEP, _by_setting(trials), "")]
     if other:
         size = CONSISTENT_STEP[1] - CONSISTENT_STEP[0]
@@ -33,7 +33,7 @@ def rise_time_tables(results_dir, out_dir, profile, engine="runtime"):
         name = f"rise_time_vs_{which}"
         _write(out, name, rows)
         write_json_atomic(out / f"{name}.sources.json",
-                          {"table": name, "profile": profile,
+                          {"table": name, "profile": chips.profile,
                            "results": sorted(t["_path"] for t in {**trials, **other}.values())})
         written.append(out / f"{name}.md")
     return written

@@ -1,8 +1,10 @@
 """The finished trials of an experiment, as the figures and tables read them: by engine,
 by chip, and by the reading of the paper's step protocol they were run under."""
 import math
+from dataclasses import dataclass, replace
 from numbers import Real
 from pathlib import Path
+from typing import Optional
 
 from relnet.control.measures import RMSE_WINDOW_S
 from relnet.control.results import is_calibrated
@@ -26,24 +28,59 @@ class MissingResults(RelnetError):
     exit_code = 1
 
 
-def load_trials(results_dir, kind, profile=None, engine="runtime", step=PAPERS_STEP):
-    """Return ``{key: summary}`` of the finished trials of experiment ``kind`` run on
-    ``engine`` (the figures are the reference engine's unless asked otherwise) under a
-    reading of the step protocol: the step ``step`` (default the paper's, 0.3 -> 0.85)
-    and the RMSE over 40 s. Where both raw and calibrated trials of a mismatched chip
-    are there, the calibrated ones (the default of every run: a chip is calibrated on
-    first use)."""
+@dataclass(frozen=True)
+class Selection:
+    """Which stored trials a figure or table draws: those of chip ``profile`` (None: any),
+    run on ``engine`` (runtime or standalone), and ``calibrated`` (True: on calibrated
+    chips only; False: on chips as they came, ``--raw``; None: the calibrated ones where
+    both are there, as every run calibrates a mismatched chip on first use)."""
+
+    profile: Optional[str] = None
+    engine: str = "runtime"
+    calibrated: Optional[bool] = None
+
+    def flags(self) -> str:
+        """The command-line flags that make these trials (for messages)."""
+        return ((f" --engine {self.engine}" if self.engine != "runtime" else "")
+                + (" --raw" if self.calibrated is False else ""))
+
+    def picks(self, trial: dict) -> bool:
+        """Whether ``trial`` (a stored record) is of this chip and engine."""
+        settings = trial["settings"]
+        return (settings.get("engine", "runtime") == self.engine
+                and self.profile in (None, settings["profile"]))
+
+
+def load_trials(results_dir, kind, which: Selection = Selection(), step=PAPERS_STEP):
+    """Return ``{key: summary}`` of the finished trials of experiment ``kind`` that
+    ``which`` selects, under a reading of the step protocol: the step ``step`` (default
+    the paper's, 0.3 -> 0.85) and the RMSE over 40 s."""
     folder = Path(results_dir) / kind
     trials = {}
     for path in sorted(folder.glob("*.json")):
         data = read_trial(path)
-        if data["settings"].get("engine", "runtime") != engine or not _reading(data, step):
-            continue
-        if profile is None or data["settings"]["profile"] == profile:
+        if which.picks(data) and _reading(data, step):
             data["_path"] = str(path)
             trials[path.stem] = data
     calibrated = {k: t for k, t in trials.items() if _calibrated(t)}
-    return calibrated or trials
+    if which.calibrated is None:
+        return calibrated or trials
+    if which.calibrated:
+        return calibrated
+    return {k: t for k, t in trials.items() if k not in calibrated}
+
+
+def stored_engine(results_dir, which: Selection, preferred: str) -> Selection:
+    """``which`` on engine ``preferred``, or on the other engine where only the other
+    left step trials (what ``auto`` draws: the trials there are)."""
+    chosen = replace(which, engine=preferred)
+    if load_trials(results_dir, "step", chosen):
+        return chosen
+    for engine in ("runtime", "standalone"):
+        other = replace(which, engine=engine)
+        if engine != preferred and load_trials(results_dir, "step", other):
+            return other
+    return chosen
 
 
 #: What a stored trial must hold for the figures and tables to read it.
@@ -98,15 +135,17 @@ def _papers_reading(trial):
     return _reading(trial, PAPERS_STEP)
 
 
-def require(trials, kind, combos, results_dir, profile, engine="runtime"):
+def require(trials, kind, combos, results_dir, which: Selection):
     """Raise MissingResults unless every (Kp, tau) in ``combos`` has a finished trial."""
     have = {(t["settings"]["kp"], t["settings"]["tau_s"]) for t in trials.values()}
     missing = [c for c in combos if c not in have]
     if missing:
         script = {"step": "step_response", "dtp": "discrete_pursuit", "sine": "sine_pursuit"}[kind]
-        flag = "" if engine == "runtime" else f" --engine {engine}"
+        flag, profile = which.flags(), which.profile
+        chips = {True: ", calibrated", False: ", raw", None: ""}[which.calibrated]
         raise MissingResults(
             f"{kind}: no finished trial in {Path(results_dir) / kind} for "
             + ", ".join(f"Kp={kp:g} tau={tau:g}" for kp, tau in missing)
-            + f" on {profile} ({engine} engine); make them with `relnet reproduce{flag}` or "
-              f"`python experiments/{script}.py --out {results_dir} --profile {profile}{flag}`")
+            + f" on {profile} ({which.engine} engine{chips}); make them with `relnet "
+              f"reproduce{flag}` or `python experiments/{script}.py --out {results_dir} "
+              f"--profile {profile}{flag}`")

@@ -262,6 +262,7 @@ def test_a_broken_saved_result_is_refused_in_one_line(data, capsys, tmp_path_fac
     """The tables read saved trials; one of them broken is named, not a traceback."""
     from relnet.errors import RelnetError
     from relnet.study.tables import rise_time_tables
+    from relnet.study.trials import Selection
     root = tmp_path_factory.mktemp("results")
     (root / "step").mkdir()
     combos = [(50, 0.75), (100, 0.75), (150, 0.75), (150, 0.005), (150, 5.0)]
@@ -271,7 +272,7 @@ def test_a_broken_saved_result_is_refused_in_one_line(data, capsys, tmp_path_fac
     text = data.draw(_mutations(_trial_json(*broken)))
     (root / "step" / f"k{broken[0]}_{broken[1]}.json").write_text(text)
     try:
-        rise_time_tables(root, root / "out", "ideal")
+        rise_time_tables(root, root / "out", Selection("ideal"))
     except RelnetError as err:
         assert str(err) and "\n" not in str(err)
 

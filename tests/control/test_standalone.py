@@ -16,6 +16,7 @@ from relnet.control.closed_loop import run_closed_loop
 from relnet.control.schedules import Step
 from relnet.control.settings import LoopSettings
 from relnet.study.specs import Protocol
+from relnet.study.trials import Selection
 from relnet.network.calibration_record import CALIBRATION_ENV
 
 #: every test here simulates for seconds or compiles
@@ -267,8 +268,8 @@ def test_a_standalone_sweep_stores_its_trials_beside_the_runtime_ones(tmp_path, 
     assert key.endswith("_standalone") and summary["settings"]["engine"] == "standalone"
     arrays = np.load(tmp_path / "step" / f"{key}.npz")
     assert len(arrays["position"]) == 50 and len(arrays["spikes_C_t"]) > 0
-    assert list(figures.load_trials(tmp_path, "step", "ideal", engine="standalone")) == [key]
-    assert figures.load_trials(tmp_path, "step", "ideal") == {}
+    assert list(figures.load_trials(tmp_path, "step", Selection("ideal", "standalone"))) == [key]
+    assert figures.load_trials(tmp_path, "step", Selection("ideal")) == {}
     # a mismatched chip is calibrated (the default): measured once in this (runtime)
     # process, before the compiled trial, which reads it from the file its settings name
     calibrated = experiments.run_experiment(

@@ -8,6 +8,7 @@ from relnet.cli.main import main
 from relnet.study import experiments, figures, openloop_studies
 from relnet.study.experiments import calibration_file
 from relnet.study.specs import Protocol
+from relnet.study.trials import Selection
 
 EXPECTED = ["connectivity", "tuning_curves", "raster_dtp", "raster_sine", "step_kp",
             "step_tau", "dtp_kp", "sine_trajectories", "rmse_vs_kp", "rmse_vs_tau",
@@ -28,7 +29,7 @@ def tiny_results(tmp_path_factory):
 @pytest.fixture(scope="module")
 def made(tiny_results, tmp_path_factory):
     out = tmp_path_factory.mktemp("figures")
-    return out, figures.make_all(tiny_results, out, "ideal")
+    return out, figures.make_all(tiny_results, out, Selection("ideal"))
 
 
 @pytest.mark.slow
@@ -93,14 +94,14 @@ def test_a_calibrated_ablation_keeps_a_calibration_per_variant_and_its_own_table
 @pytest.mark.slow
 def test_missing_results_say_what_and_how(tmp_path, tiny_results):
     with pytest.raises(figures.MissingResults) as err:
-        figures.fig_step_kp(tmp_path, tmp_path, "ideal")
+        figures.fig_step_kp(tmp_path, tmp_path, Selection("ideal"))
     assert "Kp=50" in str(err.value) and "relnet reproduce" in str(err.value)
     partial = tmp_path / "partial"
     shutil.copytree(tiny_results, partial)
     for path in (partial / "step").glob("*kp100_tau0.75*.json"):
         path.unlink()
     with pytest.raises(figures.MissingResults) as err:
-        figures.fig_step_kp(partial, tmp_path, "ideal")
+        figures.fig_step_kp(partial, tmp_path, Selection("ideal"))
     message = str(err.value)
     assert "Kp=100 tau=0.75" in message and "Kp=50" not in message
     assert "experiments/step_response.py" in message
@@ -118,10 +119,10 @@ def test_cli_reproduce_figures_only_without_results(tmp_path, capsys):
 def test_figures_keep_the_engines_apart(tiny_results, tmp_path):
     """Only runtime trials exist: the standalone engine's figures find none, and say how
     to make them."""
-    assert len(figures.load_trials(tiny_results, "step", "ideal")) == 5
-    assert figures.load_trials(tiny_results, "step", "ideal", engine="standalone") == {}
+    assert len(figures.load_trials(tiny_results, "step", Selection("ideal"))) == 5
+    assert figures.load_trials(tiny_results, "step", Selection("ideal", "standalone")) == {}
     with pytest.raises(figures.MissingResults) as err:
-        figures.fig_step_kp(tiny_results, tmp_path, "ideal", engine="standalone")
+        figures.fig_step_kp(tiny_results, tmp_path, Selection("ideal", "standalone"))
     assert "--engine standalone" in str(err.value)
 
 
@@ -130,7 +131,7 @@ def test_figures_leave_matplotlib_as_they_found_it(tiny_results, tmp_path):
     import matplotlib
     backend = matplotlib.get_backend()
     before = {k: v for k, v in matplotlib.rcParams.items() if k != "backend"}
-    figures.fig_step_kp(tiny_results, tmp_path, "ideal")
+    figures.fig_step_kp(tiny_results, tmp_path, Selection("ideal"))
     assert matplotlib.get_backend() == backend
     assert {k: v for k, v in matplotlib.rcParams.items() if k != "backend"} == before
 
@@ -159,3 +160,63 @@ def test_reproduce_writes_its_figures_under_the_results_unless_told(tiny_results
     assert main(["reproduce", "--figures-only", "--results", str(results), "--profile",
                  "ideal", "--figures", str(elsewhere)]) == 0
     assert (elsewhere / "step_kp.png").exists()
+
+
+@pytest.fixture(scope="module")
+def compiled_steps(tmp_path_factory):
+    """The step protocol as `relnet reproduce` stores it (compiled, a mismatched chip
+    calibrated first), and the same chip raw, 1 s trials: both kinds side by side."""
+    import functools
+
+    from relnet.network import calibration
+    root = tmp_path_factory.mktemp("reproduced")
+    with pytest.MonkeyPatch.context() as mp:     # the smallest calibration: what is drawn
+        mp.setattr(calibration, "CalibrationSettings", functools.partial(
+            calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05, max_per_input=2))
+        mp.setattr(calibration, "_DONE", {})
+        for calibrate in (True, False):
+            experiments.run_experiment(Protocol(
+                "step", trials=1, profile="dynapse1_mm10", duration_s=1.0,
+                engine="standalone", calibrate=calibrate), root, progress=False)
+    return root
+
+
+def _figure_script(results, out, *flags):
+    """Run figures/step_kp.py; the result files it drew (into ``out``, or by default)."""
+    import subprocess
+    import sys
+    from pathlib import Path
+    script = Path(__file__).parents[2] / "figures" / "step_kp.py"
+    where = ["--out", str(out)] if out else []
+    done = subprocess.run([sys.executable, str(script), "--results", str(results), *where,
+                           "--profile", "dynapse1_mm10", *flags],
+                          capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr
+    out = out or results / "figures"
+    return json.loads((out / "step_kp.sources.json").read_text())["results"]
+
+
+@pytest.mark.slow
+def test_a_figure_script_draws_what_reproduce_stored(compiled_steps, tmp_path):
+    """After `relnet reproduce` (compiled trials on a calibrated chip), the figure script
+    with its defaults draws those trials; with --raw, the raw ones run beside them."""
+    drawn = _figure_script(compiled_steps, tmp_path / "calibrated")
+    assert len(drawn) == 3 and all(p.endswith("_standalone_calibrated.json") for p in drawn)
+    # by default under the results, not over the published figures
+    raw = _figure_script(compiled_steps, None, "--raw")
+    assert len(raw) == 3 and not any("_calibrated" in p for p in raw)
+    assert all(p.endswith("_standalone.json") for p in raw)
+
+
+@pytest.mark.slow
+def test_reproduce_raw_draws_the_raw_trials(compiled_steps):
+    from relnet.cli.reproduce import _selection
+    from argparse import Namespace
+    args = Namespace(profile="dynapse1_mm10", engine="standalone", raw=True,
+                     figures_only=True, results=str(compiled_steps))
+    raw = figures.load_trials(compiled_steps, "step", _selection(args))
+    assert len(raw) == 5 and not any(k.endswith("_calibrated") for k in raw)
+    calibrated = figures.load_trials(compiled_steps, "step",
+                                     _selection(Namespace(**{**vars(args), "raw": False})))
+    assert len(calibrated) == 5 and all(k.endswith("_calibrated") for k in calibrated)
+

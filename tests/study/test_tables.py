@@ -8,7 +8,7 @@ import pytest
 from relnet.control.reduced import rmse_floor
 from relnet.study.experiments import PAPER
 from relnet.study.tables import rise_time_tables
-from relnet.study.trials import CONSISTENT_STEP, load_trials
+from relnet.study.trials import CONSISTENT_STEP, Selection, load_trials
 
 COMBOS = [(50, 0.75), (100, 0.75), (150, 0.75), (150, 0.005), (150, 5.0)]
 
@@ -43,7 +43,7 @@ def _rows(path):
 
 
 def test_each_number_is_the_mean_of_its_trials_beside_its_floor(results, tmp_path):
-    rise_time_tables(results, tmp_path / "out", "dynapse1_mm10")
+    rise_time_tables(results, tmp_path / "out", Selection("dynapse1_mm10"))
     kp_rows = _rows(tmp_path / "out" / "rise_time_vs_kp.csv")
     assert [r["Kp"] for r in kp_rows] == ["50", "100", "150"]
     for k, row in enumerate(kp_rows):
@@ -66,15 +66,15 @@ def test_each_number_is_the_mean_of_its_trials_beside_its_floor(results, tmp_pat
 
 
 def test_calibrated_trials_are_preferred_and_readings_kept_apart(results):
-    paper = load_trials(results, "step", "dynapse1_mm10")
+    paper = load_trials(results, "step", Selection("dynapse1_mm10"))
     assert "raw" not in paper and len(paper) == 10
-    other = load_trials(results, "step", "dynapse1_mm10", step=CONSISTENT_STEP)
+    other = load_trials(results, "step", Selection("dynapse1_mm10"), step=CONSISTENT_STEP)
     assert sorted(other) == [f"c{k}" for k in range(5)]
 
 
 def test_without_the_other_reading_the_table_has_the_papers_only(results, tmp_path):
     for path in (results / "step").glob("c*.json"):
         path.unlink()
-    rise_time_tables(results, tmp_path / "out", "dynapse1_mm10")
+    rise_time_tables(results, tmp_path / "out", Selection("dynapse1_mm10"))
     head = _rows(tmp_path / "out" / "rise_time_vs_kp.csv")[0]
     assert "rmse_floor" in head and not any(k.endswith("_step0.169") for k in head)
