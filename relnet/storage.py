@@ -181,6 +181,21 @@ class KeptFile:
     hint: str = ""
 
 
+#: The kept files this process has said it read: a reproduction reads a chip's file for
+#: every experiment, and one line says it.
+_TOLD: set = set()
+
+
+def shown(path: "str | Path") -> str:
+    """``path`` as a line on the terminal shows it: under the home folder as ``~/...``
+    (a rendered page or a shared log then names no one's home)."""
+    home = Path.home()
+    try:
+        return str(Path("~") / Path(path).relative_to(home))
+    except ValueError:
+        return str(path)
+
+
 def keep(kept: KeptFile, say: Callable[[str], None]) -> Path:
     """Make sure ``kept.path`` is there and sound: read it as kept, or (missing, or
     stale: removed and said) measure it, saying so before and after. Under a lock
@@ -196,11 +211,13 @@ def keep(kept: KeptFile, say: Callable[[str], None]) -> Path:
             for old in (path, *kept.companions):
                 Path(old).unlink(missing_ok=True)
         if path.exists():
-            say(f"{kept.subject}: {kept.verb} as kept in {path}{kept.hint}")
+            if path not in _TOLD:
+                say(f"{kept.subject}: {kept.verb} as kept in {shown(path)}{kept.hint}")
+                _TOLD.add(path)
             return path
         say(f"{kept.subject}: {kept.doing} on first use ...")
         t0 = time.perf_counter()
         kept.measure()
         say(f"{kept.subject}: {kept.verb} on first use in {time.perf_counter() - t0:.0f} s, "
-            f"kept in {path}{kept.hint}")
+            f"kept in {shown(path)}{kept.hint}")
     return path

@@ -11,6 +11,7 @@ nothing of the settings' chip again.
 from dataclasses import replace
 from typing import Optional
 
+from relnet.errors import UsageError
 from relnet.network.builder import build
 from relnet.network.calibration import checked_file, measured
 from relnet.network.chip_settings import AUTO, FRESH
@@ -31,8 +32,10 @@ def resolve_chip(settings: "ChipSettings", profile: "Profile | None" = None,
     placed when first asked for (:attr:`RunChip.netlist`).
 
     Brian2's random state is left as a ``fresh`` calibration left it: seed it after this.
+    A ``profile`` given must be the one the settings name (the run records, and a new
+    interpreter calibrating it reloads, the settings' profile).
     """
-    profile, model = profile or settings.chip(), neuron_model(settings)
+    profile, model = given_profile(settings, profile), neuron_model(settings)
     settings = with_kept_calibration(settings, profile, fresh_process=fresh_process,
                                      progress=progress)
     config, path = settings.network(), settings.calibration_file()
@@ -46,6 +49,19 @@ def resolve_chip(settings: "ChipSettings", profile: "Profile | None" = None,
                                    model.digest)
     return RunChip(profile, model, mismatch_seed, calibration, config, settings.dt_ms,
                    settings.chip_seed, path, add)
+
+
+def given_profile(settings: "ChipSettings", profile: "Profile | None") -> "Profile":
+    """``profile``, or the settings' own when none is given; a UsageError when it is
+    another chip than the one ``settings.profile`` names (another profile, or the same
+    one edited): the run would record one chip and run another."""
+    named = settings.chip()
+    if profile is None or profile is named or profile.digest == named.digest:
+        return profile or named
+    raise UsageError(f"the profile given ({profile.name}, {profile.digest}) is not the one "
+                     f"the settings name ({settings.flag('profile')} {settings.profile}: "
+                     f"{named.name}, {named.digest}); name it in the settings (an edited "
+                     f"profile as a .toml file) or give no profile")
 
 
 def recorded(settings: "ChipSettings", chip: RunChip) -> "ChipSettings":

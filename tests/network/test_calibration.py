@@ -124,7 +124,7 @@ def test_calibration_is_repeatable_and_round_trips(tmp_path, dynapse1, calibrate
 
 @pytest.mark.slow
 def test_openloop_with_calibrate_records_it_and_is_seeded(dynapse1, quick_calibration):
-    settings = OpenLoopSettings(n=N, hold_s=0.3, calibration="fresh", seed=3, chip_seed=CHIP)
+    settings = OpenLoopSettings(profile="dynapse1", n=N, hold_s=0.3, calibration="fresh", seed=3, chip_seed=CHIP)
     points = [(0.8, 0.2), (0.2, 0.6)]
     first = run_openloop(points, settings, dynapse1, progress=False)
     second = run_openloop(points, settings, dynapse1, progress=False)   # reuses it
@@ -138,7 +138,7 @@ def test_a_kept_calibration_file_is_read_back_not_measured_again(tmp_path, dynap
                                                                  quick_calibration):
     kept = tmp_path / "calibrations" / "chip1"
     points = [(0.8, 0.2), (0.2, 0.6)]
-    settings = OpenLoopSettings(n=N, hold_s=0.3, calibration=str(kept), seed=3,
+    settings = OpenLoopSettings(profile="dynapse1", n=N, hold_s=0.3, calibration=str(kept), seed=3,
                                 chip_seed=CHIP)
     keep_calibration(settings, kept, dynapse1)           # measured into the file
     measured = run_openloop(points, settings, dynapse1, progress=False)
@@ -154,10 +154,10 @@ def test_a_kept_calibration_file_is_read_back_not_measured_again(tmp_path, dynap
         read = run_openloop(points, settings, dynapse1, progress=False)
         assert read.points == measured.points
         assert read.settings["calibration"] == str(kept)
-    other_chip = OpenLoopSettings(n=N, hold_s=0.3, calibration=str(kept), chip_seed=CHIP + 1)
+    other_chip = OpenLoopSettings(profile="dynapse1", n=N, hold_s=0.3, calibration=str(kept), chip_seed=CHIP + 1)
     with pytest.raises(UsageError, match="chip_seed is 1, this run's is 2"):
         run_openloop(points, other_chip, dynapse1, progress=False)
-    no_file = OpenLoopSettings(n=N, hold_s=0.3, calibration=str(tmp_path / "none"))
+    no_file = OpenLoopSettings(profile="dynapse1", n=N, hold_s=0.3, calibration=str(tmp_path / "none"))
     with pytest.raises(UsageError, match="no such calibration"):
         run_openloop(points, no_file, dynapse1, progress=False)
 

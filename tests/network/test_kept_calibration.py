@@ -54,7 +54,7 @@ def test_a_mismatched_chip_is_calibrated_on_first_use_then_read_back(dynapse1, k
                                                                      capsys, monkeypatch,
                                                                      quick_calibration):
     # what is kept and read back, not what it chooses: the smallest calibration does
-    settings = OpenLoopSettings(n=N, hold_s=0.3, seed=3, chip_seed=1)
+    settings = OpenLoopSettings(profile="dynapse1", n=N, hold_s=0.3, seed=3, chip_seed=1)
     first = run_openloop(POINTS, settings, dynapse1, progress=False)
     said = capsys.readouterr().err
     path = kept_calibration.kept_path(settings, dynapse1)
@@ -114,7 +114,7 @@ def test_a_network_prepared_with_auto_is_the_kept_calibrations_as_a_run_is(
         dynapse1, ideal, kept_dir, capsys, quick_calibration):
     """``prepare`` resolves ``auto`` as a run does: a mismatched chip gets its kept
     calibration (measured on first use, then read), a chip without mismatch none."""
-    settings = OpenLoopSettings(n=4, chip_seed=1)
+    settings = OpenLoopSettings(n=4, chip_seed=1, profile="dynapse1")
     built = prepare(settings, dynapse1)
     assert "calibrated on first use" in capsys.readouterr().err
     chip = resolve_chip(settings, dynapse1)
@@ -125,7 +125,8 @@ def test_a_network_prepared_with_auto_is_the_kept_calibrations_as_a_run_is(
     chosen = Calibration.load(kept).apply(nominal)
     assert [list(p.multiplicity) for p in built.netlist.projections] == \
         [list(p.multiplicity) for p in chosen.projections]
-    assert resolve_chip(settings, ideal).calibration is None
+    ideal_chip = OpenLoopSettings(n=4, chip_seed=1, profile="ideal")
+    assert resolve_chip(ideal_chip, ideal).calibration is None
 
 
 @pytest.mark.slow
@@ -149,3 +150,23 @@ def test_an_experiments_calibration_of_an_edited_profile_is_measured_again(tmp_p
     said = capsys.readouterr().err
     assert "cannot serve this chip" in said and "profile_digest" in said
     assert Calibration.load(path).profile_digest == edited.digest
+
+
+def test_a_kept_file_is_said_read_once_a_process_and_names_no_home(tmp_path, monkeypatch):
+    """A reproduction reads a chip's kept file for every experiment: one line says so;
+    a path under the home folder is shown as ~/..., so no rendered page names a home."""
+    from pathlib import Path
+
+    from relnet import storage
+    monkeypatch.setattr(storage, "_TOLD", set())
+    monkeypatch.setattr(Path, "home", classmethod(lambda cls: tmp_path))
+    path = tmp_path / "cache" / "chip.npz"
+    kept = storage.KeptFile(path, "chip 1", "calibrated", "calibrating", lambda: None,
+                            lambda: path.write_bytes(b"x"))
+    said = []
+    for _ in range(3):
+        storage.keep(kept, said.append)
+    assert [line.split(":")[1].split(" in ")[0].strip() for line in said] == \
+        ["calibrating on first use ...", "calibrated on first use", "calibrated as kept"]
+    assert all(str(tmp_path) not in line for line in said)
+    assert said[-1] == "chip 1: calibrated as kept in ~/cache/chip.npz"
