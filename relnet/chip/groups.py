@@ -7,7 +7,7 @@ from brian2.devices.device import RuntimeDevice
 from relnet.chip import equations, mismatch
 from relnet.chip.codegen import code_object_class
 from relnet.chip.model import load_model
-from relnet.chip.quantities import parse_quantity
+from relnet.chip.quantities import format_current, parse_quantity
 from relnet.errors import UsageError
 
 _UNIT = {"amp": amp, "farad": farad}
@@ -68,7 +68,27 @@ def neuron_parameters(n, profile, parameters=None, seed=None, blocks=None):
         if key not in values:
             raise UsageError(f"unknown neuron parameter {key!r}")
         values[key] = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
+        _require_makeable(key, values[key], profile)
     return mismatch.apply(values, mismatch.draw_factors(profile, n, seed, blocks))
+
+
+def _require_makeable(key: str, values: np.ndarray, profile: "Profile") -> None:
+    """A UsageError unless the chip can set parameter ``key`` to each of ``values``: a
+    bias above the leakage floor and within the generator (weights and ``Ireset`` may sit
+    below the floor), a positive capacitance; as the profiles, ``--set`` and the checker
+    require."""
+    if key in equations.PARAMETERS["capacitances"]:
+        if not np.all(values > 0):
+            raise UsageError(f"neuron parameter {key} = {values.min():g} F: a capacitance "
+                             f"must be positive")
+        return
+    if key not in equations.PARAMETERS["currents"]:
+        return
+    for value in np.unique(values):
+        why = profile.bias_problem(key, float(value))
+        if why:
+            raise UsageError(f"neuron parameter {key} = {format_current(float(value))}: "
+                             f"{why}")
 
 
 def make_neuron_group(n: int, profile: "Profile", parameters: "dict | None" = None,

@@ -105,3 +105,20 @@ def test_fi_at_the_default_dt_converges_against_0p05_ms(dynapse1, control):
     # 1 Hz: one spike in the 1 s count window
     assert np.all(np.abs(control - fine)[firing] <= 0.05 * fine[firing] + 1.0)
     assert np.array_equal(control > 0, firing) or abs(int((control > 0).sum()) - int(firing.sum())) <= 1
+
+
+@pytest.mark.parametrize("call", ["neuron_parameters", "make_neuron_group", "characterise"])
+def test_the_python_api_refuses_a_bias_the_chip_cannot_make(dynapse1, call):
+    """0.1 pA is below the leakage floor (0.5 pA): refused as the profiles, --set and the
+    checker refuse it, naming the parameter; a weight may sit below it (0: off)."""
+    from relnet.chip.groups import neuron_parameters
+    from relnet.errors import UsageError
+    make = {"neuron_parameters": lambda p: neuron_parameters(4, dynapse1, p),
+            "make_neuron_group": lambda p: make_neuron_group(4, dynapse1, p),
+            "characterise": lambda p: characterise(dynapse1, overrides=p)}[call]
+    with pytest.raises(UsageError, match=r"Itau_mem = 0\.1 pA: at or below the leakage floor"):
+        make({"Itau_mem": 0.1e-12})
+    with pytest.raises(UsageError, match="Cmem .* capacitance must be positive"):
+        make({"Cmem": 0.0})
+    if call == "neuron_parameters":
+        assert neuron_parameters(4, dynapse1, {"Iw_fast_exc": 0.0})["Iw_fast_exc"][0] == 0.0
