@@ -51,17 +51,20 @@ def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False, cont
         ["controller", "ki", "kd", "terms"] if controller else [])
     add_params(parser, LoopSettings, only=run_options, defaults={"engine": SWEEP_ENGINE})
     if calibrate:
-        parser.add_argument("--calibrate", action="store_true",
-                            help="calibrate each chip first (the default: relnet calibrate, "
-                            "on the runtime engine), kept in OUT/calibrations/ and reused")
+        # each chip is calibrated first unless --raw (kept in OUT/calibrations/)
         parser.add_argument("--raw", action="store_true",
-                            help="run the chips uncalibrated, as they come")
+                            help="run the chips uncalibrated, as they come (by default "
+                            "each is calibrated first, kept in OUT/calibrations/ and reused)")
+        parser.add_argument("--calibrate", action="store_true", help=argparse.SUPPRESS)
     if extra is not None:
         extra(parser)
     args = parser.parse_args()
     if calibrate:
         if args.raw and args.calibrate:
             parser.error("--raw and --calibrate: choose one")
+        if args.calibrate:
+            print(f"{Path(sys.argv[0]).name}: --calibrate is the default and will go; "
+                  f"leave it out (--raw runs the chips as they come)", file=sys.stderr)
         args.calibrate = not args.raw
     args.workers = settings_from(SweepOptions, args).workers
     if engine:

@@ -1,10 +1,11 @@
 """The time step: the network at the default dt (0.1 ms) against another (0.05 ms).
 
-The f-I curve converges at 0.1 ms (tests/test_neuron.py); this checks the network.
+The f-I curve converges at 0.1 ms (tests/chip/test_neuron.py); this checks the network.
 Closed loop: the step 0.3 -> 0.85 at Kp = 100, tau = 0.75 s with --trials Poisson seeds
 on one chip at each dt; per measure mean and std, the largest paired difference (same
 seeds), a Welch test and whether the means agree within the trial-to-trial spread.
 Open loop: the 8 x 8 grid's decode RMSE on --chips chips (default 3) at each dt.
+Both on --engine (auto: the compiled loop where a C++ compiler works).
 The default-dt step trials are those under results/step (shared with the other
 scripts); the others go to results/dt_convergence/. Resumable, like every sweep.
 
@@ -18,6 +19,7 @@ from relnet.chip.quantities import require_positive
 from relnet.network.builder import DEFAULT_DT_MS
 from relnet.storage import write_json_atomic
 from relnet.study.compare import compare_samples, print_comparison
+from relnet.study.experiments import pool_options
 from relnet.study.openloop_studies import ablation_trial
 from relnet.study.sweep import run_trials
 
@@ -53,10 +55,12 @@ def main():
 
     chips = range(1, args.chips + 1)
     tasks = [(key(dt, seed), ablation_trial,
-              dict(profile=args.profile, without=[], seed=seed, points=0, grid=8, dt_ms=dt))
+              dict(profile=args.profile, without=[], seed=seed, points=0, grid=8, dt_ms=dt,
+                   engine=args.engine))
              for dt in steps for seed in chips]
     grid = run_trials(tasks, out / "dt_convergence" / "openloop", desc="open-loop grid",
-                      workers=args.workers, executor=executor(args))
+                      workers=args.workers, executor=executor(args, args.engine),
+                      **pool_options(args.engine))
     openloop = {}
     for dt, label in zip(steps, labels):
         rmse = [grid[key(dt, seed)]["rmse"] for seed in chips]

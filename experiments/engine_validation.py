@@ -22,7 +22,7 @@ FIGURES = ()
 
 
 def main():
-    args = parse(__doc__, trials=10)
+    args = parse(__doc__, trials=10, engine=False)     # it runs both engines
     results = {engine: run_protocol(args, protocol_of(args, "step", engine=engine,
                                                       kp_values=(100.0,), tau_values=()))
                for engine in ("runtime", "standalone")}

@@ -5,11 +5,12 @@ Kp 100: 0.011 to 0.088). This asks whether the network's decoded error is to bla
 with a held at the target (0.85) and b swept across it, the decoded c crosses zero at
 some b0, and a P controller on that chip should come to rest there. Each chip's b0 is
 printed beside where the closed loop (step 0.3 -> 0.85, Kp 100, tau 0.75 s, same chip)
-actually rests. With --calibrate each chip is calibrated first (relnet.network.calibration),
-for both runs, and its calibration kept in results/calibrations/ (which the other
-experiments' --calibrate reuse). Results per chip under results/fixed_point/ (resumable).
+actually rests. Each chip is calibrated first (relnet.network.calibration), for both
+runs, and its calibration kept in results/calibrations/ (which the other experiments
+reuse); --raw runs the chips as they come. Results per chip under results/fixed_point/
+(resumable).
 
-    python experiments/fixed_point.py [--chips 5] [--profile dynapse1_mm10] [--calibrate]
+    python experiments/fixed_point.py [--chips 5] [--profile dynapse1_mm10] [--raw]
                                       [--engine auto|runtime|standalone]
 """
 from pathlib import Path

@@ -105,3 +105,60 @@ def test_every_user_guide_page_is_linked_from_the_site_index_and_the_readme():
     for page in sorted(guide):
         assert re.search(rf"^{re.escape(page)}$", index, re.M), f"{page} not in docs/index.md"
         assert f"(docs/{page}.md)" in readme, f"{page} not linked from the README"
+
+
+#: What the README's placeholders stand for when its command lines are parsed.
+_PLACEHOLDERS = {"K": "100", "T": "0.75", "N": "2", "S": "3", "F": "out.png",
+                 "FILE": "out.json", "8": "8", "10": "10", "0.1": "0.1", "0.05": "0.05"}
+
+
+def _glance_rows():
+    """The command lines of the README's "Commands at a glance", each alternative of
+    an ``a|b`` written out, ``[...]`` options included."""
+    text = (ROOT / "README.md").read_text()
+    table = text.split("## Commands at a glance", 1)[1].split("\n\n", 2)[1]
+    rows = []
+    for line in table.splitlines()[2:]:
+        command = line.split("`")[1].replace("\\|", "|")
+        words = re.sub(r"[\[\]]", " ", command).split()[1:]
+        first = [w for w in words if not w.startswith("-")][:2]
+        choices = [alt for alt in (first[-1].split("|") if "|" in first[-1] else [None])]
+        for choice in choices:
+            line_words = []
+            for word in words:
+                if word == first[-1] and choice:
+                    word = choice
+                elif "|" in word:                 # a flag's value: its first choice
+                    word = word.split("|")[0]
+                line_words.append(_PLACEHOLDERS.get(word, word))
+            rows.append(line_words)
+    return rows
+
+
+def test_every_command_at_a_glance_parses_as_written_and_its_help_lists_its_flags(
+        tmp_path, monkeypatch, capsys):
+    """Each line of the README's table: its command's --help names every flag the line
+    shows, the line parses as written (placeholders filled in), and an unknown flag
+    beside it is one line and exit 2."""
+    from relnet.cli.main import main
+    from relnet.cli.parsers import build_parser
+    monkeypatch.chdir(tmp_path)
+    rows = _glance_rows()
+    assert len(rows) >= 10
+    for words in rows:
+        command = [w for w in words if not w.startswith("-")][:2]
+        command = command[:2] if command[0] == "run" else command[:1]
+        if command == ["cache"]:
+            command += [w for w in words if w in ("list", "clear")][:1]
+        with pytest.raises(SystemExit) as done:
+            build_parser().parse_args([*command, "--help"])
+        assert done.value.code == 0
+        helped = capsys.readouterr().out
+        for flag in (w for w in words if w.startswith("--")):
+            assert flag in helped, (words, flag)
+        build_parser().parse_args(words)                  # accepted as written
+        with pytest.raises(SystemExit) as refused:
+            main([*words, "--no-such-flag"])
+        assert refused.value.code == 2
+        err = capsys.readouterr().err
+        assert "--no-such-flag" in err and err.count("\n") == 1

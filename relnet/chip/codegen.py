@@ -15,7 +15,7 @@ helpers (what Brian2's C++ targets do already), takes each array's data pointer 
 the buffer protocol, and drops the namespace loads nothing reads. For 1100 neurons the
 update went from 30.7 to 18.3 us a step (its fixed cost from 4.1 to 1.4 us, its cost per
 neuron from 24 to 16 ns), the threshold from 2.4 to 1.6 us and the reset from 1.5 to
-0.8 us; the spike trains are Brian2's own (tests/test_codegen.py).
+0.8 us; the spike trains are Brian2's own (tests/chip/test_codegen.py).
 
 What changes for a model: a division by zero gives inf or nan, as in numpy and in C++
 standalone, instead of raising ZeroDivisionError. Code with an integer floor division

@@ -1,4 +1,5 @@
 """``relnet bench``: how fast the simulation runs on this machine."""
+from relnet.chip.profiles import load_profile
 from relnet.chip.quantities import require_positive
 from relnet.cli.options import report, time_step
 from relnet.errors import UsageError
@@ -19,10 +20,11 @@ def run(args):
     if args.repeat < 1:
         raise UsageError(f"--repeat {args.repeat}: must be at least 1")
     r = run_bench(duration, quick=args.quick, progress=say, dt_ms=time_step(args.dt_ms),
-                  repeats=args.repeat)
+                  repeats=args.repeat, profile_name=load_profile(args.profile).name)
     if args.reproduce:
         if say:
-            say("relnet reproduce --quick from empty results and caches (minutes)")
+            say("relnet reproduce --quick from empty results and caches, at its own "
+                "settings: --dt, --duration and --profile are not its (minutes)")
         timed = reproduce_quick()
         r["reproduce_quick_s"] = timed.get("reproduce_quick_s")
         if "error" in timed:

@@ -1,7 +1,7 @@
 """``relnet check`` (does a netlist fit the chip) and ``relnet export-netlist``."""
 from relnet.chip.profiles import load_profile
 from relnet.cli.deploy import netlist_of_config
-from relnet.cli.options import network_config, print_json
+from relnet.cli.options import network_config, print_json, report
 from relnet.errors import PlacementError, UsageError
 from relnet.netlist import netlist as nl
 from relnet.netlist.checker import Report, bias_violations, check
@@ -52,6 +52,7 @@ def run_export(args):
     profile = load_profile(args.profile)
     net = placed_netlist(profile, network_config(args))
     nl.save(net, args.out)
-    print(f"wrote {args.out}: {net.neurons} neurons, {len(net.projections)} projections, "
-          f"placed on {profile.name}")
-    return 0
+    data = {"out": str(args.out), "netlist": net.name, "neurons": net.neurons,
+            "projections": len(net.projections), "profile": profile.name}
+    return report(args, data, f"wrote {args.out}: {net.neurons} neurons, "
+                  f"{len(net.projections)} projections, placed on {profile.name}")

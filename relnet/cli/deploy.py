@@ -1,5 +1,6 @@
 """``relnet export-config``: the checked network as the board's configuration; and the
 reading back that ``relnet check --config`` does."""
+import sys
 from pathlib import Path
 
 from relnet.chip.profiles import load_profile
@@ -15,6 +16,10 @@ def run_export_config(args):
     profile = load_profile(args.profile)
     net = nl.load(args.netlist) if args.netlist else relational_netlist()
     chosen = args.format or ("samna" if _samna_imports(profile.family) else "json")
+    if args.format is None and chosen == "json":
+        print(f"relnet export-config: samna does not import here ({profile.family or 'no'} "
+              f"family; pip install \".[samna]\" on Python 3.10): writing relnet's JSON "
+              f"(--format json says so, --format samna requires samna)", file=sys.stderr)
     if chosen == "samna":
         samna_config.samna_module(profile.family)   # says how to install it, before any work
     try:

@@ -88,6 +88,7 @@ def add_check_and_export(sub):
     p.add_argument("--out", required=True, metavar="FILE")
     add_profile(p)
     add_network(p)
+    add_json(p)
     p.set_defaults(handler="relnet.cli.check:run_export",
                    front="relnet.cli.front:check_output_file")
 
@@ -150,6 +151,7 @@ def add_reproduce(sub):
     p.add_argument("--raw", action="store_true", help="run the closed-loop experiments on "
                    "the chips as they come (by default a mismatched chip is calibrated "
                    "first, kept in RESULTS/calibrations/)")
+    add_json(p)
     p.set_defaults(handler="relnet.cli.reproduce:run", front="relnet.cli.front:check_reproduce")
 
 
@@ -179,7 +181,9 @@ def add_bench(sub):
                    help="runs per runtime RTF, of which the median is reported (default 3)")
     p.add_argument("--reproduce", action="store_true",
                    help="also time relnet reproduce --quick from an empty results folder "
-                   "and empty relnet caches, in a scratch folder (minutes)")
+                   "and empty relnet caches, in a scratch folder (minutes), as it runs "
+                   "by default: --dt, --duration and --profile set the other measurements")
+    add_profile(p)
     add_json(p)
     p.set_defaults(handler="relnet.cli.bench:run")
 

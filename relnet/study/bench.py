@@ -181,18 +181,20 @@ print(json.dumps({{"cold_start_s": time.perf_counter() - tick}}))
     return _subprocess(code, "cold_cache")
 
 
-def _bench_trial(seed, duration_s, dt_ms=DEFAULT_DT_MS):
-    settings = LoopSettings(kp=100, duration_s=duration_s, profile=BENCH_PROFILE, seed=seed,
+def _bench_trial(seed, duration_s, dt_ms=DEFAULT_DT_MS, profile_name=BENCH_PROFILE):
+    settings = LoopSettings(kp=100, duration_s=duration_s, profile=profile_name, seed=seed,
                             chip_seed=seed, dt_ms=dt_ms, calibration="raw")
     result = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings,
-                             load_profile(BENCH_PROFILE), progress=False)
+                             load_profile(profile_name), progress=False)
     return {"rmse": result.measures["rmse"]}
 
 
-def parallel_efficiency(workers=2, trials=4, duration_s=3.0, dt_ms=DEFAULT_DT_MS):
+def parallel_efficiency(workers=2, trials=4, duration_s=3.0, dt_ms=DEFAULT_DT_MS,
+                        profile_name=BENCH_PROFILE):
     """Speed-up of ``trials`` independent trials on ``workers`` local processes over one
     process, divided by ``workers`` (1.0 = perfect)."""
-    tasks = [(f"t{k}", _bench_trial, {"seed": k, "duration_s": duration_s, "dt_ms": dt_ms})
+    tasks = [(f"t{k}", _bench_trial, {"seed": k, "duration_s": duration_s, "dt_ms": dt_ms,
+                                      "profile_name": profile_name})
              for k in range(trials)]
     walls = {}
     for n in (1, workers):
@@ -224,20 +226,21 @@ def reproduce_quick(engine=None):
     return {"reproduce_quick_s": wall}
 
 
-def run_bench(duration_s=5.0, quick=False, progress=None, dt_ms=DEFAULT_DT_MS, repeats=3):
-    """Measure everything ``relnet bench`` reports at time step ``dt_ms``; return one
-    dict. The runtime RTFs are medians of ``repeats`` runs: on a shared virtual machine
-    one run can be 20 % off the next."""
+def run_bench(duration_s=5.0, quick=False, progress=None, dt_ms=DEFAULT_DT_MS, repeats=3,
+              profile_name=BENCH_PROFILE):
+    """Measure everything ``relnet bench`` reports on chip ``profile_name`` at time step
+    ``dt_ms``; return one dict. The runtime RTFs are medians of ``repeats`` runs: on a
+    shared virtual machine one run can be 20 % off the next."""
     say = progress or (lambda text: None)
-    result = {"profile": BENCH_PROFILE, "duration_s": duration_s, "dt_s": dt_ms * 1e-3,
+    chip = dict(profile_name=profile_name, dt_ms=dt_ms)
+    result = {"profile": profile_name, "duration_s": duration_s, "dt_s": dt_ms * 1e-3,
               "cpu": cpu_name(), "quick": quick, "repeats": repeats}
     say(f"bare network (runtime, Cython), {repeats} runs")
     result["rtf_bare"], result["brian_objects"], result["rtf_bare_runs"] = rtf_bare(
-        duration_s, dt_ms=dt_ms, repeats=repeats)
+        duration_s, repeats=repeats, **chip)
     say(f"closed loop with the pymunk plant, {repeats} runs")
     (result["rtf_closed_loop"], result["brian_objects_closed_loop"],
-     result["rtf_closed_loop_runs"]) = rtf_closed_loop(duration_s, dt_ms=dt_ms,
-                                                        repeats=repeats)
+     result["rtf_closed_loop_runs"]) = rtf_closed_loop(duration_s, repeats=repeats, **chip)
     result["closed_loop_over_bare"] = result["rtf_closed_loop"] / result["rtf_bare"]
     if quick:
         result["rtf_standalone_bare"] = result["standalone_compile_s"] = None
@@ -247,13 +250,13 @@ def run_bench(duration_s=5.0, quick=False, progress=None, dt_ms=DEFAULT_DT_MS, r
                              "(quick mode)")
         return result
     say("bare network in cpp_standalone (compiles)")
-    sa = standalone_bare(duration_s, dt_ms=dt_ms)
+    sa = standalone_bare(duration_s, **chip)
     result["rtf_standalone_bare"] = sa.get("rtf")
     result["standalone_compile_s"] = sa.get("compile_s")
     if "error" in sa:
         result["standalone_error"] = sa["error"]
     say("closed loop in cpp_standalone (compiles, then reruns with new Kp, tau, seeds)")
-    loop = standalone_closed_loop(duration_s, dt_ms=dt_ms)
+    loop = standalone_closed_loop(duration_s, **chip)
     if "error" in loop:
         result["standalone_closed_loop_error"] = loop["error"]
     else:
@@ -266,11 +269,11 @@ def run_bench(duration_s=5.0, quick=False, progress=None, dt_ms=DEFAULT_DT_MS, r
             result["standalone_closed_loop_over_bare"] = (loop["rtf"]
                                                           / result["rtf_standalone_bare"])
     say("parallel efficiency (4 trials, 1 vs 2 processes)")
-    eff, walls = parallel_efficiency(workers=min(2, os.cpu_count() or 1), dt_ms=dt_ms)
+    eff, walls = parallel_efficiency(workers=min(2, os.cpu_count() or 1), **chip)
     result["parallel_efficiency"] = eff
     result["parallel_walls_s"] = {str(k): v for k, v in walls.items()}
     say("cold start with an empty Cython cache")
-    cold = cold_start(dt_ms=dt_ms)
+    cold = cold_start(**chip)
     result["cold_start_s"] = cold.get("cold_start_s")
     if "error" in cold:
         result["cold_start_error"] = cold["error"]

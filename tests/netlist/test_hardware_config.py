@@ -168,3 +168,25 @@ def test_cli_exports_checks_back_and_refuses_what_does_not_fit(tmp_path, capsys)
     said = capsys.readouterr()
     assert "fan_in" in said.out and "fan_in" in said.err
     assert not refused.exists() and not list(tmp_path.glob("refused*"))
+
+
+def test_export_config_says_which_format_it_chose_without_one_given(tmp_path, capsys):
+    """The default is samna's format where samna imports; elsewhere relnet's JSON, said
+    in one line on stderr, not silently."""
+    from relnet.cli.main import main
+    from relnet.netlist import samna_config
+    from relnet.errors import UsageError
+    try:
+        samna_config.samna_module("dynapse1")
+        has_samna = True
+    except UsageError:
+        has_samna = False
+    out = tmp_path / "board.json"
+    assert main(["export-config", "--out", str(out), "--json"]) == 0
+    said = capsys.readouterr()
+    assert json.loads(said.out)["format"] == ("samna" if has_samna else "json")
+    if has_samna:
+        assert said.err == ""
+    else:
+        assert said.err.count("\n") == 1 and "samna does not import" in said.err
+        assert "relnet's JSON" in said.err
