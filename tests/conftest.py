@@ -1,10 +1,28 @@
 """Shared fixtures. Brian2 compiles each new model once (Cython cache); the fixtures
 keep the number of distinct simulations small so the suite stays quick."""
+import importlib
 import os
 
 import pytest
 
 from relnet.chip.profiles import load_profile
+
+#: The optional packages this run must have, comma-separated (CI sets it: where the
+#: install step named an extra, a package of it missing is a broken install).
+REQUIRED_ENV = "RELNET_REQUIRE"
+
+
+def optional_package(name: str):
+    """The module ``name``: the tests that need it are skipped where it is not installed,
+    unless :data:`REQUIRED_ENV` names it, where its absence fails them."""
+    required = {m.strip() for m in os.environ.get(REQUIRED_ENV, "").split(",") if m.strip()}
+    if name in required:
+        try:
+            return importlib.import_module(name)
+        except ImportError as err:
+            pytest.fail(f"{name} is required here ({REQUIRED_ENV}) and does not import: "
+                        f"{err}", pytrace=False)
+    return pytest.importorskip(name)
 
 
 @pytest.fixture(scope="session")

@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import optional_package
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "docs"))
@@ -32,7 +33,7 @@ def _first_line(package, name):
 @pytest.fixture(scope="module")
 def reference_html(tmp_path_factory):
     """The reference pages alone, built as the site builds them."""
-    sphinx = pytest.importorskip("sphinx.cmd.build")
+    sphinx = optional_package("sphinx.cmd.build")
     import _reference
     src = tmp_path_factory.mktemp("docs")
     _reference.write_reference(src / "reference")

@@ -4,8 +4,9 @@ import json
 
 import numpy as np
 import pytest
+from conftest import optional_package
 
-samna = pytest.importorskip("samna")
+samna = optional_package("samna")
 
 from relnet.cli.main import main                                    # noqa: E402
 from relnet.netlist import hardware_config as hc                    # noqa: E402

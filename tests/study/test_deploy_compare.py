@@ -1,8 +1,9 @@
 """relnet's one-core DYNAP-SE2 configuration beside Rockpool's (needs rockpool 3.1.0:
 ``pip install ".[validate]"``; with samna, Rockpool's own config_from_specification)."""
 import pytest
+from conftest import optional_package
 
-pytest.importorskip("rockpool")
+optional_package("rockpool")
 
 from relnet.chip.profiles import load_profile               # noqa: E402
 from relnet.study import deploy_compare                      # noqa: E402

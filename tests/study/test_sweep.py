@@ -2,6 +2,7 @@
 import json
 
 import pytest
+from conftest import optional_package
 
 from relnet.study.sweep import (Executors, prepare_dask_workers, run_trials, shared_pool,
                                 spec_digest)
@@ -158,7 +159,7 @@ def _loop_trial(seed):
 
 @pytest.mark.slow
 def test_dask_local_cluster_gives_the_local_results(tmp_path):
-    distributed = pytest.importorskip("dask.distributed")
+    distributed = optional_package("dask.distributed")
     _loop_trial(1)       # compile here once, so the workers find a warm cache
     trials = [(f"t{s}", _loop_trial, {"seed": s}) for s in (1, 2)]
     local = run_trials(trials, tmp_path / "local", workers=1, progress=False)
