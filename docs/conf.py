@@ -15,6 +15,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 from _gallery import write_gallery          # noqa: E402
+from _notebooks import notebook_settings    # noqa: E402
 from _reference import write_reference      # noqa: E402
 
 project = "relnet"
@@ -31,9 +32,7 @@ source_suffix = {".md": "myst-nb", ".rst": "restructuredtext"}
 exclude_patterns = ["_build", "notes/README.md", "**/.ipynb_checkpoints"]
 myst_enable_extensions = ["dollarmath", "colon_fence"]
 myst_heading_anchors = 3
-nb_execution_mode = os.environ.get("RELNET_DOCS_EXECUTE", "force")
-nb_execution_timeout = 300
-nb_execution_raise_on_error = True
+globals().update(notebook_settings(os.environ.get("RELNET_DOCS_EXECUTE", "force")))
 numpydoc_show_class_members = False
 numpydoc_validation_checks = set()
 autodoc_member_order = "bysource"

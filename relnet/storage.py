@@ -220,4 +220,5 @@ def keep(kept: KeptFile, say: Callable[[str], None]) -> Path:
         kept.measure()
         say(f"{kept.subject}: {kept.verb} on first use in {time.perf_counter() - t0:.0f} s, "
             f"kept in {shown(path)}{kept.hint}")
+        _TOLD.add(path)
     return path

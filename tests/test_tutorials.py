@@ -33,3 +33,30 @@ def test_the_tutorial_runs(name, tmp_path):
 def test_there_are_the_four_tutorials():
     assert {p.stem for p in TUTORIALS.glob("*.md")} == {"neuron", "netlist", "closed_loop",
                                                        "sweep"}
+
+
+@pytest.mark.slow
+def test_a_tutorial_built_under_agg_shows_its_figures_and_no_stderr(tmp_path):
+    """The site's build of the neuron tutorial with MPLBACKEND=Agg in the environment,
+    as on a headless machine: its figure is in the page (the kernel draws inline), and
+    no cell output holds the home folder or a compiler's warning."""
+    from conftest import optional_package
+    optional_package("sphinx.cmd.build")
+    docs = TUTORIALS.parent
+    src = tmp_path / "src"
+    (src / "tutorials").mkdir(parents=True)
+    (src / "tutorials" / "neuron.md").write_text((TUTORIALS / "neuron.md").read_text())
+    (src / "index.md").write_text("# t\n\n```{toctree}\ntutorials/neuron\n```\n")
+    (src / "conf.py").write_text(
+        f"import sys\nsys.path.insert(0, {str(docs)!r})\n"
+        "from _notebooks import notebook_settings\n"
+        "extensions = ['myst_nb']\nglobals().update(notebook_settings('force'))\n")
+    env = dict(os.environ, MPLBACKEND="Agg")
+    done = subprocess.run([sys.executable, "-m", "sphinx", "-q", "-b", "html", str(src),
+                           str(tmp_path / "html")], env=env, capture_output=True, text=True,
+                          timeout=900, cwd=tmp_path)
+    assert done.returncode == 0, done.stderr[-3000:]
+    page = (tmp_path / "html" / "tutorials" / "neuron.html").read_text()
+    assert page.count("<img") >= 1 and ".png" in page
+    assert str(Path.home()) not in page
+    assert not re.search(r"warning:|Cython|g\+\+|\bcc1plus\b", page)

@@ -3,6 +3,7 @@ import dataclasses
 
 import pytest
 
+from relnet import storage
 from relnet.cli.main import main
 from relnet.control.openloop import run_openloop
 from relnet.control.settings import LoopSettings, OpenLoopSettings
@@ -66,6 +67,7 @@ def test_a_mismatched_chip_is_calibrated_on_first_use_then_read_back(dynapse1, k
         raise AssertionError("the kept calibration was measured again")
     monkeypatch.setattr(calibration, "calibrate", no_measuring)
     monkeypatch.setattr(calibration, "_DONE", {})
+    storage._TOLD.clear()          # said again, as by a new process
     again = run_openloop(POINTS, settings, dynapse1, progress=False)
     assert "calibrated as kept in" in capsys.readouterr().err
     assert again.points == first.points
@@ -106,6 +108,7 @@ def test_a_damaged_kept_calibration_is_said_and_measured_again(dynapse1, kept_di
     said = capsys.readouterr().err
     assert "cannot serve this chip" in said and "calibrated on first use" in said
     assert Calibration.load(got.calibration).chip_seed == 1
+    storage._TOLD.clear()          # said again, as by a new process
     kept_calibration.with_kept_calibration(settings, dynapse1)
     assert "calibrated as kept" in capsys.readouterr().err
 
@@ -117,6 +120,7 @@ def test_a_network_prepared_with_auto_is_the_kept_calibrations_as_a_run_is(
     settings = OpenLoopSettings(n=4, chip_seed=1, profile="dynapse1")
     built = prepare(settings, dynapse1)
     assert "calibrated on first use" in capsys.readouterr().err
+    storage._TOLD.clear()          # said again, as by a new process
     chip = resolve_chip(settings, dynapse1)
     assert "calibrated as kept" in capsys.readouterr().err
     kept = kept_calibration.kept_path(settings, dynapse1)
@@ -140,8 +144,10 @@ def test_an_experiments_calibration_of_an_edited_profile_is_measured_again(tmp_p
     from relnet.study.experiments import measure_calibrations
     profile = load_profile("dynapse1_mm10")
     path = tmp_path / "calibrations" / "dynapse1_mm10_chip1"
+    storage._TOLD.clear()          # said again, as by a new process
     measure_calibrations(profile, {(str(path), 1, None)}, progress=False)
     assert "calibrated on first use" in capsys.readouterr().err
+    storage._TOLD.clear()          # said again, as by a new process
     measure_calibrations(profile, {(str(path), 1, None)}, progress=False)
     assert "calibrated as kept" in capsys.readouterr().err
     edited = dataclasses.replace(profile, mismatch={**profile.mismatch, "currents": 0.12})
@@ -167,6 +173,9 @@ def test_a_kept_file_is_said_read_once_a_process_and_names_no_home(tmp_path, mon
     for _ in range(3):
         storage.keep(kept, said.append)
     assert [line.split(":")[1].split(" in ")[0].strip() for line in said] == \
-        ["calibrating on first use ...", "calibrated on first use", "calibrated as kept"]
+        ["calibrating on first use ...", "calibrated on first use"]
     assert all(str(tmp_path) not in line for line in said)
+    assert said[-1].endswith("kept in ~/cache/chip.npz")
+    monkeypatch.setattr(storage, "_TOLD", set())          # another process
+    storage.keep(kept, said.append)
     assert said[-1] == "chip 1: calibrated as kept in ~/cache/chip.npz"

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from brian2 import seed
 
+from relnet import storage
 from relnet.control.closed_loop import loop_network
 from relnet.control.settings import LoopSettings, OpenLoopSettings
 from relnet.errors import UsageError
@@ -67,7 +68,10 @@ def test_a_trim_is_kept_and_measured_again_after_a_new_calibration(tmp_path):
             calibration)}))
     said = []
     kept_trim.keep_trim(trim, calibration, measure, said.append)
+    kept_trim.keep_trim(trim, calibration, measure, said.append)     # said once a process
+    storage._TOLD.clear()                                           # as by a new process
     kept_trim.keep_trim(trim, calibration, measure, said.append)
+    assert len(said) == 3
     # said before the measurement starts, and when it is done
     assert len(measured) == 1 and said[0].startswith("D readout: trimming it from spikes")
     assert "trimmed on first use" in said[1]
@@ -138,6 +142,7 @@ def test_a_pd_run_given_its_calibration_file_gets_its_d_trim(tmp_path, monkeypat
     assert trim and json.loads(open(trim).read())["calibration_sha256"] == \
         kept_calibration.file_digest(calibration.Calibration.file(given))
     assert "D readout: trimmed on first use" in out.err
+    storage._TOLD.clear()                                           # as by a new process
     assert main(argv) == 0
     out = capsys.readouterr()
     assert "D readout trimmed" in out.out and "trimmed as kept" in out.err

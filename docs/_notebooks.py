@@ -1,0 +1,18 @@
+"""How the tutorials run when the site is built: in a Jupyter kernel that draws its
+figures inline whatever matplotlib backend the build's environment names (a headless
+machine's ``MPLBACKEND=Agg`` would leave ``plt.show()`` drawing nothing), and with what
+the cells write to stderr (a first build's compiler warnings, the calibration's lines)
+kept out of the pages."""
+import os
+
+#: The backend of the kernel the tutorials run in (matplotlib-inline, with ipykernel).
+KERNEL_BACKEND = "module://matplotlib_inline.backend_inline"
+
+
+def notebook_settings(execute: str) -> dict:
+    """myst-nb's settings for a build that executes the tutorials (``execute``: force,
+    auto, cache or off); the kernel, which inherits this process's environment, is told
+    to draw inline."""
+    os.environ["MPLBACKEND"] = KERNEL_BACKEND
+    return {"nb_execution_mode": execute, "nb_execution_timeout": 300,
+            "nb_execution_raise_on_error": True, "nb_output_stderr": "remove"}
