@@ -16,6 +16,7 @@ from relnet.chip.profiles import load_profile
 from relnet.chip.quantities import format_current
 from relnet.pid.memory import dpi_memory, memory_trial, slowest_leak
 from relnet.storage import require_writable, write_json_atomic, write_text_atomic
+from relnet.study.experiments import calibration_file, measure_calibrations
 from relnet.study.sweep import run_trials
 
 from _common import executor, parse, run
@@ -38,9 +39,13 @@ def main():
     require_writable(figures, "--figures")
     leak = slowest_leak(profile)
     synapses = dpi_memory(profile)
+    # each chip calibrated into OUT/calibrations, as the other experiments keep theirs
+    kept = {chip: str(calibration_file(args.out, args.profile, chip))
+            for chip in range(1, args.chips + 1)}
+    measure_calibrations(profile, {(path, chip, None) for chip, path in kept.items()})
     trials = [(f"{profile.name}_chip{chip}", memory_trial,
-               {"profile": args.profile, "chip_seed": chip})
-              for chip in range(1, args.chips + 1)]
+               {"profile": args.profile, "chip_seed": chip, "calibration": path})
+              for chip, path in kept.items()]
     chips = run_trials(trials, Path(args.out) / "pid_memory", workers=args.workers,
                        desc="I memory", executor=executor(args))
     lines = [f"Slowest leak on {profile.name}: {format_current(leak)} (first bias code above "

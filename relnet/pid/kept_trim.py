@@ -4,6 +4,7 @@ calibration it followed changes, and named by the controller, the terms' shape a
 measuring protocol (:func:`relnet.storage.keep` does the keeping).
 """
 import functools
+import os
 from dataclasses import replace
 from pathlib import Path
 
@@ -36,8 +37,9 @@ def with_kept_trim(settings, profile, say=None, fresh_process=False, progress=Fa
 
 def trim_path(settings, profile):
     """Where the D readout trim of ``settings``' chip and controller is kept: beside its
-    kept calibration, or, for a calibration file of the user's, in the folder of kept
-    calibrations under that file's digest; named by the controller (the D neurons'
+    calibration file, kept or given (an experiment's under its output folder); for a
+    given file in a folder that takes no files, in the folder of kept calibrations under
+    that file's digest; named by the controller (the D neurons'
     place, hence their mismatch, depends on whether an I term comes first), by the
     terms' shape and biases (an edited :class:`~relnet.pid.terms.TermsConfig` is
     another network) and by how the trim is measured
@@ -46,8 +48,10 @@ def trim_path(settings, profile):
     kept = kept_path(settings, profile)
     given = settings.calibration_file() and Calibration.file(settings.calibration_file())
     if given and given != Calibration.file(kept):
-        kept = calibration_dir() / f"calibration-{file_digest(given)[:16]}"
-        kept.parent.mkdir(parents=True, exist_ok=True)
+        kept = given.with_suffix("")
+        if not os.access(given.parent, os.W_OK):
+            kept = calibration_dir() / f"calibration-{file_digest(given)[:16]}"
+            kept.parent.mkdir(parents=True, exist_ok=True)
     return kept.with_name(f"{kept.name}_{settings.controller}-{digest}_dtrim.json")
 
 

@@ -77,10 +77,13 @@ def _rate(t, idx, population, edges, bin_s):
     return np.histogram(t[mine], edges)[0] / bin_s
 
 
-def memory_trial(profile: str, chip_seed: int, e: float = 0.1) -> dict:
+def memory_trial(profile: str, chip_seed: int, e: float = 0.1,
+                 calibration: str = "auto") -> dict:
     """:func:`integrator_memory` on calibrated chip ``chip_seed`` of ``profile`` with the
-    PI populations (module-level, so that a process pool can run it)."""
-    settings = LoopSettings(profile=profile, chip_seed=chip_seed, controller="pi")
+    PI populations (module-level, so that a process pool can run it); ``calibration``:
+    the chip's calibration file (default: the one kept in the user cache)."""
+    settings = LoopSettings(profile=profile, chip_seed=chip_seed, controller="pi",
+                            calibration=calibration)
     built = loop_network(settings)
     seed(1000 * chip_seed + 1)
     out = integrator_memory(built, settings.n, settings.rate_max_hz, e=e)

@@ -7,13 +7,15 @@ Every trial is a :func:`relnet.study.experiments.trial` stored under
 (:class:`~relnet.control.schedules.Hold`) and are measured from the head's trajectory.
 """
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
 from relnet.control.settings import TERM_GAINS
 from relnet.pid.terms import TermsConfig
-from relnet.study.experiments import task
+from relnet.chip.profiles import load_profile
+from relnet.study.experiments import calibration_file, measure_calibrations, task
 from relnet.study.specs import TrialSpec
 from relnet.study.sweep import run_trials
 
@@ -91,12 +93,25 @@ def _all_trials(chips, trials, profile):
 
 def run_study(out_dir, chips=3, trials=1, profile="dynapse1_mm10", workers=1,
               executor=None, progress=True, core_only=False):
-    """Run (or resume) every trial of :func:`protocol`; return ``{key: summary}``."""
+    """Run (or resume) every trial of :func:`protocol`, each chip calibrated first into
+    ``out_dir/calibrations`` (as the experiments keep theirs: the D trims go beside);
+    return ``{key: summary}``."""
     directory = Path(out_dir) / "pid"
+    specs = [_calibrated(spec, out_dir) for spec in protocol(chips, trials, profile,
+                                                            core_only)]
+    measure_calibrations(load_profile(profile), {
+        (s.settings["calibration"], s.settings["chip_seed"], None) for s in specs},
+        progress=progress)
     tasks = [task(spec, directory, save_spikes=False, **_made_with(spec.settings))
-             for spec in protocol(chips, trials, profile, core_only)]
+             for spec in specs]
     return run_trials(tasks, directory, workers=workers, desc="pid", progress=progress,
                       executor=executor)
+
+
+def _calibrated(spec, out_dir):
+    """``spec`` on its chip's calibration kept under ``out_dir``."""
+    path = calibration_file(out_dir, spec.settings["profile"], spec.settings["chip_seed"])
+    return replace(spec, settings={**spec.settings, "calibration": str(path)})
 
 
 def _made_with(settings):

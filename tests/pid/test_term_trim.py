@@ -2,6 +2,7 @@
 beside the chip's calibration."""
 import json
 from dataclasses import replace
+from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
@@ -141,6 +142,8 @@ def test_a_pd_run_given_its_calibration_file_gets_its_d_trim(tmp_path, monkeypat
     trim = json.loads(out.out)["settings"]["term_trim"]
     assert trim and json.loads(open(trim).read())["calibration_sha256"] == \
         kept_calibration.file_digest(calibration.Calibration.file(given))
+    # beside the file given, not in the user cache
+    assert Path(trim).parent == tmp_path and Path(trim).name.startswith("my_chip1_pd-")
     assert "D readout: trimmed on first use" in out.err
     storage._TOLD.clear()                                           # as by a new process
     assert main(argv) == 0
