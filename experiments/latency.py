@@ -21,7 +21,7 @@ from _common import executor, parse, run
 
 from relnet.chip.profiles import load_profile
 from relnet.control.settings import LoopSettings
-from relnet.params import add_params
+from relnet.params import add_params, declaration
 from relnet.storage import write_json_atomic
 from relnet.study.experiments import calibration_file, measure_calibrations, pool_options
 from relnet.study.latency import closed_loop_trial, openloop_trial
@@ -35,9 +35,10 @@ FIGURES = ()
 
 
 def _options(parser):
-    parser.add_argument("--kp", type=float, default=50.0,
-                        help="the closed loop's gain (default 50)")
-    add_params(parser, LoopSettings, only=("trace_rule",))
+    # the closed loop's gain and trace rule, declared as the runs declare them; the
+    # default gain is the latency probe's (LatencyTrial)
+    add_params(parser, LoopSettings, only=("kp", "trace_rule"),
+               defaults={"kp": LatencyTrial.kp})
 
 
 def _trials(args):
@@ -86,6 +87,8 @@ def table(results, loop):
 
 def main():
     args = parse(__doc__, trials=3, chips=3, extra=_options)
+    # checked here, before any chip is calibrated
+    args.kp = declaration(LoopSettings, "kp").check(args.kp)
     trials = _trials(args)
     measure_calibrations(load_profile(args.profile), {
         (kw["spec"].calibration, kw["spec"].chip_seed, None) for _, _, kw in trials

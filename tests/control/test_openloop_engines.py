@@ -79,7 +79,9 @@ def test_the_compiled_open_loop_decodes_what_the_runtime_one_does(tmp_path):
     pairs = random_points(6, 5)
     ref = run_openloop(pairs, settings, load_profile("dynapse1_mm10"), progress=False)
     assert got["settings"]["engine"] == "standalone"
-    assert abs(len(spikes["t_s"]) - len(ref.series["spike_t"])) <= 0.01 * len(spikes["t_s"])
+    # the same spikes: the same count, at the same steps, from the same neurons
+    assert len(spikes["t_s"]) == len(ref.series["spike_t"]) > 0
+    assert np.allclose(np.sort(spikes["t_s"]), np.sort(ref.series["spike_t"]), atol=1e-9)
     decoded = np.array([p[2] for p in got["points"]])
     want = np.array([p[2] for p in ref.points])
     assert np.max(np.abs(decoded - want)) <= 0.02

@@ -113,7 +113,11 @@ def test_the_trim_brings_a_held_errors_d_term_toward_zero_on_a_mismatched_chip()
     gains = lag_gains(runs[0])
     ones = {name: np.ones(len(gains[name])) for name in TRIMMED}
     before, after = np.abs(_held_d(runs[1], ones)), np.abs(_held_d(runs[1], gains))
-    assert before.max() > 10          # this chip's L is off by over 10 Hz at a held error
+    # this chip's L is off by 17.5 and 14.5 Hz at a held error (measured). The bound of
+    # 20 Hz was the fast_exc design's, whose L (94 ms) copied E less closely; since L
+    # reads E through slow_exc at the floor, 15 Hz is what separates a chip that needs
+    # the trim from one that does not (an ideal chip's L is within 3 % of E, 1 Hz)
+    assert before.max() > 15
     assert after.sum() < 0.5 * before.sum()
 
 

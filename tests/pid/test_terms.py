@@ -120,7 +120,9 @@ def test_the_populations_integrate_the_error_and_see_it_change():
     ramp = [hold(e, 0.06) for e in np.linspace(0.02, 0.3, 10)]
     # the second half of the ramp: L has fallen behind E by then
     rising = {k: np.mean([r[k] for r in ramp[5:]]) for k in names}
-    hold(0.3, 0.4)            # four of L's lags: held from here on
+    # "up" is the held error's D term: read after four of L's lags (0.4 s), so that the
+    # step's own transient, which is the D response and is read as "rising", is not in it
+    hold(0.3, 0.4)
     up = hold(0.3, 1.0)
     held = hold(0.0, 0.5)
     hold(-0.3, 1.5)
@@ -135,5 +137,9 @@ def test_the_populations_integrate_the_error_and_see_it_change():
     # the held error as one under half of it
     d = {k: (v["E_pos"] - v["E_neg"] - v["L_pos"] + v["L_neg"]) / TERM_UNIT_HZ["d"]
          for k, v in (("rising", rising), ("up", up))}
-    assert d["rising"] > 0.05, rising
+    # measured 0.24 units (9.6 Hz at TERM_UNIT_HZ 40). The former 40 Hz bound was the
+    # 94 ms lag's, whose D read 2 units; the 0.19 s lag halves the unit's rate per
+    # error rate. 0.15 units keeps a margin of 1.6 and fails a D population that does
+    # not see the ramp (0 units)
+    assert d["rising"] > 0.15, rising
     assert abs(d["up"]) < d["rising"] / 2, up
