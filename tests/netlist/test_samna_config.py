@@ -50,6 +50,7 @@ def test_the_samna_file_reads_back_to_the_same_configuration(written, dynapse1):
     assert back.inputs == config.inputs and back.layout == config.layout
     net = hc.to_netlist(back, dynapse1)
     want = hc.to_netlist(config, dynapse1)
+    assert len(net.projections) == len(want.projections) > 0     # zip stops at the shorter
     for a, b in zip(net.projections, want.projections):
         assert (a.pre, a.post, a.synapse) == (b.pre, b.post, b.synapse)
         assert np.array_equal(a.pre_idx, b.pre_idx) and np.array_equal(a.multiplicity,
