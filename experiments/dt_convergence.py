@@ -21,6 +21,7 @@ from relnet.storage import write_json_atomic
 from relnet.study.compare import compare_samples, print_comparison
 from relnet.study.experiments import pool_options
 from relnet.study.openloop_studies import ablation_trial
+from relnet.study.specs import AblationTrial
 from relnet.study.sweep import run_trials
 
 from _common import executor, parse, protocol_of, run, run_protocol
@@ -55,8 +56,8 @@ def main():
 
     chips = range(1, args.chips + 1)
     tasks = [(key(dt, seed), ablation_trial,
-              dict(profile=args.profile, without=[], seed=seed, points=0, grid=8, dt_ms=dt,
-                   engine=args.engine))
+              {"spec": AblationTrial(args.profile, seed=seed, points=0, grid=8, dt_ms=dt,
+                                     engine=args.engine)})
              for dt in steps for seed in chips]
     grid = run_trials(tasks, out / "dt_convergence" / "openloop", desc="open-loop grid",
                       workers=args.workers, executor=executor(args, args.engine),

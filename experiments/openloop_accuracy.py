@@ -25,6 +25,7 @@ from relnet.storage import require_writable
 from relnet.study.figures import fig_ablation
 from relnet.study.sweep import SweepOptions
 from relnet.study.openloop_studies import run_ablation
+from relnet.study.specs import Ablation
 
 from _common import run
 
@@ -49,8 +50,8 @@ def main():
     sweep = settings_from(SweepOptions, args)
     figures = Path(args.figures) if args.figures else Path(args.out) / "figures"
     require_writable(figures, "--figures")
-    run_ablation(args.out, seeds=args.seeds, points=args.points, workers=sweep.workers,
-                 calibrate=args.calibrate, engine=args.engine)
+    run_ablation(Ablation(seeds=args.seeds, points=args.points, calibrate=args.calibrate,
+                          engine=args.engine), args.out, workers=sweep.workers)
     fig_ablation(args.out, figures, calibrated=args.calibrate)
     name = "ablation_calibrated" if args.calibrate else "ablation"
     print((figures / f"{name}.md").read_text())

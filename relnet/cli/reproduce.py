@@ -5,7 +5,7 @@ from contextlib import ExitStack
 from relnet.cli.options import report
 from relnet.control.settings import AUTO, LoopSettings
 from relnet.study import experiments, figures, openloop_studies
-from relnet.study.specs import Protocol
+from relnet.study.specs import Ablation, Protocol
 from relnet.study.sweep import Executors
 from relnet.study.trials import CONSISTENT_STEP, Selection, stored_engine
 
@@ -31,9 +31,10 @@ def _experiments(args, engine, trials, executor):
         experiments.run_experiment(protocol, args.results, workers=sweep.workers,
                                    executor=executor)
     # auto: each variant's trials compiled where that pays (openloop_studies.engine_for)
-    openloop_studies.run_ablation(args.results, seeds=1 if args.quick else 3,
-                                  points=8 if args.quick else 16, workers=sweep.workers,
-                                  executor=executor, engine=args.engine)
+    ablation = Ablation(seeds=1 if args.quick else 3, points=8 if args.quick else 16,
+                        engine=args.engine)
+    openloop_studies.run_ablation(ablation, args.results, workers=sweep.workers,
+                                  executor=executor)
 
 
 def run(args):

@@ -17,7 +17,8 @@ from relnet.control.settings import AUTO, LoopSettings, OpenLoopSettings
 from relnet.network.chip_settings import FRESH, RAW
 from relnet.network.kept_calibration import keep_calibration
 from relnet.study.experiments import calibration_file, pool_options
-from relnet.study.specs import ABLATION_VARIANTS, FixedPointTrial
+from relnet.study.specs import (ABLATION_HOLD_S, ABLATION_VARIANTS, Ablation, AblationTrial,
+                               FixedPointTrial)
 from relnet.study.sweep import run_trials
 
 
@@ -37,29 +38,24 @@ def engine_for(engine: str, simulated_s: float) -> str:
     return "standalone" if simulated_s >= COMPILE_PAYS_S and compiler_works() else "runtime"
 
 
-#: Seconds each pair of the ablation is held.
-ABLATION_HOLD_S = 1.0
-
-
-def ablation_trial(profile, without, seed, points, hold_s=ABLATION_HOLD_S, grid=None,
-                   dt_ms=None, calibration=None, engine="runtime"):
-    """Open-loop decode error of ``points`` random pairs (or of the ``grid x grid``
-    neuron-centred pairs) on chip ``seed`` (module-level so that a pool can run it);
-    with ``calibration`` (a file, measured there if missing), on the calibrated chip."""
-    settings = OpenLoopSettings(profile=profile, seed=seed, chip_seed=seed, hold_s=hold_s,
-                                without=tuple(without),
-                                dt_ms=DEFAULT_DT_MS if dt_ms is None else float(dt_ms),
-                                calibration=RAW if calibration is None else calibration,
-                                engine=engine)
-    if calibration is not None:
+def ablation_trial(spec: AblationTrial) -> dict:
+    """The open-loop decode error of the probe ``spec`` (module-level so that a pool can
+    run it)."""
+    s = spec
+    settings = OpenLoopSettings(profile=s.profile, seed=s.seed, chip_seed=s.seed,
+                                hold_s=s.hold_s, without=tuple(s.without),
+                                dt_ms=DEFAULT_DT_MS if s.dt_ms is None else float(s.dt_ms),
+                                calibration=RAW if s.calibration is None else s.calibration,
+                                engine=s.engine)
+    if s.calibration is not None:
         # a compiled run must not follow the runtime device in its process
-        keep_calibration(settings, calibration, fresh_process=engine == "standalone")
-    pairs = grid_points(grid) if grid else random_points(points, 1000 + seed)
-    result = run_openloop(pairs, settings, load_profile(profile), progress=False)
-    return {"profile": profile, "without": list(without), "seed": seed,
+        keep_calibration(settings, s.calibration, fresh_process=s.engine == "standalone")
+    pairs = grid_points(s.grid) if s.grid else random_points(s.points, 1000 + s.seed)
+    result = run_openloop(pairs, settings, load_profile(s.profile), progress=False)
+    return {"profile": s.profile, "without": list(s.without), "seed": s.seed,
             "rmse": result.rmse, "max_abs_err": result.max_abs_err,
             "latency_s": result.latency_s, "points": result.points,
-            "calibrate": calibration is not None, "settings": result.settings}
+            "calibrate": s.calibration is not None, "settings": result.settings}
 
 
 def fixed_point_trial(spec: FixedPointTrial) -> dict:
@@ -104,31 +100,30 @@ def fixed_point_trial(spec: FixedPointTrial) -> dict:
             "settling_time_s": loop.measures["settling_time_s"]}
 
 
-def run_ablation(out_dir, profiles=("dynapse1", "dynapse1_mm10", "ideal"), seeds=3, points=16,
-                 workers=1, executor=None, progress=True, calibrate=False, engine=AUTO):
-    """Run (or resume) the counter-measure ablation; return ``{key: result}``. With
-    ``calibrate``, each variant on each chip is calibrated first (its calibration kept in
-    :func:`calibration_file`), and the trials carry ``_calibrated`` in their key. Each
-    variant on each profile is one program: ``engine`` (``auto``: :func:`engine_for`
+def run_ablation(p: Ablation, out_dir: str, workers: int = 1, executor: object = None,
+                 progress: bool = True) -> dict:
+    """Run (or resume) the counter-measure ablation ``p``; return ``{key: result}``. With
+    ``p.calibrate``, each variant on each chip is calibrated first (its calibration kept
+    in :func:`calibration_file`), and the trials carry ``_calibrated`` in their key. Each
+    variant on each profile is one program: ``p.engine`` (``auto``: :func:`engine_for`
     the seconds a variant simulates on all the profiles, which share its program:
     :func:`relnet.control.compiled.cache.seed_from_sibling`)."""
     # the ideal chip has no mismatch: one chip says all
-    chips = {profile: 1 if profile == "ideal" else seeds for profile in profiles}
-    on = engine_for(engine, sum(chips.values()) * points * ABLATION_HOLD_S)
+    chips = {profile: 1 if profile == "ideal" else p.seeds for profile in p.profiles}
+    on = engine_for(p.engine, sum(chips.values()) * p.points * ABLATION_HOLD_S)
     trials = []
-    for profile in profiles:
+    for profile in p.profiles:
         load_profile(profile)
         for variant in ABLATION_VARIANTS:
-            without = [] if variant == "full" else [variant]
+            without = () if variant == "full" else (variant,)
             for seed in range(1, chips[profile] + 1):
-                key = f"{profile}_{variant}_seed{seed}_p{points}"
+                key = f"{profile}_{variant}_seed{seed}_p{p.points}"
                 kept = None
-                if calibrate:
+                if p.calibrate:
                     key += "_calibrated"
                     kept = str(calibration_file(out_dir, profile, seed, without=without))
-                trials.append((key, ablation_trial, dict(profile=profile, without=without,
-                                                         seed=seed, points=points,
-                                                         calibration=kept, engine=on)))
+                trials.append((key, ablation_trial, {"spec": AblationTrial(
+                    profile, without, seed, p.points, calibration=kept, engine=on)}))
     return run_trials(trials, Path(out_dir) / "openloop_accuracy", workers=workers,
                       desc="ablation", progress=progress, executor=executor,
                       **pool_options(on))

@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 from typing import Optional, Tuple
 
 from relnet.chip.profiles import DEFAULT_PROFILE
+from relnet.control.settings import AUTO
 from relnet.network.relational import COUNTER_MEASURES
 
 #: The paper's settings: Kp sweep at tau = 0.75 s, tau sweep at Kp = 150.
@@ -20,6 +21,8 @@ LATENCY_TAUS = (0.005, 0.1, 0.75, 5.0)
 #: The ablation's networks: the full one, then one without each counter-measure, in the
 #: order the figure shows them.
 ABLATION_VARIANTS = ("full", *COUNTER_MEASURES)
+#: Seconds each pair of the ablation is held.
+ABLATION_HOLD_S = 1.0
 
 
 @dataclass(frozen=True)
@@ -107,5 +110,38 @@ class FixedPointTrial:
     tau_s: float = 0.75
     dt_ms: Optional[float] = None
     calibrate: bool = False
+    calibration: Optional[str] = None
+    engine: str = "runtime"
+
+
+@dataclass(frozen=True)
+class Ablation:
+    """The counter-measure ablation: every network of :data:`ABLATION_VARIANTS` on
+    ``seeds`` chips of each of ``profiles`` (one of the ideal chip, which has no
+    mismatch), ``points`` random pairs each; ``calibrate``: each variant on each chip
+    calibrated first; on ``engine`` (``auto``: compiled where that pays)."""
+
+    profiles: Tuple[str, ...] = ("dynapse1", "dynapse1_mm10", "ideal")
+    seeds: int = 3
+    points: int = 16
+    calibrate: bool = False
+    engine: str = AUTO
+
+
+@dataclass(frozen=True)
+class AblationTrial:
+    """One open-loop probe of the decode error: ``points`` random pairs (or, with
+    ``grid``, the ``grid x grid`` neuron-centred pairs) held ``hold_s`` each on chip
+    ``seed`` of ``profile`` (its noise seeded alike), the network without ``without``,
+    at time step ``dt_ms`` (None: the library's); with ``calibration`` (a file, measured
+    there if missing), on the calibrated chip; on ``engine``."""
+
+    profile: str
+    without: Tuple[str, ...] = ()
+    seed: int = 1
+    points: int = 16
+    hold_s: float = ABLATION_HOLD_S
+    grid: Optional[int] = None
+    dt_ms: Optional[float] = None
     calibration: Optional[str] = None
     engine: str = "runtime"

@@ -7,7 +7,7 @@ import pytest
 from relnet.cli.main import main
 from relnet.study import experiments, figures, openloop_studies
 from relnet.study.experiments import calibration_file
-from relnet.study.specs import Protocol
+from relnet.study.specs import Ablation, Protocol
 from relnet.study.trials import Selection
 
 EXPECTED = ["connectivity", "tuning_curves", "raster_dtp", "raster_sine", "step_kp",
@@ -22,7 +22,8 @@ def tiny_results(tmp_path_factory):
     for kind in ("step", "dtp", "sine"):
         experiments.run_experiment(Protocol(kind, trials=1, profile="ideal", duration_s=2.0),
                                    root, progress=False)
-    openloop_studies.run_ablation(root, profiles=("ideal",), seeds=1, points=2, progress=False)
+    openloop_studies.run_ablation(Ablation(profiles=("ideal",), seeds=1, points=2), root,
+                                  progress=False)
     return root
 
 
@@ -66,8 +67,8 @@ def test_rerun_simulates_nothing(tiny_results, monkeypatch):
     again = experiments.run_experiment(Protocol("step", trials=1, profile="ideal",
                                                 duration_s=2.0), tiny_results, progress=False)
     assert len(again) == 5
-    openloop_studies.run_ablation(tiny_results, profiles=("ideal",), seeds=1, points=2,
-                                  progress=False)
+    openloop_studies.run_ablation(Ablation(profiles=("ideal",), seeds=1, points=2),
+                                  tiny_results, progress=False)
 
 
 @pytest.mark.slow
@@ -75,8 +76,9 @@ def test_a_calibrated_ablation_keeps_a_calibration_per_variant_and_its_own_table
         tmp_path, monkeypatch, quick_calibration):
     # what is checked is the bookkeeping: two variants and the smallest calibration do
     monkeypatch.setattr(openloop_studies, "ABLATION_VARIANTS", ("full", "hprime"))
-    results = openloop_studies.run_ablation(tmp_path, profiles=("ideal",), seeds=1, points=2,
-                                            progress=False, calibrate=True)
+    results = openloop_studies.run_ablation(
+        Ablation(profiles=("ideal",), seeds=1, points=2, calibrate=True), tmp_path,
+        progress=False)
     assert len(results) == 2
     assert all(k.endswith("_calibrated") and r["calibrate"] for k, r in results.items())
     kept = sorted(p.name for p in (tmp_path / "calibrations").glob("*.npz"))

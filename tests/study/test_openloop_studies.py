@@ -3,7 +3,7 @@ import pytest
 
 from relnet.study import openloop_studies
 from relnet.study.openloop_studies import COMPILE_PAYS_S, engine_for, run_ablation
-from relnet.study.specs import ABLATION_VARIANTS
+from relnet.study.specs import ABLATION_VARIANTS, Ablation
 
 
 @pytest.fixture
@@ -30,11 +30,12 @@ def _ablation_engines(monkeypatch, tmp_path, **kw):
     handed = []
     monkeypatch.setattr(openloop_studies, "run_trials",
                         lambda trials, *a, **k: handed.extend(trials) or {})
-    run_ablation(tmp_path, progress=False, **kw)
+    run_ablation(Ablation(**kw), tmp_path, progress=False)
     engines = {}
     for key, fn, kwargs in handed:
-        variant = "full" if not kwargs["without"] else kwargs["without"][0]
-        engines.setdefault((kwargs["profile"], variant), set()).add(kwargs["engine"])
+        spec = kwargs["spec"]
+        variant = "full" if not spec.without else spec.without[0]
+        engines.setdefault((spec.profile, variant), set()).add(spec.engine)
     return engines
 
 

@@ -185,6 +185,7 @@ def test_a_trial_at_another_dt_runs_at_it(tmp_path):
     from relnet.study.experiments import protocol
     from relnet.study.specs import Protocol
     from relnet.study.openloop_studies import ablation_trial
+    from relnet.study.specs import AblationTrial
     spec = protocol(Protocol("step", trials=1, profile="ideal", kp_values=(100.0,),
                              tau_values=(), duration_s=0.3, dt_ms=0.2))[0]
     settings, schedule = spec.settings, spec.schedule
@@ -195,6 +196,7 @@ def test_a_trial_at_another_dt_runs_at_it(tmp_path):
     assert result.series["built"].neurons.clock.dt == 0.2 * ms
     assert float(result.series["built"].network.t / ms) == pytest.approx(300.0)
     assert "dt_ms" not in protocol(Protocol("step", trials=1, profile="ideal"))[0].settings
-    grid = ablation_trial("ideal", [], seed=1, points=0, hold_s=0.2, grid=2, dt_ms=0.2)
+    grid = ablation_trial(AblationTrial("ideal", seed=1, points=0, hold_s=0.2, grid=2,
+                                        dt_ms=0.2))
     assert [p[:2] for p in grid["points"]] == [[0.0, 0.0], [0.0, 1.0], [1.0, 0.0], [1.0, 1.0]]
     assert grid["settings"]["dt_ms"] == 0.2
