@@ -19,8 +19,10 @@ from _common import run
 
 from relnet.control.reduced import ReducedLoop, fit_lag, rmse_floor, simulate
 from relnet.control.schedules import Step
+from relnet.params import add_params
 from relnet.storage import write_json_atomic
 from relnet.study.experiments import PAPER
+from relnet.study.sweep import SweepOptions
 
 #: the published figures and tables (in figures/) this script's results make; the
 #: documentation's gallery shows them with the docstring above
@@ -57,7 +59,7 @@ def consistent_step(low=0.05, high=0.55, tol=0.005):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default="results")
+    add_params(parser, SweepOptions, only=("out",))
     args = parser.parse_args()
     size = consistent_step()
     rows = [reading(0.55), reading(size)]

@@ -158,6 +158,14 @@ def declaration(cls_or_obj: Any, name: str) -> Param:
     raise KeyError(f"{name!r} is not a declared parameter of {cls_or_obj!r}")
 
 
+def default_of(cls_or_obj: Any, name: str) -> Any:
+    """The declared default of field ``name`` (for a spec that takes it as its own)."""
+    for field_name, _, default in declared(cls_or_obj):
+        if field_name == name:
+            return default
+    raise KeyError(f"{name!r} is not a declared parameter of {cls_or_obj!r}")
+
+
 def flag_of(cls_or_obj: Any, name: str) -> str:
     """The command-line flag that sets field ``name`` (for messages)."""
     return declaration(cls_or_obj, name).flag

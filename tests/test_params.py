@@ -2,6 +2,7 @@
 experiment scripts' and the settings' checks are all built from the declaration."""
 import argparse
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -206,3 +207,106 @@ def test_run_step_with_another_noise_seed_runs_chip_1_and_chip_2_when_asked(tmp_
         return json.loads(out.stdout)["settings"]
     assert chip_of("--seed", "2")["chip_seed"] == 1
     assert chip_of("--seed", "2", "--chip", "2")["chip_seed"] == 2
+
+
+#: Where an entry point takes another default than the declaration's, on purpose: each
+#: experiment's length, the sweeps' engine (auto) and the latency probe's gain.
+OWN_DEFAULTS = {"--duration": None, "--engine": "auto", "--kp": "50",
+                "--trials": None, "--chips": None}
+
+
+def _other_meaning(flag, where):
+    """A declared flag that means something else in an entry point: the file an export
+    writes, the folder a figure goes to (not the results folder)."""
+    return flag == "--out" and (where in ("relnet export-config", "relnet export-netlist")
+                                or where.startswith("figures/"))
+
+
+def _declarations():
+    """``{flag: [Param, ...]}`` of every declared parameter of every settings class."""
+    from relnet.control.schedules import Sine
+    from relnet.network.calibration_record import CalibrationSettings
+    from relnet.study.sweep import SweepOptions
+    flags = {}
+    for cls in (LoopSettings, OpenLoopSettings, Step, Sine, CalibrationSettings,
+                SweepOptions):
+        for _, p, default in declared(cls):
+            flags.setdefault(p.flag, []).append((p, default))
+    return flags
+
+
+def _helped_options(text):
+    """``{flag: its help, whitespace folded}`` from an argparse ``--help`` text."""
+    options, flag = {}, None
+    for line in text.split("options:", 1)[-1].splitlines():
+        found = re.match(r"\s{2}(--[\w-]+)(.*)", line)
+        if found:
+            flag, rest = found.groups()
+            # after the flag: its metavar and aliases, then (two spaces on) its help
+            options[flag] = rest if re.match(r"\s{2}", rest) else (
+                re.split(r"\s{2,}", rest, maxsplit=1) + [""])[1]
+        elif flag and line.startswith(" " * 6):
+            options[flag] += " " + line
+    return {f: " ".join(h.split()) for f, h in options.items()}
+
+
+def _entry_points_help():
+    """``{entry point: --help text}`` of every relnet command and every script."""
+    helps = {}
+
+    def walk(parser, name):
+        subs = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
+        if not subs:
+            helps[name] = parser.format_help()
+        for sub in subs:
+            for child, p in sub.choices.items():
+                walk(p, f"{name} {child}")
+    walk(build_parser(), "relnet")
+    scripts = sorted(ROOT.glob("experiments/[!_]*.py")) + sorted(
+        p for p in ROOT.glob("figures/*.py") if p.name != "make_figure.py")
+    from concurrent.futures import ThreadPoolExecutor
+
+    def helped(script):
+        done = subprocess.run([sys.executable, str(script), "--help"], cwd=ROOT,
+                              capture_output=True, text=True, timeout=120)
+        assert done.returncode == 0, (script, done.stderr[-500:])
+        return str(script.relative_to(ROOT)), done.stdout
+    with ThreadPoolExecutor(2) as pool:
+        helps.update(pool.map(helped, scripts))
+    return helps
+
+
+@pytest.mark.slow
+def test_every_entry_point_takes_a_declared_parameter_from_its_declaration():
+    """Every relnet command and every script under experiments/ and figures/: an option
+    with a declared parameter's flag says the declaration's help and its default (or
+    one of :data:`OWN_DEFAULTS`), so no entry point writes a default again."""
+    declarations = _declarations()
+    checked = 0
+    for where, text in _entry_points_help().items():
+        for flag, helped in _helped_options(text).items():
+            if flag not in declarations or _other_meaning(flag, where):
+                continue
+            checked += 1
+            ours = [(p, d) for p, d in declarations[flag] if helped.startswith(
+                " ".join(p.help.split()).split(" (")[0])]
+            assert ours, f"{where} {flag}: not the declared option ({helped!r})"
+            said = re.findall(r"\(default ([^\s)]+)", helped)
+            if not said or p_kind_is_bool(ours) or all(d is None for _, d in ours):
+                continue           # a default that depends on another option says so
+            shown = said[-1]
+            declared_defaults = {_shown(p, d) for p, d in ours}
+            own = OWN_DEFAULTS.get(flag, "")
+            assert shown in declared_defaults or own is None or shown == own, \
+                f"{where} {flag}: default {shown}, declared {declared_defaults}"
+    assert checked > 60
+
+
+def p_kind_is_bool(ours):
+    return all(p.kind is bool for p, _ in ours)
+
+
+def _shown(p, default):
+    if p.kind is tuple:
+        return ",".join(default)
+    return f"{default:g}" if isinstance(default, float) else str(default)

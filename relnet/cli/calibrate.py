@@ -1,18 +1,18 @@
 """``relnet calibrate``: trim a mismatched chip's weights from its spikes."""
 from relnet.chip.model import load_model
 from relnet.chip.profiles import load_profile
-from relnet.chip.quantities import require_positive, require_seed
+from relnet.chip.quantities import require_seed
 from relnet.cli.options import network_config, report, time_step
-from relnet.network.calibration import CalibrationSettings, calibrate
-from relnet.network.calibration_record import Calibration
+from relnet.network.calibration import calibrate
+from relnet.network.calibration_record import Calibration, CalibrationSettings
+from relnet.params import settings_from
 from relnet.network.run_chip import placed_netlist
 
 
 def run(args):
     profile = load_profile(args.profile)
     model = load_model(args.model)
-    cfg = CalibrationSettings(duration_s=require_positive(args.duration, "--duration"),
-                              input_layer=args.input_layer)
+    cfg = settings_from(CalibrationSettings, args)
     net = placed_netlist(profile, network_config(args))
     seed = profile.mismatch_seed(require_seed(args.chip_seed, "--chip"), args.mismatch)
     result = calibrate(net, profile, seed, cfg, dt_ms=time_step(args.dt_ms),

@@ -11,6 +11,7 @@ from relnet.cli.options import (add_chip, add_dt, add_json, add_model, add_netwo
 from relnet.control.compiled.cache import MAX_PROGRAMS
 from relnet.control.schedules import DURATIONS, Sine, Step
 from relnet.control.settings import SWEEP_ENGINE, LoopSettings, OpenLoopSettings
+from relnet.network.calibration_record import CalibrationSettings
 from relnet.params import add_params
 from relnet.study.sweep import SweepOptions
 
@@ -159,10 +160,7 @@ def add_calibrate(sub):
     p = sub.add_parser("calibrate", help="calibrate a chip from spikes: trim each hidden "
                        "neuron's A and B weights (CAM multiplicities)")
     add_chip(p, "profile", "model", "chip_seed", "mismatch", "dt_ms", "n", "without")
-    p.add_argument("--duration", type=float, default=2.0, metavar="S",
-                   help="counting window per weight setting (default 2)")
-    p.add_argument("--input-layer", action="store_true",
-                   help="also trim each A and B neuron's weight from its generator")
+    add_params(p, CalibrationSettings, only=("duration_s", "input_layer"))
     p.add_argument("--save", metavar="FILE", help="write FILE.npz (every choice and rate) "
                    "and FILE.json (the summary)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")

@@ -39,7 +39,8 @@ MAX_DURATION_S = 3600.0
 #: How a closed loop runs: ``runtime`` (network_operations with the pymunk plant, the
 #: reference) or ``standalone`` (plant, encoder and decoder as Brian2 code, compiled
 #: with the network into one program; :mod:`relnet.control.compiled`).
-ENGINES = ("runtime", "standalone")
+RUNTIME, STANDALONE = "runtime", "standalone"
+ENGINES = (RUNTIME, STANDALONE)
 #: ``auto``: the compiled loop where a C++ compiler works and the run allows it (a
 #: ``fresh`` calibration and the reference terms need the runtime engine), the runtime
 #: engine otherwise; the sweeps' and reproductions' default (:data:`SWEEP_ENGINE`).
@@ -66,9 +67,9 @@ def resolve_engine(settings: ChipSettings, runtime_only: bool) -> None:
     works, unless ``runtime_only`` (the run needs Python: a ``fresh`` calibration, the
     reference terms); refuse a ``fresh`` calibration on the compiled engine."""
     if settings.engine == AUTO:
-        settings.engine = "standalone" if not runtime_only and compiler_works() else "runtime"
+        settings.engine = STANDALONE if not runtime_only and compiler_works() else RUNTIME
     flag = settings.flag
-    if settings.calibration == FRESH and settings.engine != "runtime":
+    if settings.calibration == FRESH and settings.engine != RUNTIME:
         raise UsageError(f"{flag('calibration')} fresh needs {flag('engine')} runtime: the "
                          f"calibration runs Brian2's runtime device; for the compiled "
                          f"engine use the kept one (auto) or calibrate first (relnet "
@@ -88,7 +89,7 @@ class OpenLoopSettings(ChipSettings):
                           metavar="S", high=MAX_DURATION_S, **_POSITIVE)
     tau_s: float = param(0.1, "--tau", "decoder trace time constant", unit="s",
                          metavar="S", high=MAX_DURATION_S, **_POSITIVE)
-    engine: str = _engine_param("runtime")
+    engine: str = _engine_param(RUNTIME)
 
     def __post_init__(self):
         super().__post_init__()
@@ -129,7 +130,7 @@ class LoopSettings(ChipSettings):
     start: float = param(None, "--head-start", "initial head position, normalised (default:"
                          " the first target)", low=0.0, high=1.0, optional=True,
                          metavar="B0")
-    engine: str = _engine_param("runtime")
+    engine: str = _engine_param(RUNTIME)
     #: "paper": Eq. 2 read literally (the default: its lag is 0.3 s where the exponential
     #: trace's is 0.5 s, docs/loop-dynamics.md), or "exponential" (encoding.TRACE_RULES)
     trace_rule: str = param("paper", "--trace-rule", "how C's traces decay: paper (Eq. 2 "
@@ -163,10 +164,14 @@ class LoopSettings(ChipSettings):
                                    low=-_TORQUE_CAP, high=_TORQUE_CAP, metavar="N_M")
     friction_n_m: float = param(0.0, "--friction", "the joint's Coulomb friction (0: none)",
                                 unit="N m", low=0.0, high=_TORQUE_CAP, metavar="N_M")
-    ki: float = param(None, "--ki", "integral gain, per unit of the I term (default 5 "
-                      "spiking, 20 reference; pi, pid)", low=0.0, optional=True)
-    kd: float = param(None, "--kd", "derivative gain, per unit of the D term (default 30 "
-                      "spiking, 20 reference; pd, pid)", low=0.0, optional=True)
+    ki: float = param(None, "--ki", "integral gain, per unit of the I term (default "
+                      f"{TERM_GAINS['spiking']['ki']:g} spiking, "
+                      f"{TERM_GAINS['reference']['ki']:g} reference; pi, pid)", low=0.0,
+                      optional=True)
+    kd: float = param(None, "--kd", "derivative gain, per unit of the D term (default "
+                      f"{TERM_GAINS['spiking']['kd']:g} spiking, "
+                      f"{TERM_GAINS['reference']['kd']:g} reference; pd, pid)", low=0.0,
+                      optional=True)
     #: the I and D terms from the chip's populations ("spiking") or computed from c
     #: ("reference", runtime engine; TERM_SOURCES)
     terms: str = param("spiking", "--terms", "spiking (the chip's I and D populations) or "
@@ -216,7 +221,7 @@ class LoopSettings(ChipSettings):
             raise UsageError(f"{flag('terms')} reference: the P controller has no I or D term "
                              f"to take from the reference; give {flag('controller')} pi, pd "
                              f"or pid")
-        if self.terms == "reference" and self.engine != "runtime":
+        if self.terms == "reference" and self.engine != RUNTIME:
             raise UsageError(f"{flag('terms')} reference needs {flag('engine')} runtime: the "
                              f"reference terms are computed in Python")
         for name, term in (("ki", "i"), ("kd", "d")):

@@ -24,7 +24,7 @@ from relnet.lazy import exports
 _EXPORTS = {
     "Built": "relnet.network.builder",
     "build": "relnet.network.builder",
-    "CalibrationSettings": "relnet.network.calibration",
+    "CalibrationSettings": "relnet.network.calibration_record",
     "calibrate": "relnet.network.calibration",
     "calibrated": "relnet.network.calibration",
     "Calibration": "relnet.network.calibration_record",

@@ -35,50 +35,19 @@ netlist (:meth:`Calibration.apply`); it belongs to one chip (profile + chip seed
 network structure.
 """
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 
 import numpy as np
 from tqdm import tqdm
 
 from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.chip.model import load_model
-from relnet.chip.quantities import require_positive
 from relnet.errors import PlacementError, UsageError
 from relnet.netlist.checker import check
 from relnet.network.calibration_bench import Bench
-from relnet.network.calibration_record import (Calibration, half_to_twice, hidden_projections,
+from relnet.network.calibration_record import (Calibration, CalibrationSettings,
+                                               half_to_twice, hidden_projections,
                                                input_projections, twin_projections)
-
-
-@dataclass
-class CalibrationSettings:
-    """How the calibration measures (recorded with its result)."""
-
-    duration_s: float = 2.0      # counting window per configuration
-    settle_s: float = 0.2        # run before counting, after the weights change
-    rate_hz: float = 250.0       # generator rate driving A and B (the encoder's peak)
-    #: at most this on one input alone counts as silent; 0: not one spike in the window
-    #: (1 Hz let through neurons that fired on one input in the network)
-    silent_hz: float = 0.0
-    max_per_input: int = 4       # largest multiplicity tried per input
-    seed: int = 0                # Poisson noise of the calibration runs (Brian2)
-    #: also trim each A and B neuron's generator weight first (off: on 3 chips it did
-    #: not lower the decode error, docs/network.md)
-    input_layer: bool = False
-    #: then trim each H' neuron's weight from its H neuron (half to twice the nominal 4)
-    #: so that every twin answers its calibrated hidden neuron alike
-    twins: bool = True
-
-    def __post_init__(self):
-        for name in ("duration_s", "rate_hz"):
-            require_positive(getattr(self, name), f"calibration {name}")
-        for name in ("settle_s", "silent_hz"):
-            value = getattr(self, name)
-            if not np.isfinite(value) or value < 0:
-                raise UsageError(f"calibration {name} = {value!r}: must be >= 0")
-        if not isinstance(self.max_per_input, int) or self.max_per_input < 1:
-            raise UsageError(f"calibration max_per_input = {self.max_per_input!r}: "
-                             f"a whole number >= 1")
 
 
 def cam_budget(netlist, profile, population, excluded):

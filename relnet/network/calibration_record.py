@@ -11,8 +11,44 @@ from pathlib import Path
 
 import numpy as np
 
+from relnet.chip.quantities import require_positive
 from relnet.errors import UsageError
+from relnet.network.encoding import RATE_MAX_HZ
+from relnet.params import check_declared, param
 from relnet.storage import save_npz_atomic, user_cache, write_json_atomic
+
+
+@dataclass
+class CalibrationSettings:
+    """How the calibration measures (recorded with its result)."""
+
+    duration_s: float = param(2.0, "--duration", "counting window per weight setting",
+                              unit="s", low=0.0, low_open=True, metavar="S")
+    settle_s: float = 0.2        # run before counting, after the weights change
+    rate_hz: float = RATE_MAX_HZ  # generator rate driving A and B (the encoder's peak)
+    #: at most this on one input alone counts as silent; 0: not one spike in the window
+    #: (1 Hz let through neurons that fired on one input in the network)
+    silent_hz: float = 0.0
+    max_per_input: int = 4       # largest multiplicity tried per input
+    seed: int = 0                # Poisson noise of the calibration runs (Brian2)
+    #: also trim each A and B neuron's generator weight first (off: on 3 chips it did
+    #: not lower the decode error, docs/network.md)
+    input_layer: bool = param(False, "--input-layer", "also trim each A and B neuron's "
+                              "weight from its generator", kind=bool)
+    #: then trim each H' neuron's weight from its H neuron (half to twice the nominal 4)
+    #: so that every twin answers its calibrated hidden neuron alike
+    twins: bool = True
+
+    def __post_init__(self):
+        check_declared(self)
+        require_positive(self.rate_hz, "calibration rate_hz")
+        for name in ("settle_s", "silent_hz"):
+            value = getattr(self, name)
+            if not np.isfinite(value) or value < 0:
+                raise UsageError(f"calibration {name} = {value!r}: must be >= 0")
+        if not isinstance(self.max_per_input, int) or self.max_per_input < 1:
+            raise UsageError(f"calibration max_per_input = {self.max_per_input!r}: "
+                             f"a whole number >= 1")
 
 #: Environment variable naming the folder of kept calibrations (default: the user cache).
 CALIBRATION_ENV = "RELNET_CALIBRATION_DIR"

@@ -12,6 +12,7 @@ from typing import Optional
 from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.chip.profiles import DEFAULT_PROFILE, load_profile
 from relnet.chip.quantities import SEED_RANGE, require_whole_steps
+from relnet.network.encoding import RATE_MAX_HZ
 from relnet.network.relational import COUNTER_MEASURES, MAX_N, RelationalConfig
 from relnet.errors import UsageError
 from relnet.params import check_declared, flag_of, param
@@ -53,7 +54,7 @@ class ChipSettings:
                    low=3, high=MAX_N)
     without: tuple = param((), "--without", "comma-separated counter-measures to switch "
                            "off", kind=tuple, choices=COUNTER_MEASURES, metavar="LIST")
-    rate_max_hz: float = param(250.0, "--rate-max", "peak rate of the input generators "
+    rate_max_hz: float = param(RATE_MAX_HZ, "--rate-max", "peak rate of the input generators "
                                "(Eq. 1)", unit="Hz", low=0.0, low_open=True, high=1000.0,
                                metavar="HZ")
     encode_period_s: float = param(0.02, "--encode-period", "a and b are encoded every so "

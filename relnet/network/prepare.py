@@ -14,7 +14,8 @@ from typing import Optional
 from relnet.errors import UsageError
 from relnet.network.builder import build
 from relnet.network.calibration import checked_file, measured
-from relnet.network.chip_settings import AUTO, FRESH
+from relnet.network.calibration_record import CalibrationSettings
+from relnet.network.chip_settings import AUTO, FRESH, RAW
 from relnet.network.kept_calibration import with_kept_calibration
 from relnet.network.run_chip import (Addition, RunChip, neuron_model, placed_netlist,
                                      remember_model)
@@ -36,6 +37,7 @@ def resolve_chip(settings: "ChipSettings", profile: "Profile | None" = None,
     interpreter calibrating it reloads, the settings' profile).
     """
     profile, model = given_profile(settings, profile), neuron_model(settings)
+    require_calibrated_rate(settings, profile)
     settings = with_kept_calibration(settings, profile, fresh_process=fresh_process,
                                      progress=progress)
     config, path = settings.network(), settings.calibration_file()
@@ -62,6 +64,18 @@ def given_profile(settings: "ChipSettings", profile: "Profile | None") -> "Profi
                      f"the settings name ({settings.flag('profile')} {settings.profile}: "
                      f"{named.name}, {named.digest}); name it in the settings (an edited "
                      f"profile as a .toml file) or give no profile")
+
+
+def require_calibrated_rate(settings: "ChipSettings", profile: "Profile") -> None:
+    """A UsageError for a calibrated mismatched chip driven at another peak rate than
+    the calibration measures at (its weights were chosen for the generators' rate)."""
+    rate = CalibrationSettings().rate_hz
+    if (settings.rate_max_hz != rate and settings.calibration != RAW
+            and settings.mismatch_seed(profile) is not None):
+        raise UsageError(f"{settings.flag('rate_max_hz')} {settings.rate_max_hz:g}: the "
+                         f"chip's calibration is measured with its inputs at {rate:g} Hz; "
+                         f"give {settings.flag('calibration')} raw to run it uncalibrated "
+                         f"at another rate")
 
 
 def recorded(settings: "ChipSettings", chip: RunChip) -> "ChipSettings":

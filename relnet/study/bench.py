@@ -72,12 +72,12 @@ def rtf_closed_loop(duration_s, profile_name=BENCH_PROFILE, dt_ms=DEFAULT_DT_MS,
     median of ``repeats`` trials (each with its own seed), and each trial's."""
     profile = load_profile(profile_name)
     # a first short loop loads the compiled code, which the measured one then reuses
-    warm = LoopSettings(kp=100, tau_s=0.75, duration_s=0.1, profile=profile_name, dt_ms=dt_ms,
+    warm = LoopSettings(duration_s=0.1, profile=profile_name, dt_ms=dt_ms,
                         calibration="raw")
     run_closed_loop(Step(0.3, 0.85, onset_s=0.05), warm, profile, progress=False)
     runs = []
     for seed in range(1, repeats + 1):
-        settings = LoopSettings(kp=100, tau_s=0.75, duration_s=duration_s,
+        settings = LoopSettings(duration_s=duration_s,
                                 profile=profile_name, dt_ms=dt_ms, seed=seed, chip_seed=seed,
                                 calibration="raw")
         result = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings, profile,
@@ -182,7 +182,7 @@ print(json.dumps({{"cold_start_s": time.perf_counter() - tick}}))
 
 
 def _bench_trial(seed, duration_s, dt_ms=DEFAULT_DT_MS, profile_name=BENCH_PROFILE):
-    settings = LoopSettings(kp=100, duration_s=duration_s, profile=profile_name, seed=seed,
+    settings = LoopSettings(duration_s=duration_s, profile=profile_name, seed=seed,
                             chip_seed=seed, dt_ms=dt_ms, calibration="raw")
     result = run_closed_loop(Step(0.3, 0.85, onset_s=0.2), settings,
                              load_profile(profile_name), progress=False)

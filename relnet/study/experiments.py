@@ -17,7 +17,7 @@ from relnet.chip.model import load_model
 from relnet.chip.profiles import load_profile
 from relnet.control.closed_loop import run_closed_loop
 from relnet.control.schedules import DURATIONS, Step, make_schedule
-from relnet.control.settings import LoopSettings, OpenLoopSettings
+from relnet.control.settings import RUNTIME, LoopSettings, OpenLoopSettings
 from relnet.network.chip_settings import CALIBRATION_MODES, FRESH, RAW
 from relnet.network.kept_calibration import keep_calibration, kept_name
 from relnet.network.relational import RelationalConfig
@@ -96,7 +96,7 @@ def protocol(p: Protocol, out_dir: Optional[str] = None) -> List[TrialSpec]:
     combos = [(kp, TAU_FOR_KP) for kp in p.kp_values]
     if p.kind != "sine":
         combos += [(KP_FOR_TAU, tau) for tau in p.tau_values if (KP_FOR_TAU, tau) not in combos]
-    suffix = (("" if p.engine == "runtime" else f"_{p.engine}")
+    suffix = (("" if p.engine == RUNTIME else f"_{p.engine}")
               + ("_calibrated" if calibrate else "")
               + _reading_suffix(p.step, p.rmse_window_s) + _controller_suffix(controller))
     out = []
@@ -215,7 +215,7 @@ def pool_options(engine: str) -> dict:
     """How :func:`~relnet.study.sweep.run_trials` starts its local workers for trials
     on ``engine``: compiled trials in new interpreters (Brian2 picks its device once per
     process) with no Cython cache to warm, runtime ones forked after warming it."""
-    compiled = engine != "runtime"
+    compiled = engine != RUNTIME
     return {"before_pool": None if compiled else warm_cache, "fresh_processes": compiled}
 
 

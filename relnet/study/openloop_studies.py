@@ -13,7 +13,7 @@ from relnet.control.closed_loop import run_closed_loop
 from relnet.control.measures import zero_crossing
 from relnet.control.openloop import grid_points, random_points, run_openloop
 from relnet.control.schedules import Step
-from relnet.control.settings import AUTO, LoopSettings, OpenLoopSettings
+from relnet.control.settings import AUTO, RUNTIME, STANDALONE, LoopSettings, OpenLoopSettings
 from relnet.network.chip_settings import FRESH, RAW
 from relnet.network.kept_calibration import keep_calibration
 from relnet.study.experiments import calibration_file, pool_options
@@ -35,7 +35,7 @@ def engine_for(engine: str, simulated_s: float) -> str:
     C++ compiler works), the runtime one below."""
     if engine != AUTO:
         return engine
-    return "standalone" if simulated_s >= COMPILE_PAYS_S and compiler_works() else "runtime"
+    return STANDALONE if simulated_s >= COMPILE_PAYS_S and compiler_works() else RUNTIME
 
 
 def ablation_trial(spec: AblationTrial) -> dict:

@@ -10,8 +10,9 @@ from dataclasses import dataclass, field
 from typing import Optional, Tuple
 
 from relnet.chip.profiles import DEFAULT_PROFILE
-from relnet.control.settings import AUTO
+from relnet.control.settings import AUTO, RUNTIME, LoopSettings
 from relnet.network.relational import COUNTER_MEASURES
+from relnet.params import default_of
 
 #: The paper's settings: Kp sweep at tau = 0.75 s, tau sweep at Kp = 150.
 KP_SWEEP = (50.0, 100.0, 150.0)
@@ -42,7 +43,7 @@ class Protocol:
     kp_values: Tuple[float, ...] = KP_SWEEP
     tau_values: Tuple[float, ...] = TAU_SWEEP
     duration_s: Optional[float] = None
-    engine: str = "runtime"
+    engine: str = RUNTIME
     dt_ms: Optional[float] = None
     trace_rule: Optional[str] = None
     calibrate: bool = True
@@ -77,8 +78,8 @@ class LatencyTrial:
     seed: int
     calibration: Optional[str] = None
     kp: float = 50.0
-    tau_s: float = 0.75
-    trace_rule: str = "paper"
+    tau_s: float = default_of(LoopSettings, "tau_s")
+    trace_rule: str = default_of(LoopSettings, "trace_rule")
     a0: float = 0.3
     a1: float = 0.85
     b: float = 0.3
@@ -88,7 +89,7 @@ class LatencyTrial:
     taus: Tuple[float, ...] = LATENCY_TAUS
     rules: Tuple[str, ...] = ("exponential", "paper")
     window_s: float = 0.05
-    engine: str = "runtime"
+    engine: str = RUNTIME
 
 
 @dataclass(frozen=True)
@@ -106,12 +107,12 @@ class FixedPointTrial:
     points: int = 11
     hold_s: float = 2.0
     seed: int = 7
-    kp: float = 100.0
-    tau_s: float = 0.75
+    kp: float = default_of(LoopSettings, "kp")
+    tau_s: float = default_of(LoopSettings, "tau_s")
     dt_ms: Optional[float] = None
     calibrate: bool = False
     calibration: Optional[str] = None
-    engine: str = "runtime"
+    engine: str = RUNTIME
 
 
 @dataclass(frozen=True)
@@ -144,4 +145,4 @@ class AblationTrial:
     grid: Optional[int] = None
     dt_ms: Optional[float] = None
     calibration: Optional[str] = None
-    engine: str = "runtime"
+    engine: str = RUNTIME

@@ -19,6 +19,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
+from relnet.control.settings import RUNTIME
 from relnet.errors import SimulationError, UsageError
 from relnet.params import check_declared, param
 from relnet.storage import read_json, strict, write_json_atomic
@@ -233,7 +234,7 @@ class Executors:
         """The executor for a sweep of trials on ``engine`` (resolved, not ``auto``)."""
         if self.scheduler:
             kind = "dask"
-        elif engine != "runtime" and self.workers > 1:
+        elif engine != RUNTIME and self.workers > 1:
             kind = "local"
         else:
             return None

@@ -8,6 +8,7 @@ from typing import Optional
 
 from relnet.control.measures import RMSE_WINDOW_S
 from relnet.control.results import is_calibrated
+from relnet.control.settings import ENGINES, RUNTIME
 from relnet.errors import RelnetError, UsageError
 from relnet.storage import read_json
 
@@ -36,18 +37,18 @@ class Selection:
     both are there, as every run calibrates a mismatched chip on first use)."""
 
     profile: Optional[str] = None
-    engine: str = "runtime"
+    engine: str = RUNTIME
     calibrated: Optional[bool] = None
 
     def flags(self) -> str:
         """The command-line flags that make these trials (for messages)."""
-        return ((f" --engine {self.engine}" if self.engine != "runtime" else "")
+        return ((f" --engine {self.engine}" if self.engine != RUNTIME else "")
                 + (" --raw" if self.calibrated is False else ""))
 
     def picks(self, trial: dict) -> bool:
         """Whether ``trial`` (a stored record) is of this chip and engine."""
         settings = trial["settings"]
-        return (settings.get("engine", "runtime") == self.engine
+        return (settings.get("engine", RUNTIME) == self.engine
                 and self.profile in (None, settings["profile"]))
 
 
@@ -76,7 +77,7 @@ def stored_engine(results_dir, which: Selection, preferred: str) -> Selection:
     chosen = replace(which, engine=preferred)
     if load_trials(results_dir, "step", chosen):
         return chosen
-    for engine in ("runtime", "standalone"):
+    for engine in ENGINES:
         other = replace(which, engine=engine)
         if engine != preferred and load_trials(results_dir, "step", other):
             return other

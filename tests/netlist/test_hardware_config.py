@@ -107,6 +107,8 @@ def _spikes(netlist, profile, chip_seed):
 @pytest.mark.parametrize("name, chip_seed", [("ideal", None), ("dynapse1", 3)])
 def test_the_network_read_back_spikes_as_the_one_written(name, chip_seed, relational,
                                                          dynapse1, config):
+    """The file holds the codes exactly: read back, the network spikes as the written
+    one at its codes, spike for spike (what the rounding itself does: the next test)."""
     profile = dynapse1
     if name == "ideal":
         profile = copy.copy(dynapse1)
@@ -190,3 +192,35 @@ def test_export_config_says_which_format_it_chose_without_one_given(tmp_path, ca
     else:
         assert said.err.count("\n") == 1 and "samna does not import" in said.err
         assert "relnet's JSON" in said.err
+
+
+def _decoded(netlist, profile, chip_seed, a, b):
+    """Spike count and C's decoded value (its last 1.5 s of 2 s) with the generators at
+    the Gaussian rates of the pair (a, b), Poisson noise seeded alike."""
+    from relnet.network.encoding import centre_of_mass, gaussian_rates
+    built = build(netlist, profile, seed=chip_seed)
+    seed(11)
+    built.inputs.rates = np.concatenate([gaussian_rates(a, 16), gaussian_rates(b, 16)]) * Hz
+    built.network.run(2 * second)
+    i, t = np.asarray(built.spikes.i), np.asarray(built.spikes.t / second)
+    chip = [p for p in netlist.populations if p.kind != "input"]
+    start = sum(p.size for p in chip[:[p.name for p in chip].index("C")])
+    late = (t > 0.5) & (i >= start) & (i < start + 31)
+    return len(i), centre_of_mass(np.bincount(i[late] - start, minlength=31))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("chip_seed", [None, 3])
+def test_the_board_runs_what_relnet_run_simulates_within_the_codes_rounding(
+        chip_seed, relational, dynapse1, config):
+    """The configuration read back against the network `relnet run` simulates (its
+    wanted currents, not the codes): the codes' rounding (at most 0.88 % of a bias)
+    moves the spike count by under 2 % and C's decoded value by under 0.03 (measured:
+    1.2 % and 0.022 at most, docs/deploy.md); both decode about a - b."""
+    back = hc.to_netlist(config, dynapse1)
+    for a, b in ((0.7, 0.3), (0.3, 0.8)):
+        wanted, got = (_decoded(net, dynapse1, chip_seed, a, b) for net in (relational, back))
+        assert wanted != got                           # the rounding is not nothing
+        assert abs(got[0] - wanted[0]) <= 0.02 * wanted[0]
+        assert abs(got[1] - wanted[1]) <= 0.03
+        assert abs(got[1] - (a - b)) <= 0.15 and abs(wanted[1] - (a - b)) <= 0.15

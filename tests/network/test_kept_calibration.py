@@ -7,9 +7,11 @@ from relnet import storage
 from relnet.cli.main import main
 from relnet.control.openloop import run_openloop
 from relnet.control.settings import LoopSettings, OpenLoopSettings
+from relnet.errors import UsageError
 from relnet.network import calibration, kept_calibration
 from relnet.network.calibration_record import Calibration
 from relnet.network.calibration_record import CALIBRATION_ENV
+from relnet.network import prepare as prepare_module
 from relnet.network.prepare import prepare, resolve_chip
 from relnet.network.run_chip import placed_netlist
 
@@ -179,3 +181,18 @@ def test_a_kept_file_is_said_read_once_a_process_and_names_no_home(tmp_path, mon
     monkeypatch.setattr(storage, "_TOLD", set())          # another process
     storage.keep(kept, said.append)
     assert said[-1] == "chip 1: calibrated as kept in ~/cache/chip.npz"
+
+
+def test_a_calibrated_chip_at_another_input_rate_is_refused_before_any_work(dynapse1,
+                                                                           monkeypatch):
+    """The calibration chooses weights for the generators at 250 Hz: a run at another
+    --rate-max on a calibrated chip is refused, naming the flag; raw, it runs."""
+    def no_work(*args, **kwargs):
+        raise AssertionError("a calibration was kept or measured")
+    monkeypatch.setattr(prepare_module, "with_kept_calibration", no_work)
+    settings = OpenLoopSettings(profile="dynapse1", n=4, rate_max_hz=500.0)
+    with pytest.raises(UsageError, match=r"--rate-max 500: .* 250 Hz.*--calibration raw"):
+        resolve_chip(settings, dynapse1)
+    raw = dataclasses.replace(settings, calibration="raw")
+    monkeypatch.undo()
+    assert resolve_chip(raw, dynapse1).calibration is None
