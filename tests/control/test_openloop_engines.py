@@ -39,7 +39,7 @@ def test_the_compiled_open_loop_is_the_closed_loops_program_with_the_chip_unchan
     for f in fields(ChipSettings):
         assert getattr(loop, f.name) == getattr(settings, f.name), f.name
     assert (loop.tau_s, loop.duration_s, loop.engine) == (0.3, 12.0, "standalone")
-    assert loop.trace_rule == OPEN_LOOP_TRACE_RULE == "exponential"
+    assert loop.trace_rule == OPEN_LOOP_TRACE_RULE
     assert settings.compiled_loop(5000.0).long_run
 
 

@@ -37,3 +37,7 @@ def test_both_engines_agree_on_a_pid_trial_under_every_disturbance(tmp_path):
                                 LoopSettings(**{**pid, "term_trim": None}),
                                 load_profile(BASE["profile"]), progress=False)
     assert gap < 0.5 * np.abs(untrimmed.series["d"][:n] - ref.series["d"][:n]).mean()
+    # and in the D term's own units: the engines' D terms agree to 0.02 on average and
+    # 0.1 at worst (measured 0.005 and 0.06, where |d| averages 0.37 and reaches 1.1)
+    assert gap <= 0.02 and np.abs(ref.series["d"][:n]).mean() > 0.1
+    assert np.max(np.abs(np.asarray(run["d"][:n]) - ref.series["d"][:n])) <= 0.1

@@ -91,8 +91,10 @@ def test_the_json_round_trip_gives_the_same_connections_and_the_codes_currents(
     assert [(p.name, p.size, p.kind, p.params) for p in back.populations] == \
         [(p.name, p.size, p.kind, p.params) for p in relational.populations]
     # the codes, not the wanted currents: the file carries no current a bias sets
-    text = path.read_text()
-    assert "1.5e-11" not in json.dumps(json.loads(text)["layout"])
+    layout = json.loads(path.read_text())["layout"]["parameter_sets"]
+    assert set(layout) == set(relational.parameter_sets)
+    for name, wanted in relational.parameter_sets.items():
+        assert wanted and not set(layout[name]) & set(wanted), name
 
 
 def _spikes(netlist, profile, chip_seed):

@@ -70,6 +70,8 @@ def test_the_same_seed_gives_the_same_rates_with_or_without_a_second_process(ben
     from relnet.network import calibration_bench
     configs = [(weights(bench, m, 4 - m), "AB") for m in (1, 2, 3)]
     bench.calls = 0
+    # side by side in a second process even on one core, where it would not fork
+    monkeypatch.setattr(calibration_bench, "_can_fork", lambda: True)
     forked = bench.count(configs)
     monkeypatch.setattr(calibration_bench, "_can_fork", lambda: False)
     bench.calls = 0

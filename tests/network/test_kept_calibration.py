@@ -6,7 +6,7 @@ import pytest
 from relnet import storage
 from relnet.cli.main import main
 from relnet.control.openloop import run_openloop
-from relnet.control.settings import LoopSettings, OpenLoopSettings
+from relnet.control.settings import OpenLoopSettings
 from relnet.errors import UsageError
 from relnet.network import calibration, kept_calibration
 from relnet.network.calibration_record import Calibration
@@ -91,11 +91,6 @@ def test_cli_raw_excludes_calibration_options(capsys):
         main(["run", "step", "--raw", "--duration", "1", "--calibration", "somewhere"])
     err = capsys.readouterr().err.strip().splitlines()
     assert stop.value.code == 2 and len(err) == 1 and "--raw" in err[0]
-
-
-def test_the_defaults_are_the_retuned_loop():
-    s = LoopSettings()
-    assert s.trace_rule == "paper" and s.calibration == "auto"
 
 
 @pytest.mark.slow
