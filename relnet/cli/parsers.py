@@ -94,11 +94,6 @@ def add_check_and_export(sub):
                    front="relnet.cli.front:check_output_file")
 
 
-def add_controller(p):
-    """``--controller``, ``--ki``, ``--kd``, ``--terms``: the closed loops' controller."""
-    add_params(p, LoopSettings, only=("controller", "ki", "kd", "terms"))
-
-
 def add_run(sub):
     run = sub.add_parser("run", help="run an experiment (openloop, step, dtp, sine)")
     runs = run.add_subparsers(dest="experiment", metavar="EXPERIMENT")

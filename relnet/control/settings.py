@@ -26,8 +26,6 @@ SCALE_DEG_S = 2.25
 #: decoded c (Kp / Ki = 5 s; Kd 20, the best of 5-30 at Kp 150 on chips 1-3), since a
 #: spiking term's unit is a rate (docs/pid.md).
 TERM_GAINS = {"spiking": {"ki": 5.0, "kd": 30.0}, "reference": {"ki": 20.0, "kd": 20.0}}
-DEFAULT_KI = TERM_GAINS["spiking"]["ki"]
-DEFAULT_KD = TERM_GAINS["spiking"]["kd"]
 
 #: How the I and D terms are computed: by the chip's populations, or from c in Python.
 TERM_SOURCES = ("spiking", "reference")

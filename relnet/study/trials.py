@@ -131,11 +131,6 @@ def _reading(trial, step):
             and (schedule.get("kind") != "step" or ran == tuple(step)))
 
 
-def _papers_reading(trial):
-    """True for a trial of the paper's step protocol (or of a pursuit)."""
-    return _reading(trial, PAPERS_STEP)
-
-
 def require(trials, kind, combos, results_dir, which: Selection):
     """Raise MissingResults unless every (Kp, tau) in ``combos`` has a finished trial."""
     have = {(t["settings"]["kp"], t["settings"]["tau_s"]) for t in trials.values()}

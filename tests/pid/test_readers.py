@@ -11,7 +11,7 @@ from relnet.cli.main import main
 from relnet.control.controller import pid_command
 from relnet.pid.readers import (REFERENCE_D_TAU_S, TERM_TAU_S, TERM_UNIT_HZ, ReferenceTerms,
                                 TermReader)
-from relnet.control.settings import DEFAULT_KD, DEFAULT_KI, LoopSettings
+from relnet.control.settings import TERM_GAINS, LoopSettings
 from relnet.errors import UsageError
 from relnet.netlist.netlist import Netlist, Population
 from relnet.pid.terms import readout_gains, with_readout
@@ -77,7 +77,7 @@ def test_the_command_adds_the_terms_and_a_silent_c_adds_no_p():
 
 def test_gains_default_where_the_controller_has_the_term():
     s = LoopSettings(controller="pid")
-    assert s.gains() == (100.0, DEFAULT_KI, DEFAULT_KD)
+    assert s.gains() == (100.0, TERM_GAINS["spiking"]["ki"], TERM_GAINS["spiking"]["kd"])
     assert LoopSettings(controller="pd").ki == 0.0
     assert LoopSettings(controller="pi", ki=3).spiking_terms() == ("i",)
     assert LoopSettings(controller="pi", terms="reference").spiking_terms() == ()

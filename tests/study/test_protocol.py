@@ -6,7 +6,7 @@ from relnet.control.measures import measure
 from relnet.control.schedules import Step
 from relnet.study.experiments import protocol
 from relnet.study.specs import Protocol
-from relnet.study.trials import _papers_reading
+from relnet.study.trials import PAPERS_STEP, _reading
 
 
 def test_another_reading_is_marked_in_key_settings_and_schedule():
@@ -33,7 +33,7 @@ def test_the_rmse_is_taken_over_the_window_asked():
 
 def test_the_figures_draw_the_papers_reading_only():
     base = {"settings": {"kp": 50}, "schedule": {"kind": "step", "start": 0.3, "end": 0.85}}
-    assert _papers_reading(base)
-    assert not _papers_reading({**base, "schedule": {**base["schedule"], "end": 0.469}})
-    assert not _papers_reading({**base, "settings": {"rmse_window_s": 10.0}})
-    assert _papers_reading({"settings": {}, "schedule": {"kind": "dtp"}})
+    assert _reading(base, PAPERS_STEP)
+    assert not _reading({**base, "schedule": {**base["schedule"], "end": 0.469}}, PAPERS_STEP)
+    assert not _reading({**base, "settings": {"rmse_window_s": 10.0}}, PAPERS_STEP)
+    assert _reading({"settings": {}, "schedule": {"kind": "dtp"}}, PAPERS_STEP)
