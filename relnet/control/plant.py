@@ -17,8 +17,13 @@ from abc import ABC, abstractmethod
 import pymunk
 from brian2 import Hz, NeuronGroup, second
 
+from relnet.control.settings import LoopSettings
 from relnet.control.yaw import YawParameters
 from relnet.errors import SimulationError, UsageError
+from relnet.params import declaration, default_of
+
+#: The joint's Coulomb friction when none is given: the run's default (``--friction``).
+NO_FRICTION = default_of(LoopSettings, "friction_n_m")
 
 
 class Plant(ABC):
@@ -69,7 +74,7 @@ class PymunkYaw(Plant):
     """
 
     def __init__(self, start=0.5, params=None, disturbance_deg_s=0.0,
-                 disturbance_from_s=None, load_torque_n_m=0.0, friction_n_m=0.0):
+                 disturbance_from_s=None, load_torque_n_m=0.0, friction_n_m=NO_FRICTION):
         self.params = p = params or YawParameters()
         #: a constant velocity offset added to the commanded velocity from a time on (a
         #: motor offset after the controller: what a P loop on an integrator cannot
@@ -86,9 +91,9 @@ class PymunkYaw(Plant):
         self.motor = pymunk.SimpleMotor(static, self.body, 0.0)
         self.motor.max_force = p.torque_cap_n_m
         self.space.add(self.body, pymunk.PivotJoint(static, self.body, (0, 0), (0, 0)))
-        self.load, self.friction = float(load_torque_n_m), float(friction_n_m)
-        if self.friction < 0:
-            raise UsageError(f"friction {friction_n_m!r} N m: must be >= 0")
+        # checked as the run's --friction is, by its declaration
+        self.load = float(load_torque_n_m)
+        self.friction = declaration(LoopSettings, "friction_n_m").check(friction_n_m)
         #: with a load or friction: the velocity loop's step (:func:`servo_values`)
         self.servo = (servo_values(self.load, self.friction, p, units=False)
                       if self.load or self.friction else None)
@@ -212,7 +217,7 @@ def plant_namespace(params=None):
             "physics_dt": p.physics_dt_s * second}
 
 
-def servo_values(load_torque_n_m=0.0, friction_n_m=0.0, params=None, units=True):
+def servo_values(load_torque_n_m=0.0, friction_n_m=NO_FRICTION, params=None, units=True):
     """The shared constants of :data:`PLANT_STEP`'s velocity loop: one implicit Euler
     step of ``I dω/dt = K_v (ω_cmd - ω) - B ω + load - friction``, the friction held
     to what stops the head (as pymunk's capped motor does)."""
@@ -228,7 +233,7 @@ def servo_values(load_torque_n_m=0.0, friction_n_m=0.0, params=None, units=True)
 
 
 def make_plant_group(start=0.5, params=None, name="plant", load_torque_n_m=0.0,
-                     friction_n_m=0.0):
+                     friction_n_m=NO_FRICTION):
     """A one-row NeuronGroup holding the rotor, updated every physics step by
     :data:`PLANT_STEP` (a ``run_regularly`` operation); a load acts from t = 0."""
     p = params or YawParameters()

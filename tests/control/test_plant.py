@@ -149,3 +149,14 @@ def test_coulomb_friction_holds_the_joint_until_the_servo_exceeds_it():
 def test_negative_friction_is_refused():
     with pytest.raises(UsageError, match="friction"):
         PymunkYaw(friction_n_m=-0.1)
+
+
+def test_the_rotor_checks_its_friction_as_the_run_declares_it():
+    """One range for the joint's friction, the declaration's: below 0 and above the
+    torque cap (which the rotor's own check let through) are refused alike."""
+    from relnet.control.plant import PymunkYaw
+    from relnet.errors import UsageError
+    for bad in (-0.1, 1e4):
+        with pytest.raises(UsageError, match=r"--friction .*: a number from 0 to 1000 N m"):
+            PymunkYaw(friction_n_m=bad)
+    assert PymunkYaw().friction == 0.0
