@@ -62,7 +62,9 @@ def run_closed_loop(schedule: "Step | DiscretePursuit | Sine", settings: "LoopSe
         series, own, run_wall = run_runtime(schedule, settings, chip, plant=plant,
                                             progress=progress, built=built)
     # the same measures of the same series, whichever engine made them
-    measures = {**measure(schedule, series, settings.rmse_window_s), **own}
+    trim = chip.trim if chip is not None else built.trim
+    measures = {**measure(schedule, series, settings.rmse_window_s), **own,
+                **trim.recorded()}
     return LoopResult(settings=settings.to_json(), schedule=fields_json(schedule),
                       measures=measures, series=series, wall_s=time.perf_counter() - wall0,
                       run_wall_s=run_wall)

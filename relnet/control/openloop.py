@@ -33,9 +33,11 @@ class OpenLoopResult:
     sim_s: float
     brian_objects: int
     series: dict = field(default_factory=dict, repr=False)
+    #: the chip's rest trim (:meth:`relnet.network.rest_trim.RestTrim.recorded`)
+    trim: dict = field(default_factory=lambda: {"trim_gain": 1.0, "trim_worst_shift": 0.0})
 
     def to_json(self):
-        return {"rmse": self.rmse, "max_abs_err": self.max_abs_err,
+        return {**self.trim, "rmse": self.rmse, "max_abs_err": self.max_abs_err,
                 "latency_s": self.latency_s, "points": self.points,
                 "wall_s": self.wall_s, "sim_s": self.sim_s,
                 "wall_per_sim_s": self.wall_s / self.sim_s if self.sim_s else None,
@@ -50,6 +52,9 @@ class OpenLoopResult:
                  + (f", without {', '.join(s['without'])}" if s["without"] else "")
                  + calibration_note(s),
                  "", f"  {'a':>6} {'b':>6} {'a-b':>7} {'decoded':>8} {'error':>7}"]
+        if self.trim["trim_worst_shift"]:
+            lines[1:1] = [f"  A encodes each target as the calibration's rest trim has it "
+                          f"(shifted by at most {self.trim['trim_worst_shift']:.3f})"]
         lines += [f"  {a:6.3f} {b:6.3f} {a - b:7.3f} {c:8.3f} {c - (a - b):7.3f}"
                   for a, b, c in self.points]
         lines += ["", f"  RMSE {self.rmse:.4f}, max |error| {self.max_abs_err:.4f}, median "
@@ -131,6 +136,7 @@ def run_openloop(points: list, settings: "OpenLoopSettings", profile: "Profile |
         max_abs_err=float(np.max(np.abs(finite))) if finite.size else float("nan"),
         latency_s=float(np.nanmedian(lat)) if np.any(np.isfinite(lat)) else float("nan"),
         wall_s=time.perf_counter() - t_build, sim_s=len(points) * settings.hold_s,
+        trim=(chip.trim if chip is not None else built.trim).recorded(),
         brian_objects=objects, series={"t_s": t, "c_decoded": c, "built": built,
                                        "spike_t": spikes[0], "spike_i": spikes[1]})
 
@@ -179,7 +185,8 @@ def _hold_and_decode(built, schedule, settings, progress):
         k = schedule.index(float(built.network.t / second) - start)
         if k != held[0]:
             held[0] = k
-            encoder.set(*schedule.points[k])
+            a, b = schedule.points[k]
+            encoder.set(a if a is None else built.trim.encode(a), b)
         encoder.apply()
 
     ops = [built.every(settings.encode_period_s, encode, when="start", name="encoder"),

@@ -28,9 +28,9 @@ class LoopResult:
                  f"{s['tau_s']:g} s, scale {s['scale_deg_s']:g} deg/s, seed {s['seed']}, "
                  f"chip seed {s['chip_seed']}, {s['duration_s']:g} s simulated, "
                  f"{s['engine']} engine" + calibration_note(s)]
-        extra = controller_note(s)
-        if extra:
-            lines.append("  " + extra)
+        for extra in (controller_note(s), trim_note(m)):
+            if extra:
+                lines.append("  " + extra)
         window = s.get("rmse_window_s", RMSE_WINDOW_S)
         rows = [(f"RMSE (target - encoder, {window:g} s after onset)", m["rmse"], ""),
                 ("rise time to 90 %", m["rise_time_s"], "s"),
@@ -66,6 +66,15 @@ def controller_note(settings):
         if settings.get(key):
             parts.append(text.format(settings[key]))
     return "; ".join(parts)
+
+
+def trim_note(measures):
+    """A run header's line on the host's share of the calibration (empty without one)."""
+    gain, shift = measures.get("trim_gain", 1.0), measures.get("trim_worst_shift", 0.0)
+    if gain == 1.0 and not shift:
+        return ""
+    return (f"the host trims the target's encoding (by at most {shift:.3f}) and the "
+            f"command's gain (x {gain:.3f}) so that the loop rests on target")
 
 
 def is_calibrated(settings):

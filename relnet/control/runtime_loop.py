@@ -64,7 +64,7 @@ class _Loop:
                                   f"its state is not finite")
         # the encoder reads within the joint's range; a plant overshooting its own
         # limits by a rounding error is read at the limit
-        self.encoder.set(a, min(1.0, max(0.0, b)))
+        self.encoder.set(self.built.trim.encode(a), min(1.0, max(0.0, b)))
         self.encoder.apply()
         for key, value in (("t", t), ("target", a), ("position", b)):
             self.rec[key].append(value)
@@ -74,7 +74,7 @@ class _Loop:
         c = self.decoder.read(t)
         terms = self.terms.read(t, c)
         command = pid_command(c, terms["i"], terms["d"], self.settings.gains(),
-                              self.settings.scale_deg_s)
+                              self.settings.scale_deg_s * self.built.trim.gain)
         self.plant.command(command)
         for key, value in (("t_dec", t), ("c", c), ("command", command),
                            ("i", terms["i"]), ("d", terms["d"])):

@@ -7,6 +7,7 @@ synapse types from it.
 Each neuron takes the parameter set of its population's core, then its own mismatch.
 """
 from dataclasses import dataclass, field
+from typing import Callable
 
 import numpy as np
 from brian2 import Clock, Hz, Network, NetworkOperation, PoissonGroup, SpikeMonitor, ms
@@ -17,6 +18,7 @@ from relnet.chip.groups import make_neuron_group, make_synapses
 from relnet.chip.quantities import require_whole_steps
 from relnet.errors import NetlistError
 from relnet.netlist.checker import bias_violations
+from relnet.network.rest_trim import NO_TRIM, RestTrim
 
 #: Re-exported: the time step lives beside the integration method it goes with.
 DEFAULT_DT_MS = equations.DEFAULT_DT_MS
@@ -37,6 +39,8 @@ class Built:
     neuron_slices: dict = field(default_factory=dict)  # chip population -> slice
     #: index in ``netlist.projections`` -> (Synapses object, slice of its synapses)
     projection_synapses: dict = field(default_factory=dict)
+    #: the host's share of the chip's calibration: the target's encoding, the gain
+    trim: RestTrim = NO_TRIM
 
     def release(self):
         """Let go of the Brian2 objects (the netlist, profile and slices stay), so that
@@ -63,15 +67,21 @@ class Built:
         UsageError
             ``period_s`` is not a whole number of time steps.
         """
-        clock = self.neurons.clock
-        steps = require_whole_steps(period_s, float(clock.dt_) * 1e3, f"{name} period")
-        timestep = clock.variables["timestep"].get_value()
+        return every(self.neurons.clock, period_s, function, when, name)
 
-        def due():
-            if timestep[0] % steps == 0:
-                function()
-        return NetworkOperation(due, clock=clock, when=when, name=name)
 
+def every(clock: "Clock", period_s: float, function: "Callable[[], None]", when: str,
+          name: str) -> NetworkOperation:
+    """A ``NetworkOperation`` on ``clock`` calling ``function()`` every ``period_s``
+    seconds of simulated time (:meth:`Built.every`, which says why on the network's own
+    clock); a UsageError unless ``period_s`` is a whole number of ``clock``'s steps."""
+    steps = require_whole_steps(period_s, float(clock.dt_) * 1e3, f"{name} period")
+    timestep = clock.variables["timestep"].get_value()
+
+    def due():
+        if timestep[0] % steps == 0:
+            function()
+    return NetworkOperation(due, clock=clock, when=when, name=name)
 
 def core_parameters(netlist, profile):
     """Return ``{name: array}`` of each chip neuron's parameters before mismatch: the

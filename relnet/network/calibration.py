@@ -45,6 +45,7 @@ from relnet.chip.model import load_model
 from relnet.errors import PlacementError, UsageError
 from relnet.netlist.checker import check
 from relnet.network.calibration_bench import Bench
+from relnet.network.calibration_rest import REST_PASSES, calibrate_rests
 from relnet.network.calibration_record import (Calibration, CalibrationSettings,
                                                half_to_twice, hidden_projections,
                                                input_projections, twin_projections)
@@ -94,7 +95,8 @@ def calibrate(netlist: "Netlist", profile: "Profile", chip_seed: "int | None",
     twins = twin_projections(netlist) if cfg.twins else {}
     top = cfg.max_per_input
     total = (sum(len(half_to_twice(p)) for p in inputs.values()) + 2 * top + top * top
-             + (len(half_to_twice(next(iter(twins.values())))) if twins else 0))
+             + (len(half_to_twice(next(iter(twins.values())))) if twins else 0)
+             + (REST_PASSES if cfg.rest else 0))
     with tqdm(total=total, desc="calibration", unit="config", disable=not progress,
               leave=False) as bar:
         bench = Bench(netlist, profile, chip_seed, cfg, dt_ms or DEFAULT_DT_MS, model, bar)
@@ -102,14 +104,33 @@ def calibrate(netlist: "Netlist", profile: "Profile", chip_seed: "int | None",
         hidden, measured, target = _choose_hidden(bench, roles, profile)
         if twins:
             layer.update(_choose_twins(bench, roles, twins, hidden))
-    for x, chosen in layer.items():
-        measured[x] = {"nominal_hz": chosen["nominal_hz"],
-                       "calibrated_hz": chosen["calibrated_hz"]}
-    return Calibration(profile=profile.name, chip_seed=chip_seed, netlist=netlist.name,
-                       settings=asdict(cfg), target_hz=target, hidden=hidden, rates=measured,
-                       inputs={x: {"m_in": c["m_in"]} for x, c in layer.items()},
-                       dt_ms=float(dt_ms or DEFAULT_DT_MS), profile_digest=profile.digest,
-                       model_digest=model.digest)
+        for x, chosen in layer.items():
+            measured[x] = {"nominal_hz": chosen["nominal_hz"],
+                           "calibrated_hz": chosen["calibrated_hz"]}
+        result = Calibration(profile=profile.name, chip_seed=chip_seed, netlist=netlist.name,
+                             settings=asdict(cfg), target_hz=target, hidden=hidden,
+                             rates=measured,
+                             inputs={x: {"m_in": c["m_in"]} for x, c in layer.items()},
+                             dt_ms=float(dt_ms or DEFAULT_DT_MS),
+                             profile_digest=profile.digest, model_digest=model.digest)
+        if cfg.rest:
+            result.rest = _rest_phase(result, bench, chip_seed, bar)
+    return result
+
+
+def _rest_phase(result: Calibration, bench: Bench, chip_seed: "int | None",
+                bar: "tqdm") -> dict:
+    """Phases 5 and 6 (:mod:`relnet.network.calibration_rest`): the rests of the chip
+    as calibrated so far, the trim that puts them on target, and the rests with it."""
+    calibrated_net = applied(result, bench.netlist, bench.profile)
+    on_chip = Bench(calibrated_net, bench.profile, chip_seed, bench.cfg,
+                    bench.dt_ms, bench.model, bar)
+    on_chip.calls = bench.calls
+    found = calibrate_rests(on_chip, bar)
+    before, after = found["before"], found["after"]
+    return {"targets": before.targets, "encoded": after.encoded, "before": before.rests,
+            "after": after.rests, "gain": found["trim"].gain,
+            "slope_before": before.slope, "slope_after": after.slope}
 
 
 def _choose_input_layer(bench, inputs, profile):

@@ -25,6 +25,7 @@ from relnet.chip.codegen import code_object_class
 from relnet.chip.groups import make_neuron_group, make_synapses, neuron_parameters
 from relnet.errors import SimulationError
 from relnet.network.builder import core_parameters, refuse_biases
+from relnet.network.encoding import gaussian_rates
 
 #: The configurations of one call are split among this many simulations, whatever the
 #: number of cores (so the same seed gives the same rates on any machine); on Linux
@@ -32,7 +33,8 @@ from relnet.network.builder import core_parameters, refuse_biases
 SIMULATIONS = 2
 
 #: A configuration: ([(projection, m)], drive), where m is a CAM count (or one per
-#: synapse of the projection) and drive names the generators on ("A", "B" or "AB").
+#: synapse of the projection) and drive names the generators on ("A", "B" or "AB"), or
+#: is a pair of values (a, b) for A and B to encode.
 Config = Tuple[list, str]
 
 
@@ -99,14 +101,18 @@ class Bench:
         with its own Poisson seed, one per process where a core is free."""
         parts = [list(configs[k::SIMULATIONS]) for k in range(SIMULATIONS)]
         parts = [part for part in parts if part]
-        self.calls += 1
-        seeds = [_seed(self.cfg.seed, self.calls, k) for k in range(len(parts))]
-        counted = side_by_side(self._simulate, list(zip(parts, seeds)))
+        counted = side_by_side(self._simulate, list(zip(parts, self.seeds(len(parts)))))
         self.bar.update(len(configs))
         out = [None] * len(configs)
         for k, rates in enumerate(counted):
             out[k::SIMULATIONS] = rates
         return out
+
+    def seeds(self, parts: int) -> List[int]:
+        """Poisson seeds for the ``parts`` simulations of one more call: from the
+        calibration's seed, the call's number and the part, so the same on any machine."""
+        self.calls += 1
+        return [_seed(self.cfg.seed, self.calls, k) for k in range(parts)]
 
     def _simulate(self, configs, seed):
         """The rates of ``configs``, measured in one simulation with Poisson seed ``seed``."""
@@ -195,12 +201,16 @@ class Bench:
         return np.full(len(pre), proj.synapse, dtype=object), pre, post, m
 
     def _drive(self, layout, configs):
+        """The generators' rates: a drive of population names sets theirs at the
+        calibration's rate; a drive of values ``(a, b)`` has A and B encode them (Eq. 1)."""
         rates = np.zeros((len(configs), layout.generators))
         for c, (_, drive) in enumerate(configs):
-            for x in drive:
+            for k, x in enumerate(("A", "B") if not isinstance(drive, str) else drive):
                 if f"{x}_in" in layout.inputs:
                     _, start, size = layout.inputs[f"{x}_in"]
-                    rates[c, start:start + size] = self.cfg.rate_hz
+                    rates[c, start:start + size] = (
+                        self.cfg.rate_hz if isinstance(drive, str)
+                        else gaussian_rates(drive[k], size, self.cfg.rate_hz))
         return rates.ravel()
 
     def _on_chip(self, layout, row):

@@ -14,6 +14,7 @@ import numpy as np
 from relnet.chip.quantities import require_positive
 from relnet.errors import UsageError
 from relnet.network.encoding import RATE_MAX_HZ
+from relnet.network.rest_trim import NO_TRIM, RestTrim
 from relnet.params import check_declared, param
 from relnet.storage import save_npz_atomic, user_cache, write_json_atomic
 
@@ -38,17 +39,35 @@ class CalibrationSettings:
     #: then trim each H' neuron's weight from its H neuron (half to twice the nominal 4)
     #: so that every twin answers its calibrated hidden neuron alike
     twins: bool = True
+    #: then measure where the loop rests for each target and trim the target's encoding
+    #: and the command's gain to put it there (:mod:`relnet.network.calibration_rest`)
+    rest: bool = param(True, "--no-rest", "do not measure where the loop rests nor trim "
+                       "the target's encoding and the command's gain to put it on target",
+                       kind=bool, negate=True)
+    rest_points: int = 13        # targets over [0.1, 0.9] the rests are measured at
+    rest_settle_s: float = 0.4   # the copies' loops settle this long before the window
+    rest_s: float = param(1.0, "--rest-window", "how long each rest is averaged",
+                          unit="s", low=0.0, low_open=True, metavar="S")
 
     def __post_init__(self):
         check_declared(self)
         require_positive(self.rate_hz, "calibration rate_hz")
-        for name in ("settle_s", "silent_hz"):
+        if not isinstance(self.rest_points, int) or self.rest_points < 2:
+            raise UsageError(f"calibration rest_points = {self.rest_points!r}: a whole "
+                             f"number >= 2")
+        for name in ("settle_s", "silent_hz", "rest_settle_s"):
             value = getattr(self, name)
             if not np.isfinite(value) or value < 0:
                 raise UsageError(f"calibration {name} = {value!r}: must be >= 0")
         if not isinstance(self.max_per_input, int) or self.max_per_input < 1:
             raise UsageError(f"calibration max_per_input = {self.max_per_input!r}: "
                              f"a whole number >= 1")
+
+#: The calibration file's format: 2 adds the rest trim; a kept file of format 1 is
+#: measured again, a file given by name is used without a trim.
+FORMAT = 2
+#: The npz prefix of the rest trim's arrays.
+REST = "rest"
 
 #: Environment variable naming the folder of kept calibrations (default: the user cache).
 CALIBRATION_ENV = "RELNET_CALIBRATION_DIR"
@@ -84,6 +103,36 @@ class Calibration:
     profile_digest: str = None
     #: the content digest of the neuron model it was measured with (``NeuronModel.digest``)
     model_digest: str = None
+    #: where the loop rests and the trim that puts it on target: ``targets``,
+    #: ``encoded``, ``before``, ``after`` (arrays), ``gain``, ``slope_before``,
+    #: ``slope_after`` (empty: none measured, as in a file of format 1)
+    rest: dict = field(default_factory=dict, repr=False)
+    #: what the file holds: 1, the CAM counts; 2, also the rest trim
+    format: int = FORMAT
+
+    def rest_trim(self) -> RestTrim:
+        """The host's share of this calibration (:data:`NO_TRIM` if it measured none)."""
+        if not self.rest:
+            return NO_TRIM
+        return RestTrim(tuple(np.asarray(self.rest["targets"], float).tolist()),
+                        tuple(np.asarray(self.rest["encoded"], float).tolist()),
+                        float(self.rest["gain"]))
+
+    def rest_summary(self) -> dict:
+        """What the rest phase measured: the worst |rest - target| and the slope of c
+        across the diagonal, before and after the trim, and the trim's size (None: not
+        measured)."""
+        if not self.rest:
+            return {"measured": False}
+        r = self.rest
+        return {"measured": True, "targets": _list(r["targets"]),
+                "rest_before": _list(r["before"]), "rest_after": _list(r["after"]),
+                "encoded": _list(r["encoded"]),
+                "worst_rest_offset_before": _worst(r["before"], r["targets"]),
+                "worst_rest_offset_after": _worst(r["after"], r["targets"]),
+                "slope_before": _f(r["slope_before"]), "slope_after": _f(r["slope_after"]),
+                "gain": _f(r["gain"]),
+                "worst_shift": _f(np.max(np.abs(np.subtract(r["encoded"], r["targets"]))))}
 
     def apply(self, netlist):
         """Return a copy of ``netlist`` with the calibrated multiplicities (A -> H,
@@ -171,7 +220,20 @@ class Calibration:
             lines.append(f"  {pop:<10} {row['neurons']:>7} {row['off']:>4} "
                          f"{row['nominal_hz_mean']:8.1f} ± {row['nominal_hz_std']:<6.1f} "
                          f"{row['calibrated_hz_std']:>10.1f}  {used}")
-        return "\n".join(lines)
+        return "\n".join(lines + self._rest_lines())
+
+    def _rest_lines(self):
+        rest = self.rest_summary()
+        if not rest["measured"]:
+            return ["", "  rests not measured (no trim of the target's encoding or gain)"]
+        worst = lambda key: "-" if rest[key] is None else f"{rest[key]:.3f}"
+        return ["", f"  where the loop rests, over {len(rest['targets'])} targets in "
+                    f"[{rest['targets'][0]:g}, {rest['targets'][-1]:g}]: worst "
+                    f"|rest - target| {worst('worst_rest_offset_before')} before the "
+                    f"trim, {worst('worst_rest_offset_after')} after",
+                f"  slope of c across the diagonal {rest['slope_before']:.3f}, gain "
+                f"{rest['gain']:.3f}; the target's encoding shifted by at most "
+                f"{rest['worst_shift']:.3f}"]
 
     def _spread(self, pop, on):
         rates = self.rates.get(pop)
@@ -186,7 +248,8 @@ class Calibration:
                 "netlist": self.netlist, "settings": self.settings,
                 "target_hz": self.target_hz, "dt_ms": self.dt_ms,
                 "profile_digest": self.profile_digest, "model_digest": self.model_digest,
-                "populations": self.summary()}
+                "format": self.format, "populations": self.summary(),
+                "rest": self.rest_summary()}
 
     def save(self, path):
         """Write ``path`` (npz: every array) and ``path`` with ``.json`` (the summary),
@@ -198,7 +261,10 @@ class Calibration:
                   for key, value in chosen.items()}
         arrays.update({f"{pop}.{key}": value for pop, rates in self.rates.items()
                        for key, value in rates.items()})
-        meta = json.dumps({k: v for k, v in self.to_json().items() if k != "populations"})
+        arrays.update({f"{REST}.{key}": np.asarray(value, float)
+                       for key, value in self.rest.items()})
+        meta = json.dumps({k: v for k, v in self.to_json().items()
+                           if k not in ("populations", "rest")})
         save_npz_atomic(path.with_suffix(".npz"), meta=np.asarray(meta), **arrays)
         write_json_atomic(path.with_suffix(".json"), self.to_json())
 
@@ -223,16 +289,21 @@ class Calibration:
                              f"--save {path.with_suffix('')})") from None
         except (OSError, ValueError, KeyError, TypeError, EOFError, zipfile.BadZipFile) as err:
             raise UsageError(f"{path}: not a calibration file ({err})") from None
-        hidden, inputs, rates = {}, {}, {}
+        hidden, inputs, rates, rest = {}, {}, {}, {}
         for key, value in arrays.items():
             pop, _, name = key.partition(".")
+            if pop == REST:
+                rest[name] = value if value.ndim else float(value)
+                continue
             target = (hidden if name in ("m_a", "m_b", "off") else
                       inputs if name == "m_in" else rates)
             target.setdefault(pop, {})[name] = value
         _require_weights(path, hidden, inputs)
+        _require_rest(path, rest)
         return cls(rates=rates, hidden=hidden, inputs=inputs, dt_ms=meta.get("dt_ms"),
                    profile_digest=meta.get("profile_digest"),
-                   model_digest=meta.get("model_digest"), **fields)
+                   model_digest=meta.get("model_digest"), rest=rest,
+                   format=int(meta.get("format", 1)), **fields)
 
 
 def _require_weights(path, hidden, inputs):
@@ -252,6 +323,31 @@ def _require_weights(path, hidden, inputs):
             if bad.size:
                 raise UsageError(f"{path}: {pop}.{name} holds {bad[:3]}: multiplicities "
                                  f"are whole numbers >= 0")
+
+
+def _require_rest(path, rest):
+    """A rest trim that :meth:`Calibration.rest_trim` can make, or none."""
+    if not rest:
+        return
+    missing = {"targets", "encoded", "before", "after", "gain", "slope_before",
+               "slope_after"} - set(rest)
+    if missing:
+        raise UsageError(f"{path}: its rest trim has no {', '.join(sorted(missing))}: not "
+                         f"a calibration file")
+    try:
+        RestTrim(tuple(np.ravel(rest["targets"]).tolist()),
+                 tuple(np.ravel(rest["encoded"]).tolist()), float(rest["gain"]))
+    except UsageError as err:
+        raise UsageError(f"{path}: {err}") from None
+
+
+def _list(values):
+    return [_f(x) if np.isfinite(x) else None for x in np.asarray(values, float)]
+
+
+def _worst(rests, targets):
+    off = np.abs(np.asarray(rests, float) - np.asarray(targets, float))
+    return _f(np.max(off)) if np.all(np.isfinite(off)) else None
 
 
 def half_to_twice(proj):

@@ -23,7 +23,7 @@ from pathlib import Path
 from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.errors import UsageError
 from relnet.network.calibration import calibrated
-from relnet.network.calibration_record import Calibration, calibration_dir
+from relnet.network.calibration_record import FORMAT, Calibration, calibration_dir
 from relnet.network.chip_settings import AUTO
 from relnet.network.run_chip import neuron_model, placed_netlist
 from relnet.storage import KeptFile
@@ -127,6 +127,8 @@ def unusable(path, profile, chip_seed, netlist_name, model_digest):
                           model_digest=model_digest)
     except UsageError as err:
         return str(err)
+    if kept.format < FORMAT:
+        return f"it is of format {kept.format}, without the rest trim of format {FORMAT}"
     return None
 
 

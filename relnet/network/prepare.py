@@ -89,9 +89,11 @@ def recorded(settings: "ChipSettings", chip: RunChip) -> "ChipSettings":
 
 
 def build_chip(chip: RunChip) -> "Built":
-    """The Brian2 network of ``chip``, with its mismatch."""
-    return build(chip.netlist, chip.profile, seed=chip.mismatch_seed, dt_ms=chip.dt_ms,
-                 model=chip.model)
+    """The Brian2 network of ``chip``, with its mismatch and its calibration's trim."""
+    built = build(chip.netlist, chip.profile, seed=chip.mismatch_seed, dt_ms=chip.dt_ms,
+                  model=chip.model)
+    built.trim = chip.trim
+    return built
 
 
 def prepare(settings: "ChipSettings", profile: "Profile | None" = None,

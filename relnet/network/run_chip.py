@@ -9,6 +9,7 @@ from relnet.chip.model import load_model
 from relnet.netlist.placement import place
 from relnet.network.calibration import applied
 from relnet.network.relational import relational_netlist
+from relnet.network.rest_trim import NO_TRIM
 
 #: What a run's controller adds to the chip: ``add(netlist, profile) -> netlist`` (the
 #: closed loop's :meth:`relnet.control.settings.LoopSettings.with_controller`).
@@ -48,6 +49,12 @@ class RunChip:
     chip_seed: int
     calibration_file: Optional[str] = None
     add: Optional[Addition] = None
+
+    @property
+    def trim(self) -> "RestTrim":
+        """The host's share of the calibration: the target's encoding and the command's
+        gain (:data:`~relnet.network.rest_trim.NO_TRIM` on a raw chip)."""
+        return NO_TRIM if self.calibration is None else self.calibration.rest_trim()
 
     @cached_property
     def netlist(self) -> "Netlist":

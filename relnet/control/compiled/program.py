@@ -141,20 +141,23 @@ class CompiledLoop:
         for key, value in derived_values(values, self.profile, self.model).items():
             view = getattr(neurons, key)
             args[view] = value * get_unit(view.dim)
-        times = np.arange(steps_of(settings.duration_s, s.encode_period_s) + 1) * s.encode_period_s
+        times = self._read_times(settings)
         held_b = getattr(schedule, "b", None)
         start = settings.start if settings.start is not None else schedule(0.0)
         yaw = YawParameters()
         ctl = self.controller
         args.update({
-            self.target_schedule: self._per_read(schedule, times),
+            # A encodes the target as the calibration's trim has it (the series records
+            # the target itself)
+            self.target_schedule: np.array([chip.trim.encode(a) for a in
+                                            self._per_read(schedule, times)]),
             self.held_b: self._per_read(held_b, times),
             self.generators.holds_b: float(held_b is not None),
             ctl.theta: math.radians(yaw.angle(start)),
             ctl.kp: 0.0 if held_b is not None else float(settings.kp),
             ctl.ki: float(settings.ki),
             ctl.kd: float(settings.kd),
-            ctl.scale: math.radians(settings.scale_deg_s) * Hz,
+            ctl.scale: math.radians(settings.scale_deg_s) * chip.trim.gain * Hz,
             ctl.tau_trace: settings.tau_s * second,
             ctl.noise_seed: int(settings.seed),
             ctl.disturbance: math.radians(settings.disturbance_deg_s) * Hz,
@@ -169,6 +172,11 @@ class CompiledLoop:
         if self.terms is not None:
             args.update(self.terms.compiled_arguments(self.readers, self.netlist, settings))
         return args
+
+    def _read_times(self, settings):
+        """The encoder's read times of a trial of ``settings``."""
+        period = self.structure.encode_period_s
+        return np.arange(steps_of(settings.duration_s, period) + 1) * period
 
     def _per_read(self, values, times):
         """``values(t)`` at each encoder read of a trial (0 without ``values``), then
@@ -218,7 +226,7 @@ class CompiledLoop:
         silent = np.asarray(self.acted.silent[0]) > 0.5
         c = np.where(silent, np.nan, np.asarray(self.acted.c[0]))
         command = np.degrees(np.asarray(self.acted.command_[0]))
-        target = np.asarray(args[self.target_schedule])
+        target = self._per_read(schedule, self._read_times(settings))
         series = {"t": t, "target": target[:len(t)],
                   "position": position, "t_dec": t_dec, "c": c, "command": command,
                   "i": np.asarray(self.acted.i_term[0]), "d": np.asarray(self.acted.d_term[0]),

@@ -1,0 +1,208 @@
+"""The calibration's last phase: where the loop rests, and the trim that puts it on target.
+
+A P loop on a joint commanded in velocity rests where the decoded c is zero. C is a
+winner-take-all, so c(a, b) is not a straight line through b = a: it sticks to a C
+neuron and then jumps (on chip 7 of dynapse1_mm10 c(0.6, 0.6) = +0.046 but c(0.55, 0.6)
+= -0.081). So c(a, a) does not say where the loop rests; the zero crossing does. This
+phase measures it directly. Each copy of the calibrated chip (side by side, as the rest of
+the calibration: :mod:`relnet.network.calibration_bench`) closes its own loop: every
+encoder period its B generators encode a value ``b`` that an integrator moves by the
+copy's decoded c (``db/dt = FOLLOW_HZ * c``, a joint without inertia), until c averages
+zero. The mean of ``b`` over the window is where a loop with target ``a`` rests.
+
+1. The rests ``r(e)`` of the chip with A encoding ``e`` at each of ``rest_points``
+   targets in [0.1, 0.9], and the slope of c across the diagonal, from pairs held 0.2
+   apart on either side of it.
+2. The trim (:class:`~relnet.network.rest_trim.RestTrim`): for each target ``a`` the
+   value ``e`` with ``r(e) = a`` (the inverse of the measured rests), and a gain that
+   makes the slope 1 (the slope of c = a - b).
+3. The rests again, with the trim. A target where the trimmed rest is further from it
+   than the untrimmed one keeps its own value (the chip's raw setting): the trim never
+   moves a rest away from its target on the calibration's own measures.
+"""
+from dataclasses import dataclass
+from typing import Callable, Dict, List, Sequence
+
+import numpy as np
+from brian2 import Network, SpikeMonitor, second
+from brian2 import seed as brian_seed
+
+from relnet.chip.codegen import code_object_class
+from relnet.network.builder import every
+from relnet.network.calibration_bench import SIMULATIONS, Bench, side_by_side
+from relnet.network.encoding import SIGMA, gaussian_rates
+from relnet.network.rest_trim import NO_TRIM, RestTrim
+
+#: The copies' integrator: db/dt = FOLLOW_HZ * c. With the decoder's 0.1 s trace and
+#: c's slope up to 2.5 at the crossing this is well damped, and it settles in 0.4 s.
+FOLLOW_HZ = 3.0
+#: The copies' decoder: an exponential trace per C neuron (the open loop's).
+TRACE_S = 0.1
+#: The encoder's period (the loop's): the copies' b is updated this often.
+PERIOD_S = 0.02
+#: The held pairs the slope is read from: b, and a - b on either side of the diagonal.
+SLOPE_PAIRS = ((0.3, 0.2), (0.3, -0.2), (0.7, 0.2), (0.7, -0.2))
+#: The slope of c across the diagonal on a chip without mismatch: c = a - b.
+NOMINAL_SLOPE = 1.0
+#: Bench simulations the phase runs (the progress bar's share): the rests, then again.
+REST_PASSES = 2
+#: The gain the trim may set, at most this far from 1 either way.
+GAIN_RANGE = (0.75, 1.33)
+
+
+@dataclass
+class Rests:
+    """Where the loop rests for each target, and the slope of c across the diagonal."""
+
+    targets: np.ndarray    #: the targets, increasing
+    encoded: np.ndarray    #: what A encoded for each
+    rests: np.ndarray      #: the mean b over the window (nan: C silent)
+    slope: float           #: mean dc / d(a - b) over :data:`SLOPE_PAIRS` (nan: none)
+
+    def offsets(self) -> np.ndarray:
+        """rest - target, per target."""
+        return self.rests - self.targets
+
+    def worst(self) -> float:
+        """The largest |rest - target| (inf where a copy's C was silent)."""
+        off = np.abs(self.offsets())
+        return float(np.max(np.where(np.isfinite(off), off, np.inf)))
+
+
+def rest_targets(points: int) -> np.ndarray:
+    """The targets the rests are measured at: ``points`` of them over [0.1, 0.9]."""
+    return np.linspace(0.1, 0.9, points)
+
+
+def calibrate_rests(bench: Bench, progress: "tqdm") -> Dict[str, object]:
+    """Phases 5 and 6 on the calibrated ``bench`` (its netlist is the calibrated one):
+    measure the rests, choose the trim, measure again, keep the raw setting wherever the
+    trim did not bring a rest closer. Returns ``{"trim", "before", "after"}``."""
+    targets = rest_targets(bench.cfg.rest_points)
+    before = measure_rests(bench, targets, targets, with_slope=True)
+    progress.update(1)
+    encoded = _inverse(before)
+    after = measure_rests(bench, targets, encoded, with_slope=False)
+    progress.update(1)
+    worse = ~(np.abs(after.offsets()) < np.abs(before.offsets()))
+    encoded = np.where(worse, targets, encoded)
+    after.rests = np.where(worse, before.rests, after.rests)
+    after.encoded = encoded
+    gain = 1.0
+    if np.isfinite(before.slope) and before.slope > 0:
+        gain = float(np.clip(NOMINAL_SLOPE / before.slope, *GAIN_RANGE))
+    after.slope = before.slope * gain
+    trim = RestTrim(tuple(targets.tolist()), tuple(encoded.tolist()), gain)
+    return {"trim": trim, "before": before, "after": after}
+
+
+def _inverse(rests: Rests) -> np.ndarray:
+    """For each target ``a``, the encoded value at which the loop rested on ``a``: the
+    measured rests, made non-decreasing, inverted (a plateau, where the winner-take-all
+    sticks, to the middle of its run); beyond the rests measured, the offset at that end
+    is kept. Without two finite rests, every target keeps its own value."""
+    ok = np.isfinite(rests.rests)
+    if ok.sum() < 2:
+        return rests.targets.copy()
+    r = np.maximum.accumulate(rests.rests[ok])
+    e = rests.encoded[ok]
+    r_unique, first = np.unique(r, return_index=True)
+    if len(r_unique) < 2:
+        return rests.targets.copy()
+    last = np.r_[first[1:] - 1, len(r) - 1]
+    e_mid = (e[first] + e[last]) / 2
+    a = rests.targets
+    inverse = np.interp(a, r_unique, e_mid)
+    inverse = np.where(a < r_unique[0], a + e_mid[0] - r_unique[0], inverse)
+    inverse = np.where(a > r_unique[-1], a + e_mid[-1] - r_unique[-1], inverse)
+    return np.clip(inverse, 0.0, 1.0)
+
+
+def measure_rests(bench: Bench, targets: np.ndarray, encoded: np.ndarray,
+                  with_slope: bool) -> Rests:
+    """The rests of the loop with A encoding ``encoded[k]`` for target ``targets[k]``
+    (and, ``with_slope``, the slope from :data:`SLOPE_PAIRS`), on copies of
+    ``bench``'s chip side by side."""
+    held = [(b + d, b) for b, d in SLOPE_PAIRS] if with_slope else []
+    drives = [(float(e), float(a), True) for e, a in zip(encoded, targets)]
+    drives += [(a, b, False) for a, b in held]
+    parts = [part for part in (drives[k::SIMULATIONS] for k in range(SIMULATIONS)) if part]
+    measured = side_by_side(lambda part, seed: _follow(bench, part, seed),
+                            list(zip(parts, bench.seeds(len(parts)))))
+    out = [None] * len(drives)
+    for k, values in enumerate(measured):
+        out[k::SIMULATIONS] = values
+    rests = np.array(out[:len(targets)])
+    slopes = [c / (a - b) for (a, b), c in zip(held, out[len(targets):]) if np.isfinite(c)]
+    return Rests(np.asarray(targets, float), np.asarray(encoded, float), rests,
+                 float(np.mean(slopes)) if slopes else float("nan"))
+
+
+def _follow(bench: Bench, drives: Sequence[tuple], seed: int) -> List[float]:
+    """One simulation of ``drives`` ([(a encoded, b start, follows)]): for a copy that
+    follows, its mean b over the window; for one held, its mean c."""
+    cfg = bench.cfg
+    weights = [(p, p.multiplicity) for p in bench.netlist.projections
+               if bench.kinds[p.pre] != "input"]
+    copies = bench.copies([(weights, (a, b)) for a, b, _ in drives])
+    loop = _CopyLoop(copies, np.array([[a, b] for a, b, _ in drives], float),
+                     np.array([f for _, _, f in drives]), cfg.rate_hz)
+    brian_seed(seed)
+    spikes = SpikeMonitor(copies.neurons, name="calibration_spikes",
+                          codeobj_class=code_object_class())
+    loop.spikes = spikes
+    operation = every(copies.neurons.clock, PERIOD_S, loop.step, when="start",
+                      name="calibration_follow")
+    network = Network(copies.neurons, copies.generators, spikes, operation, *copies.synapses)
+    network.run((cfg.settle_s + cfg.rest_settle_s) * second, namespace={})
+    loop.start_averaging()
+    network.run(cfg.rest_s * second, namespace={})
+    return loop.means()
+
+
+class _CopyLoop:
+    """The copies' encoders, decoders and integrators, stepped every :data:`PERIOD_S`."""
+
+    def __init__(self, copies, values, follows, rate_hz):
+        layout = copies.layout
+        self.copies, self.values, self.follows = copies, values, follows
+        self.rate_hz, self.spikes, self.read = rate_hz, None, 0
+        self.per, (_, self.c_first, self.c_size) = layout.neurons, layout.chip["C"]
+        self.blocks = [layout.inputs[x][1:] for x in ("A_in", "B_in")]
+        self.traces = np.zeros((len(values), self.c_size))
+        self.sums, self.count = np.zeros(len(values)), np.zeros(len(values))
+        self.averaging = False
+
+    def start_averaging(self) -> None:
+        self.averaging = True
+
+    def step(self) -> None:
+        c = self._decode()
+        move = np.where(self.follows & np.isfinite(c), FOLLOW_HZ * np.nan_to_num(c) * PERIOD_S, 0)
+        self.values[:, 1] = np.clip(self.values[:, 1] + move, 0.0, 1.0)
+        if self.averaging:
+            value = np.where(self.follows, self.values[:, 1], c)
+            seen = np.isfinite(value)
+            self.sums[seen] += value[seen]
+            self.count += seen
+        rates = np.zeros((len(self.values), self.copies.layout.generators))
+        for column, (start, size) in enumerate(self.blocks):
+            for k, value in enumerate(self.values[:, column]):
+                rates[k, start:start + size] = gaussian_rates(value, size, self.rate_hz, SIGMA)
+        self.copies.generators.rates_ = rates.ravel()
+
+    def _decode(self) -> np.ndarray:
+        """Each copy's c from its C traces (nan where its C is silent)."""
+        i = np.asarray(self.spikes.i_[self.read:])
+        self.read += len(i)
+        copy, k = i // self.per, i % self.per - self.c_first
+        mine = (k >= 0) & (k < self.c_size)
+        self.traces *= np.exp(-PERIOD_S / TRACE_S)
+        np.add.at(self.traces, (copy[mine], k[mine]), 1.0)
+        total = self.traces.sum(axis=1)
+        x = (self.traces @ np.arange(self.c_size)) / np.where(total > 0, total, 1)
+        return np.where(total > 0, 2 * x / (self.c_size - 1) - 1, np.nan)
+
+    def means(self) -> List[float]:
+        return np.where(self.count > 0, self.sums / np.maximum(self.count, 1),
+                        np.nan).tolist()

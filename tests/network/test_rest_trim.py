@@ -1,0 +1,119 @@
+"""Where the loop rests and the trim that puts it on target (relnet.network.rest_trim,
+relnet.network.calibration_rest)."""
+import numpy as np
+import pytest
+
+from relnet.chip.equations import DEFAULT_DT_MS
+from relnet.chip.model import load_model
+from relnet.control.openloop import run_openloop
+from relnet.control.settings import OpenLoopSettings
+from relnet.errors import UsageError
+from relnet.netlist.placement import place
+from relnet.network import calibration
+from relnet.network.calibration_bench import Bench
+from relnet.network.calibration_record import Calibration
+from relnet.network.calibration_rest import Rests, _inverse, measure_rests
+from relnet.network.kept_calibration import unusable
+from relnet.network.prepare import prepare
+from relnet.network.relational import RelationalConfig, relational_netlist
+from relnet.network.rest_trim import NO_TRIM, RestTrim
+
+N, CHIP = 6, 2
+SETTINGS = calibration.CalibrationSettings(duration_s=0.5, rest_points=7, rest_s=1.0)
+
+
+def test_a_trim_interpolates_keeps_the_end_offsets_and_stays_in_range():
+    trim = RestTrim((0.1, 0.5, 0.9), (0.15, 0.5, 0.85), 1.1)
+    assert trim.encode(0.3) == pytest.approx(0.325)
+    assert trim.encode(0.05) == pytest.approx(0.10)       # the offset at 0.1 kept
+    assert trim.encode(0.95) == pytest.approx(0.90)
+    assert RestTrim((0.1, 0.9), (0.0, 1.0)).encode(0.0) == 0.0   # clipped, not below 0
+    assert trim.worst_shift() == pytest.approx(0.05)
+    assert trim.recorded() == {"trim_gain": 1.1, "trim_worst_shift": pytest.approx(0.05)}
+    assert NO_TRIM.is_identity and NO_TRIM.encode(0.37) == 0.37 and not trim.is_identity
+
+
+@pytest.mark.parametrize("targets, encoded, gain", [
+    ((0.5, 0.1), (0.5, 0.1), 1.0), ((0.1,), (0.1,), 1.0), ((0.1, 0.9), (0.1, 1.2), 1.0),
+    ((0.1, 0.9), (0.1, 0.9), 3.0), ((0.1, 0.9), (0.1, 0.9, 0.5), 1.0)])
+def test_a_trim_that_cannot_be_is_refused(targets, encoded, gain):
+    with pytest.raises(UsageError):
+        RestTrim(targets, encoded, gain)
+
+
+def test_the_inverse_puts_each_rest_on_its_target_and_a_plateau_at_its_middle():
+    targets = np.linspace(0.1, 0.9, 5)
+    # the loop rests 0.05 above what A encodes, and sticks at 0.55 for two encodings
+    rests = np.array([0.15, 0.35, 0.55, 0.55, 0.95])
+    found = _inverse(Rests(targets, targets.copy(), rests, 1.0))
+    assert found[0] == pytest.approx(0.05)        # below the first rest: its offset kept
+    assert found[1] == pytest.approx(0.25)        # interpolated between 0.15 and 0.35
+    assert found[2] == pytest.approx(0.525)       # between 0.35 -> 0.3 and 0.55 -> 0.6
+    assert np.all((found >= 0) & (found <= 1))
+    silent = Rests(targets, targets.copy(), np.full(5, np.nan), np.nan)
+    assert np.array_equal(_inverse(silent), targets)
+
+
+@pytest.fixture(scope="module")
+def trimmed_chip(dynapse1):
+    net = relational_netlist(RelationalConfig(n=N))
+    net.placement = place(net, dynapse1)
+    return net, calibration.calibrate(net, dynapse1, CHIP, SETTINGS, progress=False)
+
+
+def test_the_calibration_records_its_rests_and_never_moves_one_away(trimmed_chip):
+    _, cal = trimmed_chip
+    rest = cal.rest
+    before = np.abs(rest["before"] - rest["targets"])
+    after = np.abs(rest["after"] - rest["targets"])
+    assert np.all(after <= before + 1e-12)
+    kept = np.isclose(rest["encoded"], rest["targets"])
+    assert np.array_equal(rest["after"][kept], rest["before"][kept])
+    assert cal.rest_trim().gain * rest["slope_before"] == pytest.approx(rest["slope_after"])
+    summary = cal.to_json()["rest"]
+    assert summary["worst_rest_offset_after"] <= summary["worst_rest_offset_before"]
+
+
+def test_the_trim_is_no_worse_than_the_raw_chip_measured_afresh(dynapse1, trimmed_chip):
+    """Measured again with another seed, apart from the calibration's own numbers: the
+    trimmed chip's worst rest offset is not larger than the untrimmed chip's."""
+    net, cal = trimmed_chip
+    on_chip = calibration.applied(cal, net, dynapse1)
+    cfg = calibration.CalibrationSettings(duration_s=0.5, rest_s=1.0, seed=99)
+    from tqdm import tqdm
+    bench = Bench(on_chip, dynapse1, CHIP, cfg, DEFAULT_DT_MS, load_model(None),
+                  tqdm(disable=True))
+    targets = np.asarray(cal.rest["targets"])
+    raw = measure_rests(bench, targets, targets, with_slope=False)
+    trim = cal.rest_trim()
+    trimmed = measure_rests(bench, targets, np.array([trim.encode(a) for a in targets]),
+                            with_slope=False)
+    assert trimmed.worst() <= raw.worst() + 0.005
+
+
+def test_a_rest_trim_round_trips_and_a_file_without_one_is_measured_again(
+        tmp_path, dynapse1, trimmed_chip):
+    net, cal = trimmed_chip
+    cal.save(tmp_path / "c")
+    back = Calibration.load(tmp_path / "c")
+    assert back.format == 2 and back.rest_trim() == cal.rest_trim()
+    old = Calibration(**{**cal.__dict__, "rest": {}, "format": 1})
+    old.save(tmp_path / "old")
+    assert Calibration.load(tmp_path / "old").rest_trim() is NO_TRIM
+    why = unusable(tmp_path / "old", dynapse1, CHIP, net.name, cal.model_digest)
+    assert why and "format 1" in why
+    assert unusable(tmp_path / "c", dynapse1, CHIP, net.name, cal.model_digest) is None
+
+
+def test_the_open_loop_encodes_the_target_as_the_trim_has_it(ideal):
+    """On a chip without mismatch c follows a - b; a trim that encodes 0.5 as 0.6 moves
+    the decoded c by about 0.1, measured from C's spikes."""
+    settings = OpenLoopSettings(profile="ideal", n=8, hold_s=1.0, seed=4)
+    built = prepare(settings, ideal)
+    plain = run_openloop([(0.5, 0.5)], settings, ideal, progress=False, built=built)
+    built = prepare(settings, ideal)
+    built.trim = RestTrim((0.0, 1.0), (0.2, 1.0))
+    shifted = run_openloop([(0.5, 0.5)], settings, ideal, progress=False, built=built)
+    assert shifted.trim["trim_worst_shift"] == pytest.approx(0.2)
+    moved = shifted.points[0][2] - plain.points[0][2]
+    assert 0.05 < moved < 0.15
