@@ -8,7 +8,7 @@ from relnet.control.measures import RMSE_WINDOW_S
 from relnet.control.yaw import YawParameters
 from relnet.errors import UsageError
 from relnet.network.chip_settings import FRESH, ChipSettings
-from relnet.network.encoding import TRACE_RULES
+from relnet.network.encoding import LOOP_TAU_S, LOOP_TRACE_RULE, TRACE_RULES
 from relnet.network.extensions import P, controllers, extension
 from relnet.params import param
 
@@ -118,7 +118,7 @@ class LoopSettings(ChipSettings):
                            "one kept beside the chip's calibration)", kind=str,
                            optional=True, metavar="FILE")
     kp: float = param(100.0, "--kp", "proportional gain", **_POSITIVE)
-    tau_s: float = param(0.75, "--tau", "decoder trace time constant", unit="s",
+    tau_s: float = param(LOOP_TAU_S, "--tau", "decoder trace time constant", unit="s",
                          metavar="S", high=MAX_DURATION_S, **_POSITIVE)
     duration_s: float = param(41.0, "--duration", "simulated seconds", unit="s",
                               metavar="S", **_POSITIVE)
@@ -129,9 +129,8 @@ class LoopSettings(ChipSettings):
                          " the first target)", low=0.0, high=1.0, optional=True,
                          metavar="B0")
     engine: str = _engine_param(RUNTIME)
-    #: "paper": Eq. 2 read literally (the default: its lag is 0.3 s where the exponential
-    #: trace's is 0.5 s, docs/loop-dynamics.md), or "exponential" (encoding.TRACE_RULES)
-    trace_rule: str = param("paper", "--trace-rule", "how C's traces decay: paper (Eq. 2 "
+    #: "paper" (the default, encoding.LOOP_TRACE_RULE) or "exponential"
+    trace_rule: str = param(LOOP_TRACE_RULE, "--trace-rule", "how C's traces decay: paper (Eq. 2 "
                             "read literally: each read decays a trace by the time since "
                             "its neuron's last spike) or exponential (a trace that jumps at "
                             "each spike and decays with tau)", kind=str,

@@ -9,7 +9,9 @@ imports from :mod:`relnet.chip` and :mod:`relnet.netlist`.
 - :mod:`~relnet.network.builder`: netlist + profile -> a Brian2 network
 - :mod:`~relnet.network.encoding`: Eq. 1 (values -> rates) and Eqs. 2-3 (C -> c)
 - :mod:`~relnet.network.calibration`, :mod:`~relnet.network.calibration_record`: a
-  chip trimmed from its spikes, and the trim kept in a file
+  chip trimmed from its spikes, and the trim kept in a file;
+  :mod:`~relnet.network.calibration_rest`, :mod:`~relnet.network.rest_trim`: where the
+  loop rests, and the host's trim that puts it on target
 - :mod:`~relnet.network.extensions`: controllers beyond P, found by name in the
   packages that provide them (the PID terms: :mod:`relnet.pid`)
 - :mod:`~relnet.network.chip_settings`: what every run on a chip shares, each a
@@ -28,6 +30,7 @@ _EXPORTS = {
     "calibrate": "relnet.network.calibration",
     "calibrated": "relnet.network.calibration",
     "Calibration": "relnet.network.calibration_record",
+    "RestTrim": "relnet.network.rest_trim",
     "ChipSettings": "relnet.network.chip_settings",
     "RunChip": "relnet.network.run_chip",
     "build_chip": "relnet.network.prepare",

@@ -45,8 +45,8 @@ class CalibrationSettings:
                        "the target's encoding and the command's gain to put it on target",
                        kind=bool, negate=True)
     rest_points: int = 13        # targets over [0.1, 0.9] the rests are measured at
-    rest_settle_s: float = 0.4   # the copies' loops settle this long before the window
-    rest_s: float = param(1.0, "--rest-window", "how long each rest is averaged",
+    rest_settle_s: float = 1.5   # the copies' loops settle this long before the window
+    rest_s: float = param(2.0, "--rest-window", "how long each rest is averaged",
                           unit="s", low=0.0, low_open=True, metavar="S")
 
     def __post_init__(self):
@@ -66,8 +66,11 @@ class CalibrationSettings:
 #: The calibration file's format: 2 adds the rest trim; a kept file of format 1 is
 #: measured again, a file given by name is used without a trim.
 FORMAT = 2
-#: The npz prefix of the rest trim's arrays.
+#: The npz prefix of the rest trim's arrays (and its key in the file's meta, for its
+#: numbers).
 REST = "rest"
+REST_ARRAYS = ("targets", "encoded", "before", "after")
+REST_NUMBERS = ("gain", "slope_before", "slope_after")
 
 #: Environment variable naming the folder of kept calibrations (default: the user cache).
 CALIBRATION_ENV = "RELNET_CALIBRATION_DIR"
@@ -119,9 +122,9 @@ class Calibration:
                         float(self.rest["gain"]))
 
     def rest_summary(self) -> dict:
-        """What the rest phase measured: the worst |rest - target| and the slope of c
-        across the diagonal, before and after the trim, and the trim's size (None: not
-        measured)."""
+        """What the rest phase measured: the largest distance of a rest from its target
+        and the slope of c across the diagonal, before and after the trim, and the
+        trim's size (``{"measured": False}``: not measured)."""
         if not self.rest:
             return {"measured": False}
         r = self.rest
@@ -261,10 +264,12 @@ class Calibration:
                   for key, value in chosen.items()}
         arrays.update({f"{pop}.{key}": value for pop, rates in self.rates.items()
                        for key, value in rates.items()})
-        arrays.update({f"{REST}.{key}": np.asarray(value, float)
-                       for key, value in self.rest.items()})
-        meta = json.dumps({k: v for k, v in self.to_json().items()
-                           if k not in ("populations", "rest")})
+        arrays.update({f"{REST}.{key}": np.asarray(self.rest[key], float)
+                       for key in REST_ARRAYS if self.rest})
+        meta = {k: v for k, v in self.to_json().items() if k not in ("populations", "rest")}
+        if self.rest:
+            meta[REST] = {key: float(self.rest[key]) for key in REST_NUMBERS}
+        meta = json.dumps(meta)
         save_npz_atomic(path.with_suffix(".npz"), meta=np.asarray(meta), **arrays)
         write_json_atomic(path.with_suffix(".json"), self.to_json())
 
@@ -284,16 +289,23 @@ class Calibration:
             meta = json.loads(str(arrays.pop("meta")))
             fields = {k: meta[k] for k in ("profile", "chip_seed", "netlist", "settings",
                                            "target_hz")}
+            version, numbers = meta.get("format", 1), meta.get(REST) or {}
+            if version not in range(1, FORMAT + 1) or isinstance(version, bool):
+                raise ValueError(f"format {version!r}: this relnet reads formats 1 to "
+                                 f"{FORMAT}")
+            if not isinstance(numbers, dict):
+                raise ValueError(f"its {REST} is {numbers!r}, not a table of numbers")
+            rest = {key: float(value) for key, value in numbers.items()}
         except FileNotFoundError:
             raise UsageError(f"{path}: no such calibration (make one with relnet calibrate "
                              f"--save {path.with_suffix('')})") from None
         except (OSError, ValueError, KeyError, TypeError, EOFError, zipfile.BadZipFile) as err:
             raise UsageError(f"{path}: not a calibration file ({err})") from None
-        hidden, inputs, rates, rest = {}, {}, {}, {}
+        hidden, inputs, rates = {}, {}, {}
         for key, value in arrays.items():
             pop, _, name = key.partition(".")
             if pop == REST:
-                rest[name] = value if value.ndim else float(value)
+                rest[name] = value
                 continue
             target = (hidden if name in ("m_a", "m_b", "off") else
                       inputs if name == "m_in" else rates)
@@ -302,8 +314,8 @@ class Calibration:
         _require_rest(path, rest)
         return cls(rates=rates, hidden=hidden, inputs=inputs, dt_ms=meta.get("dt_ms"),
                    profile_digest=meta.get("profile_digest"),
-                   model_digest=meta.get("model_digest"), rest=rest,
-                   format=int(meta.get("format", 1)), **fields)
+                   model_digest=meta.get("model_digest"), rest=rest, format=int(version),
+                   **fields)
 
 
 def _require_weights(path, hidden, inputs):
@@ -329,11 +341,14 @@ def _require_rest(path, rest):
     """A rest trim that :meth:`Calibration.rest_trim` can make, or none."""
     if not rest:
         return
-    missing = {"targets", "encoded", "before", "after", "gain", "slope_before",
-               "slope_after"} - set(rest)
+    missing = set(REST_ARRAYS + REST_NUMBERS) - set(rest)
     if missing:
         raise UsageError(f"{path}: its rest trim has no {', '.join(sorted(missing))}: not "
                          f"a calibration file")
+    shapes = {np.shape(rest[key]) for key in REST_ARRAYS}
+    if len(shapes) != 1 or len(next(iter(shapes))) != 1:
+        raise UsageError(f"{path}: the rest trim's {', '.join(REST_ARRAYS)} differ in "
+                         f"shape: not a calibration file")
     try:
         RestTrim(tuple(np.ravel(rest["targets"]).tolist()),
                  tuple(np.ravel(rest["encoded"]).tolist()), float(rest["gain"]))

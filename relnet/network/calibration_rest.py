@@ -5,10 +5,11 @@ winner-take-all, so c(a, b) is not a straight line through b = a: it sticks to a
 neuron and then jumps (on chip 7 of dynapse1_mm10 c(0.6, 0.6) = +0.046 but c(0.55, 0.6)
 = -0.081). So c(a, a) does not say where the loop rests; the zero crossing does. This
 phase measures it directly. Each copy of the calibrated chip (side by side, as the rest of
-the calibration: :mod:`relnet.network.calibration_bench`) closes its own loop: every
-encoder period its B generators encode a value ``b`` that an integrator moves by the
-copy's decoded c (``db/dt = FOLLOW_HZ * c``, a joint without inertia), until c averages
-zero. The mean of ``b`` over the window is where a loop with target ``a`` rests.
+the calibration: :mod:`relnet.network.calibration_bench`) closes its own loop, as the
+closed loop does but around a joint without inertia: every decoder period the loop's
+decoder (its trace, its rule) reads the copy's C and sets the joint's velocity
+(``db/dt = FOLLOW_HZ * c``); every encoder period B encodes where the joint is. The
+mean of ``b`` over the window is where a loop with target ``a`` rests.
 
 1. The rests ``r(e)`` of the chip with A encoding ``e`` at each of ``rest_points``
    targets in [0.1, 0.9], and the slope of c across the diagonal, from pairs held 0.2
@@ -30,16 +31,21 @@ from brian2 import seed as brian_seed
 from relnet.chip.codegen import code_object_class
 from relnet.network.builder import every
 from relnet.network.calibration_bench import SIMULATIONS, Bench, side_by_side
-from relnet.network.encoding import SIGMA, gaussian_rates
-from relnet.network.rest_trim import NO_TRIM, RestTrim
+from relnet.network.chip_settings import ChipSettings
+from relnet.network.encoding import (LOOP_TAU_S, LOOP_TRACE_RULE, SIGMA, TraceDecoder,
+                                     gaussian_rates)
+from relnet.network.rest_trim import RestTrim
+from relnet.params import default_of
 
-#: The copies' integrator: db/dt = FOLLOW_HZ * c. With the decoder's 0.1 s trace and
-#: c's slope up to 2.5 at the crossing this is well damped, and it settles in 0.4 s.
-FOLLOW_HZ = 3.0
-#: The copies' decoder: an exponential trace per C neuron (the open loop's).
-TRACE_S = 0.1
-#: The encoder's period (the loop's): the copies' b is updated this often.
-PERIOD_S = 0.02
+#: The copies' joint: db/dt = FOLLOW_HZ * c, about the paper's loop at Kp 100 (100 x
+#: 2.25 deg/s per unit of c over the head's 110 deg).
+FOLLOW_HZ = 2.0
+#: The copies read C and encode b as the loop does: every decoder period its decoder
+#: (the loop's trace and rule: the rest is where that decoder's c averages zero, and
+#: another trace rests elsewhere by up to 0.01) sets the joint's velocity; every encoder
+#: period the joint moves and B encodes where it is.
+DECODE_PERIOD_S = default_of(ChipSettings, "decode_period_s")
+ENCODE_PERIOD_S = default_of(ChipSettings, "encode_period_s")
 #: The held pairs the slope is read from: b, and a - b on either side of the diagonal.
 SLOPE_PAIRS = ((0.3, 0.2), (0.3, -0.2), (0.7, 0.2), (0.7, -0.2))
 #: The slope of c across the diagonal on a chip without mismatch: c = a - b.
@@ -64,7 +70,7 @@ class Rests:
         return self.rests - self.targets
 
     def worst(self) -> float:
-        """The largest |rest - target| (inf where a copy's C was silent)."""
+        """The largest distance of a rest from its target (inf where a copy's C was silent)."""
         off = np.abs(self.offsets())
         return float(np.max(np.where(np.isfinite(off), off, np.inf)))
 
@@ -150,10 +156,13 @@ def _follow(bench: Bench, drives: Sequence[tuple], seed: int) -> List[float]:
     brian_seed(seed)
     spikes = SpikeMonitor(copies.neurons, name="calibration_spikes",
                           codeobj_class=code_object_class())
-    loop.spikes = spikes
-    operation = every(copies.neurons.clock, PERIOD_S, loop.step, when="start",
-                      name="calibration_follow")
-    network = Network(copies.neurons, copies.generators, spikes, operation, *copies.synapses)
+    loop.decoders(spikes)
+    clock = copies.neurons.clock
+    operations = [every(clock, ENCODE_PERIOD_S, loop.encode, "start", "calibration_encode"),
+                  every(clock, DECODE_PERIOD_S, loop.decode, "end", "calibration_decode")]
+    network = Network(copies.neurons, copies.generators, spikes, *operations,
+                      *copies.synapses)
+    loop.network = network
     network.run((cfg.settle_s + cfg.rest_settle_s) * second, namespace={})
     loop.start_averaging()
     network.run(cfg.rest_s * second, namespace={})
@@ -161,48 +170,50 @@ def _follow(bench: Bench, drives: Sequence[tuple], seed: int) -> List[float]:
 
 
 class _CopyLoop:
-    """The copies' encoders, decoders and integrators, stepped every :data:`PERIOD_S`."""
+    """The copies' encoders, decoders and joints (:data:`FOLLOW_HZ`)."""
 
     def __init__(self, copies, values, follows, rate_hz):
         layout = copies.layout
-        self.copies, self.values, self.follows = copies, values, follows
-        self.rate_hz, self.spikes, self.read = rate_hz, None, 0
+        self.copies, self.values, self.follows, self.rate_hz = copies, values, follows, rate_hz
         self.per, (_, self.c_first, self.c_size) = layout.neurons, layout.chip["C"]
         self.blocks = [layout.inputs[x][1:] for x in ("A_in", "B_in")]
-        self.traces = np.zeros((len(values), self.c_size))
+        self.velocity, self.c = np.zeros(len(values)), np.full(len(values), np.nan)
         self.sums, self.count = np.zeros(len(values)), np.zeros(len(values))
-        self.averaging = False
+        self.averaging, self.readers, self.network = False, [], None
+
+    def decoders(self, spikes) -> None:
+        """One decoder per copy, on the copy's C neurons."""
+        first = [k * self.per + self.c_first for k in range(len(self.values))]
+        self.readers = [TraceDecoder(spikes, slice(f, f + self.c_size), LOOP_TAU_S,
+                                     rule=LOOP_TRACE_RULE) for f in first]
 
     def start_averaging(self) -> None:
         self.averaging = True
 
-    def step(self) -> None:
-        c = self._decode()
-        move = np.where(self.follows & np.isfinite(c), FOLLOW_HZ * np.nan_to_num(c) * PERIOD_S, 0)
-        self.values[:, 1] = np.clip(self.values[:, 1] + move, 0.0, 1.0)
+    def decode(self) -> None:
+        t = float(self.network.t / second)
+        self.c = np.array([reader.read(t) for reader in self.readers])
+        self.velocity = np.where(self.follows, FOLLOW_HZ * np.nan_to_num(self.c), 0.0)
         if self.averaging:
-            value = np.where(self.follows, self.values[:, 1], c)
-            seen = np.isfinite(value)
-            self.sums[seen] += value[seen]
-            self.count += seen
+            self._add(np.where(self.follows, np.nan, self.c))
+
+    def encode(self) -> None:
+        self.values[:, 1] = np.clip(self.values[:, 1] + self.velocity * ENCODE_PERIOD_S,
+                                    0.0, 1.0)
+        if self.averaging:
+            self._add(np.where(self.follows, self.values[:, 1], np.nan))
         rates = np.zeros((len(self.values), self.copies.layout.generators))
         for column, (start, size) in enumerate(self.blocks):
             for k, value in enumerate(self.values[:, column]):
                 rates[k, start:start + size] = gaussian_rates(value, size, self.rate_hz, SIGMA)
         self.copies.generators.rates_ = rates.ravel()
 
-    def _decode(self) -> np.ndarray:
-        """Each copy's c from its C traces (nan where its C is silent)."""
-        i = np.asarray(self.spikes.i_[self.read:])
-        self.read += len(i)
-        copy, k = i // self.per, i % self.per - self.c_first
-        mine = (k >= 0) & (k < self.c_size)
-        self.traces *= np.exp(-PERIOD_S / TRACE_S)
-        np.add.at(self.traces, (copy[mine], k[mine]), 1.0)
-        total = self.traces.sum(axis=1)
-        x = (self.traces @ np.arange(self.c_size)) / np.where(total > 0, total, 1)
-        return np.where(total > 0, 2 * x / (self.c_size - 1) - 1, np.nan)
+    def _add(self, value: np.ndarray) -> None:
+        seen = np.isfinite(value)
+        self.sums[seen] += value[seen]
+        self.count += seen
 
     def means(self) -> List[float]:
+        """Each copy's mean b (a joint) or c (held) over the window (nan: none)."""
         return np.where(self.count > 0, self.sums / np.maximum(self.count, 1),
                         np.nan).tolist()

@@ -101,6 +101,11 @@ def neuron_value(k, n):
 #: E *= exp(-(t - t_s)/tau) with t_s the neuron's last spike, so a neuron that has
 #: stopped firing fades faster and faster while one that fires keeps its trace.
 TRACE_RULES = ("exponential", "paper")
+#: The closed loop's decoder by default (``--tau``, ``--trace-rule``): the paper's
+#: trace time constant, and Eq. 2 read literally (its lag is 0.3 s where the
+#: exponential trace's is 0.5 s, docs/loop-dynamics.md).
+LOOP_TAU_S = 0.75
+LOOP_TRACE_RULE = "paper"
 
 
 class TraceDecoder:

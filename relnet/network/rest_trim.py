@@ -69,7 +69,7 @@ class RestTrim:
         return float(min(1.0, max(0.0, value)))
 
     def worst_shift(self) -> float:
-        """The largest |encoded - target| over the measured targets."""
+        """The largest shift of an encoded value from its target, over the targets."""
         return float(np.max(np.abs(np.subtract(self.encoded, self.targets))))
 
     def recorded(self) -> dict:

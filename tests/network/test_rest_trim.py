@@ -2,9 +2,11 @@
 relnet.network.calibration_rest)."""
 import numpy as np
 import pytest
+from tqdm import tqdm
 
 from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.chip.model import load_model
+from relnet.chip.profiles import load_profile
 from relnet.control.openloop import run_openloop
 from relnet.control.settings import OpenLoopSettings
 from relnet.errors import UsageError
@@ -16,6 +18,7 @@ from relnet.network.calibration_rest import Rests, _inverse, measure_rests
 from relnet.network.kept_calibration import unusable
 from relnet.network.prepare import prepare
 from relnet.network.relational import RelationalConfig, relational_netlist
+from relnet.network.run_chip import placed_netlist
 from relnet.network.rest_trim import NO_TRIM, RestTrim
 
 N, CHIP = 6, 2
@@ -74,25 +77,32 @@ def test_the_calibration_records_its_rests_and_never_moves_one_away(trimmed_chip
     assert summary["worst_rest_offset_after"] <= summary["worst_rest_offset_before"]
 
 
-def test_the_trim_is_no_worse_than_the_raw_chip_measured_afresh(dynapse1, trimmed_chip):
-    """Measured again with another seed, apart from the calibration's own numbers: the
-    trimmed chip's worst rest offset is not larger than the untrimmed chip's."""
-    net, cal = trimmed_chip
-    on_chip = calibration.applied(cal, net, dynapse1)
-    cfg = calibration.CalibrationSettings(duration_s=0.5, rest_s=1.0, seed=99)
-    from tqdm import tqdm
-    bench = Bench(on_chip, dynapse1, CHIP, cfg, DEFAULT_DT_MS, load_model(None),
-                  tqdm(disable=True))
-    targets = np.asarray(cal.rest["targets"])
+@pytest.mark.slow
+def test_the_trim_is_no_worse_than_the_raw_chip_measured_afresh():
+    """On the paper's network (a chip of dynapse1_mm10, calibrated as by default), the
+    rests measured again with another seed, apart from the calibration's own numbers:
+    the trimmed chip's worst and rms rest offsets are not larger than the untrimmed
+    chip's (measured: 0.024 and 0.013 against 0.041 and 0.022 on chip 1). On n = 6 the
+    winner-take-all sticks over 0.2 of the range and the trim does not help there."""
+    profile = load_profile("dynapse1_mm10")
+    net, seed = placed_netlist(profile), profile.mismatch_seed(1, True)
+    cal = calibration.calibrate(net, profile, seed, progress=False)
+    cfg = calibration.CalibrationSettings(seed=99)
+    bench = Bench(calibration.applied(cal, net, profile), profile, seed, cfg, DEFAULT_DT_MS,
+                  load_model(None), tqdm(disable=True))
+    targets, trim = np.asarray(cal.rest["targets"]), cal.rest_trim()
     raw = measure_rests(bench, targets, targets, with_slope=False)
-    trim = cal.rest_trim()
     trimmed = measure_rests(bench, targets, np.array([trim.encode(a) for a in targets]),
                             with_slope=False)
-    assert trimmed.worst() <= raw.worst() + 0.005
+    rms = lambda r: float(np.sqrt(np.mean(r.offsets() ** 2)))   # noqa: E731
+    assert trimmed.worst() <= raw.worst() and rms(trimmed) < rms(raw)
 
 
 def test_a_rest_trim_round_trips_and_a_file_without_one_is_measured_again(
         tmp_path, dynapse1, trimmed_chip):
+    """The trim is read back as written; a file of format 1 (no trim) is used by name
+    without one and, kept, is measured again; a format this relnet does not know, or a
+    rest trim whose arrays differ in length, is refused naming the file."""
     net, cal = trimmed_chip
     cal.save(tmp_path / "c")
     back = Calibration.load(tmp_path / "c")
@@ -103,6 +113,16 @@ def test_a_rest_trim_round_trips_and_a_file_without_one_is_measured_again(
     why = unusable(tmp_path / "old", dynapse1, CHIP, net.name, cal.model_digest)
     assert why and "format 1" in why
     assert unusable(tmp_path / "c", dynapse1, CHIP, net.name, cal.model_digest) is None
+    newer = Calibration(**{**cal.__dict__, "format": 3})
+    newer.save(tmp_path / "newer")
+    with pytest.raises(UsageError, match="newer.npz.*format 3"):
+        Calibration.load(tmp_path / "newer")
+    with np.load(tmp_path / "c.npz") as stored:
+        arrays = {key: stored[key] for key in stored.files}
+    arrays["rest.after"] = arrays["rest.after"][:2]
+    np.savez(tmp_path / "short.npz", **arrays)
+    with pytest.raises(UsageError, match="short.npz.*differ in shape"):
+        Calibration.load(tmp_path / "short")
 
 
 def test_the_open_loop_encodes_the_target_as_the_trim_has_it(ideal):
