@@ -28,6 +28,7 @@ from relnet.network.calibration import calibrate
 from relnet.network.calibration_record import Calibration, CalibrationSettings
 from relnet.network.chip_settings import RAW
 from relnet.network.run_chip import placed_netlist
+from relnet.params import add_params
 from relnet.storage import require_writable, write_json_atomic, write_text_atomic
 from relnet.study.sweep import run_trials
 
@@ -73,10 +74,10 @@ def without_rest(settings: LoopSettings, out: Path) -> LoopSettings:
 
 
 def main() -> None:
+    # --no-rest as relnet calibrate declares it: the chips calibrated without the trim
     args = parse(__doc__, trials=None, chips=20, calibrate=True,
-                 extra=lambda p: p.add_argument(
-                     "--no-rest", action="store_true", help="calibrate each chip without "
-                     "the rest trim (kept in OUT/calibrations/)"))
+                 extra=lambda p: add_params(p, CalibrationSettings, only=("rest",)))
+    args.no_rest = not args.rest
     if args.no_rest and not args.calibrate:
         raise UsageError("--no-rest and --raw: choose one")
     mode = "raw" if not args.calibrate else "no_rest" if args.no_rest else "trim"

@@ -57,12 +57,14 @@ def _session_caches(tmp_path_factory):
 
 @pytest.fixture
 def quick_calibration(monkeypatch):
-    """The smallest calibration (0.1 s windows, at most 2 entries per input), for tests of
-    what is done with one rather than of what it chooses; the in-process cache of
-    calibrations is emptied and restored, so no other test reads one of these."""
+    """The smallest calibration (0.1 s windows, at most 2 entries per input, rests of 3
+    targets over 0.2 s), for tests of what is done with one rather than of what it
+    chooses; the in-process cache of calibrations is emptied and restored, so no other
+    test reads one of these."""
     import functools
 
     from relnet.network import calibration
     monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
-        calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05, max_per_input=2))
+        calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05, max_per_input=2,
+        rest_points=3, rest_settle_s=0.1, rest_s=0.2))
     monkeypatch.setattr(calibration, "_DONE", {})

@@ -182,7 +182,8 @@ def test_a_process_that_built_another_program_returns_to_this_one_compiling_noth
 
 def test_a_calibrated_chip_runs_compiled_as_on_the_runtime_engine(compiled, tmp_path):
     """A calibration changes weights only: the compiled program of the nominal network
-    takes them as run arguments, and follows the runtime loop on the calibrated chip."""
+    takes them as run arguments, and follows the runtime loop on the calibrated chip,
+    whose rest trim (the target's encoding, the command's gain) both engines apply."""
     from relnet.netlist.placement import place
     from relnet.network import calibration
     from relnet.network.relational import RelationalConfig, relational_netlist
@@ -190,8 +191,11 @@ def test_a_calibrated_chip_runs_compiled_as_on_the_runtime_engine(compiled, tmp_
     net = relational_netlist(RelationalConfig())
     net.placement = place(net, profile)
     calibration.calibrate(net, profile, BASE["chip_seed"],
-                          calibration.CalibrationSettings(duration_s=0.5),
+                          calibration.CalibrationSettings(duration_s=0.5, rest_points=5,
+                                                          rest_settle_s=0.3, rest_s=0.5),
                           progress=False).save(tmp_path / "chip")
+    trim = calibration.Calibration.load(tmp_path / "chip").rest_trim()
+    assert not trim.is_identity
     settings = {**BASE, "calibration": str(tmp_path / "chip")}
     cache, (nominal, *_) = compiled
     program = _programs(cache)[0]
