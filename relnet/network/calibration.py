@@ -27,6 +27,10 @@ circuit parameter:
    (half to twice the nominal entries) at which it fires closest to the twins' median
    at the nominal weight.
 
+5. Last (with ``rest``, the default), on copies of the whole chip so calibrated: where
+   the closed loop rests for each target, and the host's trim of the target's encoding
+   and of the command's gain that puts it on target (:mod:`relnet.network.calibration_rest`).
+
 With ``input_layer``, each A and B neuron's weight from its generator is trimmed first,
 so that all answer the encoder's peak alike (off by default: it did not help).
 
@@ -120,8 +124,8 @@ def calibrate(netlist: "Netlist", profile: "Profile", chip_seed: "int | None",
 
 def _rest_phase(result: Calibration, bench: Bench, chip_seed: "int | None",
                 bar: "tqdm") -> dict:
-    """Phases 5 and 6 (:mod:`relnet.network.calibration_rest`): the rests of the chip
-    as calibrated so far, the trim that puts them on target, and the rests with it."""
+    """The last phase (:mod:`relnet.network.calibration_rest`): the rests of the chip as
+    calibrated so far, the trim that puts them on target, and the rests with it."""
     calibrated_net = applied(result, bench.netlist, bench.profile)
     on_chip = Bench(calibrated_net, bench.profile, chip_seed, bench.cfg,
                     bench.dt_ms, bench.model, bar)

@@ -200,7 +200,7 @@ class Bench:
         m = weights.get(k, np.zeros(len(pre)))
         return np.full(len(pre), proj.synapse, dtype=object), pre, post, m
 
-    def _drive(self, layout, configs):
+    def _drive(self, layout: _Layout, configs: Sequence[Config]) -> np.ndarray:
         """The generators' rates: a drive of population names sets theirs at the
         calibration's rate; a drive of values ``(a, b)`` has A and B encode them (Eq. 1)."""
         rates = np.zeros((len(configs), layout.generators))

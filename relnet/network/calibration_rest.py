@@ -22,7 +22,7 @@ mean of ``b`` over the window is where a loop with target ``a`` rests.
    moves a rest away from its target on the calibration's own measures.
 """
 from dataclasses import dataclass
-from typing import Callable, Dict, List, Sequence
+from typing import Dict, List, Sequence
 
 import numpy as np
 from brian2 import Network, SpikeMonitor, second
@@ -70,7 +70,7 @@ class Rests:
         return self.rests - self.targets
 
     def worst(self) -> float:
-        """The largest distance of a rest from its target (inf where a copy's C was silent)."""
+        """The largest distance of a rest from its target (inf where C was silent)."""
         off = np.abs(self.offsets())
         return float(np.max(np.where(np.isfinite(off), off, np.inf)))
 
@@ -81,9 +81,9 @@ def rest_targets(points: int) -> np.ndarray:
 
 
 def calibrate_rests(bench: Bench, progress: "tqdm") -> Dict[str, object]:
-    """Phases 5 and 6 on the calibrated ``bench`` (its netlist is the calibrated one):
-    measure the rests, choose the trim, measure again, keep the raw setting wherever the
-    trim did not bring a rest closer. Returns ``{"trim", "before", "after"}``."""
+    """The phase on ``bench``, whose netlist is the chip as calibrated so far: measure the
+    rests, choose the trim, measure again, and keep the raw setting wherever the trim
+    did not bring a rest closer. Returns ``{"trim", "before", "after"}``."""
     targets = rest_targets(bench.cfg.rest_points)
     before = measure_rests(bench, targets, targets, with_slope=True)
     progress.update(1)
@@ -172,7 +172,8 @@ def _follow(bench: Bench, drives: Sequence[tuple], seed: int) -> List[float]:
 class _CopyLoop:
     """The copies' encoders, decoders and joints (:data:`FOLLOW_HZ`)."""
 
-    def __init__(self, copies, values, follows, rate_hz):
+    def __init__(self, copies: "Copies", values: np.ndarray, follows: np.ndarray,
+                 rate_hz: float) -> None:
         layout = copies.layout
         self.copies, self.values, self.follows, self.rate_hz = copies, values, follows, rate_hz
         self.per, (_, self.c_first, self.c_size) = layout.neurons, layout.chip["C"]
@@ -181,7 +182,7 @@ class _CopyLoop:
         self.sums, self.count = np.zeros(len(values)), np.zeros(len(values))
         self.averaging, self.readers, self.network = False, [], None
 
-    def decoders(self, spikes) -> None:
+    def decoders(self, spikes: SpikeMonitor) -> None:
         """One decoder per copy, on the copy's C neurons."""
         first = [k * self.per + self.c_first for k in range(len(self.values))]
         self.readers = [TraceDecoder(spikes, slice(f, f + self.c_size), LOOP_TAU_S,
@@ -191,6 +192,7 @@ class _CopyLoop:
         self.averaging = True
 
     def decode(self) -> None:
+        """Each copy's c, and its joint's velocity from it."""
         t = float(self.network.t / second)
         self.c = np.array([reader.read(t) for reader in self.readers])
         self.velocity = np.where(self.follows, FOLLOW_HZ * np.nan_to_num(self.c), 0.0)
@@ -198,6 +200,7 @@ class _CopyLoop:
             self._add(np.where(self.follows, np.nan, self.c))
 
     def encode(self) -> None:
+        """Each joint moved, and A and B encoding their values."""
         self.values[:, 1] = np.clip(self.values[:, 1] + self.velocity * ENCODE_PERIOD_S,
                                     0.0, 1.0)
         if self.averaging:
