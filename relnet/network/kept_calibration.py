@@ -110,7 +110,7 @@ def keep(path, profile, chip_seed, mismatch_seed, netlist_name, model_digest, me
         why = unusable(path, profile, mismatch_seed, netlist_name, model_digest)
         return why and f"cannot serve this chip ({why})"
     keep_file(KeptFile(kept, f"chip {chip_seed} of {profile.name}", "calibrated",
-                       "calibrating it from its spikes (10 s to a minute)", stale, measure,
+                       "calibrating it from its spikes (half a minute to a minute)", stale, measure,
                        companions=(kept.with_suffix(".json"),),
                        hint=" (--raw runs it uncalibrated)"), say or say_on_stderr)
 
