@@ -129,7 +129,7 @@ def draw(out: Path) -> None:
     partial.replace(folder / "rest_per_chip.png")      # whole, or not at all
     lines = []
     for label, rows in runs.items():
-        lines += [f"### {label}", ""] + table(rows) + [""]
+        lines += [f"**{label}**", ""] + table(rows) + [""]
     write_text_atomic(folder / "rest_per_chip.md", "Made by `python experiments/"
                       "rest_per_chip.py` (and `--no-rest`).\n\n" + "\n".join(lines))
     write_json_atomic(folder / "rest_per_chip.sources.json",
