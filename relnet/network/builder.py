@@ -83,6 +83,7 @@ def every(clock: "Clock", period_s: float, function: "Callable[[], None]", when:
             function()
     return NetworkOperation(due, clock=clock, when=when, name=name)
 
+
 def core_parameters(netlist, profile):
     """Return ``{name: array}`` of each chip neuron's parameters before mismatch: the
     parameter set of its population's core."""

@@ -130,11 +130,7 @@ def _rest_phase(result: Calibration, bench: Bench, chip_seed: "int | None",
     on_chip = Bench(calibrated_net, bench.profile, chip_seed, bench.cfg,
                     bench.dt_ms, bench.model, bar)
     on_chip.calls = bench.calls
-    found = calibrate_rests(on_chip, bar)
-    before, after = found["before"], found["after"]
-    return {"targets": before.targets, "encoded": after.encoded, "before": before.rests,
-            "after": after.rests, "gain": found["trim"].gain,
-            "slope_before": before.slope, "slope_after": after.slope}
+    return calibrate_rests(on_chip, bar)
 
 
 def _choose_input_layer(bench, inputs, profile):

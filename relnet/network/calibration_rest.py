@@ -83,7 +83,9 @@ def rest_targets(points: int) -> np.ndarray:
 def calibrate_rests(bench: Bench, progress: "tqdm") -> Dict[str, object]:
     """The phase on ``bench``, whose netlist is the chip as calibrated so far: measure the
     rests, choose the trim, measure again, and keep the raw setting wherever the trim
-    did not bring a rest closer. Returns ``{"trim", "before", "after"}``."""
+    did not bring a rest closer. Returns the record :attr:`Calibration.rest
+    <relnet.network.calibration_record.Calibration.rest>` holds (``slope_after`` is the
+    measured slope times the gain: the gain acts on the host, not on the chip)."""
     targets = rest_targets(bench.cfg.rest_points)
     before = measure_rests(bench, targets, targets, with_slope=True)
     progress.update(1)
@@ -93,13 +95,13 @@ def calibrate_rests(bench: Bench, progress: "tqdm") -> Dict[str, object]:
     worse = ~(np.abs(after.offsets()) < np.abs(before.offsets()))
     encoded = np.where(worse, targets, encoded)
     after.rests = np.where(worse, before.rests, after.rests)
-    after.encoded = encoded
     gain = 1.0
     if np.isfinite(before.slope) and before.slope > 0:
         gain = float(np.clip(NOMINAL_SLOPE / before.slope, *GAIN_RANGE))
-    after.slope = before.slope * gain
-    trim = RestTrim(tuple(targets.tolist()), tuple(encoded.tolist()), gain)
-    return {"trim": trim, "before": before, "after": after}
+    RestTrim(tuple(targets.tolist()), tuple(encoded.tolist()), gain)   # checks it
+    return {"targets": targets, "encoded": encoded, "before": before.rests,
+            "after": after.rests, "gain": gain, "slope_before": before.slope,
+            "slope_after": before.slope * gain}
 
 
 def _inverse(rests: Rests) -> np.ndarray:
@@ -181,6 +183,11 @@ class _CopyLoop:
         self.velocity, self.c = np.zeros(len(values)), np.full(len(values), np.nan)
         self.sums, self.count = np.zeros(len(values)), np.zeros(len(values))
         self.averaging, self.readers, self.network = False, [], None
+        # A encodes a fixed value per copy: its rates are made once, B's every period
+        self.rates = np.zeros((len(values), layout.generators))
+        start, size = self.blocks[0]
+        for k, value in enumerate(values[:, 0]):
+            self.rates[k, start:start + size] = gaussian_rates(value, size, rate_hz, SIGMA)
 
     def decoders(self, spikes: SpikeMonitor) -> None:
         """One decoder per copy, on the copy's C neurons."""
@@ -205,11 +212,10 @@ class _CopyLoop:
                                     0.0, 1.0)
         if self.averaging:
             self._add(np.where(self.follows, self.values[:, 1], np.nan))
-        rates = np.zeros((len(self.values), self.copies.layout.generators))
-        for column, (start, size) in enumerate(self.blocks):
-            for k, value in enumerate(self.values[:, column]):
-                rates[k, start:start + size] = gaussian_rates(value, size, self.rate_hz, SIGMA)
-        self.copies.generators.rates_ = rates.ravel()
+        start, size = self.blocks[1]
+        for k, value in enumerate(self.values[:, 1]):
+            self.rates[k, start:start + size] = gaussian_rates(value, size, self.rate_hz, SIGMA)
+        self.copies.generators.rates_ = self.rates.ravel()
 
     def _add(self, value: np.ndarray) -> None:
         seen = np.isfinite(value)
