@@ -55,16 +55,26 @@ def _session_caches(tmp_path_factory):
     mp.undo()
 
 
-@pytest.fixture
-def quick_calibration(monkeypatch):
-    """The smallest calibration (0.1 s windows, at most 2 entries per input, rests of 3
-    targets over 0.2 s), for tests of what is done with one rather than of what it
-    chooses; the in-process cache of calibrations is emptied and restored, so no other
-    test reads one of these."""
+#: The smallest calibration: 0.1 s windows, at most 2 entries per input, rests of 3
+#: targets over 0.2 s.
+QUICK_CALIBRATION = dict(duration_s=0.1, settle_s=0.05, max_per_input=2, rest_points=3,
+                         rest_settle_s=0.1, rest_s=0.2)
+
+
+def use_quick_calibration(mp: pytest.MonkeyPatch) -> None:
+    """Make every calibration ``mp`` lives for the smallest (:data:`QUICK_CALIBRATION`),
+    with the in-process cache of calibrations emptied and restored, so no other test
+    reads one of these."""
     import functools
 
     from relnet.network import calibration
-    monkeypatch.setattr(calibration, "CalibrationSettings", functools.partial(
-        calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05, max_per_input=2,
-        rest_points=3, rest_settle_s=0.1, rest_s=0.2))
-    monkeypatch.setattr(calibration, "_DONE", {})
+    mp.setattr(calibration, "CalibrationSettings", functools.partial(
+        calibration.CalibrationSettings, **QUICK_CALIBRATION))
+    mp.setattr(calibration, "_DONE", {})
+
+
+@pytest.fixture
+def quick_calibration(monkeypatch):
+    """The smallest calibration (:func:`use_quick_calibration`), for tests of what is
+    done with one rather than of what it chooses."""
+    use_quick_calibration(monkeypatch)

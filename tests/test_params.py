@@ -1,8 +1,11 @@
 """Each run parameter is declared once (relnet.params): the command line's options, the
 experiment scripts' and the settings' checks are all built from the declaration."""
 import argparse
+import contextlib
+import io
 import json
 import re
+import runpy
 import subprocess
 import sys
 from pathlib import Path
@@ -264,16 +267,23 @@ def _entry_points_help():
     walk(build_parser(), "relnet")
     scripts = sorted(ROOT.glob("experiments/[!_]*.py")) + sorted(
         p for p in ROOT.glob("figures/*.py") if p.name != "make_figure.py")
-    from concurrent.futures import ThreadPoolExecutor
-
-    def helped(script):
-        done = subprocess.run([sys.executable, str(script), "--help"], cwd=ROOT,
-                              capture_output=True, text=True, timeout=120)
-        assert done.returncode == 0, (script, done.stderr[-500:])
-        return str(script.relative_to(ROOT)), done.stdout
-    with ThreadPoolExecutor(2) as pool:
-        helps.update(pool.map(helped, scripts))
+    for script in scripts:
+        helps[str(script.relative_to(ROOT))] = _script_help(script)
     return helps
+
+
+def _script_help(script: Path) -> str:
+    """``python SCRIPT --help``'s text, run in this process (as a script, beside its
+    folder's helpers, with its own ``sys.argv``): importing the simulator once rather
+    than once per script."""
+    out = io.StringIO()
+    with pytest.MonkeyPatch.context() as mp, contextlib.redirect_stdout(out):
+        mp.setattr(sys, "argv", [str(script), "--help"])
+        mp.syspath_prepend(str(script.parent))
+        with pytest.raises(SystemExit) as done:
+            runpy.run_path(str(script), run_name="__main__")
+    assert done.value.code in (0, None), (script, done.value.code)
+    return out.getvalue()
 
 
 @pytest.mark.slow

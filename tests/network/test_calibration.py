@@ -20,7 +20,10 @@ from relnet.study.experiments import calibration_file
 
 N = 6                # a small network: 36 hidden neurons per copy
 CHIP = 1
-SETTINGS = calibration.CalibrationSettings(duration_s=0.5)
+# the rest phase short (it is checked in test_rest_trim.py): its repeatability, not its
+# precision, is what these tests see of it
+SETTINGS = calibration.CalibrationSettings(duration_s=0.5, rest_points=5, rest_settle_s=0.5,
+                                           rest_s=0.5)
 
 
 def placed(profile, n=N):

@@ -8,7 +8,7 @@ from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.chip.model import load_model
 from relnet.chip.profiles import load_profile
 from relnet.control.openloop import run_openloop
-from relnet.control.settings import OpenLoopSettings
+from relnet.control.settings import LoopSettings, OpenLoopSettings
 from relnet.errors import UsageError
 from relnet.netlist.placement import place
 from relnet.network import calibration
@@ -16,7 +16,7 @@ from relnet.network.calibration_bench import Bench
 from relnet.network.calibration_record import Calibration
 from relnet.network.calibration_rest import Rests, _inverse, measure_rests
 from relnet.network.kept_calibration import unusable
-from relnet.network.prepare import prepare
+from relnet.network.prepare import prepare, resolve_chip
 from relnet.network.relational import RelationalConfig, relational_netlist
 from relnet.network.run_chip import placed_netlist
 from relnet.network.rest_trim import NO_TRIM, RestTrim
@@ -79,14 +79,15 @@ def test_the_calibration_records_its_rests_and_never_moves_one_away(trimmed_chip
 
 @pytest.mark.slow
 def test_the_trim_is_no_worse_than_the_raw_chip_measured_afresh():
-    """On the paper's network (a chip of dynapse1_mm10, calibrated as by default), the
-    rests measured again with another seed, apart from the calibration's own numbers:
-    the trimmed chip's worst and rms rest offsets are not larger than the untrimmed
-    chip's (measured: 0.024 and 0.013 against 0.041 and 0.022 on chip 1). On n = 6 the
-    winner-take-all sticks over 0.2 of the range and the trim does not help there."""
+    """On the paper's network (a chip of dynapse1_mm10, calibrated as by default: the
+    kept calibration, which the other tests of chip 1 read), the rests measured again
+    with another seed, apart from the calibration's own numbers: the trimmed chip's
+    worst and rms rest offsets are not larger than the untrimmed chip's (measured: 0.024
+    and 0.013 against 0.041 and 0.022 on chip 1). On n = 6 the winner-take-all sticks
+    over 0.2 of the range and the trim does not help there."""
     profile = load_profile("dynapse1_mm10")
-    net, seed = placed_netlist(profile), profile.mismatch_seed(1, True)
-    cal = calibration.calibrate(net, profile, seed, progress=False)
+    chip = resolve_chip(LoopSettings(profile=profile.name, chip_seed=1), profile)
+    net, seed, cal = placed_netlist(profile), chip.mismatch_seed, chip.calibration
     cfg = calibration.CalibrationSettings(seed=99)
     bench = Bench(calibration.applied(cal, net, profile), profile, seed, cfg, DEFAULT_DT_MS,
                   load_model(None), tqdm(disable=True))

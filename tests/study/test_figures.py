@@ -3,6 +3,7 @@ import json
 import shutil
 
 import pytest
+from conftest import use_quick_calibration
 
 from relnet.cli.main import main
 from relnet.study import experiments, figures, openloop_studies
@@ -168,14 +169,9 @@ def test_reproduce_writes_its_figures_under_the_results_unless_told(tiny_results
 def compiled_steps(tmp_path_factory):
     """The step protocol as `relnet reproduce` stores it (compiled, a mismatched chip
     calibrated first), and the same chip raw, 1 s trials: both kinds side by side."""
-    import functools
-
-    from relnet.network import calibration
     root = tmp_path_factory.mktemp("reproduced")
     with pytest.MonkeyPatch.context() as mp:     # the smallest calibration: what is drawn
-        mp.setattr(calibration, "CalibrationSettings", functools.partial(
-            calibration.CalibrationSettings, duration_s=0.1, settle_s=0.05, max_per_input=2))
-        mp.setattr(calibration, "_DONE", {})
+        use_quick_calibration(mp)
         for calibrate in (True, False):
             experiments.run_experiment(Protocol(
                 "step", trials=1, profile="dynapse1_mm10", duration_s=1.0,
