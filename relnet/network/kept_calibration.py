@@ -17,12 +17,12 @@ import hashlib
 import multiprocessing
 import sys
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import replace
+from dataclasses import asdict, replace
 from pathlib import Path
 
 from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.errors import UsageError
-from relnet.network.calibration import calibrated
+from relnet.network import calibration
 from relnet.network.calibration_record import FORMAT, Calibration, calibration_dir
 from relnet.network.chip_settings import AUTO
 from relnet.network.run_chip import neuron_model, placed_netlist
@@ -117,7 +117,8 @@ def keep(path, profile, chip_seed, mismatch_seed, netlist_name, model_digest, me
 
 def unusable(path, profile, chip_seed, netlist_name, model_digest):
     """Why the calibration file at ``path`` cannot serve this chip and network (it is
-    unreadable, or another chip's, profile contents', model's or network's), or None if
+    unreadable, or another chip's, profile contents', model's or network's, or measured
+    with other calibration settings than a calibration on first use has now), or None if
     it is missing or sound."""
     if not Calibration.file(path).exists():
         return None
@@ -129,6 +130,19 @@ def unusable(path, profile, chip_seed, netlist_name, model_digest):
         return str(err)
     if kept.format < FORMAT:
         return f"it is of format {kept.format}, without the rest trim of format {FORMAT}"
+    return _other_method(kept.settings)
+
+
+def _other_method(measured_with: dict) -> "str | None":
+    """Why a kept calibration measured with settings ``measured_with`` is not the one a
+    calibration on first use makes now (a setting of
+    :class:`~relnet.network.calibration_record.CalibrationSettings` whose
+    default has changed since, or that this relnet does not know), or None."""
+    now = asdict(calibration.CalibrationSettings())
+    for key in sorted(set(now) | set(measured_with)):
+        if measured_with.get(key) != now.get(key):
+            return (f"it was measured with {key} = {measured_with.get(key)!r}, a "
+                    f"calibration now uses {now.get(key)!r}")
     return None
 
 
@@ -146,7 +160,7 @@ def measure_file(function, settings, profile, path, fresh_process):
 def measure_into(settings, path, profile=None, progress=False):
     """Measure the calibration of ``settings``' chip and write it to ``path``."""
     profile = profile or settings.chip()
-    calibrated(placed_netlist(profile, settings.network()), profile,
+    calibration.calibrated(placed_netlist(profile, settings.network()), profile,
                settings.mismatch_seed(profile), dt_ms=settings.dt_ms, path=Path(path),
                model=neuron_model(settings), progress=progress)
 

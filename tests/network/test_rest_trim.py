@@ -102,7 +102,8 @@ def test_the_trim_is_no_worse_than_the_raw_chip_measured_afresh():
 def test_a_rest_trim_round_trips_and_a_file_without_one_is_measured_again(
         tmp_path, dynapse1, trimmed_chip):
     """The trim is read back as written; a file of format 1 (no trim) is used by name
-    without one and, kept, is measured again; a format this relnet does not know, or a
+    without one and, kept, is measured again, as is one measured with other settings
+    than a calibration on first use has now; a format this relnet does not know, or a
     rest trim whose arrays differ in length, is refused naming the file."""
     net, cal = trimmed_chip
     cal.save(tmp_path / "c")
@@ -113,7 +114,12 @@ def test_a_rest_trim_round_trips_and_a_file_without_one_is_measured_again(
     assert Calibration.load(tmp_path / "old").rest_trim() is NO_TRIM
     why = unusable(tmp_path / "old", dynapse1, CHIP, net.name, cal.model_digest)
     assert why and "format 1" in why
-    assert unusable(tmp_path / "c", dynapse1, CHIP, net.name, cal.model_digest) is None
+    # kept, it serves a calibration on first use made with the same settings, not another
+    assert "duration_s = 0.5, a calibration now uses 2.0" in unusable(
+        tmp_path / "c", dynapse1, CHIP, net.name, cal.model_digest)
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(calibration, "CalibrationSettings", lambda: SETTINGS)
+        assert unusable(tmp_path / "c", dynapse1, CHIP, net.name, cal.model_digest) is None
     newer = Calibration(**{**cal.__dict__, "format": 3})
     newer.save(tmp_path / "newer")
     with pytest.raises(UsageError, match="newer.npz.*format 3"):
