@@ -8,12 +8,13 @@ from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.chip.model import load_model
 from relnet.chip.profiles import load_profile
 from relnet.control.openloop import run_openloop
-from relnet.control.settings import LoopSettings, OpenLoopSettings
+from relnet.control.settings import OpenLoopSettings
 from relnet.errors import UsageError
 from relnet.netlist.placement import place
 from relnet.network import calibration
 from relnet.network.calibration_bench import Bench
 from relnet.network.calibration_record import Calibration
+from relnet.network.chip_settings import ChipSettings
 from relnet.network.calibration_rest import Rests, _inverse, measure_rests
 from relnet.network.kept_calibration import unusable
 from relnet.network.prepare import prepare, resolve_chip
@@ -86,7 +87,7 @@ def test_the_trim_is_no_worse_than_the_raw_chip_measured_afresh():
     and 0.013 against 0.041 and 0.022 on chip 1). On n = 6 the winner-take-all sticks
     over 0.2 of the range and the trim does not help there."""
     profile = load_profile("dynapse1_mm10")
-    chip = resolve_chip(LoopSettings(profile=profile.name, chip_seed=1), profile)
+    chip = resolve_chip(ChipSettings(profile=profile.name, chip_seed=1), profile)
     net, seed, cal = placed_netlist(profile), chip.mismatch_seed, chip.calibration
     cfg = calibration.CalibrationSettings(seed=99)
     bench = Bench(calibration.applied(cal, net, profile), profile, seed, cfg, DEFAULT_DT_MS,
