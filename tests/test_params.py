@@ -13,6 +13,7 @@ from pathlib import Path
 import pytest
 
 from relnet.cli.parsers import SCHEDULE_PREFIX, SCHEDULES, build_parser
+from relnet.control.plant import OPTION_PREFIX, plant_class, plant_from_options, plant_names
 from relnet.control.schedules import DURATIONS, Step
 from relnet.control.settings import SWEEP_ENGINE, TERM_GAINS, LoopSettings, OpenLoopSettings
 from relnet.errors import UsageError
@@ -56,6 +57,9 @@ def test_every_settings_field_has_one_option_with_its_default_and_every_option_a
     if schedule is not None:
         expected.update({SCHEDULE_PREFIX + name: default
                          for name, _, default in declared(schedule)})
+    if kind != "openloop":           # and every plant's own, beside --plant
+        expected.update({OPTION_PREFIX + name: default for plant in plant_names()
+                         for name, _, default in declared(plant_class(plant))})
     for dest, default in expected.items():
         assert dest in options, f"{kind}: no option sets {dest}"
         action = options[dest]
@@ -90,7 +94,7 @@ def test_each_option_is_the_declared_flag_and_its_help_says_the_default():
 ])
 def test_a_value_out_of_its_declared_range_is_refused_naming_the_flag(name, value, said):
     with pytest.raises(UsageError) as err:
-        LoopSettings(**{name: value})
+        LoopSettings.from_json({name: value})
     assert str(err.value).startswith(said)
 
 
@@ -140,8 +144,9 @@ def test_the_reference_terms_have_their_own_gains():
     (("--ki", "3"), "--ki 3: the P controller has no I term"),
 ])
 def test_an_option_that_would_do_nothing_is_refused(argv, said):
+    args = _parsed(*argv)
     with pytest.raises(UsageError, match=said):
-        settings_from(LoopSettings, _parsed(*argv))
+        settings_from(LoopSettings, args, plant=plant_from_options(args))
 
 
 def test_a_schedule_is_read_from_its_declared_options():

@@ -12,6 +12,7 @@ from types import SimpleNamespace
 from relnet.chip.profiles import load_profile
 from relnet.chip.quantities import require_unit_interval
 from relnet.cli.parsers import SCHEDULE_PREFIX
+from relnet.control.plant import plant_from_options
 from relnet.control.schedules import Sine, Step, make_schedule
 from relnet.control.settings import LoopSettings, OpenLoopSettings
 from relnet.errors import UsageError
@@ -34,7 +35,7 @@ def check_openloop(args):
 
 def check_closed(args):
     """``relnet run step|dtp|sine``: the settings, the schedule, ``--save``."""
-    settings = _run_settings(LoopSettings, args)
+    settings = _run_settings(LoopSettings, args, plant=plant_from_options(args))
     if args.kind == "step":
         schedule = settings_from(Step, args, prefix=SCHEDULE_PREFIX)
     elif args.kind == "sine":
@@ -81,11 +82,12 @@ def check_calibrate(args):
     return check_output_file(args, "save", "--save")
 
 
-def _run_settings(cls, args):
-    """A run's settings, its calibration checked and its output folders probed."""
+def _run_settings(cls, args, **fixed):
+    """A run's settings (``fixed`` fields on top of its options), its calibration
+    checked and its output folders probed."""
     if args.save is not None:
         require_writable(args.save, "--save")
-    settings = settings_from(cls, args, calibration=calibration_of(args))
+    settings = settings_from(cls, args, calibration=calibration_of(args), **fixed)
     path = settings.calibration_file()
     if path and not (args.calibrate and not Calibration.file(path).exists()):
         Calibration.load(path)               # is it one? (read, nothing built)

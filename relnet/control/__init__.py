@@ -9,8 +9,10 @@ A closed-loop trial is a contract between three parts, as in Cleo: the network
 ``command``, ``position``) and the controller (decoded error -> velocity command).
 :func:`run_closed_loop` runs one trial on the engine its :class:`LoopSettings` name.
 
-- :mod:`~relnet.control.plant`: the plant interface, the pymunk yaw joint and its
-  Brian2 twin
+- :mod:`~relnet.control.plant`: the plant interface and the plants a run can name
+  (``--plant``; others by the ``relnet.plants`` entry point)
+- :mod:`~relnet.control.rotor`: the default plant, the pymunk yaw joint, its run
+  parameters and its Brian2 twin
 - :mod:`~relnet.control.schedules`: step, discrete target pursuit, sine; the open
   loop's held pairs
 - :mod:`~relnet.control.settings`: open- and closed-loop settings
@@ -31,8 +33,11 @@ _EXPORTS = {
     "random_points": "relnet.control.openloop",
     "run_openloop": "relnet.control.openloop",
     "Plant": "relnet.control.plant",
-    "PymunkYaw": "relnet.control.plant",
-    "YawParameters": "relnet.control.plant",
+    "PlantSettings": "relnet.control.plant",
+    "register_plant": "relnet.control.plant",
+    "PymunkYaw": "relnet.control.rotor",
+    "Rotor": "relnet.control.rotor",
+    "YawParameters": "relnet.control.yaw",
     "LoopResult": "relnet.control.results",
     "DiscretePursuit": "relnet.control.schedules",
     "Sine": "relnet.control.schedules",

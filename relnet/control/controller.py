@@ -9,7 +9,7 @@ them into the same command.
 import math
 
 
-from relnet.control.plant import PLANT_MODEL
+from relnet.control.rotor import PLANT_MODEL
 
 
 def p_command(c, kp, scale_deg_s):

@@ -21,7 +21,7 @@ import numpy as np
 
 from relnet.chip.quantities import require_positive
 from relnet.control.measures import RMSE_WINDOW_S, measure
-from relnet.control.plant import YawParameters
+from relnet.control.yaw import YawParameters
 from relnet.control.settings import SCALE_DEG_S, LoopSettings
 from relnet.errors import UsageError
 

@@ -2,6 +2,7 @@
 from dataclasses import dataclass, field
 
 from relnet.control.measures import RMSE_WINDOW_S
+from relnet.control.plant import DEFAULT_PLANT, recorded_plant
 from relnet.network.chip_settings import AUTO, FRESH, RAW
 
 
@@ -60,12 +61,10 @@ def controller_note(settings):
         trim = "; D readout trimmed" if settings.get("term_trim") else ""
         parts.append(f"{name.upper()} controller ({', '.join(gains)}; "
                      f"{settings.get('terms', 'spiking')} terms{trim})")
-    for key, text in (("disturbance_deg_s", "velocity offset {:g} deg/s"),
-                      ("load_torque_n_m", "load torque {:g} N m"),
-                      ("friction_n_m", "Coulomb friction {:g} N m")):
-        if settings.get(key):
-            parts.append(text.format(settings[key]))
-    return "; ".join(parts)
+    plant = recorded_plant(settings)
+    if plant.name != DEFAULT_PLANT:
+        parts.append(f"plant {plant.name}")
+    return "; ".join(parts + plant.notes())
 
 
 def trim_note(measures):

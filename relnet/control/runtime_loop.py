@@ -17,7 +17,6 @@ from tqdm import tqdm
 
 from relnet.chip.device import require_runtime
 from relnet.control.controller import NoTerms, pid_command
-from relnet.control.plant import PymunkYaw
 from relnet.control.progress import progress_report
 from relnet.errors import SimulationError
 from relnet.network.encoding import Encoder, TraceDecoder
@@ -26,13 +25,9 @@ from relnet.network.prepare import build_chip
 
 
 def _plant_of(schedule, settings):
-    """The default plant: the pymunk head at ``settings.start`` (or the first target),
-    with the settings' disturbance, load and friction."""
+    """The settings' plant at ``settings.start`` (or the first target)."""
     start = settings.start if settings.start is not None else schedule(0.0)
-    return PymunkYaw(start=start, disturbance_deg_s=settings.disturbance_deg_s,
-                     disturbance_from_s=settings.disturbance_onset(schedule),
-                     load_torque_n_m=settings.load_torque_n_m,
-                     friction_n_m=settings.friction_n_m)
+    return settings.plant.make(start, schedule)
 
 
 class _Loop:
@@ -117,5 +112,4 @@ def run_runtime(schedule, settings, chip, plant=None, progress=True, built=None)
     series["built"] = built
     # read once, as the compiled engine's are: the series holds the run's spikes
     series["spike_t"], series["spike_i"] = np.asarray(built.spikes.t_), np.asarray(built.spikes.i_)
-    saturated = loop.plant.saturated_steps / max(1, loop.plant.steps)
-    return series, {"saturated_fraction": saturated}, run_wall
+    return series, {"saturated_fraction": loop.plant.saturated_fraction()}, run_wall

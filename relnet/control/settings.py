@@ -1,16 +1,18 @@
 """The settings of an open-loop and of a closed-loop run: the chip core
 (:class:`~relnet.network.chip_settings.ChipSettings`) plus what each experiment adds."""
-import math
 from dataclasses import dataclass, fields
+from typing import Any, Dict, Tuple
 
 from relnet.chip.compiler import compiler_works
 from relnet.control.measures import RMSE_WINDOW_S
-from relnet.control.yaw import YawParameters
+from relnet.control.plant import PlantSettings, plant_class, plant_names, plant_of
+from relnet.control.rotor import Rotor
 from relnet.errors import UsageError
 from relnet.network.chip_settings import FRESH, ChipSettings
 from relnet.network.encoding import LOOP_TAU_S, LOOP_TRACE_RULE, TRACE_RULES
 from relnet.network.extensions import P, controllers, extension
 from relnet.params import param
+from relnet.storage import fields_json
 
 #: deg/s of joint velocity per unit of Kp * c: the one free scale of the reproduction.
 #: The paper multiplies the decoded error by Kp without units. It was fitted once, on
@@ -45,8 +47,6 @@ ENGINES = (RUNTIME, STANDALONE)
 AUTO = "auto"
 SWEEP_ENGINE = AUTO
 
-_VELOCITY_LIMIT = YawParameters().velocity_limit_deg_s
-_TORQUE_CAP = YawParameters().torque_cap_n_m
 _POSITIVE = dict(low=0.0, low_open=True)
 
 
@@ -142,25 +142,12 @@ class LoopSettings(ChipSettings):
                                  metavar="S", **_POSITIVE)
     long_run: bool = param(False, "--long-run", f"allow a --duration above "
                            f"{MAX_DURATION_S:g} s simulated", kind=bool)
-    #: a velocity offset (deg/s) added to the command from ``disturbance_from_s`` on
-    #: (default: the schedule's onset), as a motor offset would (docs/loop.md)
-    disturbance_deg_s: float = param(0.0, "--disturbance", "a velocity offset added to "
-                                     "the command, as a motor offset would, from "
-                                     "--disturbance-from on (0: none)", unit="deg/s",
-                                     low=-_VELOCITY_LIMIT, high=_VELOCITY_LIMIT,
-                                     metavar="DEG_S")
-    disturbance_from_s: float = param(None, "--disturbance-from", "when the disturbance "
-                                      "or load starts (s; default: the schedule's onset)",
-                                      unit="s", low=0.0, optional=True, metavar="S")
-    #: a constant torque on the head (N m) from the same time on, and the joint's
-    #: Coulomb friction (N m); either makes the motor a finite velocity loop
-    #: (relnet.control.plant.PymunkYaw)
-    load_torque_n_m: float = param(0.0, "--load-torque", "a constant torque on the head "
-                                   "(+ towards +yaw) from --disturbance-from on; the motor "
-                                   "becomes a finite velocity loop (0: none)", unit="N m",
-                                   low=-_TORQUE_CAP, high=_TORQUE_CAP, metavar="N_M")
-    friction_n_m: float = param(0.0, "--friction", "the joint's Coulomb friction (0: none)",
-                                unit="N m", low=0.0, high=_TORQUE_CAP, metavar="N_M")
+    #: what the loop drives: a plant's settings (relnet.control.plant), the rotor's by
+    #: default; ``--plant NAME`` and that plant's own options on the command line
+    plant: PlantSettings = param(Rotor(), "--plant", "the plant the loop drives: "
+                                 "rotor (the iCub head's yaw joint as a pymunk rotor) or "
+                                 "one an installed package declares (default rotor)", kind=object,
+                                 metavar="NAME")
     ki: float = param(None, "--ki", "integral gain, per unit of the I term (default "
                       f"{TERM_GAINS['spiking']['ki']:g} spiking, "
                       f"{TERM_GAINS['reference']['ki']:g} reference; pi, pid)", low=0.0,
@@ -176,23 +163,25 @@ class LoopSettings(ChipSettings):
                        "computed in Python: what the spiking terms cost; runtime engine)",
                        kind=str, choices=TERM_SOURCES, metavar="SOURCE")
 
-    def disturbance_onset(self, schedule: object) -> float:
-        """When the disturbance (velocity offset, load) starts (s):
-        ``disturbance_from_s``, or the schedule's onset; infinity without one."""
-        if not (self.disturbance_deg_s or self.load_torque_n_m):
-            return math.inf
-        return schedule.onset_s if self.disturbance_from_s is None else self.disturbance_from_s
-
     def __post_init__(self):
         super().__post_init__()
         flag = self.flag
+        if isinstance(self.plant, str):
+            self.plant = plant_of(self.plant)
+        if not isinstance(self.plant, PlantSettings):
+            raise UsageError(f"{flag('plant')} {self.plant!r}: a plant's name or its "
+                             f"settings (relnet.control.plant.PlantSettings)")
+        shared = {f.name for f in fields(self.plant)} & {f.name for f in fields(self)}
+        if shared:
+            # the run's JSON holds the plant's fields beside its own
+            raise TypeError(f"plant {self.plant.name!r}: its {', '.join(sorted(shared))} "
+                            f"would hide the run's; name them for the plant")
         resolve_engine(self, runtime_only=self.calibration == FRESH
-                       or self.terms == "reference")
-        if self.disturbance_from_s is not None and not (self.disturbance_deg_s
-                                                        or self.load_torque_n_m):
-            raise UsageError(f"{flag('disturbance_from_s')} {self.disturbance_from_s:g}: "
-                             f"there is no disturbance to start; give "
-                             f"{flag('disturbance_deg_s')} or {flag('load_torque_n_m')}")
+                       or self.terms == "reference" or not self.plant.equations)
+        if not self.plant.equations and self.engine != RUNTIME:
+            raise UsageError(f"{flag('plant')} {self.plant.name}: the compiled engine has "
+                             f"the {', '.join(compiled_plants())} as equations, not this "
+                             f"plant; give {flag('engine')} runtime")
         self._resolve_gains()
         if self.term_trim and "d" not in self.spiking_terms():
             raise UsageError(f"{flag('term_trim')} {self.term_trim}: a D readout trim needs "
@@ -264,3 +253,27 @@ class LoopSettings(ChipSettings):
         if self.terms != "spiking":
             return ()
         return tuple(t for t in ("i", "d") if t in self.controller)
+
+    def to_json(self) -> dict:
+        """Every field, the plant as its name and its own fields beside the run's (the
+        keys a run's JSON has always had for the rotor's)."""
+        data = super().to_json()
+        data.update(plant=self.plant.name, **fields_json(self.plant))
+        return data
+
+    @classmethod
+    def from_json(cls, data: Dict[str, Any]) -> "LoopSettings":
+        """The settings :meth:`to_json` (or a spec's fields) wrote: the plant's fields
+        (by their names, beside the run's) go to the plant ``data["plant"]`` names,
+        lists become tuples."""
+        values = {k: tuple(v) if isinstance(v, list) else v for k, v in data.items()}
+        plant = values.pop("plant", None) or Rotor.name
+        if not isinstance(plant, PlantSettings):
+            own = {f.name for f in fields(plant_class(plant))}
+            plant = plant_of(plant, {k: values.pop(k) for k in list(values) if k in own})
+        return cls(**values, plant=plant)
+
+
+def compiled_plants() -> Tuple[str, ...]:
+    """The plants the compiled engine has as Brian2 equations."""
+    return tuple(name for name in plant_names() if plant_class(name).equations)

@@ -44,8 +44,7 @@ def trial(spec: TrialSpec, directory: str, save_spikes: bool = True,
     ``made_with`` (JSON-able) is recorded in the summary as given: what the trial
     depends on beyond its settings, so that :func:`relnet.study.sweep.run_trials` runs it
     again when that changes."""
-    settings = LoopSettings(**{k: tuple(v) if isinstance(v, list) else v
-                               for k, v in spec.settings.items()})
+    settings = LoopSettings.from_json(spec.settings)
     sched = make_schedule(spec.kind, **spec.schedule)
     result = run_closed_loop(sched, settings, load_profile(settings.profile), progress=False)
     save_trial_arrays(result, Path(directory) / f"{spec.key}.npz", save_spikes)

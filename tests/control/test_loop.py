@@ -7,7 +7,7 @@ import pytest
 
 from relnet.cli.main import main
 from relnet.control.closed_loop import run_closed_loop
-from relnet.control.plant import PymunkYaw
+from relnet.control.rotor import PymunkYaw, Rotor
 from relnet.control.schedules import Step
 from relnet.control.settings import LoopSettings
 from relnet.errors import SimulationError
@@ -227,7 +227,7 @@ def test_p_control_rests_where_the_offset_is_balanced(ideal):
     rest = {}
     for d in (0.0, 10.0):
         settings = LoopSettings(kp=100, tau_s=0.75, duration_s=12.0, profile="ideal", seed=5,
-                                disturbance_deg_s=d)
+                                plant=Rotor(disturbance_deg_s=d))
         result = run_closed_loop(Step(0.3, 0.85, onset_s=1.0), settings, ideal, progress=False)
         t, b = result.series["t"], result.series["position"]
         rest[d] = float(np.mean(b[t >= 8.0]))
@@ -248,7 +248,8 @@ def test_a_load_torque_moves_the_p_loops_rest_by_its_droop_and_reference_pi_remo
     for name, kw in (("p0", {}), ("p", {"load_torque_n_m": 0.1}),
                      ("pi", {"load_torque_n_m": 0.1, "controller": "pi", "terms": "reference",
                              "ki": 20.0})):
-        settings = LoopSettings(kp=100, duration_s=20.0, profile="ideal", seed=5, **kw)
+        settings = LoopSettings.from_json(dict(kp=100, duration_s=20.0, profile="ideal",
+                                               seed=5, **kw))
         result = run_closed_loop(Step(0.3, 0.85, onset_s=1.0), settings, ideal, progress=False)
         t, b = result.series["t"], result.series["position"]
         # the reference integral's time constant is Kp / Ki = 5 s

@@ -3,7 +3,8 @@ import math
 
 import pytest
 
-from relnet.control.plant import PymunkYaw, YawParameters
+from relnet.control.rotor import PLANT_MODEL, PLANT_STEP, PymunkYaw, plant_namespace, servo_values
+from relnet.control.yaw import YawParameters
 from relnet.errors import SimulationError, UsageError
 
 
@@ -71,6 +72,19 @@ def test_bad_values_are_errors():
         plant.command(math.nan)
 
 
+def make_plant_group(start, name, load_torque_n_m, friction_n_m):
+    """A one-row NeuronGroup holding the rotor, updated every physics step by
+    PLANT_STEP (as the compiled loop's controller is); a load acts from t = 0."""
+    from brian2 import NeuronGroup, second
+    p = YawParameters()
+    group = NeuronGroup(1, PLANT_MODEL, namespace=plant_namespace(p), name=name)
+    group.theta = math.radians(p.angle(start))
+    for key, value in servo_values(load_torque_n_m, friction_n_m, p).items():
+        setattr(group, key, value)
+    group.run_regularly(PLANT_STEP, dt=p.physics_dt_s * second, when="start")
+    return group
+
+
 @pytest.mark.parametrize("load, friction", [(0.0, 0.0), (0.1, 0.0), (-0.05, 0.08)])
 def test_equation_plant_matches_pymunk_at_every_control_step(load, friction):
     """The Brian2 rotor (for a compiled loop) and the pymunk one, fed the same commands
@@ -79,7 +93,6 @@ def test_equation_plant_matches_pymunk_at_every_control_step(load, friction):
     import numpy as np
     from brian2 import Hz, Network, StateMonitor, TimedArray, ms
 
-    from relnet.control.plant import make_plant_group
     rng = np.random.default_rng(5)
     commands = np.concatenate([rng.uniform(-150, 150, 40), [120] * 20, [-30] * 10,
                                [-150] * 30, [40] * 10])
@@ -154,8 +167,6 @@ def test_negative_friction_is_refused():
 def test_the_rotor_checks_its_friction_as_the_run_declares_it():
     """One range for the joint's friction, the declaration's: below 0 and above the
     torque cap (which the rotor's own check let through) are refused alike."""
-    from relnet.control.plant import PymunkYaw
-    from relnet.errors import UsageError
     for bad in (-0.1, 1e4):
         with pytest.raises(UsageError, match=r"--friction .*: a number from 0 to 1000 N m"):
             PymunkYaw(friction_n_m=bad)

@@ -58,7 +58,7 @@ def test_standalone_loop_follows_the_runtime_reference(compiled):
     loop's trajectory and decoded error (the Poisson streams coincide; the compiled
     decoder sees a step's own C spikes one read later), at every control step."""
     _, runs = compiled
-    settings = LoopSettings(**BASE)
+    settings = LoopSettings.from_json(BASE)
     ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), settings,
                           load_profile(settings.profile), progress=False)
     got = np.asarray(runs[0]["position"])
@@ -79,7 +79,7 @@ def test_the_exponential_trace_rule_compiles_and_follows_its_runtime_reference(
     trace, not the literal Eq. 2 the compiled loop uses by default."""
     other = {**BASE, "trace_rule": "exponential"}
     run = _standalone([dict(other)], tmp_path)[0]
-    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings(**other),
+    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings.from_json(other),
                           load_profile(BASE["profile"]), progress=False)
     got = np.asarray(run["position"])
     assert np.max(np.abs(got - ref.series["position"])) <= 0.02
@@ -105,7 +105,7 @@ def test_a_chip_is_calibrated_on_first_use_before_a_compiled_run(compiled, tmp_p
         raise AssertionError("the kept calibration was measured again")
     monkeypatch.setattr(calibration, "calibrate", no_measuring)
     monkeypatch.setattr(calibration, "_DONE", {})
-    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings(**settings),
+    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings.from_json(settings),
                           load_profile(BASE["profile"]), progress=False)
     got = np.asarray(run["position"])
     assert np.max(np.abs(got - ref.series["position"])) <= 0.02
@@ -202,7 +202,7 @@ def test_a_calibrated_chip_runs_compiled_as_on_the_runtime_engine(compiled, tmp_
     before = program.stat().st_mtime_ns
     (run,) = _standalone([dict(settings)], cache)
     assert program.stat().st_mtime_ns == before          # not recompiled
-    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings(**settings), profile,
+    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings.from_json(settings), profile,
                           progress=False)
     got = np.asarray(run["position"])
     assert np.max(np.abs(got - ref.series["position"])) <= 0.02
@@ -211,9 +211,9 @@ def test_a_calibrated_chip_runs_compiled_as_on_the_runtime_engine(compiled, tmp_
 
 
 def test_standalone_refuses_a_python_plant():
-    from relnet.control.plant import PymunkYaw
+    from relnet.control.rotor import PymunkYaw
     from relnet.errors import UsageError
-    settings = LoopSettings(**{**BASE, "engine": "standalone"})
+    settings = LoopSettings.from_json({**BASE, "engine": "standalone"})
     with pytest.raises(UsageError, match="standalone engine"):
         run_closed_loop(Step(), settings, load_profile("ideal"), plant=PymunkYaw())
 
@@ -233,7 +233,7 @@ def test_a_calibration_file_that_cannot_serve_the_chip_is_refused_before_any_bui
     damaged.write_bytes(b"not numpy")
     for path, why in ((tmp_path / "none.npz", "no such calibration"),
                       (damaged, "not a calibration file")):
-        settings = LoopSettings(**{**BASE, "engine": engine, "calibration": str(path)})
+        settings = LoopSettings.from_json({**BASE, "engine": engine, "calibration": str(path)})
         with pytest.raises(UsageError, match=why):
             run_closed_loop(Step(), settings, load_profile("dynapse1_mm10"), progress=False)
 
@@ -298,7 +298,7 @@ def test_a_velocity_offset_runs_compiled_as_on_the_runtime_engine(compiled):
     pushed = {**BASE, "disturbance_deg_s": 30.0, "disturbance_from_s": 1.0}
     (run,) = _standalone([dict(pushed)], cache)
     assert program.stat().st_mtime_ns == before
-    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings(**pushed),
+    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings.from_json(pushed),
                           load_profile(BASE["profile"]), progress=False)
     got = np.asarray(run["position"])
     assert np.max(np.abs(got - ref.series["position"])) <= 0.02

@@ -27,14 +27,14 @@ def test_both_engines_agree_on_a_pid_trial_under_every_disturbance(tmp_path):
     pid = {**BASE, "controller": "pid", "disturbance_deg_s": 10.0, "load_torque_n_m": 0.05,
            "friction_n_m": 0.02, "term_trim": str(trim)}
     (run,) = _standalone([dict(pid)], tmp_path / "cache")
-    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings(**pid),
+    ref = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), LoopSettings.from_json(pid),
                           load_profile(BASE["profile"]), progress=False)
     assert np.max(np.abs(np.asarray(run["position"]) - ref.series["position"])) <= 0.02
     assert np.any(ref.series["i"] != 0) and np.any(ref.series["d"] != 0)
     n = min(len(run["d"]), len(ref.series["d"]))
     gap = np.abs(np.asarray(run["d"][:n]) - ref.series["d"][:n]).mean()
     untrimmed = run_closed_loop(Step(0.3, 0.85, onset_s=0.5),
-                                LoopSettings(**{**pid, "term_trim": None}),
+                                LoopSettings.from_json({**pid, "term_trim": None}),
                                 load_profile(BASE["profile"]), progress=False)
     assert gap < 0.5 * np.abs(untrimmed.series["d"][:n] - ref.series["d"][:n]).mean()
     # and in the D term's own units: the engines' D terms agree to 0.02 on average and

@@ -190,8 +190,8 @@ def test_calibrated_trials_sit_beside_the_others():
     plain = protocol(Protocol("step", trials=1, calibrate=False))
     calibrated = protocol(Protocol("step", trials=1))   # a mismatched chip: calibrated
     assert [t.key + "_calibrated" for t in plain] == [t.key for t in calibrated]
-    assert all(LoopSettings(**t.settings).calibration == "fresh" for t in calibrated)
-    assert all(LoopSettings(**t.settings).calibration == "raw" for t in plain)
+    assert all(LoopSettings.from_json(t.settings).calibration == "fresh" for t in calibrated)
+    assert all(LoopSettings.from_json(t.settings).calibration == "raw" for t in plain)
     # a chip without mismatch has nothing to calibrate: its keys say nothing of it
     ideal = protocol(Protocol("step", trials=1, profile="ideal"))
     assert not any(t.key.endswith("_calibrated") or t.settings["calibration"] != "raw"
@@ -208,7 +208,7 @@ def test_calibrated_trials_sit_beside_the_others():
     assert protocol(Protocol("step", trials=1, calibrate=True, dt_ms=0.05), out_dir="out")[
         0].settings["calibration"] == str(calibration_file("out", DEFAULT_PROFILE, 1, 0.05))
     assert str(calibration_file("out", DEFAULT_PROFILE, 1, 0.05)).endswith("_dt0.05")
-    assert all(LoopSettings(**t.settings).calibration_file() for t in kept)
+    assert all(LoopSettings.from_json(t.settings).calibration_file() for t in kept)
 
 
 @pytest.mark.slow

@@ -97,7 +97,7 @@ def test_gains_default_where_the_controller_has_the_term():
 ])
 def test_bad_controller_settings_are_refused(kw, words):
     with pytest.raises(UsageError, match=words.replace("(", r"\(")):
-        LoopSettings(**kw)
+        LoopSettings.from_json(kw)
 
 
 @pytest.mark.parametrize("args, word", [

@@ -14,7 +14,7 @@ def test_the_protocol_covers_every_controller_disturbance_and_chip_once():
     assert len(keys) == len(set(keys)) == 3 * (7 * 4 + 3 + 2)
     for key, kind, settings, schedule in ((s.key, s.kind, s.settings, s.schedule)
                                           for s in specs):
-        LoopSettings(**settings)                      # every trial's settings are valid
+        LoopSettings.from_json(settings)                      # every trial's settings are valid
         name, terms = settings["controller"], settings["terms"]
         for gain in ("ki", "kd"):
             if gain[1] in name:

@@ -191,7 +191,7 @@ def test_a_trial_at_another_dt_runs_at_it(tmp_path):
     settings, schedule = spec.settings, spec.schedule
     assert settings["dt_ms"] == 0.2
     # as experiments.trial runs it; the network's own clock says the step it ran at
-    result = run_closed_loop(make_schedule("step", **schedule), LoopSettings(**settings),
+    result = run_closed_loop(make_schedule("step", **schedule), LoopSettings.from_json(settings),
                              load_profile("ideal"), progress=False)
     assert result.series["built"].neurons.clock.dt == 0.2 * ms
     assert float(result.series["built"].network.t / ms) == pytest.approx(300.0)

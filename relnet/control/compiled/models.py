@@ -5,8 +5,8 @@ Python ``network_operation`` callbacks, which cpp_standalone cannot run. Here ea
 Brian2 object built from the model string that stands beside its Python twin:
 
 * the plant: a one-row controller group (:data:`relnet.control.controller.CONTROLLER_MODEL`
-  holds :data:`relnet.control.plant.PLANT_MODEL`), stepped every 10 ms by
-  :data:`relnet.control.plant.PLANT_STEP`, the update pymunk performs;
+  holds :data:`relnet.control.rotor.PLANT_MODEL`), stepped every 10 ms by
+  :data:`relnet.control.rotor.PLANT_STEP`, the update pymunk performs;
 * the generators (:data:`relnet.network.encoding.GENERATOR_MODEL`): a NeuronGroup that
   fires with probability ``rate * dt`` per step, as a PoissonGroup does; every 20 ms
   :data:`~relnet.network.encoding.ENCODE` sets their rates by Eq. 1 from the target (a
@@ -27,7 +27,8 @@ from brian2 import (NeuronGroup, StateMonitor, Synapses, TimedArray, check_units
                     implementation, linked_var, ms, second)
 
 from relnet.control.controller import CONTROLLER_MODEL, DECODE
-from relnet.control.plant import PLANT_STEP, YawParameters, plant_namespace
+from relnet.control.rotor import PLANT_STEP, plant_namespace
+from relnet.control.yaw import YawParameters
 from relnet.network.encoding import (ENCODE, GENERATOR_MODEL, GENERATOR_THRESHOLD,
                                      PAPER_TRACE_MODEL, PAPER_TRACE_ON_PRE, PAPER_TRACE_READ, SIGMA,
                                      TRACE_MODEL, TRACE_ON_PRE)

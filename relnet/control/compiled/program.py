@@ -25,7 +25,7 @@ from relnet.control.compiled.cache import (Structure, building, claim_slot,
 from relnet.control.compiled.models import (make_controller, make_generators, make_monitors,
                                             make_schedule, make_stopwatch, make_traces,
                                             steps_of)
-from relnet.control.plant import YawParameters, servo_values
+from relnet.control.yaw import YawParameters
 from relnet.errors import SimulationError, UsageError
 from relnet.network.builder import build, core_parameters
 from relnet.network.calibration import applied
@@ -160,13 +160,12 @@ class CompiledLoop:
             ctl.scale: math.radians(settings.scale_deg_s) * chip.trim.gain * Hz,
             ctl.tau_trace: settings.tau_s * second,
             ctl.noise_seed: int(settings.seed),
-            ctl.disturbance: math.radians(settings.disturbance_deg_s) * Hz,
-            ctl.t_disturbance: min(settings.disturbance_onset(schedule), 1e9) * second,
             self.generators.rate_max: settings.rate_max_hz * Hz,
             self.stopwatch.last_step: steps_of(settings.duration_s, s.dt_ms * 1e-3) - 1,
         })
-        servo = servo_values(settings.load_torque_n_m, settings.friction_n_m, yaw)
-        args.update({getattr(ctl, key): value for key, value in servo.items()})
+        # the plant's own run arguments, from its settings (the rotor's: the disturbance)
+        args.update({getattr(ctl, key): value
+                     for key, value in settings.plant.compiled_values(schedule).items()})
         if chip.calibration is not None:
             args.update(self.calibrated_weights(chip.calibration))
         if self.terms is not None:

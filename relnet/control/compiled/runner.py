@@ -6,7 +6,7 @@ import numpy as np
 
 from relnet.control.compiled.cache import Structure
 from relnet.control.compiled.program import CompiledLoop
-from relnet.control.plant import YawParameters
+from relnet.control.yaw import YawParameters
 
 #: This process's compiled loop (Brian2 has one cpp_standalone device per process).
 _CURRENT = {}
