@@ -68,7 +68,7 @@ def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False, cont
         args.calibrate = not args.raw
     args.workers = settings_from(SweepOptions, args).workers
     if engine:
-        args.engine = LoopSettings(engine=args.engine).engine     # auto: the one it picks
+        args.engine = LoopSettings(engine=args.engine).resolved().engine     # auto: the one it picks
     return args
 
 

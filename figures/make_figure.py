@@ -63,7 +63,7 @@ def main(name=None):
     args.out = args.out or str(Path(args.results) / "figures")
     try:
         # checked as the runs are; auto draws the trials that are there
-        engine = LoopSettings(profile=args.profile, engine=args.engine).engine
+        engine = LoopSettings(profile=args.profile, engine=args.engine).resolved().engine
         args.which = Selection(args.profile, engine, calibrated=False if args.raw else None)
         if args.engine == AUTO:
             args.which = stored_engine(args.results, args.which, engine)

@@ -128,9 +128,11 @@ def test_the_chip_is_its_own_option_independent_of_the_noise_seed():
 
 
 def test_the_reference_terms_have_their_own_gains():
-    spiking = settings_from(LoopSettings, _parsed("--controller", "pid"))
+    given = settings_from(LoopSettings, _parsed("--controller", "pid"))
+    assert (given.ki, given.kd) == (None, None)        # until resolved: frozen settings
+    spiking = given.resolved()
     reference = settings_from(LoopSettings, _parsed("--controller", "pid", "--terms",
-                                                    "reference"))
+                                                    "reference")).resolved()
     assert (spiking.ki, spiking.kd) == (TERM_GAINS["spiking"]["ki"],
                                         TERM_GAINS["spiking"]["kd"])
     assert (reference.ki, reference.kd) == (TERM_GAINS["reference"]["ki"],
@@ -174,7 +176,7 @@ def test_the_scripts_share_the_command_lines_defaults():
             "os.cpu_count()]))")
     workers, engine, profile, chips, trials, cores = _printed_by(code)[0]
     assert workers == max(1, cores or 1)
-    assert (engine, profile) == (LoopSettings(engine=SWEEP_ENGINE).engine, LoopSettings.profile)
+    assert (engine, profile) == (LoopSettings(engine=SWEEP_ENGINE).resolved().engine, LoopSettings.profile)
     assert (chips, trials) == (1, 3)
 
 
@@ -325,3 +327,27 @@ def _shown(p, default):
     if p.kind is tuple:
         return ",".join(default)
     return f"{default:g}" if isinstance(default, float) else str(default)
+
+
+def test_settings_are_frozen_values_that_carry_only_their_fields(monkeypatch):
+    """Making settings probes no compiler and hides nothing: what a run reads is in
+    its fields, which ``dataclasses.replace`` copies; resolving is a step that returns
+    new settings (the ``auto`` engine, the gains), the given ones unchanged."""
+    import dataclasses
+
+    def probe():
+        raise AssertionError("a compiler was probed while settings were made")
+
+    monkeypatch.setattr("relnet.control.settings.compiler_works", probe)
+    settings = LoopSettings(engine="auto", controller="pi", profile="ideal")
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        settings.kp = 50.0
+    settings.chip(), settings.to_json()
+    assert set(vars(settings)) == {f.name for f in dataclasses.fields(settings)}
+    monkeypatch.setattr("relnet.control.settings.compiler_works", lambda: True)
+    resolved = settings.resolved()
+    assert (resolved.engine, resolved.ki, resolved.kd) == ("standalone",
+                                                           TERM_GAINS["spiking"]["ki"], 0.0)
+    assert (settings.engine, settings.ki) == ("auto", None)
+    assert resolved.resolved() == resolved
+    assert dataclasses.replace(resolved, kp=50.0).engine == "standalone"

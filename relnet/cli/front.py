@@ -87,7 +87,8 @@ def _run_settings(cls, args, **fixed):
     checked and its output folders probed."""
     if args.save is not None:
         require_writable(args.save, "--save")
-    settings = settings_from(cls, args, calibration=calibration_of(args), **fixed)
+    # resolved here, so that what the run cannot do is refused before any work
+    settings = settings_from(cls, args, calibration=calibration_of(args), **fixed).resolved()
     path = settings.calibration_file()
     if path and not (args.calibrate and not Calibration.file(path).exists()):
         Calibration.load(path)               # is it one? (read, nothing built)

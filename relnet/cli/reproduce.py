@@ -14,7 +14,7 @@ def _selection(args):
     """The trials this reproduction runs and draws: its chip, its engine (``auto``
     resolved once; redrawing only, the other engine's trials where the one it picks left
     none) and, with ``--raw``, the chips as they came."""
-    which = Selection(args.profile, LoopSettings(engine=args.engine).engine,
+    which = Selection(args.profile, LoopSettings(engine=args.engine).resolved().engine,
                       calibrated=False if args.raw else None)
     if args.figures_only and args.engine == AUTO:
         return stored_engine(args.results, which, which.engine)

@@ -46,6 +46,7 @@ def run_closed_loop(schedule: "Step | DiscretePursuit | Sine", settings: "LoopSe
     SimulationError
         The plant state or the command became non-finite (says when).
     """
+    settings = settings.resolved()
     profile = profile or settings.chip()
     compiled = settings.engine == "standalone"
     if compiled and (plant is not None or built is not None):

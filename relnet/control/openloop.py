@@ -109,6 +109,7 @@ def run_openloop(points: list, settings: "OpenLoopSettings", profile: "Profile |
         hold; ``latency_s`` the median time after a change until the decoded value stays
         within one C-neuron spacing of that settled value.
     """
+    settings = settings.resolved()
     schedule = HeldPairs(points, settings.hold_s)
     compiled = _check(schedule, settings, built)
     chip = None

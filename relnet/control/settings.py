@@ -1,6 +1,6 @@
 """The settings of an open-loop and of a closed-loop run: the chip core
 (:class:`~relnet.network.chip_settings.ChipSettings`) plus what each experiment adds."""
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 from typing import Any, Dict, Tuple
 
 from relnet.chip.compiler import compiler_works
@@ -60,14 +60,19 @@ def _engine_param(default):
                  choices=ENGINES + (AUTO,), metavar="ENGINE")
 
 
-def resolve_engine(settings: ChipSettings, runtime_only: bool) -> None:
-    """Resolve ``settings.engine`` of ``auto``: the compiled engine where a C++ compiler
-    works, unless ``runtime_only`` (the run needs Python: a ``fresh`` calibration, the
-    reference terms); refuse a ``fresh`` calibration on the compiled engine."""
-    if settings.engine == AUTO:
-        settings.engine = STANDALONE if not runtime_only and compiler_works() else RUNTIME
+def picked_engine(settings: ChipSettings, runtime_only: bool) -> str:
+    """The engine ``settings.engine`` names, ``auto`` made the compiled engine where a
+    C++ compiler works (probed now), unless ``runtime_only`` (the run needs Python: a
+    ``fresh`` calibration, the reference terms, a plant without equations)."""
+    if settings.engine != AUTO:
+        return settings.engine
+    return STANDALONE if not runtime_only and compiler_works() else RUNTIME
+
+
+def check_fresh_calibration(settings: ChipSettings) -> None:
+    """Refuse a ``fresh`` calibration on the compiled engine (named, not ``auto``)."""
     flag = settings.flag
-    if settings.calibration == FRESH and settings.engine != RUNTIME:
+    if settings.calibration == FRESH and settings.engine == STANDALONE:
         raise UsageError(f"{flag('calibration')} fresh needs {flag('engine')} runtime: the "
                          f"calibration runs Brian2's runtime device; for the compiled "
                          f"engine use the kept one (auto) or calibrate first (relnet "
@@ -78,7 +83,7 @@ def resolve_engine(settings: ChipSettings, runtime_only: bool) -> None:
 OPEN_LOOP_TRACE_RULE = "exponential"
 
 
-@dataclass
+@dataclass(frozen=True)
 class OpenLoopSettings(ChipSettings):
     """An open-loop run: each (a, b) held for ``hold_s``, C decoded with trace ``tau_s``
     (the :data:`OPEN_LOOP_TRACE_RULE`), on either engine."""
@@ -89,9 +94,13 @@ class OpenLoopSettings(ChipSettings):
                          metavar="S", high=MAX_DURATION_S, **_POSITIVE)
     engine: str = _engine_param(RUNTIME)
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         super().__post_init__()
-        resolve_engine(self, runtime_only=self.calibration == FRESH)
+        check_fresh_calibration(self)
+
+    def resolved(self) -> "OpenLoopSettings":
+        """These settings with ``auto`` made the engine it picks (a compiler probed)."""
+        return replace(self, engine=picked_engine(self, runtime_only=self.calibration == FRESH))
 
     def compiled_loop(self, duration_s: float) -> "LoopSettings":
         """The settings of the compiled program that runs this open loop for
@@ -103,13 +112,14 @@ class OpenLoopSettings(ChipSettings):
                             long_run=duration_s > MAX_DURATION_S)
 
 
-@dataclass
+@dataclass(frozen=True)
 class LoopSettings(ChipSettings):
     """A closed-loop trial: the controller's gains, the decoder, the plant's
     disturbances and the run, each declared once (:func:`relnet.params.param`).
     ``controller`` (of :class:`ChipSettings`) names the terms; ``ki`` and ``kd``
     default to :data:`TERM_GAINS` of ``terms`` where it has them and must be left out
-    where it has not."""
+    where it has not. Frozen: :meth:`resolved` gives the settings a run records, the
+    ``auto`` engine and the gains made what they are."""
 
     controller: str = param("p", "--controller", "p (the paper's), pi, pd or pid: the I "
                             "and D terms are populations on the chip reading C "
@@ -163,11 +173,12 @@ class LoopSettings(ChipSettings):
                        "computed in Python: what the spiking terms cost; runtime engine)",
                        kind=str, choices=TERM_SOURCES, metavar="SOURCE")
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         super().__post_init__()
         flag = self.flag
         if isinstance(self.plant, str):
-            self.plant = plant_of(self.plant)
+            # a plant named takes its defaults (coerced as check_declared coerces)
+            object.__setattr__(self, "plant", plant_of(self.plant))
         if not isinstance(self.plant, PlantSettings):
             raise UsageError(f"{flag('plant')} {self.plant!r}: a plant's name or its "
                              f"settings (relnet.control.plant.PlantSettings)")
@@ -176,13 +187,12 @@ class LoopSettings(ChipSettings):
             # the run's JSON holds the plant's fields beside its own
             raise TypeError(f"plant {self.plant.name!r}: its {', '.join(sorted(shared))} "
                             f"would hide the run's; name them for the plant")
-        resolve_engine(self, runtime_only=self.calibration == FRESH
-                       or self.terms == "reference" or not self.plant.equations)
-        if not self.plant.equations and self.engine != RUNTIME:
+        check_fresh_calibration(self)
+        if not self.plant.equations and self.engine == STANDALONE:
             raise UsageError(f"{flag('plant')} {self.plant.name}: the compiled engine has "
                              f"the {', '.join(compiled_plants())} as equations, not this "
                              f"plant; give {flag('engine')} runtime")
-        self._resolve_gains()
+        self._check_gains()
         if self.term_trim and "d" not in self.spiking_terms():
             raise UsageError(f"{flag('term_trim')} {self.term_trim}: a D readout trim needs "
                              f"a controller with a spiking D term (pd or pid), not "
@@ -201,26 +211,31 @@ class LoopSettings(ChipSettings):
                              f"simulated (each takes about 0.35 s of wall time); give "
                              f"{self.flag('long_run')} to go beyond")
 
-    def _resolve_gains(self):
+    def resolved(self) -> "LoopSettings":
+        """These settings as a run records them: ``auto`` made the engine it picks (a
+        compiler probed), ``ki`` and ``kd`` their defaults for the terms (0 where the
+        controller has none)."""
+        runtime_only = (self.calibration == FRESH or self.terms == "reference"
+                        or not self.plant.equations)
+        return replace(self, engine=picked_engine(self, runtime_only), ki=self.gains()[1],
+                       kd=self.gains()[2])
+
+    def _check_gains(self) -> None:
         flag = self.flag
         if self.terms == "reference" and self.controller == "p":
             raise UsageError(f"{flag('terms')} reference: the P controller has no I or D term "
                              f"to take from the reference; give {flag('controller')} pi, pd "
                              f"or pid")
-        if self.terms == "reference" and self.engine != RUNTIME:
+        if self.terms == "reference" and self.engine == STANDALONE:
             raise UsageError(f"{flag('terms')} reference needs {flag('engine')} runtime: the "
                              f"reference terms are computed in Python")
         for name, term in (("ki", "i"), ("kd", "d")):
             value = getattr(self, name)
-            if term not in self.controller:
-                if value:
-                    having = " or ".join(c for c in controllers() if term in c)
-                    raise UsageError(f"{flag(name)} {value:g}: the {self.controller.upper()} "
-                                     f"controller has no {term.upper()} term; give "
-                                     f"{flag('controller')} {having}")
-                setattr(self, name, 0.0)
-            elif value is None:
-                setattr(self, name, TERM_GAINS[self.terms][name])
+            if term not in self.controller and value:
+                having = " or ".join(c for c in controllers() if term in c)
+                raise UsageError(f"{flag(name)} {value:g}: the {self.controller.upper()} "
+                                 f"controller has no {term.upper()} term; give "
+                                 f"{flag('controller')} {having}")
 
     def chip_controller(self) -> str:
         """The controller whose populations the chip holds: ``controller`` with spiking
@@ -244,9 +259,15 @@ class LoopSettings(ChipSettings):
             return self
         return provider.kept(self, profile, say, fresh_process, progress)
 
-    def gains(self) -> tuple:
-        """``(kp, ki, kd)``."""
-        return self.kp, self.ki, self.kd
+    def gains(self) -> Tuple[float, float, float]:
+        """``(kp, ki, kd)``: a gain left out is its term's default (:data:`TERM_GAINS`),
+        0 where the controller has no such term."""
+        def gain(name: str, term: str) -> float:
+            value = getattr(self, name)
+            if term not in self.controller:
+                return 0.0
+            return TERM_GAINS[self.terms][name] if value is None else value
+        return self.kp, gain("ki", "i"), gain("kd", "d")
 
     def spiking_terms(self) -> tuple:
         """The terms the chip's populations compute: a subset of ``("i", "d")``."""

@@ -66,17 +66,17 @@ def cam_budget(netlist, profile, population, excluded):
     return profile.topology.cam_per_neuron - used
 
 
-def calibrate(netlist: "Netlist", profile: "Profile", chip_seed: "int | None",
+def calibrate(netlist: "Netlist", profile: "Profile", mismatch_seed: "int | None",
               settings: "CalibrationSettings | None" = None, dt_ms: "float | None" = None,
               progress: bool = True, model: object = None) -> "Calibration":
-    """Calibrate the hidden layer of ``netlist`` on the chip ``(profile, chip_seed)``.
+    """Calibrate the hidden layer of ``netlist`` on the chip ``(profile, mismatch_seed)``.
 
     Parameters
     ----------
     netlist : Netlist
         The relational network, placed (its neurons are the ones calibrated).
     profile : Profile
-    chip_seed : int or None
+    mismatch_seed : int or None
         Device mismatch of the chip (``None``: no mismatch).
     settings : CalibrationSettings, optional
     dt_ms : float, optional
@@ -103,7 +103,7 @@ def calibrate(netlist: "Netlist", profile: "Profile", chip_seed: "int | None",
              + (REST_PASSES if cfg.rest else 0))
     with tqdm(total=total, desc="calibration", unit="config", disable=not progress,
               leave=False) as bar:
-        bench = Bench(netlist, profile, chip_seed, cfg, dt_ms or DEFAULT_DT_MS, model, bar)
+        bench = Bench(netlist, profile, mismatch_seed, cfg, dt_ms or DEFAULT_DT_MS, model, bar)
         layer = _choose_input_layer(bench, inputs, profile)
         hidden, measured, target = _choose_hidden(bench, roles, profile)
         if twins:
@@ -111,23 +111,23 @@ def calibrate(netlist: "Netlist", profile: "Profile", chip_seed: "int | None",
         for x, chosen in layer.items():
             measured[x] = {"nominal_hz": chosen["nominal_hz"],
                            "calibrated_hz": chosen["calibrated_hz"]}
-        result = Calibration(profile=profile.name, chip_seed=chip_seed, netlist=netlist.name,
-                             settings=asdict(cfg), target_hz=target, hidden=hidden,
+        result = Calibration(profile=profile.name, mismatch_seed=mismatch_seed,
+                             netlist=netlist.name, settings=asdict(cfg), target_hz=target, hidden=hidden,
                              rates=measured,
                              inputs={x: {"m_in": c["m_in"]} for x, c in layer.items()},
                              dt_ms=float(dt_ms or DEFAULT_DT_MS),
                              profile_digest=profile.digest, model_digest=model.digest)
         if cfg.rest:
-            result.rest = _rest_phase(result, bench, chip_seed, bar)
+            result.rest = _rest_phase(result, bench, mismatch_seed, bar)
     return result
 
 
-def _rest_phase(result: Calibration, bench: Bench, chip_seed: "int | None",
+def _rest_phase(result: Calibration, bench: Bench, mismatch_seed: "int | None",
                 bar: "tqdm") -> dict:
     """The last phase (:mod:`relnet.network.calibration_rest`): the rests of the chip as
     calibrated so far, the trim that puts them on target, and the rests with it."""
     calibrated_net = applied(result, bench.netlist, bench.profile)
-    on_chip = Bench(calibrated_net, bench.profile, chip_seed, bench.cfg,
+    on_chip = Bench(calibrated_net, bench.profile, mismatch_seed, bench.cfg,
                     bench.dt_ms, bench.model, bar)
     on_chip.calls = bench.calls
     return calibrate_rests(on_chip, bar)
@@ -258,13 +258,13 @@ def _keep_every_diagonal(netlist, roles, hidden, measured, score_of):
 _DONE = {}
 
 
-def calibrated(netlist, profile, chip_seed, dt_ms=None, progress=False, path=None,
+def calibrated(netlist, profile, mismatch_seed, dt_ms=None, progress=False, path=None,
                measure=True, model=None):
-    """Return ``netlist`` calibrated for the chip ``(profile, chip_seed)``.
+    """Return ``netlist`` calibrated for the chip ``(profile, mismatch_seed)``.
 
     Parameters
     ----------
-    netlist, profile, chip_seed, dt_ms, progress, model
+    netlist, profile, mismatch_seed, dt_ms, progress, model
         As for :func:`calibrate`.
     path : str or Path, optional
         A calibration file (:meth:`Calibration.save`). If it exists it is used, after
@@ -284,33 +284,33 @@ def calibrated(netlist, profile, chip_seed, dt_ms=None, progress=False, path=Non
     """
     model = load_model(model)
     if path is not None and (Calibration.file(path).exists() or not measure):
-        chosen = checked_file(path, profile, chip_seed, netlist.name, model.digest)
+        chosen = checked_file(path, profile, mismatch_seed, netlist.name, model.digest)
     else:
-        chosen = measured(netlist, profile, chip_seed, dt_ms, progress, model)
+        chosen = measured(netlist, profile, mismatch_seed, dt_ms, progress, model)
         if path is not None:
             chosen.save(path)
     return applied(chosen, netlist, profile)
 
 
-def checked_file(path, profile: "Profile", chip_seed: "int | None", netlist_name: str,
+def checked_file(path, profile: "Profile", mismatch_seed: "int | None", netlist_name: str,
                  model_digest: str) -> "Calibration":
     """The calibration in the file ``path``, checked to belong to the chip
-    ``(profile, chip_seed)``, the network ``netlist_name`` and the neuron model
+    ``(profile, mismatch_seed)``, the network ``netlist_name`` and the neuron model
     ``model_digest``; a UsageError naming the file otherwise."""
     chosen = Calibration.load(path)
-    chosen.require_chip(profile.name, chip_seed, netlist_name,
+    chosen.require_chip(profile.name, mismatch_seed, netlist_name,
                         where=str(Calibration.file(path)), digest=profile.digest,
                         model_digest=model_digest)
     return chosen
 
 
-def measured(netlist: "Netlist", profile: "Profile", chip_seed: "int | None",
+def measured(netlist: "Netlist", profile: "Profile", mismatch_seed: "int | None",
              dt_ms: "float | None", progress: bool, model: "NeuronModel") -> "Calibration":
-    """The calibration of ``netlist`` on the chip ``(profile, chip_seed)``, measured the
+    """The calibration of ``netlist`` on the chip ``(profile, mismatch_seed)``, measured the
     first time this process asks (:func:`calibrate`) and reused after."""
-    key = (profile.digest, model.digest, chip_seed, netlist.name, dt_ms)
+    key = (profile.digest, model.digest, mismatch_seed, netlist.name, dt_ms)
     if key not in _DONE:
-        _DONE[key] = calibrate(netlist, profile, chip_seed, dt_ms=dt_ms, progress=progress,
+        _DONE[key] = calibrate(netlist, profile, mismatch_seed, dt_ms=dt_ms, progress=progress,
                                model=model)
     return _DONE[key]
 

@@ -68,16 +68,16 @@ class Copies:
 
 
 class Bench:
-    """The chip ``(profile, chip_seed)`` of ``netlist`` with every connection between
+    """The chip ``(profile, mismatch_seed)`` of ``netlist`` with every connection between
     its neurons emptied; :meth:`count` measures configurations side by side. The
     generators' projections keep their CAM counts unless :meth:`keep` sets others."""
 
-    def __init__(self, netlist, profile, chip_seed, cfg, dt_ms, model, bar):
+    def __init__(self, netlist, profile, mismatch_seed, cfg, dt_ms, model, bar):
         refuse_biases(netlist, profile)
         self.netlist, self.profile, self.cfg, self.model = netlist, profile, cfg, model
         self.dt_ms, self.bar = dt_ms, bar
         self.values = neuron_parameters(netlist.neurons, profile,
-                                        core_parameters(netlist, profile), seed=chip_seed,
+                                        core_parameters(netlist, profile), seed=mismatch_seed,
                                         blocks=netlist.mismatch_blocks())
         self.kinds = {p.name: p.kind for p in netlist.populations}
         self.kept: Dict[int, np.ndarray] = {}

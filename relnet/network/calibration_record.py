@@ -8,6 +8,7 @@ import zipfile
 from copy import deepcopy
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Optional
 
 import numpy as np
 
@@ -88,7 +89,8 @@ class Calibration:
     the rates they were chosen from."""
 
     profile: str
-    chip_seed: int
+    #: the seed of the chip's mismatch (None: a chip without), not its number (--chip)
+    mismatch_seed: Optional[int]
     netlist: str
     settings: dict
     target_hz: float
@@ -157,7 +159,7 @@ class Calibration:
                 proj.multiplicity = np.where(chosen["off"][proj.pre_idx], 0.0,
                                              proj.multiplicity)
         out.meta = {**out.meta, "calibration": {"profile": self.profile,
-                                                "chip_seed": self.chip_seed}}
+                                                "mismatch_seed": self.mismatch_seed}}
         return out
 
     def _require_sizes(self, netlist):
@@ -171,13 +173,14 @@ class Calibration:
                 raise UsageError(f"the calibration of {self.netlist!r} has too few "
                                  f"generator weights for {x}")
 
-    def require_chip(self, profile, chip_seed, netlist, where="calibration", digest=None,
+    def require_chip(self, profile, mismatch_seed, netlist, where="calibration", digest=None,
                      model_digest=None):
         """Raise :class:`UsageError` unless this calibration belongs to the chip
-        ``(profile, chip_seed)`` and to ``netlist``'s structure (and, where both are
+        ``(profile, mismatch_seed)`` and to ``netlist``'s structure (and, where both are
         known, to a profile of the same contents, ``digest``, and the same neuron model,
         ``model_digest``); ``where`` names it."""
-        checks = [("profile", self.profile, profile), ("chip_seed", self.chip_seed, chip_seed),
+        checks = [("profile", self.profile, profile),
+                  ("mismatch seed", self.mismatch_seed, mismatch_seed),
                   ("netlist", self.netlist, netlist)]
         for key, mine, theirs in (("profile_digest", self.profile_digest, digest),
                                   ("model_digest", self.model_digest, model_digest)):
@@ -214,7 +217,7 @@ class Calibration:
     def table(self):
         """The readable report of ``relnet calibrate``."""
         lines = [f"calibration of {self.netlist} on {self.profile}, chip seed "
-                 f"{self.chip_seed}: target {self.target_hz:.1f} Hz with both inputs (the "
+                 f"{self.mismatch_seed}: target {self.target_hz:.1f} Hz with both inputs (the "
                  f"median at the nominal weights)", "",
                  f"  {'population':<10} {'neurons':>7} {'off':>4} {'rate before (Hz)':>17} "
                  f"{'spread after':>12}  multiplicities used"]
@@ -247,7 +250,9 @@ class Calibration:
                 "calibrated_hz_std": _f(np.std(rates["calibrated_hz"][on]))}
 
     def to_json(self):
-        return {"profile": self.profile, "chip_seed": self.chip_seed,
+        # chip_seed: the key's former name, kept for readers of this JSON
+        return {"profile": self.profile, "mismatch_seed": self.mismatch_seed,
+                "chip_seed": self.mismatch_seed,
                 "netlist": self.netlist, "settings": self.settings,
                 "target_hz": self.target_hz, "dt_ms": self.dt_ms,
                 "profile_digest": self.profile_digest, "model_digest": self.model_digest,
@@ -287,8 +292,9 @@ class Calibration:
             with np.load(path) as data:
                 arrays = {key: data[key] for key in data.files}
             meta = json.loads(str(arrays.pop("meta")))
-            fields = {k: meta[k] for k in ("profile", "chip_seed", "netlist", "settings",
-                                           "target_hz")}
+            fields = {k: meta[k] for k in ("profile", "netlist", "settings", "target_hz")}
+            # older files hold the mismatch seed as chip_seed only (both are written)
+            fields["mismatch_seed"] = meta.get("mismatch_seed", meta.get("chip_seed"))
             version, numbers = meta.get("format", 1), meta.get(REST) or {}
             if version not in range(1, FORMAT + 1) or isinstance(version, bool):
                 raise ValueError(f"format {version!r}: this relnet reads formats 1 to "

@@ -24,7 +24,7 @@ AUTO, RAW, FRESH = "auto", "raw", "fresh"
 CALIBRATION_MODES = (AUTO, RAW, FRESH)
 
 
-@dataclass
+@dataclass(frozen=True)
 class ChipSettings:
     """The chip and network of a run (all recorded with its results).
 
@@ -95,10 +95,9 @@ class ChipSettings:
         return None if self.calibration in CALIBRATION_MODES else self.calibration
 
     def chip(self) -> "Profile":
-        """The profile, loaded once per settings object."""
-        if getattr(self, "_profile", None) is None:
-            object.__setattr__(self, "_profile", load_profile(self.profile))
-        return self._profile
+        """The profile ``profile`` names, loaded (a few ms: read, not kept, so that a
+        settings object carries nothing its fields do not say)."""
+        return load_profile(self.profile)
 
     def network(self) -> RelationalConfig:
         """The :class:`RelationalConfig` of ``n`` and ``without``."""
@@ -113,8 +112,8 @@ class ChipSettings:
         source and digest."""
         if self.model is None or isinstance(self.model, str):
             return fields_json(self)
-        # loaded by relnet.network.prepare.neuron_model before any run records this
-        model = getattr(self, "_model", None)
-        if model is None:
-            return fields_json(self, model=type(self.model).__name__)
-        return fields_json(self, model=f"{model.source} ({model.digest})")
+        # a run records its settings with the model loaded
+        # (relnet.network.prepare.recorded): a NeuronModel, named by source and digest
+        if hasattr(self.model, "digest") and hasattr(self.model, "source"):
+            return fields_json(self, model=f"{self.model.source} ({self.model.digest})")
+        return fields_json(self, model=type(self.model).__name__)

@@ -115,7 +115,7 @@ def keep(path, profile, chip_seed, mismatch_seed, netlist_name, model_digest, me
                        hint=" (--raw runs it uncalibrated)"), say or say_on_stderr)
 
 
-def unusable(path, profile, chip_seed, netlist_name, model_digest):
+def unusable(path, profile, mismatch_seed, netlist_name, model_digest):
     """Why the calibration file at ``path`` cannot serve this chip and network (it is
     unreadable, or another chip's, profile contents', model's or network's, or measured
     with other calibration settings than a calibration on first use has now), or None if
@@ -124,7 +124,7 @@ def unusable(path, profile, chip_seed, netlist_name, model_digest):
         return None
     try:
         kept = Calibration.load(path)
-        kept.require_chip(profile.name, chip_seed, netlist_name, digest=profile.digest,
+        kept.require_chip(profile.name, mismatch_seed, netlist_name, digest=profile.digest,
                           model_digest=model_digest)
     except UsageError as err:
         return str(err)

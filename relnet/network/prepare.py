@@ -17,8 +17,7 @@ from relnet.network.calibration import checked_file, measured
 from relnet.network.calibration_record import CalibrationSettings
 from relnet.network.chip_settings import AUTO, FRESH, RAW
 from relnet.network.kept_calibration import with_kept_calibration
-from relnet.network.run_chip import (Addition, RunChip, neuron_model, placed_netlist,
-                                     remember_model)
+from relnet.network.run_chip import Addition, RunChip, neuron_model, placed_netlist
 
 
 def resolve_chip(settings: "ChipSettings", profile: "Profile | None" = None,
@@ -80,11 +79,13 @@ def require_calibrated_rate(settings: "ChipSettings", profile: "Profile") -> Non
 
 def recorded(settings: "ChipSettings", chip: RunChip) -> "ChipSettings":
     """``settings`` as a run on ``chip`` records them: an ``auto`` calibration named by
-    the file kept for the chip, and the chip's model carried (a copy made by
-    ``dataclasses.replace`` carries none)."""
+    the file kept for the chip, and a model given as an object (a module) as the
+    :class:`~relnet.chip.model.NeuronModel` the chip runs (recorded by its source and
+    digest)."""
     if settings.calibration == AUTO and chip.calibration_file:
         settings = replace(settings, calibration=chip.calibration_file)
-    remember_model(settings, chip.model)
+    if settings.model is not None and not isinstance(settings.model, str):
+        settings = replace(settings, model=chip.model)
     return settings
 
 

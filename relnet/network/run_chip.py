@@ -68,17 +68,9 @@ class RunChip:
 
 
 def neuron_model(settings: "ChipSettings") -> "NeuronModel":
-    """The :class:`~relnet.chip.model.NeuronModel` of ``settings.model``, loaded once per
-    settings object (the settings themselves import no simulator)."""
-    if getattr(settings, "_model", None) is None:
-        remember_model(settings, load_model(settings.model))
-    return settings._model
-
-
-def remember_model(settings: "ChipSettings", model: "NeuronModel") -> None:
-    """Let ``settings`` carry ``model`` as loaded (a model given as an object is then
-    recorded by its source and digest: :meth:`ChipSettings.to_json`)."""
-    object.__setattr__(settings, "_model", model)
+    """The :class:`~relnet.chip.model.NeuronModel` of ``settings.model`` (loaded here:
+    the settings themselves import no simulator)."""
+    return load_model(settings.model)
 
 
 def placed_netlist(profile: "Profile", config: "RelationalConfig | None" = None) -> "Netlist":

@@ -77,7 +77,7 @@ def save_trial_arrays(result, path, save_spikes=True):
 def resolved(p: Protocol) -> Protocol:
     """``p`` with its engine checked, and ``auto`` made the engine it picks
     (:data:`relnet.control.settings.AUTO`), so that keys and settings name what ran."""
-    return replace(p, engine=LoopSettings(engine=p.engine).engine)
+    return replace(p, engine=LoopSettings(engine=p.engine).resolved().engine)
 
 
 def protocol(p: Protocol, out_dir: Optional[str] = None) -> List[TrialSpec]:
@@ -133,7 +133,7 @@ def _controller_fields(controller):
     if not controller or controller.get("controller", "p") == "p" and not (
             controller.get("ki") or controller.get("kd")):
         return {}
-    s = LoopSettings(**controller)
+    s = LoopSettings(**controller).resolved()
     return {"controller": s.controller, "ki": s.ki, "kd": s.kd, "terms": s.terms}
 
 

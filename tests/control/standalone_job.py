@@ -13,7 +13,7 @@ from relnet.control.settings import LoopSettings
 def main(spec):
     out = []
     for run in spec["runs"]:
-        settings = LoopSettings(engine=run.pop("engine", "standalone"), **run)
+        settings = LoopSettings.from_json({"engine": run.pop("engine", "standalone"), **run})
         result = run_closed_loop(Step(0.3, 0.85, onset_s=0.5), settings,
                                  load_profile(settings.profile), progress=False)
         out.append({"measures": result.measures, "position": result.series["position"].tolist(),

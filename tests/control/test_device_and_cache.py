@@ -102,10 +102,10 @@ def test_relnet_cache_lists_and_clears(tmp_path, monkeypatch, capsys):
 def test_auto_picks_the_compiled_loop_where_a_compiler_works(monkeypatch, capsys):
     from relnet.chip import compiler as device
     monkeypatch.setattr(device, "_COMPILER", {})
-    assert LoopSettings(engine="auto").engine == "standalone"
+    assert LoopSettings(engine="auto").resolved().engine == "standalone"
     # what the compiled loop cannot run stays on the runtime engine
-    assert LoopSettings(engine="auto", calibration="fresh").engine == "runtime"
-    assert LoopSettings(engine="auto", controller="pi", terms="reference").engine == "runtime"
+    assert LoopSettings(engine="auto", calibration="fresh").resolved().engine == "runtime"
+    assert LoopSettings(engine="auto", controller="pi", terms="reference").resolved().engine == "runtime"
     assert capsys.readouterr().err == ""
 
 
@@ -114,8 +114,8 @@ def test_auto_without_a_compiler_runs_the_runtime_engine_and_says_so_once(monkey
     from relnet.chip import compiler as device
     monkeypatch.setattr(device, "_COMPILER", {})
     monkeypatch.setenv("CXX", "relnet-no-such-compiler")
-    assert LoopSettings(engine="auto").engine == "runtime"
-    assert LoopSettings(engine="auto", kp=50).engine == "runtime"
+    assert LoopSettings(engine="auto").resolved().engine == "runtime"
+    assert LoopSettings(engine="auto", kp=50).resolved().engine == "runtime"
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "relnet-no-such-compiler not found" in err
 

@@ -51,7 +51,7 @@ def test_the_compiled_open_loop_refuses_what_it_cannot_run_before_any_work():
         run_openloop([(0.5, 0.5)], settings, progress=False, built=object())
     with pytest.raises(UsageError, match="--calibration fresh needs --engine runtime"):
         OpenLoopSettings(profile="ideal", calibration="fresh", engine="standalone")
-    assert OpenLoopSettings(calibration="fresh", engine="auto").engine == "runtime"
+    assert OpenLoopSettings(calibration="fresh", engine="auto").resolved().engine == "runtime"
 
 
 def _compiled_run(tmp_path):

@@ -66,7 +66,7 @@ def test_another_chips_file_is_refused_before_the_d_trim_is_measured(dynapse1, c
     settings = LoopSettings(profile="dynapse1", n=N,
                             chip_seed=1, calibration=str(chip2_file), controller="pd",
                             duration_s=0.3)
-    with pytest.raises(UsageError, match=r"chip2\.npz.*chip_seed"):
+    with pytest.raises(UsageError, match=r"chip2\.npz: mismatch seed is 2"):
         closed_loop.trial_chip(settings, dynapse1)
 
 

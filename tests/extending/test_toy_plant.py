@@ -114,7 +114,7 @@ def test_bad_plant_options_are_one_line_and_exit_2(lag, capsys, argv, said):
 
 
 def test_auto_runs_a_plant_without_equations_on_the_runtime_engine(lag):
-    assert LoopSettings(plant="lag", engine="auto").engine == "runtime"
+    assert LoopSettings(plant="lag", engine="auto").resolved().engine == "runtime"
     assert LoopSettings(plant=Lag(), engine="auto", calibration="raw").plant.name == "lag"
     with pytest.raises(UsageError, match="give --engine runtime"):
         LoopSettings(plant="lag", engine="standalone")

@@ -158,7 +158,7 @@ def test_a_kept_calibration_file_is_read_back_not_measured_again(tmp_path, dynap
         assert read.points == measured.points
         assert read.settings["calibration"] == str(kept)
     other_chip = OpenLoopSettings(profile="dynapse1", n=N, hold_s=0.3, calibration=str(kept), chip_seed=CHIP + 1)
-    with pytest.raises(UsageError, match="chip_seed is 1, this run's is 2"):
+    with pytest.raises(UsageError, match="mismatch seed is 1, this run's is 2"):
         run_openloop(points, other_chip, dynapse1, progress=False)
     no_file = OpenLoopSettings(profile="dynapse1", n=N, hold_s=0.3, calibration=str(tmp_path / "none"))
     with pytest.raises(UsageError, match="no such calibration"):

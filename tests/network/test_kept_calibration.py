@@ -104,7 +104,7 @@ def test_a_damaged_kept_calibration_is_said_and_measured_again(dynapse1, kept_di
     got = kept_calibration.with_kept_calibration(settings, dynapse1)
     said = capsys.readouterr().err
     assert "cannot serve this chip" in said and "calibrated on first use" in said
-    assert Calibration.load(got.calibration).chip_seed == 1
+    assert Calibration.load(got.calibration).mismatch_seed == 1
     storage._TOLD.clear()          # said again, as by a new process
     kept_calibration.with_kept_calibration(settings, dynapse1)
     assert "calibrated as kept" in capsys.readouterr().err

@@ -78,7 +78,7 @@ def test_the_command_adds_the_terms_and_a_silent_c_adds_no_p():
 def test_gains_default_where_the_controller_has_the_term():
     s = LoopSettings(controller="pid")
     assert s.gains() == (100.0, TERM_GAINS["spiking"]["ki"], TERM_GAINS["spiking"]["kd"])
-    assert LoopSettings(controller="pd").ki == 0.0
+    assert LoopSettings(controller="pd").resolved().ki == 0.0
     assert LoopSettings(controller="pi", ki=3).spiking_terms() == ("i",)
     assert LoopSettings(controller="pi", terms="reference").spiking_terms() == ()
     assert LoopSettings(controller="pi", terms="reference").chip_controller() == "p"
