@@ -17,6 +17,10 @@ from typing import Any, Callable, Dict, Iterable, Iterator, Optional, Tuple
 
 from relnet.errors import UsageError
 
+#: Where a declared parameter acts (:attr:`Param.stage`).
+STRUCTURE, RUN, PLANT, STUDY = "structure", "run", "plant", "study"
+STAGES = (STRUCTURE, RUN, PLANT, STUDY)
+
 
 @dataclass(frozen=True)
 class Param:
@@ -45,6 +49,11 @@ class Param:
         The value's name in ``--help``.
     shorthands : tuple of (flag, value, help)
         Flags that set the field to one value (``--raw`` for ``--calibration raw``).
+    stage : str
+        Where the value acts (:data:`STAGES`): ``structure``, what a compiled program
+        is built from (its cache key, :class:`relnet.control.compiled.cache.Structure`);
+        ``run``, an argument of one trial; ``plant``, the plant's; ``study``, how trials
+        are run and measured, not what one simulates.
     """
 
     flag: str
@@ -60,6 +69,11 @@ class Param:
     metavar: Optional[str] = None
     aliases: Tuple[str, ...] = ()
     shorthands: Tuple[Tuple[str, Any, str], ...] = ()
+    stage: str = "run"
+
+    def __post_init__(self) -> None:
+        if self.stage not in STAGES:
+            raise ValueError(f"{self.flag}: stage {self.stage!r}, not one of {STAGES}")
 
     def range_text(self) -> str:
         """The allowed values, as a message says them."""
@@ -169,6 +183,11 @@ def default_of(cls_or_obj: Any, name: str) -> Any:
 def flag_of(cls_or_obj: Any, name: str) -> str:
     """The command-line flag that sets field ``name`` (for messages)."""
     return declaration(cls_or_obj, name).flag
+
+
+def staged(cls_or_obj: Any, stage: str) -> Tuple[str, ...]:
+    """The names of the declared fields of ``stage``, in order."""
+    return tuple(name for name, p, _ in declared(cls_or_obj) if p.stage == stage)
 
 
 def check_declared(obj: Any, skip: Callable[[str], bool] = lambda name: False) -> None:

@@ -18,36 +18,55 @@ wins: ``NPDPII_*_F`` is the fast inhibitory DPI (GABA_A, shunting), ``*_S`` the 
 from dataclasses import dataclass, field
 from typing import Dict, Optional, Tuple
 
+from relnet.chip.equations import SYNAPSE_TYPES
+
+#: DYNAP-SE1, per synapse type (:data:`relnet.chip.equations.SYNAPSE_TYPES`): the biases
+#: of its DPI's time constant, its weight and its gain (threshold).
+DYNAPSE1_SYNAPSES = {
+    "fast_exc": ("NPDPIE_TAU_F_P", "PS_WEIGHT_EXC_F_N", "NPDPIE_THR_F_P"),
+    "slow_exc": ("NPDPIE_TAU_S_P", "PS_WEIGHT_EXC_S_N", "NPDPIE_THR_S_P"),
+    "shunt_inh": ("NPDPII_TAU_F_P", "PS_WEIGHT_INH_F_N", "NPDPII_THR_F_P"),
+    "sub_inh": ("NPDPII_TAU_S_P", "PS_WEIGHT_INH_S_N", "NPDPII_THR_S_P"),
+}
+
+
+def _sets(neuron: Dict[str, str],
+          synapses: Dict[str, Tuple[str, Optional[str], str]]) -> Dict[str, str]:
+    """The model's current -> the bias that sets it: the neuron's, then each synapse
+    type's time constant and (where it has its own) weight."""
+    missing = set(SYNAPSE_TYPES) ^ set(synapses)
+    if missing:
+        raise ValueError(f"bias tables without, or beyond, the synapse types: {missing}")
+    out = dict(neuron)
+    for kind, (tau, weight, _) in synapses.items():
+        out[f"Itau_{kind}"] = tau
+        if weight is not None:
+            out[f"Iw_{kind}"] = weight
+    return out
+
+
+def _follows(neuron: Dict[str, Optional[str]],
+             synapses: Dict[str, Tuple[str, Optional[str], str]]) -> Dict[str, Optional[str]]:
+    """Bias -> the current it is written from: the neuron's, then each synapse type's
+    gain, which equals its time constant's current (see below)."""
+    return {**neuron, **{gain: f"Itau_{kind}" for kind, (_, _, gain) in synapses.items()}}
+
+
 #: DYNAP-SE1: the model's current -> the bias that sets it.
-DYNAPSE1 = {
+DYNAPSE1 = _sets({
     "Itau_mem": "IF_TAU1_N",
     "Ith_mem": "IF_THR_N",
     "I_refr": "IF_RFR_N",
     "Itau_ahp": "IF_AHTAU_N",
     "Iw_ahp": "IF_AHW_P",
     "Inmda_thr": "IF_NMDA_N",
-    "Itau_fast_exc": "NPDPIE_TAU_F_P",
-    "Itau_slow_exc": "NPDPIE_TAU_S_P",
-    "Itau_shunt_inh": "NPDPII_TAU_F_P",
-    "Itau_sub_inh": "NPDPII_TAU_S_P",
-    "Iw_fast_exc": "PS_WEIGHT_EXC_F_N",
-    "Iw_slow_exc": "PS_WEIGHT_EXC_S_N",
-    "Iw_shunt_inh": "PS_WEIGHT_INH_F_N",
-    "Iw_sub_inh": "PS_WEIGHT_INH_S_N",
-}
+}, DYNAPSE1_SYNAPSES)
 
 #: DYNAP-SE1 biases written from another current of the model. A DPI's output jumps by
 #: ``Iw * Igain / Itau`` per spike; the model's synapses and adaptation jump by ``Iw``,
 #: that is, their gain equals their time-constant current. The DC injection is 0: the
 #: model's ``Idc`` is a state a user sets in an experiment, not a core bias.
-DYNAPSE1_FOLLOWS = {
-    "IF_AHTHR_N": "Itau_ahp",
-    "NPDPIE_THR_F_P": "Itau_fast_exc",
-    "NPDPIE_THR_S_P": "Itau_slow_exc",
-    "NPDPII_THR_F_P": "Itau_shunt_inh",
-    "NPDPII_THR_S_P": "Itau_sub_inh",
-    "IF_DC_P": None,
-}
+DYNAPSE1_FOLLOWS = _follows({"IF_AHTHR_N": "Itau_ahp", "IF_DC_P": None}, DYNAPSE1_SYNAPSES)
 
 #: DYNAP-SE1 biases of circuits the model does not describe: the membrane's buffer and
 #: cascode, its second leak, the synaptic pulse extender's width and the R2R buffer.
@@ -65,11 +84,20 @@ DYNAPSE1_UNMODELLED = {
 #: deployed as it is simulated.
 DYNAPSE1_FIXED = ("Iagain", "Iath", "Ianorm", "Ispkthr", "Ireset")
 
+#: DYNAP-SE2, per synapse type: its time constant's and its gain's parameters (the
+#: weights are the core's four, shared by every type: :data:`DYNAPSE2_WEIGHTS`).
+DYNAPSE2_SYNAPSES = {
+    "fast_exc": ("DEAM_ETAU_P", None, "DEAM_EGAIN_P"),
+    "slow_exc": ("DENM_ETAU_P", None, "DENM_EGAIN_P"),
+    "sub_inh": ("DEGA_ITAU_P", None, "DEGA_IGAIN_P"),
+    "shunt_inh": ("DESC_ITAU_P", None, "DESC_IGAIN_P"),
+}
+
 #: DYNAP-SE2: the model's current -> the parameter that sets it. Sources: samna 0.7.1's
 #: ``Dynapse2Core.parameters`` and Rockpool 3.1.0's ``sim2device_se2``
 #: (``rockpool/devices/dynapse/lookup/parameter_name.py``). Unlike DYNAP-SE1, the spike
 #: threshold is a bias here.
-DYNAPSE2 = {
+DYNAPSE2 = _sets({
     "Itau_mem": "SOIF_LEAK_N",
     "Ith_mem": "SOIF_GAIN_N",
     "I_refr": "SOIF_REFR_N",
@@ -77,22 +105,11 @@ DYNAPSE2 = {
     "Itau_ahp": "SOAD_TAU_P",
     "Iw_ahp": "SOAD_W_N",
     "Inmda_thr": "DENM_NMREV_N",
-    "Itau_fast_exc": "DEAM_ETAU_P",
-    "Itau_slow_exc": "DENM_ETAU_P",
-    "Itau_sub_inh": "DEGA_ITAU_P",
-    "Itau_shunt_inh": "DESC_ITAU_P",
-}
+}, DYNAPSE2_SYNAPSES)
 
 #: DYNAP-SE2 parameters written from another current (gains equal to their time
 #: constant's current, as on DYNAP-SE1; no DC injection).
-DYNAPSE2_FOLLOWS = {
-    "SOAD_GAIN_P": "Itau_ahp",
-    "DEAM_EGAIN_P": "Itau_fast_exc",
-    "DENM_EGAIN_P": "Itau_slow_exc",
-    "DEGA_IGAIN_P": "Itau_sub_inh",
-    "DESC_IGAIN_P": "Itau_shunt_inh",
-    "SOIF_DC_P": None,
-}
+DYNAPSE2_FOLLOWS = _follows({"SOAD_GAIN_P": "Itau_ahp", "SOIF_DC_P": None}, DYNAPSE2_SYNAPSES)
 
 #: DYNAP-SE2's four base weights of a core, shared by all its synapse types; a CAM
 #: entry's 4-bit mask sums them (:mod:`relnet.netlist.mask_weights`).

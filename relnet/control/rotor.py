@@ -18,7 +18,7 @@ from typing import Any, Dict, List, Optional
 from relnet.control.plant import Plant, PlantSettings
 from relnet.control.yaw import YawParameters
 from relnet.errors import SimulationError, UsageError
-from relnet.params import declaration, param
+from relnet.params import PLANT, declaration, param
 
 _VELOCITY_LIMIT = YawParameters().velocity_limit_deg_s
 _TORQUE_CAP = YawParameters().torque_cap_n_m
@@ -37,19 +37,21 @@ class Rotor(PlantSettings):
                                      "the command, as a motor offset would, from "
                                      "--disturbance-from on (0: none)", unit="deg/s",
                                      low=-_VELOCITY_LIMIT, high=_VELOCITY_LIMIT,
-                                     metavar="DEG_S")
+                                     metavar="DEG_S", stage=PLANT)
     disturbance_from_s: Optional[float] = param(None, "--disturbance-from", "when the "
                                                 "disturbance or load starts (s; default: "
                                                 "the schedule's onset)", unit="s", low=0.0,
-                                                optional=True, metavar="S")
+                                                optional=True, metavar="S", stage=PLANT)
     #: a constant torque on the head (N m) from the same time on, and the joint's
     #: Coulomb friction (N m); either makes the motor a finite velocity loop
     load_torque_n_m: float = param(0.0, "--load-torque", "a constant torque on the head "
                                    "(+ towards +yaw) from --disturbance-from on; the motor "
                                    "becomes a finite velocity loop (0: none)", unit="N m",
-                                   low=-_TORQUE_CAP, high=_TORQUE_CAP, metavar="N_M")
+                                   low=-_TORQUE_CAP, high=_TORQUE_CAP, metavar="N_M",
+                                   stage=PLANT)
     friction_n_m: float = param(0.0, "--friction", "the joint's Coulomb friction (0: none)",
-                                unit="N m", low=0.0, high=_TORQUE_CAP, metavar="N_M")
+                                unit="N m", low=0.0, high=_TORQUE_CAP, metavar="N_M",
+                                stage=PLANT)
 
     def __post_init__(self) -> None:
         super().__post_init__()

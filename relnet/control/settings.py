@@ -11,7 +11,7 @@ from relnet.errors import UsageError
 from relnet.network.chip_settings import FRESH, ChipSettings
 from relnet.network.encoding import LOOP_TAU_S, LOOP_TRACE_RULE, TRACE_RULES
 from relnet.network.extensions import P, controllers, extension
-from relnet.params import param
+from relnet.params import PLANT, STRUCTURE, STUDY, param
 from relnet.storage import fields_json
 
 #: deg/s of joint velocity per unit of Kp * c: the one free scale of the reproduction.
@@ -123,7 +123,8 @@ class LoopSettings(ChipSettings):
 
     controller: str = param("p", "--controller", "p (the paper's), pi, pd or pid: the I "
                             "and D terms are populations on the chip reading C "
-                            "(docs/pid.md)", kind=str, choices=controllers(), metavar="NAME")
+                            "(docs/pid.md)", kind=str, choices=controllers(), metavar="NAME",
+                            stage=STRUCTURE)
     term_trim: str = param(None, "--d-trim", "the D readout trim in FILE (default: the "
                            "one kept beside the chip's calibration)", kind=str,
                            optional=True, metavar="FILE")
@@ -144,12 +145,12 @@ class LoopSettings(ChipSettings):
                             "read literally: each read decays a trace by the time since "
                             "its neuron's last spike) or exponential (a trace that jumps at "
                             "each spike and decays with tau)", kind=str,
-                            choices=TRACE_RULES, metavar="RULE")
+                            choices=TRACE_RULES, metavar="RULE", stage=STRUCTURE)
     #: the RMSE is taken over this long after the schedule's onset (the paper: 40 s
     #: after the step; its numbers fit another reading, docs/loop-dynamics.md)
     rmse_window_s: float = param(RMSE_WINDOW_S, "--rmse-window", "the RMSE is over the S seconds "
                                  "after the onset (the paper's for the step)", unit="s",
-                                 metavar="S", **_POSITIVE)
+                                 metavar="S", **_POSITIVE, stage=STUDY)
     long_run: bool = param(False, "--long-run", f"allow a --duration above "
                            f"{MAX_DURATION_S:g} s simulated", kind=bool)
     #: what the loop drives: a plant's settings (relnet.control.plant), the rotor's by
@@ -157,7 +158,7 @@ class LoopSettings(ChipSettings):
     plant: PlantSettings = param(Rotor(), "--plant", "the plant the loop drives: "
                                  "rotor (the iCub head's yaw joint as a pymunk rotor) or "
                                  "one an installed package declares (default rotor)", kind=object,
-                                 metavar="NAME")
+                                 metavar="NAME", stage=PLANT)
     ki: float = param(None, "--ki", "integral gain, per unit of the I term (default "
                       f"{TERM_GAINS['spiking']['ki']:g} spiking, "
                       f"{TERM_GAINS['reference']['ki']:g} reference; pi, pid)", low=0.0,
@@ -171,7 +172,7 @@ class LoopSettings(ChipSettings):
     terms: str = param("spiking", "--terms", "spiking (the chip's I and D populations) or "
                        "reference (an ideal integral and difference of the decoded c, "
                        "computed in Python: what the spiking terms cost; runtime engine)",
-                       kind=str, choices=TERM_SOURCES, metavar="SOURCE")
+                       kind=str, choices=TERM_SOURCES, metavar="SOURCE", stage=STRUCTURE)
 
     def __post_init__(self) -> None:
         super().__post_init__()

@@ -19,13 +19,11 @@ import json
 from dataclasses import asdict
 from pathlib import Path
 
-from relnet.chip.bias_names import family_tables
+from relnet.chip.bias_names import FAMILIES, family_tables
 from relnet.errors import UsageError
 from relnet.netlist.hardware_config import HardwareConfig, from_json
 from relnet.storage import write_json_atomic, write_text_atomic
 
-#: samna's synapse types on DYNAP-SE1, by the name the profiles give them.
-SYN_TYPES = ("AMPA", "NMDA", "GABA_A", "GABA_B")
 #: DYNAP-SE2: neurons per core, the stride of a tag's core; the hops of the
 #: destination that reaches the FPGA.
 SE2_NEURONS = 256
@@ -34,8 +32,9 @@ SE2_MONITOR_HOPS = (-7, -7)
 
 def samna_module(family: str = "dynapse1") -> object:
     """samna's module of chip ``family``, or a UsageError saying how to install it."""
-    if family not in ("dynapse1", "dynapse2"):
-        raise UsageError(f"samna has no configuration for chip family {family!r}")
+    if family not in FAMILIES:
+        raise UsageError(f"samna has no configuration for chip family {family!r} (only "
+                         f"for {', '.join(sorted(FAMILIES))})")
     try:
         return importlib.import_module(f"samna.{family}")
     except ImportError:

@@ -15,7 +15,7 @@ from relnet.chip.quantities import SEED_RANGE, require_whole_steps
 from relnet.network.encoding import RATE_MAX_HZ
 from relnet.network.relational import COUNTER_MEASURES, MAX_N, RelationalConfig
 from relnet.errors import UsageError
-from relnet.params import check_declared, flag_of, param
+from relnet.params import STRUCTURE, check_declared, flag_of, param
 from relnet.storage import fields_json
 
 
@@ -40,7 +40,7 @@ class ChipSettings:
     """
 
     profile: str = param(DEFAULT_PROFILE, "--profile", "hardware profile: a shipped "
-                         "name or a .toml file", kind=str, metavar="NAME|FILE")
+                         "name or a .toml file", kind=str, metavar="NAME|FILE", stage=STRUCTURE)
     mismatch: bool = param(True, "--no-mismatch", "switch device mismatch off (it is on "
                            "for dynapse profiles)", kind=bool, negate=True)
     seed: int = param(1, "--seed", "seed of the Poisson noise (trials differ in it)",
@@ -49,20 +49,21 @@ class ChipSettings:
                            kind=int, low=SEED_RANGE[0], high=SEED_RANGE[1], metavar="N",
                            aliases=("--chip-seed",))
     dt_ms: float = param(DEFAULT_DT_MS, "--dt", "time step", unit="ms", low=0.0,
-                         low_open=True, high=1.0, metavar="MS")
+                         low_open=True, high=1.0, metavar="MS", stage=STRUCTURE)
     n: int = param(16, "--n", "values per input population (the paper's)", kind=int,
-                   low=3, high=MAX_N)
+                   low=3, high=MAX_N, stage=STRUCTURE)
     without: tuple = param((), "--without", "comma-separated counter-measures to switch "
-                           "off", kind=tuple, choices=COUNTER_MEASURES, metavar="LIST")
+                           "off", kind=tuple, choices=COUNTER_MEASURES, metavar="LIST",
+                           stage=STRUCTURE)
     rate_max_hz: float = param(RATE_MAX_HZ, "--rate-max", "peak rate of the input generators "
                                "(Eq. 1)", unit="Hz", low=0.0, low_open=True, high=1000.0,
                                metavar="HZ")
     encode_period_s: float = param(0.02, "--encode-period", "a and b are encoded every so "
                                    "often", unit="s", low=0.0, low_open=True, high=1.0,
-                                   metavar="S")
+                                   metavar="S", stage=STRUCTURE)
     decode_period_s: float = param(0.06, "--decode-period", "C's traces are read every so "
                                    "often", unit="s", low=0.0, low_open=True, high=1.0,
-                                   metavar="S")
+                                   metavar="S", stage=STRUCTURE)
     calibration: str = param(AUTO, "--calibration", "how the chip is calibrated: auto (a "
                              "mismatched chip from its spikes on first use, then kept in "
                              "the user cache), raw (as it comes), fresh (measured now, not "
@@ -75,7 +76,7 @@ class ChipSettings:
                           "module that sets any of NEURON_EQUATIONS, THRESHOLD, RESET, "
                           "DERIVED, or a shipped model (rockpool: DynapSim's membrane); "
                           "default relnet.chip.equations", kind=object, optional=True,
-                          metavar="FILE|NAME")
+                          metavar="FILE|NAME", stage=STRUCTURE)
     def __post_init__(self):
         check_declared(self)
         if not self.calibration.strip():

@@ -6,6 +6,7 @@ import os
 import subprocess
 import sys
 import time
+from dataclasses import replace
 
 import pytest
 
@@ -162,3 +163,32 @@ def test_a_new_profiles_program_starts_from_another_profiles_build(tmp_path):
     # a damaged program (its checksum does not hold) is not copied
     (source / "slot0" / "main").write_text("damaged")
     assert not cache.seed_from_sibling(tmp_path / mm10.key() / "slot2", mm10, root=tmp_path)
+
+
+#: For each declared field of a closed loop, another value it may take (the calibration
+#: raw, so that nothing is measured): a field not here fails the test below, so a new
+#: parameter is given its stage knowingly.
+OTHER_VALUES = {
+    "profile": "ideal", "mismatch": False, "seed": 7, "chip_seed": 3, "dt_ms": 0.05, "n": 8,
+    "without": ("twin",), "rate_max_hz": 200.0, "encode_period_s": 0.04,
+    "decode_period_s": 0.12, "calibration": "auto", "model": "rockpool",
+    "controller": "pid", "term_trim": None, "kp": 50.0, "tau_s": 0.3, "duration_s": 7.0,
+    "scale_deg_s": 3.0, "start": 0.4, "engine": "standalone", "trace_rule": "exponential",
+    "rmse_window_s": 10.0, "long_run": True, "ki": None, "kd": None, "terms": "reference",
+}
+
+
+def test_a_programs_key_is_its_settings_fields_of_stage_structure_and_no_other():
+    """Changing one declared field changes the compiled program's key exactly when the
+    field is of stage ``structure`` (the reference terms: a P program on the chip)."""
+    from relnet.chip.model import load_model
+    from relnet.control.compiled import cache
+    from relnet.params import STRUCTURE, declared
+    base = LoopSettings(calibration="raw", duration_s=5.0, controller="pi")
+    key = cache.Structure.of(base, base.chip(), load_model(base.model)).key()
+    fields = [(name, p.stage) for name, p, _ in declared(LoopSettings) if name != "plant"]
+    assert {name for name, _ in fields} == set(OTHER_VALUES)
+    for name, stage in fields:
+        changed = replace(base, **{name: OTHER_VALUES[name]})
+        other = cache.Structure.of(changed, changed.chip(), load_model(changed.model)).key()
+        assert (other != key) == (stage == STRUCTURE), (name, stage)

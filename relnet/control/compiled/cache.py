@@ -20,6 +20,7 @@ from pathlib import Path
 
 from relnet.control.settings import MAX_DURATION_S
 from relnet.errors import SimulationError, UsageError
+from relnet.params import STRUCTURE, staged
 from relnet.storage import user_cache
 
 #: Environment variable naming the folder of compiled programs (default: the user cache).
@@ -54,14 +55,15 @@ class Structure:
     @classmethod
     def of(cls, settings, profile, model):
         """The structure of ``settings`` on ``profile`` under the neuron ``model``
-        (a :class:`~relnet.chip.model.NeuronModel`)."""
-        return cls(n=settings.n, without=tuple(sorted(settings.without)),
-                   dt_ms=float(settings.dt_ms), capacity_s=capacity(settings.duration_s),
-                   encode_period_s=float(settings.encode_period_s),
-                   decode_period_s=float(settings.decode_period_s), profile=profile.name,
-                   trace_rule=settings.trace_rule, profile_digest=profile.digest,
-                   model_digest=model.digest,
-                   controller=settings.chip_controller())
+        (a :class:`~relnet.chip.model.NeuronModel`): every field they declare of stage
+        ``structure`` (:func:`relnet.params.staged`), as the program sees it
+        (:data:`AS_BUILT`), and the trial's capacity."""
+        values = {}
+        for name in staged(settings, STRUCTURE):
+            value = getattr(settings, name)
+            values.update(AS_BUILT[name](settings, profile, model) if name in AS_BUILT
+                          else {name: float(value) if isinstance(value, float) else value})
+        return cls(capacity_s=capacity(settings.duration_s), **values)
 
     def key(self):
         fields = dict(self.__dict__)
@@ -69,6 +71,19 @@ class Structure:
             del fields["controller"]       # a P program keeps the key it had before
         text = json.dumps(fields, sort_keys=True, default=list)
         return hashlib.sha1(text.encode()).hexdigest()[:12]
+
+
+#: How the program sees a structure field that is not its value: the profile and the
+#: model by name and contents, the ablation in order, the controller as the chip holds
+#: its populations (``terms`` with it: the reference terms are P on the chip).
+AS_BUILT = {
+    "profile": lambda s, profile, model: {"profile": profile.name,
+                                          "profile_digest": profile.digest},
+    "model": lambda s, profile, model: {"model_digest": model.digest},
+    "without": lambda s, profile, model: {"without": tuple(sorted(s.without))},
+    "controller": lambda s, profile, model: {"controller": s.chip_controller()},
+    "terms": lambda s, profile, model: {},
+}
 
 
 def capacity(duration_s: float) -> float:
