@@ -6,6 +6,7 @@ from pathlib import Path
 
 from relnet.control.settings import SWEEP_ENGINE, LoopSettings
 from relnet.errors import RelnetError
+from relnet.network.extensions import add_control_options, control_from_options
 from relnet.params import add_params, settings_from
 from relnet.study.experiments import resolved, run_experiment
 from relnet.study.specs import Protocol
@@ -42,14 +43,16 @@ def parse(doc, trials=3, chips=1, extra=None, engine=True, calibrate=False, cont
     without Poisson-noise trials passes ``trials=None``, one that runs the runtime engine
     only ``engine=False``, one that can calibrate its chips ``calibrate=True``: it then
     has no option it would ignore; a closed-loop script passes ``controller=True`` for
-    ``--controller``, ``--ki``, ``--kd`` and ``--terms`` (read them with
-    :func:`controller_of`)."""
+    ``--controller`` and the options of the installed controllers' parameters (read
+    them with :func:`controller_of`)."""
     parser = argparse.ArgumentParser(description=doc.strip().splitlines()[0])
     sweep = ["chips", "workers", "out", "scheduler"] + (["trials"] if trials is not None else [])
     add_params(parser, SweepOptions, only=sweep, defaults={"trials": trials, "chips": chips})
     run_options = ["profile"] + (["engine"] if engine else []) + (
-        ["controller", "ki", "kd", "terms"] if controller else [])
+        ["controller"] if controller else [])
     add_params(parser, LoopSettings, only=run_options, defaults={"engine": SWEEP_ENGINE})
+    if controller:
+        add_control_options(parser)
     if calibrate:
         # each chip is calibrated first unless --raw (kept in OUT/calibrations/)
         parser.add_argument("--raw", action="store_true",
@@ -93,8 +96,10 @@ def print_table(table):
 
 
 def controller_of(args):
-    """The controller options of :func:`parse` as ``Protocol(controller=...)`` takes them."""
-    return {"controller": args.controller, "ki": args.ki, "kd": args.kd, "terms": args.terms}
+    """The controller options of :func:`parse` as ``Protocol(controller=...)`` takes them
+    (the flat fields a trial records)."""
+    control = control_from_options(args)
+    return {"controller": args.controller, **(control.values() if control else {})}
 
 
 def protocol_of(args, kind, **fields):

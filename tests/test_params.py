@@ -15,8 +15,11 @@ import pytest
 from relnet.cli.parsers import SCHEDULE_PREFIX, SCHEDULES, build_parser
 from relnet.control.plant import OPTION_PREFIX, plant_class, plant_from_options, plant_names
 from relnet.control.schedules import DURATIONS, Step
-from relnet.control.settings import SWEEP_ENGINE, TERM_GAINS, LoopSettings, OpenLoopSettings
+from relnet.control.settings import SWEEP_ENGINE, LoopSettings, OpenLoopSettings
+from relnet.pid.settings import TERM_GAINS
 from relnet.errors import UsageError
+from relnet.network.extensions import OPTION_PREFIX as CONTROL_PREFIX
+from relnet.network.extensions import control_from_options, installed_settings
 from relnet.params import Param, declaration, declared, settings_from
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -57,9 +60,11 @@ def test_every_settings_field_has_one_option_with_its_default_and_every_option_a
     if schedule is not None:
         expected.update({SCHEDULE_PREFIX + name: default
                          for name, _, default in declared(schedule)})
-    if kind != "openloop":           # and every plant's own, beside --plant
+    if kind != "openloop":           # and every plant's and controller's own
         expected.update({OPTION_PREFIX + name: default for plant in plant_names()
                          for name, _, default in declared(plant_class(plant))})
+        expected.update({CONTROL_PREFIX + name: default for cls in installed_settings()
+                         for name, _, default in declared(cls)})
     for dest, default in expected.items():
         assert dest in options, f"{kind}: no option sets {dest}"
         action = options[dest]
@@ -112,6 +117,12 @@ def _parsed(*argv):
     return build_parser().parse_args(["run", "step", *argv])
 
 
+def _loop(args):
+    """The closed loop's settings from its parsed options, as ``relnet run`` reads them."""
+    return settings_from(LoopSettings, args, plant=plant_from_options(args),
+                         control=control_from_options(args))
+
+
 def test_a_shorthand_sets_its_field_and_excludes_the_flag():
     assert _parsed("--raw").calibration == "raw"
     assert _parsed().calibration == LoopSettings.calibration == "auto"
@@ -128,11 +139,11 @@ def test_the_chip_is_its_own_option_independent_of_the_noise_seed():
 
 
 def test_the_reference_terms_have_their_own_gains():
-    given = settings_from(LoopSettings, _parsed("--controller", "pid"))
+    given = _loop(_parsed("--controller", "pid")).control
     assert (given.ki, given.kd) == (None, None)        # until resolved: frozen settings
-    spiking = given.resolved()
-    reference = settings_from(LoopSettings, _parsed("--controller", "pid", "--terms",
-                                                    "reference")).resolved()
+    spiking = given.resolved("pid")
+    reference = _loop(_parsed("--controller", "pid", "--terms", "reference")).control
+    reference = reference.resolved("pid")
     assert (spiking.ki, spiking.kd) == (TERM_GAINS["spiking"]["ki"],
                                         TERM_GAINS["spiking"]["kd"])
     assert (reference.ki, reference.kd) == (TERM_GAINS["reference"]["ki"],
@@ -142,13 +153,14 @@ def test_the_reference_terms_have_their_own_gains():
 
 @pytest.mark.parametrize("argv, said", [
     (("--disturbance-from", "3"), "--disturbance-from 3: there is no disturbance"),
-    (("--terms", "reference"), "--terms reference: the P controller has no I or D"),
-    (("--ki", "3"), "--ki 3: the P controller has no I term"),
+    (("--terms", "reference"), "--terms is an option of --controller pd, pi, pid, not of "
+                               "--controller p"),
+    (("--ki", "3"), "--ki is an option of --controller pd, pi, pid"),
+    (("--controller", "pd", "--ki", "3"), "--ki 3: the PD controller has no I term"),
 ])
 def test_an_option_that_would_do_nothing_is_refused(argv, said):
-    args = _parsed(*argv)
     with pytest.raises(UsageError, match=said):
-        settings_from(LoopSettings, args, plant=plant_from_options(args))
+        _loop(_parsed(*argv))
 
 
 def test_a_schedule_is_read_from_its_declared_options():
@@ -346,8 +358,8 @@ def test_settings_are_frozen_values_that_carry_only_their_fields(monkeypatch):
     assert set(vars(settings)) == {f.name for f in dataclasses.fields(settings)}
     monkeypatch.setattr("relnet.control.settings.compiler_works", lambda: True)
     resolved = settings.resolved()
-    assert (resolved.engine, resolved.ki, resolved.kd) == ("standalone",
-                                                           TERM_GAINS["spiking"]["ki"], 0.0)
-    assert (settings.engine, settings.ki) == ("auto", None)
+    assert (resolved.engine, resolved.control.ki, resolved.control.kd) == (
+        "standalone", TERM_GAINS["spiking"]["ki"], 0.0)
+    assert (settings.engine, settings.control.ki) == ("auto", None)
     assert resolved.resolved() == resolved
     assert dataclasses.replace(resolved, kp=50.0).engine == "standalone"

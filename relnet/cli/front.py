@@ -18,6 +18,7 @@ from relnet.control.settings import LoopSettings, OpenLoopSettings
 from relnet.errors import UsageError
 from relnet.network.calibration_record import Calibration, calibration_dir
 from relnet.network.chip_settings import AUTO, FRESH, RAW
+from relnet.network.extensions import control_from_options
 from relnet.params import settings_from
 from relnet.storage import require_writable
 from relnet.study.sweep import SweepOptions
@@ -35,7 +36,8 @@ def check_openloop(args):
 
 def check_closed(args):
     """``relnet run step|dtp|sine``: the settings, the schedule, ``--save``."""
-    settings = _run_settings(LoopSettings, args, plant=plant_from_options(args))
+    settings = _run_settings(LoopSettings, args, plant=plant_from_options(args),
+                             control=control_from_options(args))
     if args.kind == "step":
         schedule = settings_from(Step, args, prefix=SCHEDULE_PREFIX)
     elif args.kind == "sine":

@@ -10,6 +10,7 @@ from relnet.cli.options import (add_chip, add_dt, add_json, add_model, add_netwo
                                 add_run_common)
 from relnet.control.compiled.cache import MAX_PROGRAMS
 from relnet.control.plant import add_plant_options
+from relnet.network.extensions import add_control_options
 from relnet.control.schedules import DURATIONS, Sine, Step
 from relnet.control.settings import SWEEP_ENGINE, LoopSettings, OpenLoopSettings
 from relnet.network.calibration_record import CalibrationSettings
@@ -125,6 +126,7 @@ SCHEDULES = {"step": Step, "dtp": None, "sine": Sine}
 def _add_closed_loop(runs, kind, text):
     p = runs.add_parser(kind, help=f"closed loop: {text}")
     add_params(p, LoopSettings, defaults={"duration_s": DURATIONS[kind]})
+    add_control_options(p)
     add_plant_options(p)
     if SCHEDULES[kind] is not None:
         add_params(p, SCHEDULES[kind], prefix=SCHEDULE_PREFIX)

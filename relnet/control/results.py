@@ -1,9 +1,10 @@
 """What a closed-loop trial returns, whichever engine ran it."""
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 from relnet.control.measures import RMSE_WINDOW_S
 from relnet.control.plant import DEFAULT_PLANT, recorded_plant
 from relnet.network.chip_settings import AUTO, FRESH, RAW
+from relnet.network.extensions import P, settings_class
 
 
 @dataclass
@@ -54,13 +55,11 @@ def controller_note(settings):
     """A run header's line on a controller other than P and on the plant's disturbances
     (empty for the paper's loop)."""
     parts = []
-    name = settings.get("controller", "p")
-    if name != "p":
-        gains = [f"Ki {settings['ki']:g}"] if "i" in name else []
-        gains += [f"Kd {settings['kd']:g}"] if "d" in name else []
-        trim = "; D readout trimmed" if settings.get("term_trim") else ""
-        parts.append(f"{name.upper()} controller ({', '.join(gains)}; "
-                     f"{settings.get('terms', 'spiking')} terms{trim})")
+    name = settings.get("controller", P)
+    cls = settings_class(name)
+    if cls is not None:
+        control = cls(**{f.name: settings[f.name] for f in fields(cls) if f.name in settings})
+        parts += control.notes(name)
     plant = recorded_plant(settings)
     if plant.name != DEFAULT_PLANT:
         parts.append(f"plant {plant.name}")

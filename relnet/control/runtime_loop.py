@@ -16,7 +16,7 @@ from brian2 import seed as brian_seed
 from tqdm import tqdm
 
 from relnet.chip.device import require_runtime
-from relnet.control.controller import NoTerms, pid_command
+from relnet.control.controller import NoTerms, command
 from relnet.control.progress import progress_report
 from relnet.errors import SimulationError
 from relnet.network.encoding import Encoder, TraceDecoder
@@ -42,8 +42,10 @@ class _Loop:
         provider = extension(settings.controller)
         self.terms = (NoTerms() if provider is None
                       else provider.runtime_terms(settings, built))
+        #: each term the command adds, and its gain (none for P)
+        self.gains = settings.term_gains()
         self.rec = {"t": [], "target": [], "position": [], "t_dec": [], "c": [],
-                    "command": [], "i": [], "d": []}
+                    "command": [], **{term: [] for term in self.gains}}
         self.plant_t = 0.0
 
     def now(self):
@@ -68,11 +70,11 @@ class _Loop:
         t = self.now()
         c = self.decoder.read(t)
         terms = self.terms.read(t, c)
-        command = pid_command(c, terms["i"], terms["d"], self.settings.gains(),
-                              self.settings.scale_deg_s * self.built.trim.gain)
-        self.plant.command(command)
-        for key, value in (("t_dec", t), ("c", c), ("command", command),
-                           ("i", terms["i"]), ("d", terms["d"])):
+        velocity = command(c, self.settings.kp, terms, self.gains,
+                           self.settings.scale_deg_s * self.built.trim.gain)
+        self.plant.command(velocity)
+        for key, value in (("t_dec", t), ("c", c), ("command", velocity),
+                           *((term, terms[term]) for term in self.gains)):
             self.rec[key].append(value)
 
     def operations(self):

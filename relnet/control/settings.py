@@ -1,7 +1,7 @@
 """The settings of an open-loop and of a closed-loop run: the chip core
 (:class:`~relnet.network.chip_settings.ChipSettings`) plus what each experiment adds."""
 from dataclasses import dataclass, fields, replace
-from typing import Any, Dict, Tuple
+from typing import Any, Dict, Optional, Tuple
 
 from relnet.chip.compiler import compiler_works
 from relnet.control.measures import RMSE_WINDOW_S
@@ -10,7 +10,8 @@ from relnet.control.rotor import Rotor
 from relnet.errors import UsageError
 from relnet.network.chip_settings import FRESH, ChipSettings
 from relnet.network.encoding import LOOP_TAU_S, LOOP_TRACE_RULE, TRACE_RULES
-from relnet.network.extensions import P, controllers, extension
+from relnet.network.extensions import (P, ControllerSettings, controllers, extension,
+                                      installed_settings, settings_class)
 from relnet.params import PLANT, STRUCTURE, STUDY, param
 from relnet.storage import fields_json
 
@@ -20,17 +21,6 @@ from relnet.storage import fields_json
 #: Kp = 50 at tau = 0.75 s gives the paper's rise time of 1.92 s, and is left alone for
 #: every other setting (docs/loop-dynamics.md).
 SCALE_DEG_S = 2.25
-
-#: The I and D gains when --ki / --kd are not given, by the source of the terms. The
-#: spiking ones were chosen on the calibrated dynapse1_mm10 chips at the default Kp 100
-#: (Ki under a 10 deg/s offset; at Kp 150, Kd 45 does better), per unit of the I and D terms
-#: (relnet.pid.readers.TERM_UNIT_HZ); the reference ones work on the same
-#: decoded c (Kp / Ki = 5 s; Kd 20, the best of 5-30 at Kp 150 on chips 1-3), since a
-#: spiking term's unit is a rate (docs/pid.md).
-TERM_GAINS = {"spiking": {"ki": 5.0, "kd": 30.0}, "reference": {"ki": 20.0, "kd": 20.0}}
-
-#: How the I and D terms are computed: by the chip's populations, or from c in Python.
-TERM_SOURCES = ("spiking", "reference")
 
 #: Simulated seconds a closed-loop trial may run without ``long_run`` (10x the longest
 #: experiment of the paper).
@@ -114,20 +104,17 @@ class OpenLoopSettings(ChipSettings):
 
 @dataclass(frozen=True)
 class LoopSettings(ChipSettings):
-    """A closed-loop trial: the controller's gains, the decoder, the plant's
-    disturbances and the run, each declared once (:func:`relnet.params.param`).
-    ``controller`` (of :class:`ChipSettings`) names the terms; ``ki`` and ``kd``
-    default to :data:`TERM_GAINS` of ``terms`` where it has them and must be left out
-    where it has not. Frozen: :meth:`resolved` gives the settings a run records, the
-    ``auto`` engine and the gains made what they are."""
+    """A closed-loop trial: the controller, the decoder, the plant and the run, each
+    declared once (:func:`relnet.params.param`). ``controller`` names the controller:
+    the paper's P, or one an extension provides (:mod:`relnet.network.extensions`),
+    whose own parameters ``control`` holds (its defaults where not given). Frozen:
+    :meth:`resolved` gives the settings a run records, the ``auto`` engine and the
+    controller's defaults made what they are."""
 
-    controller: str = param("p", "--controller", "p (the paper's), pi, pd or pid: the I "
-                            "and D terms are populations on the chip reading C "
-                            "(docs/pid.md)", kind=str, choices=controllers(), metavar="NAME",
-                            stage=STRUCTURE)
-    term_trim: str = param(None, "--d-trim", "the D readout trim in FILE (default: the "
-                           "one kept beside the chip's calibration)", kind=str,
-                           optional=True, metavar="FILE")
+    controller: str = param("p", "--controller", "p (the paper's) or one an installed "
+                            "extension provides (pi, pd and pid: the I and D terms are "
+                            "populations on the chip reading C, docs/pid.md)", kind=str,
+                            metavar="NAME", stage=STRUCTURE)
     kp: float = param(100.0, "--kp", "proportional gain", **_POSITIVE)
     tau_s: float = param(LOOP_TAU_S, "--tau", "decoder trace time constant", unit="s",
                          metavar="S", high=MAX_DURATION_S, **_POSITIVE)
@@ -159,20 +146,10 @@ class LoopSettings(ChipSettings):
                                  "rotor (the iCub head's yaw joint as a pymunk rotor) or "
                                  "one an installed package declares (default rotor)", kind=object,
                                  metavar="NAME", stage=PLANT)
-    ki: float = param(None, "--ki", "integral gain, per unit of the I term (default "
-                      f"{TERM_GAINS['spiking']['ki']:g} spiking, "
-                      f"{TERM_GAINS['reference']['ki']:g} reference; pi, pid)", low=0.0,
-                      optional=True)
-    kd: float = param(None, "--kd", "derivative gain, per unit of the D term (default "
-                      f"{TERM_GAINS['spiking']['kd']:g} spiking, "
-                      f"{TERM_GAINS['reference']['kd']:g} reference; pd, pid)", low=0.0,
-                      optional=True)
-    #: the I and D terms from the chip's populations ("spiking") or computed from c
-    #: ("reference", runtime engine; TERM_SOURCES)
-    terms: str = param("spiking", "--terms", "spiking (the chip's I and D populations) or "
-                       "reference (an ideal integral and difference of the decoded c, "
-                       "computed in Python: what the spiking terms cost; runtime engine)",
-                       kind=str, choices=TERM_SOURCES, metavar="SOURCE", stage=STRUCTURE)
+    #: the parameters of ``controller`` beyond Kp, its extension's
+    #: (relnet.network.extensions.ControllerSettings; None for P); its options beside
+    #: the run's on the command line
+    control: Optional[ControllerSettings] = None
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -193,12 +170,28 @@ class LoopSettings(ChipSettings):
             raise UsageError(f"{flag('plant')} {self.plant.name}: the compiled engine has "
                              f"the {', '.join(compiled_plants())} as equations, not this "
                              f"plant; give {flag('engine')} runtime")
-        self._check_gains()
-        if self.term_trim and "d" not in self.spiking_terms():
-            raise UsageError(f"{flag('term_trim')} {self.term_trim}: a D readout trim needs "
-                             f"a controller with a spiking D term (pd or pid), not "
-                             f"{self.controller!r}")
+        self._check_control()
         self._check_duration()
+
+    def _check_control(self) -> None:
+        cls = settings_class(self.controller)
+        if cls is None:
+            if self.control is not None:
+                raise UsageError(f"the P controller takes no parameters beyond Kp (given "
+                                 f"{self.control!r}); give {self.flag('controller')} one "
+                                 f"of {', '.join(controllers()[1:]) or '(none installed)'}")
+            return
+        if self.control is None:
+            # a controller named takes its defaults (coerced as check_declared coerces)
+            object.__setattr__(self, "control", cls())
+        if not isinstance(self.control, cls):
+            raise UsageError(f"{self.flag('controller')} {self.controller}: its parameters "
+                             f"are a {cls.__name__}, not {self.control!r}")
+        self.control.check(self)
+        if self.control.runtime_only() and self.engine == STANDALONE:
+            raise UsageError(f"{self.flag('controller')} {self.controller}: its terms are "
+                             f"computed in Python, which the compiled engine cannot run; "
+                             f"give {self.flag('engine')} runtime")
 
     def _check_duration(self):
         # a trial shorter than one read of the decoder measures nothing; one much longer
@@ -214,34 +207,23 @@ class LoopSettings(ChipSettings):
 
     def resolved(self) -> "LoopSettings":
         """These settings as a run records them: ``auto`` made the engine it picks (a
-        compiler probed), ``ki`` and ``kd`` their defaults for the terms (0 where the
-        controller has none)."""
-        runtime_only = (self.calibration == FRESH or self.terms == "reference"
-                        or not self.plant.equations)
-        return replace(self, engine=picked_engine(self, runtime_only), ki=self.gains()[1],
-                       kd=self.gains()[2])
-
-    def _check_gains(self) -> None:
-        flag = self.flag
-        if self.terms == "reference" and self.controller == "p":
-            raise UsageError(f"{flag('terms')} reference: the P controller has no I or D term "
-                             f"to take from the reference; give {flag('controller')} pi, pd "
-                             f"or pid")
-        if self.terms == "reference" and self.engine == STANDALONE:
-            raise UsageError(f"{flag('terms')} reference needs {flag('engine')} runtime: the "
-                             f"reference terms are computed in Python")
-        for name, term in (("ki", "i"), ("kd", "d")):
-            value = getattr(self, name)
-            if term not in self.controller and value:
-                having = " or ".join(c for c in controllers() if term in c)
-                raise UsageError(f"{flag(name)} {value:g}: the {self.controller.upper()} "
-                                 f"controller has no {term.upper()} term; give "
-                                 f"{flag('controller')} {having}")
+        compiler probed), the controller's parameters their defaults."""
+        control = self.control
+        runtime_only = (self.calibration == FRESH or not self.plant.equations
+                        or (control is not None and control.runtime_only()))
+        return replace(self, engine=picked_engine(self, runtime_only),
+                       control=control and control.resolved(self.controller))
 
     def chip_controller(self) -> str:
-        """The controller whose populations the chip holds: ``controller`` with spiking
-        terms; P with the reference's (computed off the chip)."""
-        return self.controller if self.terms == "spiking" else P
+        """The controller whose populations the chip holds (P for P, and where the
+        extension computes its terms off the chip)."""
+        if self.control is None:
+            return P
+        return self.control.chip_controller(self.controller)
+
+    def term_gains(self) -> Dict[str, float]:
+        """Each term the command adds, and its gain (none for P)."""
+        return {} if self.control is None else self.control.gains(self.controller)
 
     def with_controller(self, netlist: "Netlist", profile: "Profile") -> "Netlist":
         """``netlist`` with the populations of :meth:`chip_controller` (and their
@@ -249,7 +231,7 @@ class LoopSettings(ChipSettings):
         provider = extension(self.chip_controller())
         if provider is None:
             return netlist
-        return provider.populations(netlist, profile, self.chip_controller(), self.term_trim)
+        return provider.populations(netlist, profile, self.chip_controller(), self.control)
 
     def with_kept(self, profile: "Profile", say: object = None, fresh_process: bool = False,
                   progress: bool = False) -> "LoopSettings":
@@ -260,27 +242,14 @@ class LoopSettings(ChipSettings):
             return self
         return provider.kept(self, profile, say, fresh_process, progress)
 
-    def gains(self) -> Tuple[float, float, float]:
-        """``(kp, ki, kd)``: a gain left out is its term's default (:data:`TERM_GAINS`),
-        0 where the controller has no such term."""
-        def gain(name: str, term: str) -> float:
-            value = getattr(self, name)
-            if term not in self.controller:
-                return 0.0
-            return TERM_GAINS[self.terms][name] if value is None else value
-        return self.kp, gain("ki", "i"), gain("kd", "d")
-
-    def spiking_terms(self) -> tuple:
-        """The terms the chip's populations compute: a subset of ``("i", "d")``."""
-        if self.terms != "spiking":
-            return ()
-        return tuple(t for t in ("i", "d") if t in self.controller)
-
     def to_json(self) -> dict:
-        """Every field, the plant as its name and its own fields beside the run's (the
-        keys a run's JSON has always had for the rotor's)."""
+        """Every field; the plant as its name, and the plant's and the controller's own
+        fields beside the run's (the keys a run's JSON has always had for them)."""
         data = super().to_json()
+        del data["control"]
         data.update(plant=self.plant.name, **fields_json(self.plant))
+        if self.control is not None:
+            data.update(fields_json(self.control))
         return data
 
     @classmethod
@@ -293,7 +262,27 @@ class LoopSettings(ChipSettings):
         if not isinstance(plant, PlantSettings):
             own = {f.name for f in fields(plant_class(plant))}
             plant = plant_of(plant, {k: values.pop(k) for k in list(values) if k in own})
-        return cls(**values, plant=plant)
+        control = _control_of(values)             # takes the controller's fields out
+        return cls(**values, plant=plant, control=control)
+
+
+def _control_of(values: Dict[str, Any]) -> Optional[ControllerSettings]:
+    """The controller's parameters among a record's ``values`` (taken out of them);
+    an older P record's (inert: they ask for nothing) are dropped."""
+    mine = settings_class(values.get("controller", P))
+    if "control" in values:
+        return values.pop("control")
+    classes = installed_settings() if mine is None else (mine,)
+    theirs = {}
+    for cls in classes:
+        own = {f.name for f in fields(cls)}
+        theirs[cls] = {k: values.pop(k) for k in list(values) if k in own}
+    if mine is None:
+        left = [k for part in theirs.values() for k in part]
+        if not all(cls.inert(part) for cls, part in theirs.items() if part):
+            raise UsageError(f"the P controller takes no {', '.join(sorted(left))}")
+        return None
+    return mine(**theirs[mine])
 
 
 def compiled_plants() -> Tuple[str, ...]:

@@ -1,7 +1,7 @@
 """The PI, PD and PID controllers as the core sees them: one object that adds their
 populations to a chip, keeps their D trim, and reads their terms in both engines
-(:class:`relnet.network.extensions.ControllerExtension`), declared under the
-``relnet.controllers`` entry points in setup.cfg."""
+(:class:`relnet.network.extensions.ControllerExtension`), named by
+:attr:`relnet.pid.settings.PIDSettings.extension`."""
 from copy import deepcopy
 from typing import Dict, Optional
 
@@ -9,6 +9,7 @@ from relnet.errors import UsageError
 from relnet.netlist.placement import place
 from relnet.pid.kept_trim import with_kept_trim
 from relnet.pid.readers import ReferenceTerms, TermReader, make_term_readers, term_weights
+from relnet.pid.settings import PIDSettings
 from relnet.pid.term_trim import load_gains
 from relnet.pid.terms import TermsConfig, add_terms, with_readout
 
@@ -37,9 +38,14 @@ def with_trim(netlist, controller, trim):
 
 class PIDTerms:
     """The spiking I and D populations (:mod:`relnet.pid.terms`), their trim and their
-    readers; and the reference terms computed from ``c``."""
+    readers; and the reference terms computed from ``c``. Their parameters are
+    :class:`~relnet.pid.settings.PIDSettings`, which the entry points name."""
 
-    def populations(self, netlist, profile, controller: str, trim: Optional[str] = None):
+    settings = PIDSettings
+
+    def populations(self, netlist, profile, controller: str,
+                    control: Optional[PIDSettings] = None):
+        trim = control.term_trim if control is not None else None
         return with_trim(with_terms(netlist, profile, TermsConfig(controller)), controller,
                          trim)
 
@@ -47,18 +53,21 @@ class PIDTerms:
         return with_kept_trim(settings, profile, say, fresh_process, progress)
 
     def runtime_terms(self, settings, built):
-        if settings.terms == "reference":
+        if settings.control.terms == "reference":
             return ReferenceTerms()
-        return TermReader(built.spikes, built.netlist, settings.spiking_terms())
+        return TermReader(built.spikes, built.netlist,
+                          settings.control.spiking_terms(settings.controller))
 
     def compiled_terms(self, structure, built, controller):
         return make_term_readers(structure, built, controller)
 
     def compiled_arguments(self, readers, netlist, settings) -> Dict:
-        if not settings.term_trim or readers is None:
+        trim = settings.control.term_trim
+        if not trim or readers is None:
             return {}
-        trimmed = with_trim(deepcopy(netlist), settings.controller, settings.term_trim)
-        return {readers.w_d: term_weights(trimmed, settings.spiking_terms())[3]}
+        trimmed = with_trim(deepcopy(netlist), settings.controller, trim)
+        terms = settings.control.spiking_terms(settings.controller)
+        return {readers.w_d: term_weights(trimmed, terms)[3]}
 
 
 #: The object the entry points name.

@@ -25,14 +25,14 @@ def with_kept_trim(settings, profile, say=None, fresh_process=False, progress=Fa
     (kept or given) and no trim of their own, with the D readout trim that follows that
     calibration, measured on first use and kept (:func:`keep_trim`); others unchanged."""
     calibration = settings.calibration_file() and Calibration.file(settings.calibration_file())
-    if (settings.term_trim or not calibration or not calibration.exists()
+    if (settings.control.term_trim or not calibration or not calibration.exists()
             or "d" not in TermsConfig(settings.controller).terms()):
         return settings
     trim = trim_path(settings, profile)
     keep_trim(trim, calibration,
               lambda: measure_file(functools.partial(measure_trim_into, progress=progress),
                                    settings, profile, trim, fresh_process), say)
-    return replace(settings, term_trim=str(trim))
+    return replace(settings, control=replace(settings.control, term_trim=str(trim)))
 
 
 def trim_path(settings, profile):
@@ -75,7 +75,8 @@ def measure_trim_into(settings, path, profile=None, progress=False):
     """Measure the D readout trim of ``settings``' calibrated chip (``settings.calibration``
     names its calibration) and write it to ``path``."""
     profile = profile or settings.chip()
-    built = loop_network(replace(settings, term_trim=None), profile)
+    built = loop_network(replace(settings, control=replace(settings.control, term_trim=None)),
+                         profile)
     seed(settings.mismatch_seed(profile))
     rates, errors = measure_rates(built, settings.n, settings.rate_max_hz, progress=progress)
     calibration = Calibration.file(settings.calibration_file())

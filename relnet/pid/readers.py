@@ -3,7 +3,7 @@ populations (:class:`TermReader`, and its compiled twin :func:`make_term_readers
 reference ones from the decoded ``c`` itself (:class:`ReferenceTerms`: an ideal integral
 and a filtered difference, the non-spiking PID on the same decoded error that shows
 what the spiking terms cost). The controller adds them into its command
-(:func:`relnet.control.controller.pid_command`).
+(:func:`relnet.control.controller.command`).
 """
 import math
 
@@ -93,12 +93,12 @@ class ReferenceTerms:
 #: holding that neuron's spike trace ``R`` (at its last spike ``tR``), summed into the
 #: terms with the weight ``sign / (TERM_TAU_S * size * TERM_UNIT_HZ)`` of its term.
 TERM_MODEL = """
-w_i : 1 (constant)
-w_d : 1 (constant)
 R : 1
 tR : second
-i_term_post = w_i * R * exp(-(t - tR) / tau_terms) : 1 (summed)
-d_term_post = w_d * R * exp(-(t - tR) / tau_terms) : 1 (summed)
+"""
+#: Each term's weight and sum in :data:`TERM_MODEL` (``{t}``: the term).
+TERM_SUM = """w_{t} : 1 (constant)
+{t}_term_post = w_{t} * R * exp(-(t - tR) / tau_terms) : 1 (summed)
 """
 TERM_ON_PRE = """
 R = R * exp(-(t - tR) / tau_terms) + 1
@@ -131,9 +131,12 @@ def make_term_readers(structure, built, controller):
     if not terms:
         return None
     first, stop, w_i, w_d = term_weights(built.netlist, terms)
-    readers = Synapses(built.neurons[first:stop], controller, model=TERM_MODEL,
+    model = TERM_MODEL + "".join(TERM_SUM.format(t=term) for term in terms)
+    readers = Synapses(built.neurons[first:stop], controller, model=model,
                        on_pre=TERM_ON_PRE, dt=structure.dt_ms * ms, name="term_readers",
                        namespace={"tau_terms": TERM_TAU_S * second})
     readers.connect(j="0")
-    readers.w_i, readers.w_d = w_i, w_d
+    for term, weights in (("i", w_i), ("d", w_d)):
+        if term in terms:
+            setattr(readers, f"w_{term}", weights)
     return readers

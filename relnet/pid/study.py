@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from relnet.control.settings import TERM_GAINS
+from relnet.pid.settings import TERM_GAINS
 from relnet.pid.terms import TermsConfig
 from relnet.chip.profiles import load_profile
 from relnet.study.experiments import calibration_file, measure_calibrations, task
@@ -67,7 +67,8 @@ def protocol(chips=3, trials=1, profile="dynapse1_mm10", core_only=False):
 def _what(kind, settings):
     dist = next((d for d, f in DISTURBANCES.items() if f and all(
         settings.get(k) == v for k, v in f.items())), "none")
-    return kind, settings["controller"], settings["terms"], dist, settings["kp"]
+    # a P run records no terms (older records do: spiking)
+    return kind, settings["controller"], settings.get("terms", "spiking"), dist, settings["kp"]
 
 
 def _all_trials(chips, trials, profile):

@@ -6,7 +6,7 @@ Each trial stores ``<key>.npz`` (trajectories, decoded error, spikes) and
 is written last, so its presence marks a finished trial and a rerun skips it.
 """
 import math
-from dataclasses import replace
+from dataclasses import fields, replace
 from pathlib import Path
 from typing import Any, Dict, List, Optional
 
@@ -19,6 +19,7 @@ from relnet.control.closed_loop import run_closed_loop
 from relnet.control.schedules import DURATIONS, Step, make_schedule
 from relnet.control.settings import RUNTIME, LoopSettings, OpenLoopSettings
 from relnet.network.chip_settings import CALIBRATION_MODES, FRESH, RAW
+from relnet.network.extensions import P, settings_class
 from relnet.network.kept_calibration import keep_calibration, kept_name
 from relnet.network.relational import RelationalConfig
 from relnet.storage import save_npz_atomic
@@ -129,21 +130,22 @@ def _settings(p, controller, calibrate, out_dir, point):
 
 
 def _controller_fields(controller):
-    """The controller's settings as a trial records them (gains resolved); none for P."""
-    if not controller or controller.get("controller", "p") == "p" and not (
-            controller.get("ki") or controller.get("kd")):
+    """The controller's settings as a trial records them (its parameters' defaults
+    filled in, those left unset out); none for P (whose record takes none)."""
+    s = LoopSettings.from_json(controller or {}).resolved()
+    if s.control is None:
         return {}
-    s = LoopSettings(**controller).resolved()
-    return {"controller": s.controller, "ki": s.ki, "kd": s.kd, "terms": s.terms}
+    return {"controller": s.controller,
+            **{k: v for k, v in s.control.values().items() if v is not None}}
 
 
-def _controller_suffix(fields):
-    if not fields:
+def _controller_suffix(recorded):
+    """What a trial's key adds for a controller other than P: its name, and what its
+    extension adds for its parameters (``_pid_ki5_kd30``)."""
+    if not recorded:
         return ""
-    suffix = f"_{fields['controller']}"
-    suffix += f"_ki{fields['ki']:g}" if "i" in fields["controller"] else ""
-    suffix += f"_kd{fields['kd']:g}" if "d" in fields["controller"] else ""
-    return suffix + ("_reference" if fields["terms"] == "reference" else "")
+    s = LoopSettings.from_json(recorded)
+    return f"_{s.controller}{s.control.suffix(s.controller)}"
 
 
 def _reading_suffix(step, rmse_window_s):
@@ -219,9 +221,13 @@ def pool_options(engine: str) -> dict:
 
 
 def _recorded_controller(settings):
-    if settings.get("controller", "p") == "p":
+    """The controller fields of a recorded trial's ``settings`` (none for P)."""
+    cls = settings_class(settings.get("controller", P))
+    if cls is None:
         return {}
-    return {k: settings[k] for k in ("controller", "ki", "kd", "terms")}
+    own = {f.name for f in fields(cls)}
+    return {"controller": settings["controller"],
+            **{k: v for k, v in settings.items() if k in own}}
 
 
 def summarise(results):

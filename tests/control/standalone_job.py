@@ -18,7 +18,8 @@ def main(spec):
                                  load_profile(settings.profile), progress=False)
         out.append({"measures": result.measures, "position": result.series["position"].tolist(),
                     "c": [x if x == x else None for x in result.series["c"].tolist()],
-                    "d": result.series["d"].tolist(),
+                    # the D term, where the controller has one
+                    "d": result.series["d"].tolist() if "d" in result.series else None,
                     "run_wall_s": result.run_wall_s})
     return out
 

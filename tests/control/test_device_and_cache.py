@@ -106,7 +106,9 @@ def test_auto_picks_the_compiled_loop_where_a_compiler_works(monkeypatch, capsys
     assert LoopSettings(engine="auto").resolved().engine == "standalone"
     # what the compiled loop cannot run stays on the runtime engine
     assert LoopSettings(engine="auto", calibration="fresh").resolved().engine == "runtime"
-    assert LoopSettings(engine="auto", controller="pi", terms="reference").resolved().engine == "runtime"
+    reference = LoopSettings.from_json({"engine": "auto", "controller": "pi",
+                                        "terms": "reference"})
+    assert reference.resolved().engine == "runtime"
     assert capsys.readouterr().err == ""
 
 
@@ -172,9 +174,9 @@ OTHER_VALUES = {
     "profile": "ideal", "mismatch": False, "seed": 7, "chip_seed": 3, "dt_ms": 0.05, "n": 8,
     "without": ("twin",), "rate_max_hz": 200.0, "encode_period_s": 0.04,
     "decode_period_s": 0.12, "calibration": "auto", "model": "rockpool",
-    "controller": "pid", "term_trim": None, "kp": 50.0, "tau_s": 0.3, "duration_s": 7.0,
+    "controller": "pid", "kp": 50.0, "tau_s": 0.3, "duration_s": 7.0,
     "scale_deg_s": 3.0, "start": 0.4, "engine": "standalone", "trace_rule": "exponential",
-    "rmse_window_s": 10.0, "long_run": True, "ki": None, "kd": None, "terms": "reference",
+    "rmse_window_s": 10.0, "long_run": True,
 }
 
 

@@ -8,10 +8,11 @@ import numpy as np
 import pytest
 
 from relnet.cli.main import main
-from relnet.control.controller import pid_command
+from relnet.control.controller import command
 from relnet.pid.readers import (REFERENCE_D_TAU_S, TERM_TAU_S, TERM_UNIT_HZ, ReferenceTerms,
                                 TermReader)
-from relnet.control.settings import TERM_GAINS, LoopSettings
+from relnet.control.settings import LoopSettings
+from relnet.pid.settings import TERM_GAINS, PIDSettings
 from relnet.errors import UsageError
 from relnet.netlist.netlist import Netlist, Population
 from relnet.pid.terms import readout_gains, with_readout
@@ -70,24 +71,29 @@ def test_the_reference_integrates_c_and_follows_its_slope():
 
 
 def test_the_command_adds_the_terms_and_a_silent_c_adds_no_p():
-    assert pid_command(0.1, 0.2, -0.3, (100, 5, 10), 2.0) == pytest.approx(
+    gains = {"i": 5, "d": 10}
+    assert command(0.1, 100, {"i": 0.2, "d": -0.3}, gains, 2.0) == pytest.approx(
         2.0 * (10 + 1 - 3))
-    assert pid_command(math.nan, 0.2, 0.0, (100, 5, 10), 2.0) == pytest.approx(2.0)
+    assert command(math.nan, 100, {"i": 0.2, "d": 0.0}, gains, 2.0) == pytest.approx(2.0)
+    assert command(0.1, 100, {}, {}, 2.0) == pytest.approx(20.0)
 
 
 def test_gains_default_where_the_controller_has_the_term():
     s = LoopSettings(controller="pid")
-    assert s.gains() == (100.0, TERM_GAINS["spiking"]["ki"], TERM_GAINS["spiking"]["kd"])
-    assert LoopSettings(controller="pd").resolved().ki == 0.0
-    assert LoopSettings(controller="pi", ki=3).spiking_terms() == ("i",)
-    assert LoopSettings(controller="pi", terms="reference").spiking_terms() == ()
-    assert LoopSettings(controller="pi", terms="reference").chip_controller() == "p"
+    assert s.term_gains() == {"i": TERM_GAINS["spiking"]["ki"], "d": TERM_GAINS["spiking"]["kd"]}
+    assert LoopSettings(controller="pd").resolved().control.ki == 0.0
+    assert LoopSettings(controller="pd").term_gains() == {"d": TERM_GAINS["spiking"]["kd"]}
+    assert PIDSettings(ki=3).spiking_terms("pi") == ("i",)
+    assert PIDSettings(terms="reference").spiking_terms("pi") == ()
+    reference = LoopSettings(controller="pi", control=PIDSettings(terms="reference"))
+    assert reference.chip_controller() == "p"
     assert LoopSettings(controller="pid").chip_controller() == "pid"
+    assert LoopSettings().control is None and LoopSettings().term_gains() == {}
 
 
 @pytest.mark.parametrize("kw, words", [
     ({"controller": "pdq"}, "one of p, pd, pi, pid"),
-    ({"ki": 2.0}, "--controller pi or pid"),
+    ({"ki": 2.0}, "the P controller takes no ki"),
     ({"controller": "pi", "kd": 1.0}, "--controller pd or pid"),
     ({"controller": "pi", "ki": -1.0}, "--ki -1.0"),
     ({"controller": "pi", "terms": "ideal"}, "--terms 'ideal'"),
@@ -102,7 +108,7 @@ def test_bad_controller_settings_are_refused(kw, words):
 
 @pytest.mark.parametrize("args, word", [
     (["--controller", "pdq"], "--controller 'pdq'"),
-    (["--ki", "2"], "--ki 2"),
+    (["--ki", "2"], "--ki is an option of --controller pd, pi, pid"),
     (["--friction", "-1"], "--friction"),
 ])
 def test_the_cli_refuses_them_in_one_line_with_exit_2(capsys, args, word):

@@ -17,6 +17,7 @@ from relnet.network import kept_calibration
 from relnet.network.relational import relational_netlist
 from relnet.pid import kept_trim
 from relnet.pid.extension import with_trim
+from relnet.pid.settings import PIDSettings
 from relnet.pid.term_trim import (TRIMMED, lag_gains, load_gains, measure_rates,
                                      trim_levels)
 from relnet.pid.terms import TERM_PARAMETER_SETS
@@ -53,7 +54,7 @@ def test_a_trim_file_that_is_not_one_is_refused_naming_file_and_key(tmp_path):
     path.write_text(json.dumps({"gains": {"L_pos": [1.0] * 5, "L_neg": [0.5] * 5}}))
     assert load_gains(path)["L_neg"] == [0.5] * 5
     with pytest.raises(UsageError, match="needs a controller with a spiking D term"):
-        LoopSettings(controller="pi", calibration="raw", term_trim=str(path))
+        LoopSettings(controller="pi", calibration="raw", control=PIDSettings(term_trim=str(path)))
     with pytest.raises(UsageError, match="needs a controller with a D term, not 'pi'"):
         with_trim(relational_netlist(), "pi", str(path))
 

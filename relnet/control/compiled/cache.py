@@ -75,14 +75,13 @@ class Structure:
 
 #: How the program sees a structure field that is not its value: the profile and the
 #: model by name and contents, the ablation in order, the controller as the chip holds
-#: its populations (``terms`` with it: the reference terms are P on the chip).
+#: its populations (an extension's terms computed off the chip: P).
 AS_BUILT = {
     "profile": lambda s, profile, model: {"profile": profile.name,
                                           "profile_digest": profile.digest},
     "model": lambda s, profile, model: {"model_digest": model.digest},
     "without": lambda s, profile, model: {"without": tuple(sorted(s.without))},
     "controller": lambda s, profile, model: {"controller": s.chip_controller()},
-    "terms": lambda s, profile, model: {},
 }
 
 

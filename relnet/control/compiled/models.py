@@ -14,7 +14,7 @@ Brian2 object built from the model string that stands beside its Python twin:
   the open loop, from a second TimedArray that holds b pair by pair;
 * the traces (:data:`~relnet.network.encoding.TRACE_MODEL`): one synapse per C neuron onto
   the controller, which sums them (Eq. 3) and every 60 ms commands the plant
-  (:data:`~relnet.control.controller.DECODE`).
+  (:data:`~relnet.control.controller.DECODE`, with the controller's terms).
 
 Within a time step the order is the runtime loop's: at ``start`` the encoder reads the
 plant (advanced to this time) and sets the rates; at ``end`` the decoder reads C and
@@ -26,7 +26,7 @@ import numpy as np
 from brian2 import (NeuronGroup, StateMonitor, Synapses, TimedArray, check_units,
                     implementation, linked_var, ms, second)
 
-from relnet.control.controller import CONTROLLER_MODEL, DECODE
+from relnet.control.controller import controller_model, decode
 from relnet.control.rotor import PLANT_STEP, plant_namespace
 from relnet.control.yaw import YawParameters
 from relnet.network.encoding import (ENCODE, GENERATOR_MODEL, GENERATOR_THRESHOLD,
@@ -34,13 +34,14 @@ from relnet.network.encoding import (ENCODE, GENERATOR_MODEL, GENERATOR_THRESHOL
                                      TRACE_MODEL, TRACE_ON_PRE)
 
 
-def make_controller(structure, yaw=None):
-    """The plant and the decoder's sums in one row, stepped every physics step."""
+def make_controller(structure, terms, yaw=None):
+    """The plant, the decoder's sums and the ``terms`` (names) in one row, stepped every
+    physics step."""
     yaw = yaw or YawParameters()
-    controller = NeuronGroup(1, CONTROLLER_MODEL, dt=yaw.physics_dt_s * second,
+    controller = NeuronGroup(1, controller_model(terms), dt=yaw.physics_dt_s * second,
                              namespace={**plant_namespace(yaw), "c_span": 2 * structure.n - 2},
                              name="controller")
-    controller.run_regularly(DECODE, dt=structure.decode_period_s * second, when="end",
+    controller.run_regularly(decode(terms), dt=structure.decode_period_s * second, when="end",
                              order=0, name="decoder")
     controller.run_regularly(PLANT_STEP, dt=yaw.physics_dt_s * second, when="end",
                              order=2, name="plant_step")
@@ -95,13 +96,14 @@ def make_traces(structure, c_view, controller):
     return traces
 
 
-def make_monitors(structure, controller):
+def make_monitors(structure, controller, terms):
     """What the runtime loop records, sampled as it samples: the plant before the
-    encoder reads it, the decoder right after it decides."""
+    encoder reads it, the decoder (and each of ``terms``) right after it decides."""
     sensed = StateMonitor(controller, "theta", record=0,
                           dt=structure.encode_period_s * second, when="start", order=-5,
                           name="sensed")
-    acted = StateMonitor(controller, ["c", "silent", "command", "i_term", "d_term"], record=0,
+    acted = StateMonitor(controller, ["c", "silent", "command",
+                                      *(f"{term}_term" for term in terms)], record=0,
                          dt=structure.decode_period_s * second, when="end", order=1,
                          name="acted")
     return sensed, acted

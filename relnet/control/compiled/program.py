@@ -88,16 +88,19 @@ class CompiledLoop:
         if getattr(self, "built", None) is not None:
             self.built.release()
         for name in ("controller", "generators", "target_schedule", "held_b", "sensed",
-                     "acted", "stopwatch", "readers", "terms", "device"):
+                     "acted", "stopwatch", "readers", "terms", "term_names", "device"):
             setattr(self, name, None)
 
     def _create(self):
         s, yaw = self.structure, YawParameters()
         self.netlist = placed_netlist(self.profile, _config(s))
         self.terms = extension(s.controller)
+        #: the terms the program's command adds (those of its controller's extension)
+        self.term_names = (() if self.terms is None
+                           else self.terms.settings().term_names(s.controller))
         if self.terms is not None:
             self.netlist = self.terms.populations(self.netlist, self.profile, s.controller)
-        self.controller = make_controller(s, yaw)
+        self.controller = make_controller(s, self.term_names, yaw)
         self.target_schedule = make_schedule(s, "target_schedule")
         self.held_b = make_schedule(s, "held_b")
         self.generators = make_generators(s, self.netlist, self.controller,
@@ -105,7 +108,7 @@ class CompiledLoop:
         self.built = build(self.netlist, self.profile, seed=None, dt_ms=s.dt_ms,
                            inputs=self.generators, model=self.model)
         traces = make_traces(s, self.built.views["C"], self.controller)
-        self.sensed, self.acted = make_monitors(s, self.controller)
+        self.sensed, self.acted = make_monitors(s, self.controller, self.term_names)
         self.stopwatch = make_stopwatch(s)
         self.built.network.add(self.controller, traces, self.sensed, self.acted,
                                self.stopwatch)
@@ -155,14 +158,14 @@ class CompiledLoop:
             self.generators.holds_b: float(held_b is not None),
             ctl.theta: math.radians(yaw.angle(start)),
             ctl.kp: 0.0 if held_b is not None else float(settings.kp),
-            ctl.ki: float(settings.gains()[1]),
-            ctl.kd: float(settings.gains()[2]),
             ctl.scale: math.radians(settings.scale_deg_s) * chip.trim.gain * Hz,
             ctl.tau_trace: settings.tau_s * second,
             ctl.noise_seed: int(settings.seed),
             self.generators.rate_max: settings.rate_max_hz * Hz,
             self.stopwatch.last_step: steps_of(settings.duration_s, s.dt_ms * 1e-3) - 1,
         })
+        args.update({getattr(ctl, f"k{term}"): float(gain)
+                     for term, gain in settings.term_gains().items()})
         # the plant's own run arguments, from its settings (the rotor's: the disturbance)
         args.update({getattr(ctl, key): value
                      for key, value in settings.plant.compiled_values(schedule).items()})
@@ -228,7 +231,8 @@ class CompiledLoop:
         target = self._per_read(schedule, self._read_times(settings))
         series = {"t": t, "target": target[:len(t)],
                   "position": position, "t_dec": t_dec, "c": c, "command": command,
-                  "i": np.asarray(self.acted.i_term[0]), "d": np.asarray(self.acted.d_term[0]),
+                  **{term: np.asarray(getattr(self.acted, f"{term}_term")[0])
+                     for term in self.term_names},
                   "spike_i": np.asarray(self.built.spikes.i_),
                   "spike_t": np.asarray(self.built.spikes.t_)}
         shutil.rmtree(self.directory / results, ignore_errors=True)
