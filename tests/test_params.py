@@ -12,9 +12,9 @@ from pathlib import Path
 
 import pytest
 
-from relnet.cli.parsers import SCHEDULE_PREFIX, SCHEDULES, build_parser
+from relnet.cli.parsers import SCHEDULE_PREFIX, build_parser
 from relnet.control.plant import OPTION_PREFIX, plant_class, plant_from_options, plant_names
-from relnet.control.schedules import DURATIONS, Step
+from relnet.control.schedules import DURATIONS, EXPERIMENTS, Step
 from relnet.control.settings import SWEEP_ENGINE, LoopSettings, OpenLoopSettings
 from relnet.pid.settings import TERM_GAINS
 from relnet.errors import UsageError
@@ -53,7 +53,7 @@ def test_every_settings_field_has_one_option_with_its_default_and_every_option_a
     parser = _subparser(build_parser(), "run", kind)
     options = _options(parser)
     settings = OpenLoopSettings if kind == "openloop" else LoopSettings
-    schedule = SCHEDULES.get(kind)
+    schedule = EXPERIMENTS[kind].schedule if kind != "openloop" else None
     expected = {name: default for name, _, default in declared(settings)}
     if kind != "openloop":
         expected["duration_s"] = DURATIONS[kind]       # each experiment's own length

@@ -6,6 +6,7 @@ Each check takes the parsed arguments and returns what its handler builds on (th
 run's settings and schedule); the handler finds it as ``args.checked``.
 """
 import math
+from dataclasses import fields
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -13,7 +14,7 @@ from relnet.chip.profiles import load_profile
 from relnet.chip.quantities import require_unit_interval
 from relnet.cli.parsers import SCHEDULE_PREFIX
 from relnet.control.plant import plant_from_options
-from relnet.control.schedules import Sine, Step, make_schedule
+from relnet.control.schedules import experiment, make_schedule
 from relnet.control.settings import LoopSettings, OpenLoopSettings
 from relnet.errors import UsageError
 from relnet.network.calibration_record import Calibration, calibration_dir
@@ -38,12 +39,10 @@ def check_closed(args):
     """``relnet run step|dtp|sine``: the settings, the schedule, ``--save``."""
     settings = _run_settings(LoopSettings, args, plant=plant_from_options(args),
                              control=control_from_options(args))
-    if args.kind == "step":
-        schedule = settings_from(Step, args, prefix=SCHEDULE_PREFIX)
-    elif args.kind == "sine":
-        schedule = settings_from(Sine, args, prefix=SCHEDULE_PREFIX)
-    else:
-        schedule = make_schedule("dtp")
+    declared_by = experiment(args.kind).schedule
+    values = settings_from(declared_by, args, prefix=SCHEDULE_PREFIX)
+    schedule = make_schedule(args.kind, **{f.name: getattr(values, f.name)
+                                           for f in fields(values)})
     return SimpleNamespace(settings=settings, schedule=schedule)
 
 

@@ -11,7 +11,7 @@ from relnet.cli.options import (add_chip, add_dt, add_json, add_model, add_netwo
 from relnet.control.compiled.cache import MAX_PROGRAMS
 from relnet.control.plant import add_plant_options
 from relnet.network.extensions import add_control_options
-from relnet.control.schedules import DURATIONS, Sine, Step
+from relnet.control.schedules import EXPERIMENTS
 from relnet.control.settings import SWEEP_ENGINE, LoopSettings, OpenLoopSettings
 from relnet.network.calibration_record import CalibrationSettings
 from relnet.params import add_params
@@ -20,10 +20,6 @@ from relnet.study.sweep import SweepOptions
 #: What the schedules' options are read into (``args.schedule_start``, ...).
 SCHEDULE_PREFIX = "schedule_"
 
-#: The closed-loop experiments of ``relnet run``.
-CLOSED_LOOPS = (("step", "step response"),
-                ("dtp", "discrete target pursuit (0.3, 0.85 at 10 s, 0.3 at 16 s)"),
-                ("sine", "sinusoidal pursuit"))
 
 
 class _Parser(argparse.ArgumentParser):
@@ -97,11 +93,13 @@ def add_check_and_export(sub):
 
 
 def add_run(sub):
-    run = sub.add_parser("run", help="run an experiment (openloop, step, dtp, sine)")
+    closed = [e for e in EXPERIMENTS.values() if e.on_command_line]
+    run = sub.add_parser("run", help=f"run an experiment (openloop, "
+                         f"{', '.join(e.kind for e in closed)})")
     runs = run.add_subparsers(dest="experiment", metavar="EXPERIMENT")
     _add_openloop(runs)
-    for kind, text in CLOSED_LOOPS:
-        _add_closed_loop(runs, kind, text)
+    for experiment in closed:
+        _add_closed_loop(runs, experiment)
     # no experiment named: main() prints this parser's help
     run.set_defaults(handler=None, parser=run)
 
@@ -119,19 +117,16 @@ def _add_openloop(runs):
                    front="relnet.cli.front:check_openloop")
 
 
-#: The schedule each closed loop's options set, beside its settings.
-SCHEDULES = {"step": Step, "dtp": None, "sine": Sine}
-
-
-def _add_closed_loop(runs, kind, text):
-    p = runs.add_parser(kind, help=f"closed loop: {text}")
-    add_params(p, LoopSettings, defaults={"duration_s": DURATIONS[kind]})
+def _add_closed_loop(runs, experiment):
+    """``relnet run KIND``: the run's options, its controller's and plant's, and those
+    its schedule declares."""
+    p = runs.add_parser(experiment.kind, help=f"closed loop: {experiment.help}")
+    add_params(p, LoopSettings, defaults={"duration_s": experiment.duration_s})
     add_control_options(p)
     add_plant_options(p)
-    if SCHEDULES[kind] is not None:
-        add_params(p, SCHEDULES[kind], prefix=SCHEDULE_PREFIX)
+    add_params(p, experiment.schedule, prefix=SCHEDULE_PREFIX)
     add_run_common(p)
-    p.set_defaults(handler="relnet.cli.run:run_closed", kind=kind,
+    p.set_defaults(handler="relnet.cli.run:run_closed", kind=experiment.kind,
                    front="relnet.cli.front:check_closed")
 
 

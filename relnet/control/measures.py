@@ -76,16 +76,18 @@ def measure(schedule, series, rmse_window_s=RMSE_WINDOW_S):
     """The paper's measures (and overshoot, settling time, steady-state error, the
     decoded error's RMSE against the true one) of a trial's ``series`` (``t``,
     ``target``, ``position``, ``t_dec``, ``c``) under ``schedule``; the RMSE over the
-    ``rmse_window_s`` after the schedule's onset (the paper: the 40 s after the step)."""
+    ``rmse_window_s`` after the schedule's onset (the paper: the 40 s after the step);
+    the rise, overshoot and settling time on the step its ``step()`` gives, NaN for a
+    schedule without one."""
     t, a, b = series["t"], series["target"], series["position"]
     onset = schedule.onset_s
     out = {"rmse": rmse(t, a, b, t0=onset, window_s=rmse_window_s),
            "final_position": float(b[-1]),
            "steady_state_error": steady_state_error(t, a, b, last_s=min(5.0, t[-1] / 4))}
-    if schedule.kind in ("step", "dtp"):
-        start = schedule.start if schedule.kind == "step" else schedule.levels[0]
-        end = schedule.end if schedule.kind == "step" else schedule.levels[1]
-        window = t < (schedule.switch_s[1] if schedule.kind == "dtp" else np.inf)
+    # a schedule with a step (the step, the pursuit's first change) says which
+    if hasattr(schedule, "step"):
+        start, end, until = schedule.step()
+        window = t < until
         out["rise_time_s"] = rise_time(t[window], b[window], onset, start, end)
         out["overshoot"] = overshoot(t[window], b[window], onset, start, end)
         out["settling_time_s"] = settling_time(t[window], b[window], onset, start, end)

@@ -1,7 +1,15 @@
-"""Target schedules a(t) of the paper's closed-loop experiments (its Sec. III), and the
-open loop's held pairs (a, b)."""
+"""Target schedules a(t) of the paper's closed-loop experiments (its Sec. III), the
+open loop's held pairs (a, b), and the registry of closed-loop experiments.
+
+An experiment (:class:`Experiment`) is its schedule class (whose declared fields are its
+options), its duration, its help, whether the protocol sweeps tau for it, and its
+script. ``relnet run KIND``, :func:`make_schedule`, the protocol
+(:mod:`relnet.study.experiments`) and the figures read it; a new experiment is its
+schedule and one :func:`register_experiment` call.
+"""
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
+from typing import Any, Dict, Optional, Tuple
 
 import numpy as np
 
@@ -9,8 +17,6 @@ from relnet.chip.quantities import require_unit_interval
 from relnet.errors import UsageError
 from relnet.params import check_declared, flag_of, param
 
-#: Simulated seconds of each experiment: the step's RMSE window is the 40 s after onset.
-DURATIONS = {"step": 41.0, "dtp": 26.0, "sine": 36.0}
 #: The latest onset (and the longest period) a schedule may have: a trial's longest run.
 MAX_ONSET_S = 3600.0
 
@@ -35,6 +41,11 @@ class Step:
 
     def __call__(self, t):
         return self.end if t >= self.onset_s else self.start
+
+    def step(self) -> Tuple[float, float, float]:
+        """``(start, end, until)``: the step the rise, overshoot and settling are
+        measured on, over the times before ``until``."""
+        return self.start, self.end, math.inf
 
 
 @dataclass
@@ -70,6 +81,10 @@ class DiscretePursuit:
     @property
     def onset_s(self):
         return self.switch_s[0]
+
+    def step(self) -> Tuple[float, float, float]:
+        """The first change of level, measured until the second."""
+        return self.levels[0], self.levels[1], self.switch_s[1]
 
     def __call__(self, t):
         return self.levels[int(np.searchsorted(self.switch_s, t, side="right"))]
@@ -133,15 +148,80 @@ class HeldPairs:
         return self.points[self.index(t)][1]
 
 
-def make_schedule(kind, **kw):
-    """The target schedule of an experiment: ``step``, ``dtp`` or ``sine``."""
-    if kind == "step":
-        return Step(start=kw.get("start", 0.3), end=kw.get("end", 0.85),
-                    onset_s=kw.get("onset_s", 1.0))
-    if kind == "dtp":
-        return DiscretePursuit()
-    if kind == "sine":
-        return Sine(period_s=kw.get("period_s", 12.0))
-    if kind == "hold":
-        return Hold(level=kw.get("level", 0.5))
-    raise UsageError(f"unknown experiment {kind!r}: step, dtp or sine")
+@dataclass(frozen=True)
+class Experiment:
+    """A closed-loop experiment.
+
+    Attributes
+    ----------
+    kind : str
+        Its name: ``relnet run KIND``, the trials' folder and keys.
+    schedule : type
+        Its target schedule: a dataclass called with ``t`` (s) for the target, with an
+        ``onset_s``, whose fields declared with :func:`relnet.params.param` are its
+        options; a ``step()`` method, where it has one, gives what the rise, overshoot
+        and settling time are measured on (:class:`Step`).
+    duration_s : float
+        Simulated seconds of a trial by default.
+    help : str
+        One phrase for ``relnet run --help``.
+    sweeps_tau : bool
+        Whether the protocol runs the tau sweep at Kp 150 beside the Kp sweep.
+    script : str
+        The script in ``experiments/`` that runs its protocol (for messages).
+    on_command_line : bool
+        Whether ``relnet run`` offers it.
+    """
+
+    kind: str
+    schedule: type
+    duration_s: float
+    help: str
+    sweeps_tau: bool = True
+    script: str = ""
+    on_command_line: bool = True
+
+
+EXPERIMENTS: Dict[str, Experiment] = {}
+
+
+def register_experiment(experiment: Experiment) -> Experiment:
+    """Make ``experiment`` one ``relnet run``, the protocol and the figures know."""
+    if not isinstance(experiment, Experiment) or not experiment.kind.isidentifier():
+        raise TypeError(f"{experiment!r}: an Experiment whose kind is a name")
+    EXPERIMENTS[experiment.kind] = experiment
+    return experiment
+
+
+def experiment(kind: str) -> Experiment:
+    """The experiment ``kind``, or a UsageError naming those there are."""
+    if kind not in EXPERIMENTS:
+        raise UsageError(f"unknown experiment {kind!r}: {', '.join(EXPERIMENTS)}")
+    return EXPERIMENTS[kind]
+
+
+for _experiment in (
+        Experiment("step", Step, 41.0, "step response", script="step_response"),
+        Experiment("dtp", DiscretePursuit, 26.0,
+                   "discrete target pursuit (0.3, 0.85 at 10 s, 0.3 at 16 s)",
+                   script="discrete_pursuit"),
+        Experiment("sine", Sine, 36.0, "sinusoidal pursuit", sweeps_tau=False,
+                   script="sine_pursuit"),
+        Experiment("hold", Hold, 31.0, "the target held still", on_command_line=False,
+                   script="pid")):
+    register_experiment(_experiment)
+
+#: Simulated seconds of each of the paper's experiments (the step's RMSE window is the
+#: 40 s after onset); an experiment's own is :attr:`Experiment.duration_s`.
+DURATIONS = {kind: EXPERIMENTS[kind].duration_s for kind in ("step", "dtp", "sine")}
+
+
+def make_schedule(kind: str, /, **kw: Any) -> Any:
+    """The target schedule of experiment ``kind``, ``kw`` its schedule's fields."""
+    cls = experiment(kind).schedule
+    unknown = set(kw) - {f.name for f in fields(cls)}
+    if unknown:
+        raise UsageError(f"experiment {kind!r}: its schedule has no {', '.join(sorted(unknown))}")
+    schedule = cls(**kw)
+    check_declared(schedule)            # whether or not the schedule checks its own
+    return schedule

@@ -16,7 +16,7 @@ from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.chip.model import load_model
 from relnet.chip.profiles import load_profile
 from relnet.control.closed_loop import run_closed_loop
-from relnet.control.schedules import DURATIONS, Step, make_schedule
+from relnet.control.schedules import Step, experiment, make_schedule
 from relnet.control.settings import RUNTIME, LoopSettings, OpenLoopSettings
 from relnet.network.chip_settings import CALIBRATION_MODES, FRESH, RAW
 from relnet.network.extensions import P, settings_class
@@ -94,7 +94,7 @@ def protocol(p: Protocol, out_dir: Optional[str] = None) -> List[TrialSpec]:
     controller = _controller_fields(p.controller)
     calibrate = bool(p.calibrate) and load_profile(p.profile).has_mismatch
     combos = [(kp, TAU_FOR_KP) for kp in p.kp_values]
-    if p.kind != "sine":
+    if experiment(p.kind).sweeps_tau:
         combos += [(KP_FOR_TAU, tau) for tau in p.tau_values if (KP_FOR_TAU, tau) not in combos]
     suffix = (("" if p.engine == RUNTIME else f"_{p.engine}")
               + ("_calibrated" if calibrate else "")
@@ -115,7 +115,7 @@ def _settings(p, controller, calibrate, out_dir, point):
     """One trial's settings: ``point`` is (kp, tau, chip, seed)."""
     kp, tau, chip, seed = point
     settings = {**controller, "kp": kp, "tau_s": tau,
-                "duration_s": p.duration_s or DURATIONS[p.kind],
+                "duration_s": p.duration_s or experiment(p.kind).duration_s,
                 "profile": p.profile, "seed": 1000 * chip + seed, "chip_seed": chip,
                 "engine": p.engine, "calibration": FRESH if calibrate else RAW,
                 "trace_rule": p.trace_rule or LoopSettings.trace_rule,

@@ -231,6 +231,15 @@ def fig_step_kp(results_dir, out_dir, which: Selection):
 
 
 @_styled
+def fig_kp_sweep(results_dir, out_dir, which: Selection, kind: str):
+    """Any closed-loop experiment's trajectories at the Kp sweep (tau 0.75 s), as
+    :func:`fig_step_kp` draws the step's: ``<kind>_kp.png``."""
+    return _trajectories(results_dir, out_dir, which, _Panel(
+        kind, [(kp, TAU_FOR_KP) for kp in KP_SWEEP], KP_COLOURS, "Kp", f"{kind}_kp",
+        f"{kind}, tau = {TAU_FOR_KP} s ({which.profile})"))
+
+
+@_styled
 def fig_step_tau(results_dir, out_dir, which: Selection):
     return _trajectories(results_dir, out_dir, which, _Panel(
         "step", [(KP_FOR_TAU, tau) for tau in TAU_SWEEP], TAU_COLOURS, "tau", "step_tau",

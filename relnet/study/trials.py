@@ -8,6 +8,7 @@ from typing import Optional
 
 from relnet.control.measures import RMSE_WINDOW_S
 from relnet.control.results import is_calibrated
+from relnet.control.schedules import experiment
 from relnet.control.settings import ENGINES, RUNTIME
 from relnet.errors import RelnetError, UsageError
 from relnet.storage import read_json
@@ -136,7 +137,7 @@ def require(trials, kind, combos, results_dir, which: Selection):
     have = {(t["settings"]["kp"], t["settings"]["tau_s"]) for t in trials.values()}
     missing = [c for c in combos if c not in have]
     if missing:
-        script = {"step": "step_response", "dtp": "discrete_pursuit", "sine": "sine_pursuit"}[kind]
+        script = experiment(kind).script
         flag, profile = which.flags(), which.profile
         chips = {True: ", calibrated", False: ", raw", None: ""}[which.calibrated]
         raise MissingResults(
