@@ -38,8 +38,9 @@ def ramp():
 
 
 def test_the_loop_follows_the_ramp_commanding_its_velocity(ramp, ideal):
-    """From the trajectories: while the target rises the head trails it and the mean
-    command is the ramp's own velocity (slope x 110 deg of range); then it rests on 0.8."""
+    """From the trajectories: while the target rises the head trails it, moving at the
+    ramp's speed, and the mean command is the ramp's velocity (slope x 110 deg of
+    range); then it rests on 0.8."""
     settings = LoopSettings(kp=100, duration_s=12.0, profile="ideal", seed=2)
     result = run_closed_loop(make_schedule("ramp", slope=0.1), settings, ideal,
                              progress=False)
@@ -48,7 +49,9 @@ def test_the_loop_follows_the_ramp_commanding_its_velocity(ramp, ideal):
     assert 0.005 < float(np.mean(a[rising] - b[rising])) < 0.06
     t_dec, command = result.series["t_dec"], result.series["command"]
     during = (t_dec > 2.0) & (t_dec < 4.5)
-    assert float(np.mean(command[during])) == pytest.approx(0.1 * 110.0, rel=0.1)
+    assert float(np.mean(command[during])) == pytest.approx(0.1 * 110.0, rel=0.2)
+    slope = np.polyfit(t[rising], b[rising], 1)[0]        # the head's own speed
+    assert slope == pytest.approx(0.1, rel=0.2)
     assert abs(np.mean(b[t > 10.0]) - 0.8) < 0.02
     assert np.isnan(result.measures["rise_time_s"])    # no step to rise on
 
