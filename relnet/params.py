@@ -207,10 +207,11 @@ def add_params(parser: argparse.ArgumentParser, cls: Any, only: Optional[Iterabl
     wanted = None if only is None else set(only)
     for name, p, default in declared(cls):
         if wanted is None or name in wanted:
-            _add_option(parser, prefix + name, p, defaults.get(name, default))
+            _add_option(parser, prefix + name, p, defaults.get(name, default),
+                        metavar=p.metavar or name.upper())
 
 
-def _add_option(parser, dest, p: Param, default):
+def _add_option(parser, dest, p: Param, default, metavar=None):
     names = (p.flag, *p.aliases)
     helped = p.help_text(default)
     if p.aliases:
@@ -222,8 +223,9 @@ def _add_option(parser, dest, p: Param, default):
     kind = p.kind if p.kind in (int, float) else str
     # a shorthand and the flag it stands for set one field: one of them, not both
     where = parser.add_mutually_exclusive_group() if p.shorthands else parser
+    # the value's name is the field's, not the prefixed dest's
     where.add_argument(*names, dest=dest, type=kind, default=default, help=helped,
-                       metavar=p.metavar)
+                       metavar=metavar)
     for flag, value, text in p.shorthands:
         where.add_argument(flag, dest=dest, action="store_const", const=value, help=text)
 

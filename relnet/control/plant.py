@@ -95,6 +95,10 @@ class PlantSettings(ABC):
         """The command-line flag that sets field ``name`` (for messages)."""
         return flag_of(self, name)
 
+    def __str__(self) -> str:
+        # what --plant says and --help shows as the default: the plant's name
+        return self.name
+
 
 _REGISTERED: Dict[str, Type[PlantSettings]] = {}
 

@@ -144,7 +144,7 @@ class LoopSettings(ChipSettings):
     #: default; ``--plant NAME`` and that plant's own options on the command line
     plant: PlantSettings = param(Rotor(), "--plant", "the plant the loop drives: "
                                  "rotor (the iCub head's yaw joint as a pymunk rotor) or "
-                                 "one an installed package declares (default rotor)", kind=object,
+                                 "one an installed package declares", kind=object,
                                  metavar="NAME", stage=PLANT)
     #: the parameters of ``controller`` beyond Kp, its extension's
     #: (relnet.network.extensions.ControllerSettings; None for P); its options beside
