@@ -156,3 +156,48 @@ def test_the_readme_python_example_runs_as_written(tmp_path):
     position = float(re.search(r"head is at ([\d.]+)", lines[3]).group(1))
     assert 0.3 < position <= 1.0       # it moved towards the target
     assert list(tmp_path.iterdir()) == []      # nothing written where it ran
+
+
+#: Functions in relnet/ whose parameters or return lack annotations: a count that only
+#: goes down, as modules join those pyproject.toml holds to mypy's disallow_untyped_defs.
+UNANNOTATED_AT_MOST = 560
+
+
+def _unannotated():
+    """``(module, function)`` of every function in relnet/ that lacks an annotation."""
+    out = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        module = ".".join(path.relative_to(ROOT).with_suffix("").parts)
+        module = module.removesuffix(".__init__")
+        for node in ast.walk(ast.parse(path.read_text())):
+            if not isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                continue
+            a = node.args
+            given = [*a.posonlyargs, *a.args, *a.kwonlyargs, a.vararg, a.kwarg]
+            params = [p for k, p in enumerate(given) if p is not None
+                      and not (k == 0 and p.arg in ("self", "cls"))]
+            if node.returns is None or any(p.annotation is None for p in params):
+                out.append((module, node.name))
+    return out
+
+
+def _strict_modules():
+    """The modules pyproject.toml holds to ``disallow_untyped_defs``."""
+    if sys.version_info >= (3, 11):
+        import tomllib
+    else:
+        import tomli as tomllib
+    config = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["mypy"]
+    return {m for o in config.get("overrides", []) if o.get("disallow_untyped_defs")
+            for m in o["module"]}
+
+
+def test_typed_modules_stay_typed_and_the_untyped_functions_only_get_fewer():
+    missing = _unannotated()
+    strict = _strict_modules()
+    assert strict and all((PACKAGE.parent / (m.replace(".", "/") + ".py")).exists()
+                          for m in strict)
+    assert not [f for f in missing if f[0] in strict], "a typed module lost annotations"
+    assert len(missing) <= UNANNOTATED_AT_MOST, (
+        f"{len(missing)} functions lack annotations, more than {UNANNOTATED_AT_MOST}: "
+        f"annotate the new ones ({sorted(missing)[:5]} ...)")

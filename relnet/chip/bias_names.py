@@ -16,7 +16,7 @@ wins: ``NPDPII_*_F`` is the fast inhibitory DPI (GABA_A, shunting), ``*_S`` the 
 (GABA_B, subtractive).
 """
 from dataclasses import dataclass, field
-from typing import Dict, Optional, Tuple
+from typing import Dict, Mapping, Optional, Tuple
 
 from relnet.chip.equations import SYNAPSE_TYPES
 
@@ -30,8 +30,11 @@ DYNAPSE1_SYNAPSES = {
 }
 
 
-def _sets(neuron: Dict[str, str],
-          synapses: Dict[str, Tuple[str, Optional[str], str]]) -> Dict[str, str]:
+#: A synapse type's biases: its time constant's, its weight's (None: shared) and its gain's.
+SynapseBiases = Mapping[str, Tuple[str, Optional[str], str]]
+
+
+def _sets(neuron: Dict[str, str], synapses: SynapseBiases) -> Dict[str, str]:
     """The model's current -> the bias that sets it: the neuron's, then each synapse
     type's time constant and (where it has its own) weight."""
     missing = set(SYNAPSE_TYPES) ^ set(synapses)
@@ -46,10 +49,12 @@ def _sets(neuron: Dict[str, str],
 
 
 def _follows(neuron: Dict[str, Optional[str]],
-             synapses: Dict[str, Tuple[str, Optional[str], str]]) -> Dict[str, Optional[str]]:
+             synapses: SynapseBiases) -> Dict[str, Optional[str]]:
     """Bias -> the current it is written from: the neuron's, then each synapse type's
     gain, which equals its time constant's current (see below)."""
-    return {**neuron, **{gain: f"Itau_{kind}" for kind, (_, _, gain) in synapses.items()}}
+    out: Dict[str, Optional[str]] = dict(neuron)
+    out.update({gain: f"Itau_{kind}" for kind, (_, _, gain) in synapses.items()})
+    return out
 
 
 #: DYNAP-SE1: the model's current -> the bias that sets it.
@@ -177,6 +182,8 @@ FAMILIES = {
 def family_tables(family: Optional[str]) -> Family:
     """The tables of chip family ``family``; KeyError if no configuration can be
     exported for it."""
+    if family is None:
+        raise KeyError("a profile without a chip family has no bias tables")
     return FAMILIES[family]
 
 

@@ -5,6 +5,7 @@ Every measure is taken from a simulation (spike counts, recorded currents), neve
 the formulas it is compared with.
 """
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from brian2 import Network, SpikeGeneratorGroup, SpikeMonitor, StateMonitor, amp, ms, second
@@ -14,6 +15,9 @@ from relnet.chip.equations import DEFAULT_DT_MS, SYNAPSE_TYPES
 from relnet.chip.groups import make_neuron_group, make_synapses
 from relnet.chip.model import load_model
 from relnet.errors import UsageError
+
+if TYPE_CHECKING:  # the names of annotations only
+    from relnet.chip.profiles import Profile
 
 #: Default DC currents of the f-I curve (A).
 DEFAULT_CURRENTS = np.linspace(0.0, 300e-12, 31)
@@ -117,7 +121,7 @@ def fi_curve(profile, overrides=None, dt_ms=DEFAULT_DT_MS, currents=None, durati
 
 
 def characterise(profile: "Profile", overrides: "dict | None" = None,
-                 dt_ms: float = DEFAULT_DT_MS, currents: "list | None" = None,
+                 dt_ms: float = DEFAULT_DT_MS, currents: Any = None,
                  duration_s: float = 1.0, model: object = None) -> "Characterisation":
     """Run every measurement of ``relnet neuron`` in one network (one compile), on the
     shipped equations or on ``model`` (anything :func:`relnet.chip.model.load_model`

@@ -6,6 +6,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+from typing import Dict
 
 #: gcc flag that honours the ``omp simd`` pragma the compiled loop adds to the chip's
 #: state update (see :func:`relnet.control.compiled.build.vectorised`).
@@ -14,7 +15,7 @@ SIMD_FLAG = "-fopenmp-simd"
 
 
 #: Whether this process found a working C++ compiler (None: not yet asked).
-_COMPILER = {}
+_COMPILER: Dict[str, bool] = {}
 
 _PROBE = "#include <cmath>\nint main() { return (int) std::exp(0.0) - 1; }\n"
 

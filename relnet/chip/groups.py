@@ -1,4 +1,6 @@
 """Brian2 groups of DYNAP-SE neurons, built from the equations and a profile."""
+from typing import TYPE_CHECKING
+
 import numpy as np
 from brian2 import NeuronGroup, Synapses, amp, farad, get_device, volt
 from brian2.codegen.runtime.numpy_rt import NumpyCodeObject
@@ -9,6 +11,9 @@ from relnet.chip.codegen import code_object_class
 from relnet.chip.model import load_model
 from relnet.chip.quantities import format_current, parse_quantity
 from relnet.errors import UsageError
+
+if TYPE_CHECKING:  # the names of annotations only
+    from relnet.chip.profiles import Profile
 
 _UNIT = {"amp": amp, "farad": farad}
 

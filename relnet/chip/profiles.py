@@ -11,13 +11,14 @@ file, the key and the value.
 import hashlib
 import json
 import math
+import sys
 from dataclasses import asdict, dataclass, field, fields, is_dataclass
 from importlib import resources
 from pathlib import Path
 
-try:
+if sys.version_info >= (3, 11):
     import tomllib
-except ModuleNotFoundError:  # Python 3.10
+else:  # Python 3.10: the same parser, as a package
     import tomli as tomllib
 
 from relnet.chip.bias_names import FAMILIES, family_tables, transistors

@@ -2,6 +2,7 @@
 reading back that ``relnet check --config`` does."""
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from relnet.chip.profiles import load_profile
 from relnet.cli.options import print_json, report
@@ -10,6 +11,9 @@ from relnet.netlist import hardware_config as hc
 from relnet.netlist import netlist as nl
 from relnet.netlist import samna_config
 from relnet.network.relational import relational_netlist
+
+if TYPE_CHECKING:  # the names of annotations only
+    from relnet.netlist.netlist import Netlist
 
 
 def run_export_config(args):
@@ -67,14 +71,14 @@ def _table(data):
 
 def read_config(path: str) -> "tuple[hc.HardwareConfig, str]":
     """The configuration in ``path`` (relnet's JSON or samna's) and its format."""
-    path = Path(path)
-    if not path.is_file():
-        raise UsageError(f"--config {path}: no such file")
-    with path.open("rb") as f:
+    file = Path(path)
+    if not file.is_file():
+        raise UsageError(f"--config {file}: no such file")
+    with file.open("rb") as f:
         head = f.read(4096).decode("utf-8", "replace")
     if '"value0"' in head:                      # samna's cereal JSON
-        return samna_config.read(path), "samna"
-    return hc.load(path), "json"
+        return samna_config.read(file), "samna"
+    return hc.load(file), "json"
 
 
 def netlist_of_config(path: str, profile) -> "Netlist":

@@ -1,6 +1,7 @@
 """One closed-loop trial, on the engine its settings name."""
 import time
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 from relnet.control.compiled.runner import run_compiled
 from relnet.control.measures import measure
@@ -9,6 +10,14 @@ from relnet.control.runtime_loop import run_runtime
 from relnet.errors import UsageError
 from relnet.network.prepare import build_chip, recorded, resolve_chip
 from relnet.storage import fields_json
+
+if TYPE_CHECKING:  # the names of annotations only
+    from relnet.chip.profiles import Profile
+    from relnet.control.plant import Plant
+    from relnet.control.schedules import DiscretePursuit, Sine, Step
+    from relnet.control.settings import LoopSettings
+    from relnet.network.builder import Built
+    from relnet.network.run_chip import RunChip
 
 
 def run_closed_loop(schedule: "Step | DiscretePursuit | Sine", settings: "LoopSettings",
@@ -63,7 +72,9 @@ def run_closed_loop(schedule: "Step | DiscretePursuit | Sine", settings: "LoopSe
         series, own, run_wall = run_runtime(schedule, settings, chip, plant=plant,
                                             progress=progress, built=built)
     # the same measures of the same series, whichever engine made them
-    trim = chip.trim if chip is not None else built.trim
+    source = chip if chip is not None else built
+    assert source is not None              # a trial runs on one of them
+    trim = source.trim
     measures = {**measure(schedule, series, settings.rmse_window_s), **own,
                 **trim.recorded()}
     return LoopResult(settings=settings.to_json(), schedule=fields_json(schedule),

@@ -2,6 +2,7 @@
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from brian2 import second
@@ -18,6 +19,11 @@ from relnet.errors import UsageError
 from relnet.network.prepare import build_chip, recorded, resolve_chip
 from relnet.network.encoding import Encoder, TraceDecoder, neuron_value
 from relnet.storage import save_npz_atomic, write_json_atomic
+
+if TYPE_CHECKING:  # the names of annotations only
+    from relnet.chip.profiles import Profile
+    from relnet.control.settings import OpenLoopSettings
+    from relnet.network.builder import Built
 
 
 @dataclass
@@ -121,7 +127,9 @@ def run_openloop(points: list, settings: "OpenLoopSettings", profile: "Profile |
         start, (t, c, objects, built, spikes) = 0.0, _compiled(schedule, settings, chip,
                                                                progress)
     else:
-        built = built or build_chip(chip)
+        if built is None:
+            assert chip is not None          # resolved above when none was given
+            built = build_chip(chip)
         # after the build: a calibration there draws Poisson spikes of its own
         brian_seed(settings.seed)
         start = float(built.network.t / second)

@@ -18,7 +18,7 @@ from typing import Any, Dict, List, Optional
 from relnet.control.plant import Plant, PlantSettings
 from relnet.control.yaw import YawParameters
 from relnet.errors import SimulationError, UsageError
-from relnet.params import PLANT, declaration, param
+from relnet.params import PLANT, declaration, default_of, param
 
 _VELOCITY_LIMIT = YawParameters().velocity_limit_deg_s
 _TORQUE_CAP = YawParameters().torque_cap_n_m
@@ -92,7 +92,7 @@ class Rotor(PlantSettings):
 
 
 #: The joint's Coulomb friction when none is given: the rotor's default (``--friction``).
-NO_FRICTION = Rotor.__dataclass_fields__["friction_n_m"].default
+NO_FRICTION: float = default_of(Rotor, "friction_n_m")
 
 
 class PymunkYaw(Plant):
@@ -192,6 +192,7 @@ class PymunkYaw(Plant):
         """The head's velocity after one physics step of the velocity loop towards
         ``target_rad_s``, under the load (from its onset) and the friction."""
         v = self.servo
+        assert v is not None             # called with a load or friction only
         load = v["load_step"] if t >= self.disturbance_from - 1e-9 else 0.0
         driven = (v["servo_keep"] * self.body.angular_velocity
                   + v["servo_take"] * target_rad_s + load)

@@ -9,7 +9,7 @@ schedule and one :func:`register_experiment` call.
 """
 import math
 from dataclasses import dataclass, fields
-from typing import Any, Dict, Optional, Tuple
+from typing import Any, Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -116,7 +116,7 @@ class HeldPairs:
     after another; ``a(t)`` is the target, :meth:`b` the value B's generators encode in
     place of the plant's position (``None``: that population's generators are silent)."""
 
-    points: tuple
+    points: Sequence[Tuple[Optional[float], Optional[float]]]
     hold_s: float
     onset_s: float = 0.0
     kind: str = "held"

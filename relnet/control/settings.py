@@ -1,7 +1,7 @@
 """The settings of an open-loop and of a closed-loop run: the chip core
 (:class:`~relnet.network.chip_settings.ChipSettings`) plus what each experiment adds."""
 from dataclasses import dataclass, fields, replace
-from typing import Any, Dict, Optional, Tuple
+from typing import Any, Dict, Optional, TYPE_CHECKING, Tuple
 
 from relnet.chip.compiler import compiler_works
 from relnet.control.measures import RMSE_WINDOW_S
@@ -14,6 +14,10 @@ from relnet.network.extensions import (P, ControllerSettings, controllers, exten
                                       installed_settings, settings_class)
 from relnet.params import PLANT, STRUCTURE, STUDY, param
 from relnet.storage import fields_json
+
+if TYPE_CHECKING:  # the names of annotations only
+    from relnet.chip.profiles import Profile
+    from relnet.netlist.netlist import Netlist
 
 #: deg/s of joint velocity per unit of Kp * c: the one free scale of the reproduction.
 #: The paper multiplies the decoded error by Kp without units. It was fitted once, on
@@ -50,7 +54,7 @@ def _engine_param(default):
                  choices=ENGINES + (AUTO,), metavar="ENGINE")
 
 
-def picked_engine(settings: ChipSettings, runtime_only: bool) -> str:
+def picked_engine(settings: "OpenLoopSettings | LoopSettings", runtime_only: bool) -> str:
     """The engine ``settings.engine`` names, ``auto`` made the compiled engine where a
     C++ compiler works (probed now), unless ``runtime_only`` (the run needs Python: a
     ``fresh`` calibration, the reference terms, a plant without equations)."""
@@ -59,7 +63,7 @@ def picked_engine(settings: ChipSettings, runtime_only: bool) -> str:
     return STANDALONE if not runtime_only and compiler_works() else RUNTIME
 
 
-def check_fresh_calibration(settings: ChipSettings) -> None:
+def check_fresh_calibration(settings: "OpenLoopSettings | LoopSettings") -> None:
     """Refuse a ``fresh`` calibration on the compiled engine (named, not ``auto``)."""
     flag = settings.flag
     if settings.calibration == FRESH and settings.engine == STANDALONE:
@@ -257,7 +261,8 @@ class LoopSettings(ChipSettings):
         """The settings :meth:`to_json` (or a spec's fields) wrote: the plant's fields
         (by their names, beside the run's) go to the plant ``data["plant"]`` names,
         lists become tuples."""
-        values = {k: tuple(v) if isinstance(v, list) else v for k, v in data.items()}
+        values: Dict[str, Any] = {k: tuple(v) if isinstance(v, list) else v
+                                  for k, v in data.items()}
         plant = values.pop("plant", None) or Rotor.name
         if not isinstance(plant, PlantSettings):
             own = {f.name for f in fields(plant_class(plant))}

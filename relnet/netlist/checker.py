@@ -19,12 +19,17 @@ is (population, neuron index, chip, core) and the numbers (value and limit). Kin
 """
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Optional
 
 import numpy as np
 
 from relnet.chip.equations import PARAMETERS
 from relnet.chip.quantities import format_current
 from relnet.netlist import mask_weights
+
+if TYPE_CHECKING:  # the names of annotations only
+    from relnet.chip.profiles import Profile
+    from relnet.netlist.netlist import Netlist
 
 KINDS = ("chips", "cores", "neurons_per_core", "fan_in", "fan_out", "aliasing",
          "parameter_sharing", "weight_resolution", "input_generators", "bias")
@@ -37,9 +42,9 @@ class Violation:
     kind: str
     where: dict
     detail: str
-    value: float = None
+    value: Optional[float] = None
     #: the limit passed; for a ``bias``, its allowed range ``[low, high]``
-    limit: "float | list" = None
+    limit: "float | list | None" = None
 
     def to_json(self):
         return {"kind": self.kind, "where": self.where, "detail": self.detail,

@@ -21,6 +21,7 @@ import copy
 import json
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING, Any, Dict
 
 import numpy as np
 
@@ -32,6 +33,9 @@ from relnet.netlist.checker import check, locate
 from relnet.netlist.netlist import Netlist, Projection, from_dict
 from relnet.netlist.placement import place
 from relnet.storage import write_json_atomic
+
+if TYPE_CHECKING:  # the names of annotations only
+    from relnet.chip.profiles import Profile
 
 FORMAT = "relnet-hardware-config"
 VERSION = 1
@@ -278,7 +282,7 @@ def to_netlist(config: HardwareConfig, profile: "Profile") -> Netlist:
         a parameter set given different codes on two cores.
     """
     family = _tables(profile)
-    layout = dict(config.layout, projections=[])
+    layout: Dict[str, Any] = dict(config.layout, projections=[])
     netlist = from_dict(layout, where="configuration layout")
     units = _units_read(config, netlist, profile, family)
     netlist.parameter_sets = _sets_from_codes(config, netlist, profile, family, units)

@@ -15,7 +15,10 @@ weights that sum to ``multiplicity * k_type``. The unit belongs to the parameter
 """
 import functools
 import itertools
-from typing import Dict, Iterable, List, Optional, Tuple
+from typing import TYPE_CHECKING, Dict, Iterable, List, Optional, Tuple
+
+if TYPE_CHECKING:  # the names of annotations only
+    from relnet.netlist.netlist import Netlist
 
 #: how close to a whole number ``Iw_<type> / unit`` must be
 _WHOLE = 1e-9
@@ -24,7 +27,7 @@ _WHOLE = 1e-9
 def set_demands(netlist: "Netlist") -> Dict[str, Dict[str, set]]:
     """``{parameter set: {synapse type: {multiplicity, ...}}}`` of what the populations
     of each parameter set receive."""
-    out = {}
+    out: Dict[str, Dict[str, set]] = {}
     for proj in netlist.projections:
         params = netlist.population(proj.post).params
         live = proj.multiplicity[proj.multiplicity > 0]
@@ -48,7 +51,7 @@ def unit_of(values: dict, types: Iterable[str]) -> Tuple[Optional[float], Dict[s
 def sums(base_weights: tuple) -> Dict[float, int]:
     """``{sum: mask}``: every sum of ``base_weights`` a mask makes (0 included), with the
     smallest mask (bit k selects base weight k) that makes it."""
-    out = {}
+    out: Dict[float, int] = {}
     for r in range(len(base_weights) + 1):
         for chosen in itertools.combinations(range(len(base_weights)), r):
             total = sum(base_weights[k] for k in chosen)
@@ -63,7 +66,7 @@ def problems(values: dict, demands: Dict[str, set], base_weights: tuple) -> List
     multiplicity no mask makes on its own is the connection's problem, not the core's
     (the checker reports it per connection)."""
     unit, ks = unit_of(values, demands)
-    found = []
+    found: List[str] = []
     if unit is None:
         return found
     made = sums(base_weights)

@@ -14,6 +14,7 @@ Placement-independent limits (fan-in, weights, capacity) are checked first; when
 placement exists, :class:`~relnet.errors.PlacementError` lists every reason found.
 """
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -21,6 +22,10 @@ from relnet.errors import PlacementError
 from relnet.netlist.checker import (Violation, bias_violations, cam_entries, check,
                                     expressible, tag_of)
 from relnet.netlist.netlist import PlacementEntry
+
+if TYPE_CHECKING:  # the names of annotations only
+    from relnet.chip.profiles import Profile
+    from relnet.netlist.netlist import Netlist
 
 
 class _Board:

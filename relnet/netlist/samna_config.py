@@ -18,6 +18,7 @@ import importlib
 import json
 from dataclasses import asdict
 from pathlib import Path
+from typing import Any
 
 from relnet.chip.bias_names import FAMILIES, family_tables
 from relnet.errors import UsageError
@@ -30,7 +31,7 @@ SE2_NEURONS = 256
 SE2_MONITOR_HOPS = (-7, -7)
 
 
-def samna_module(family: str = "dynapse1") -> object:
+def samna_module(family: str = "dynapse1") -> Any:
     """samna's module of chip ``family``, or a UsageError saying how to install it."""
     if family not in FAMILIES:
         raise UsageError(f"samna has no configuration for chip family {family!r} (only "
@@ -66,7 +67,7 @@ def layout_path(path: "str | Path") -> Path:
     return path.with_name(path.name + ".layout.json")
 
 
-def to_samna(config: HardwareConfig) -> object:
+def to_samna(config: HardwareConfig) -> Any:
     """samna's ``Dynapse1Configuration`` (or ``Dynapse2Configuration``) of ``config``."""
     if config.family == "dynapse2":
         return _to_samna2(config)

@@ -7,7 +7,7 @@ synapse types from it.
 Each neuron takes the parameter set of its population's core, then its own mismatch.
 """
 from dataclasses import dataclass, field
-from typing import Callable
+from typing import TYPE_CHECKING, Any, Callable, Dict
 
 import numpy as np
 from brian2 import Clock, Hz, Network, NetworkOperation, PoissonGroup, SpikeMonitor, ms
@@ -20,6 +20,10 @@ from relnet.errors import NetlistError
 from relnet.netlist.checker import bias_violations
 from relnet.network.rest_trim import NO_TRIM, RestTrim
 
+if TYPE_CHECKING:  # the names of annotations only
+    from relnet.chip.profiles import Profile
+    from relnet.netlist.netlist import Netlist
+
 #: Re-exported: the time step lives beside the integration method it goes with.
 DEFAULT_DT_MS = equations.DEFAULT_DT_MS
 
@@ -29,11 +33,11 @@ class Built:
     """A built network and the handles the encoder, decoder and monitors need."""
 
     network: Network
-    neurons: object
-    inputs: object
-    spikes: object
-    netlist: object
-    profile: object
+    neurons: Any
+    inputs: Any
+    spikes: Any
+    netlist: Any
+    profile: Any
     views: dict = field(default_factory=dict)        # population -> Brian2 subgroup
     input_slices: dict = field(default_factory=dict)  # input population -> slice
     neuron_slices: dict = field(default_factory=dict)  # chip population -> slice
@@ -113,7 +117,7 @@ def refuse_biases(netlist: "Netlist", profile: "Profile") -> None:
 
 
 def build(netlist: "Netlist", profile: "Profile", seed: "int | None" = None,
-          dt_ms: float = DEFAULT_DT_MS, name: str = "relnet", inputs: object = None,
+          dt_ms: float = DEFAULT_DT_MS, name: str = "relnet", inputs: Any = None,
           model: object = None) -> "Built":
     """Build the Brian2 network of ``netlist`` on ``profile``.
 
@@ -166,7 +170,8 @@ def build(netlist: "Netlist", profile: "Profile", seed: "int | None" = None,
 
     # one Synapses object per source group, carrying all its synapse types: an object
     # costs time at every step, a spike through it very little
-    grouped, where = {}, {}
+    grouped: Dict[str, Any] = {}
+    where: Dict[Any, Any] = {}
     for k, proj in enumerate(netlist.projections):
         source = "generators" if kinds[proj.pre] == "input" else "chip"
         pre = proj.pre_idx + offsets[proj.pre]

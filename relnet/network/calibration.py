@@ -40,6 +40,7 @@ network structure.
 """
 
 from dataclasses import asdict
+from typing import TYPE_CHECKING, Dict
 
 import numpy as np
 from tqdm import tqdm
@@ -53,6 +54,11 @@ from relnet.network.calibration_rest import REST_PASSES, calibrate_rests
 from relnet.network.calibration_record import (Calibration, CalibrationSettings,
                                                half_to_twice, hidden_projections,
                                                input_projections, twin_projections)
+
+if TYPE_CHECKING:  # the names of annotations only
+    from relnet.chip.model import NeuronModel
+    from relnet.chip.profiles import Profile
+    from relnet.netlist.netlist import Netlist
 
 
 def cam_budget(netlist, profile, population, excluded):
@@ -255,7 +261,7 @@ def _keep_every_diagonal(netlist, roles, hidden, measured, score_of):
 #: This process's calibrations: (profile and model contents, chip seed, netlist, dt) ->
 #: Calibration. A chip is calibrated once, as on the hardware, and every trial on it
 #: reuses that; an edited profile file is another chip.
-_DONE = {}
+_DONE: Dict[tuple, "Calibration"] = {}
 
 
 def calibrated(netlist, profile, mismatch_seed, dt_ms=None, progress=False, path=None,
@@ -324,6 +330,6 @@ def applied(chosen: "Calibration", netlist: "Netlist", profile: "Profile") -> "N
         if not report.ok:
             err = PlacementError(f"the calibrated {netlist.name} does not fit {profile.name}: "
                                  f"{report.violations[0].detail}")
-            err.violations = report.violations
+            err.violations = report.violations  # type: ignore[attr-defined]
             raise err
     return out

@@ -15,7 +15,7 @@ import multiprocessing
 import os
 import sys
 from dataclasses import dataclass, field
-from typing import Dict, List, Sequence, Tuple
+from typing import Any, Dict, List, Sequence, Tuple
 
 import numpy as np
 from brian2 import Clock, Hz, Network, PoissonGroup, SpikeMonitor, ms, second
@@ -35,7 +35,7 @@ SIMULATIONS = 2
 #: A configuration: ([(projection, m)], drive), where m is a CAM count (or one per
 #: synapse of the projection) and drive names the generators on ("A", "B" or "AB"), or
 #: is a pair of values (a, b) for A and B to encode.
-Config = Tuple[list, str]
+Config = Tuple[list, Any]
 
 
 @dataclass
@@ -62,8 +62,8 @@ class Copies:
     ``k * layout.neurons`` on of ``neurons``, in the order of ``layout.chip``."""
 
     layout: _Layout
-    neurons: object
-    generators: object
+    neurons: Any
+    generators: Any
     synapses: list
 
 
@@ -103,7 +103,7 @@ class Bench:
         parts = [part for part in parts if part]
         counted = side_by_side(self._simulate, list(zip(parts, self.seeds(len(parts)))))
         self.bar.update(len(configs))
-        out = [None] * len(configs)
+        out: List[Any] = [None] * len(configs)
         for k, rates in enumerate(counted):
             out[k::SIMULATIONS] = rates
         return out

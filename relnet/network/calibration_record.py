@@ -102,12 +102,12 @@ class Calibration:
     #: population -> {"nominal_hz", "calibrated_hz": rates with both inputs (n*n,)}
     rates: dict = field(default_factory=dict, repr=False)
     #: time step of the calibration runs (ms); a record, not a condition of use
-    dt_ms: float = None
+    dt_ms: Optional[float] = None
     #: the content digest of the profile it was measured on (``Profile.digest``); a file
     #: without one (older) is checked by the profile's name only
-    profile_digest: str = None
+    profile_digest: Optional[str] = None
     #: the content digest of the neuron model it was measured with (``NeuronModel.digest``)
-    model_digest: str = None
+    model_digest: Optional[str] = None
     #: where the loop rests and the trim that puts it on target: ``targets``,
     #: ``encoded``, ``before``, ``after`` (arrays), ``gain``, ``slope_before``,
     #: ``slope_after`` (empty: none measured, as in a file of format 1)

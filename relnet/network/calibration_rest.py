@@ -22,7 +22,7 @@ mean of ``b`` over the window is where a loop with target ``a`` rests.
    moves a rest away from its target on the calibration's own measures.
 """
 from dataclasses import dataclass
-from typing import Dict, List, Sequence
+from typing import TYPE_CHECKING, Any, Dict, List, Sequence
 
 import numpy as np
 from brian2 import Network, SpikeMonitor, second
@@ -36,6 +36,10 @@ from relnet.network.encoding import (LOOP_TAU_S, LOOP_TRACE_RULE, SIGMA, TraceDe
                                      gaussian_rates)
 from relnet.network.rest_trim import RestTrim
 from relnet.params import default_of
+
+if TYPE_CHECKING:  # the names of annotations only
+    from relnet.network.calibration_bench import Copies
+    from tqdm import tqdm
 
 #: The copies' joint: db/dt = FOLLOW_HZ * c, about the paper's loop at Kp 100 (100 x
 #: 2.25 deg/s per unit of c over the head's 110 deg).
@@ -137,7 +141,7 @@ def measure_rests(bench: Bench, targets: np.ndarray, encoded: np.ndarray,
     parts = [part for part in (drives[k::SIMULATIONS] for k in range(SIMULATIONS)) if part]
     measured = side_by_side(lambda part, seed: _follow(bench, part, seed),
                             list(zip(parts, bench.seeds(len(parts)))))
-    out = [None] * len(drives)
+    out: List[Any] = [None] * len(drives)
     for k, values in enumerate(measured):
         out[k::SIMULATIONS] = values
     rests = np.array(out[:len(targets)])
@@ -182,7 +186,9 @@ class _CopyLoop:
         self.blocks = [layout.inputs[x][1:] for x in ("A_in", "B_in")]
         self.velocity, self.c = np.zeros(len(values)), np.full(len(values), np.nan)
         self.sums, self.count = np.zeros(len(values)), np.zeros(len(values))
-        self.averaging, self.readers, self.network = False, [], None
+        self.averaging = False
+        self.network: Any = None
+        self.readers: List[Any] = []
         # A encodes a fixed value per copy: its rates are made once, B's every period
         self.rates = np.zeros((len(values), layout.generators))
         start, size = self.blocks[0]

@@ -7,7 +7,7 @@ run's chip. It knows no controller. This module imports no simulator, so that th
 command line builds its options from these declarations at once.
 """
 from dataclasses import dataclass
-from typing import Optional
+from typing import Optional, TYPE_CHECKING
 
 from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.chip.profiles import DEFAULT_PROFILE, load_profile
@@ -17,6 +17,9 @@ from relnet.network.relational import COUNTER_MEASURES, MAX_N, RelationalConfig
 from relnet.errors import UsageError
 from relnet.params import STRUCTURE, check_declared, flag_of, param
 from relnet.storage import fields_json
+
+if TYPE_CHECKING:  # the names of annotations only
+    from relnet.chip.profiles import Profile
 
 
 #: The calibration modes (any other value of ``calibration`` names a file).

@@ -172,7 +172,7 @@ def installed_settings() -> Tuple[Type[ControllerSettings], ...]:
     out: List[Type[ControllerSettings]] = []
     for name in controllers()[1:]:
         cls = settings_class(name)
-        if cls not in out:
+        if cls is not None and cls not in out:
             out.append(cls)
     return tuple(out)
 

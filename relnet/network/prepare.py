@@ -9,7 +9,7 @@ The engines take the resolved :class:`~relnet.network.run_chip.RunChip` and read
 nothing of the settings' chip again.
 """
 from dataclasses import replace
-from typing import Optional
+from typing import TYPE_CHECKING, Optional, TypeVar
 
 from relnet.errors import UsageError
 from relnet.network.builder import build
@@ -19,6 +19,14 @@ from relnet.network.chip_settings import AUTO, FRESH, RAW
 from relnet.network.kept_calibration import with_kept_calibration
 from relnet.network.run_chip import Addition, RunChip, neuron_model, placed_netlist
 
+if TYPE_CHECKING:  # the names of annotations only
+    from relnet.chip.profiles import Profile
+    from relnet.network.builder import Built
+    from relnet.network.chip_settings import ChipSettings
+
+
+#: Settings of any kind a chip runs on (the chip's, an open or a closed loop's).
+S = TypeVar("S", bound="ChipSettings")
 
 def resolve_chip(settings: "ChipSettings", profile: "Profile | None" = None,
                  progress: bool = False, add: Optional[Addition] = None,
@@ -77,7 +85,7 @@ def require_calibrated_rate(settings: "ChipSettings", profile: "Profile") -> Non
                          f"at another rate")
 
 
-def recorded(settings: "ChipSettings", chip: RunChip) -> "ChipSettings":
+def recorded(settings: S, chip: RunChip) -> S:
     """``settings`` as a run on ``chip`` records them: an ``auto`` calibration named by
     the file kept for the chip, and a model given as an object (a module) as the
     :class:`~relnet.chip.model.NeuronModel` the chip runs (recorded by its source and

@@ -3,13 +3,22 @@ settings' neuron model, loaded once, and the relational netlist placed on the pr
 :func:`relnet.network.prepare.resolve_chip` makes a run's chip from its settings."""
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Callable, Optional
+from typing import Callable, Optional, TYPE_CHECKING
 
 from relnet.chip.model import load_model
 from relnet.netlist.placement import place
 from relnet.network.calibration import applied
 from relnet.network.relational import relational_netlist
 from relnet.network.rest_trim import NO_TRIM
+
+if TYPE_CHECKING:  # the names of annotations only
+    from relnet.chip.model import NeuronModel
+    from relnet.chip.profiles import Profile
+    from relnet.netlist.netlist import Netlist
+    from relnet.network.calibration_record import Calibration
+    from relnet.network.chip_settings import ChipSettings
+    from relnet.network.relational import RelationalConfig
+    from relnet.network.rest_trim import RestTrim
 
 #: What a run's controller adds to the chip: ``add(netlist, profile) -> netlist`` (the
 #: closed loop's :meth:`relnet.control.settings.LoopSettings.with_controller`).

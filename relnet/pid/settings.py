@@ -89,8 +89,8 @@ class PIDSettings(ControllerSettings):
                              f"{controller!r}")
 
     def resolved(self, controller: str) -> "PIDSettings":
-        return replace(self, **{name: self._gain(controller, term, name)
-                                for term, name in TERMS})
+        return replace(self, ki=self._gain(controller, "i", "ki"),
+                       kd=self._gain(controller, "d", "kd"))
 
     def notes(self, controller: str) -> List[str]:
         gains = [f"K{term} {value:g}" for term, value in self.gains(controller).items()]

@@ -31,11 +31,12 @@ from relnet.study.sweep import run_trials
 KP_FOR_TAU = 150.0
 TAU_FOR_KP = 0.75
 #: Paper values, for the tables.
-PAPER = {"step_rmse_kp": {50: 0.0228, 100: 0.0237, 150: 0.0311},
-         "rise_kp": {50: 1.92, 100: 0.89, 150: 0.66},
-         "dtp_rmse_kp": {50: 0.0494, 100: 0.0407, 150: 0.048},
-         "step_rmse_tau": {0.005: 0.0254, 0.75: 0.0311, 5.0: 0.046},
-         "rise_tau": {0.005: 0.54, 0.75: 0.66, 5.0: 0.80}}
+PAPER: Dict[str, Dict[float, float]] = {
+    "step_rmse_kp": {50: 0.0228, 100: 0.0237, 150: 0.0311},
+    "rise_kp": {50: 1.92, 100: 0.89, 150: 0.66},
+    "dtp_rmse_kp": {50: 0.0494, 100: 0.0407, 150: 0.048},
+    "step_rmse_tau": {0.005: 0.0254, 0.75: 0.0311, 5.0: 0.046},
+    "rise_tau": {0.005: 0.54, 0.75: 0.66, 5.0: 0.80}}
 
 
 def trial(spec: TrialSpec, directory: str, save_spikes: bool = True,
@@ -154,7 +155,7 @@ def _reading_suffix(step, rmse_window_s):
     return suffix + (f"_rmse{rmse_window_s:g}s" if rmse_window_s is not None else "")
 
 
-_WARM = []
+_WARM: List[bool] = []
 
 
 def warm_cache():

@@ -16,6 +16,7 @@ from concurrent.futures.process import BrokenProcessPool
 from contextlib import ExitStack, contextmanager
 from dataclasses import asdict, dataclass, is_dataclass
 from pathlib import Path
+from typing import Any, Dict
 
 from tqdm import tqdm
 
@@ -228,7 +229,7 @@ class Executors:
 
     def __init__(self, scheduler: "str | None", workers: int, stack: "ExitStack"):
         self.scheduler, self.workers, self.stack = scheduler, workers, stack
-        self.made = {}
+        self.made: Dict[str, Any] = {}
 
     def get(self, engine: str):
         """The executor for a sweep of trials on ``engine`` (resolved, not ``auto``)."""

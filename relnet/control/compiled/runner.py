@@ -1,6 +1,7 @@
 """Running closed-loop trials as compiled programs: this process's program, reused for
 every trial of its structure."""
 import sys
+from typing import Any, Dict
 
 import numpy as np
 
@@ -9,7 +10,7 @@ from relnet.control.compiled.program import CompiledLoop
 from relnet.control.yaw import YawParameters
 
 #: This process's compiled loop (Brian2 has one cpp_standalone device per process).
-_CURRENT = {}
+_CURRENT: Dict[str, Any] = {}
 
 
 def compiled_loop(structure, profile, model, progress=False):
