@@ -230,6 +230,27 @@ def _add_option(parser, dest, p: Param, default, metavar=None):
         where.add_argument(flag, dest=dest, action="store_const", const=value, help=text)
 
 
+def given_options(cls: Any, args: argparse.Namespace, prefix: str = "") -> Iterator[Param]:
+    """The declared options of ``cls`` that ``args`` holds at another value than the
+    default: given on the command line (for refusing them where they do nothing)."""
+    for name, p, default in declared(cls):
+        if getattr(args, prefix + name, default) != default:
+            yield p
+
+
+class Declared:
+    """What settings made of declared fields share: their values and their flags (a
+    mixin of a dataclass whose fields are declared with :func:`param`)."""
+
+    def values(self) -> Dict[str, Any]:
+        """Every field, by name."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}  # type: ignore[arg-type]
+
+    def flag(self, name: str) -> str:
+        """The command-line flag that sets field ``name`` (for messages)."""
+        return flag_of(self, name)
+
+
 def settings_from(cls: Any, args: argparse.Namespace, prefix: str = "", **fixed: Any) -> Any:
     """``cls`` built from the options :func:`add_params` added (those ``args`` holds),
     with ``fixed`` fields on top."""

@@ -14,6 +14,7 @@ The compiled engine has plants as Brian2 equations; a plant without them
 (:attr:`PlantSettings.equations` False) runs on the runtime engine only.
 """
 import argparse
+import warnings
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, fields
 from functools import lru_cache
@@ -22,7 +23,8 @@ from importlib.metadata import entry_points
 from typing import Any, ClassVar, Dict, List, Optional, Tuple, Type
 
 from relnet.errors import UsageError
-from relnet.params import add_params, check_declared, declared, flag_of, settings_from
+from relnet.params import (Declared, add_params, check_declared, declared, given_options,
+                           settings_from)
 
 #: The entry-point group that names the plants beyond the built-in ones.
 GROUP = "relnet.plants"
@@ -58,7 +60,7 @@ class Plant(ABC):
 
 
 @dataclass(frozen=True)
-class PlantSettings(ABC):
+class PlantSettings(Declared, ABC):
     """A plant's parameters and how to make it: subclass it (a frozen dataclass), name
     it, declare each parameter with :func:`relnet.params.param` and implement
     :meth:`make`.
@@ -86,14 +88,6 @@ class PlantSettings(ABC):
     def notes(self) -> List[str]:
         """What a run header says of these settings (nothing for their defaults)."""
         return []
-
-    def values(self) -> Dict[str, Any]:
-        """Every field, by name."""
-        return {f.name: getattr(self, f.name) for f in fields(self)}
-
-    def flag(self, name: str) -> str:
-        """The command-line flag that sets field ``name`` (for messages)."""
-        return flag_of(self, name)
 
     def __str__(self) -> str:
         # what --plant says and --help shows as the default: the plant's name
@@ -179,12 +173,9 @@ def plant_from_options(args: argparse.Namespace) -> PlantSettings:
     chosen = args.plant if isinstance(args.plant, str) else args.plant.name
     cls = plant_class(chosen)
     for other in plant_names():
-        if other == chosen:
-            continue
-        for field_name, p, default in declared(plant_class(other)):
-            if getattr(args, OPTION_PREFIX + field_name, default) != default:
-                raise UsageError(f"{p.flag} is an option of --plant {other}, not of "
-                                 f"--plant {chosen}")
+        for p in given_options(plant_class(other), args, OPTION_PREFIX) if other != chosen else ():
+            raise UsageError(f"{p.flag} is an option of --plant {other}, not of "
+                             f"--plant {chosen}")
     return settings_from(cls, args, prefix=OPTION_PREFIX)
 
 
@@ -195,7 +186,6 @@ _MOVED = ("PymunkYaw", "YawParameters", "PLANT_MODEL", "PLANT_STEP", "plant_name
 
 def __getattr__(name: str) -> Any:
     if name in _MOVED:
-        import warnings
         warnings.warn(f"relnet.control.plant.{name} is relnet.control.rotor.{name}",
                       DeprecationWarning, stacklevel=2)
         return getattr(import_module("relnet.control.rotor"), name)

@@ -15,7 +15,7 @@ from relnet.chip.quantities import SEED_RANGE, require_whole_steps
 from relnet.network.encoding import RATE_MAX_HZ
 from relnet.network.relational import COUNTER_MEASURES, MAX_N, RelationalConfig
 from relnet.errors import UsageError
-from relnet.params import STRUCTURE, check_declared, flag_of, param
+from relnet.params import STRUCTURE, Declared, check_declared, param
 from relnet.storage import fields_json
 
 if TYPE_CHECKING:  # the names of annotations only
@@ -28,7 +28,7 @@ CALIBRATION_MODES = (AUTO, RAW, FRESH)
 
 
 @dataclass(frozen=True)
-class ChipSettings:
+class ChipSettings(Declared):
     """The chip and network of a run (all recorded with its results).
 
     Each field is declared once (:func:`relnet.params.param`): its default, unit, range,
@@ -88,10 +88,6 @@ class ChipSettings:
         # the encoder and decoder run every so many steps of the network's clock
         for name in ("encode_period_s", "decode_period_s"):
             require_whole_steps(getattr(self, name), self.dt_ms, self.flag(name))
-
-    def flag(self, name: str) -> str:
-        """The command-line flag that sets field ``name`` (for messages)."""
-        return flag_of(self, name)
 
     def calibration_file(self) -> Optional[str]:
         """The calibration file the run reads, or None (``auto`` before it is resolved,

@@ -14,14 +14,14 @@ names none of them.
 """
 import argparse
 from abc import ABC, abstractmethod
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from functools import lru_cache
 from importlib import import_module
 from importlib.metadata import entry_points
 from typing import Any, ClassVar, Dict, List, Optional, Protocol, Tuple, Type
 
 from relnet.errors import UsageError
-from relnet.params import add_params, check_declared, declared, flag_of, settings_from
+from relnet.params import Declared, add_params, check_declared, given_options, settings_from
 
 #: The entry-point group that names the controllers beyond P.
 GROUP = "relnet.controllers"
@@ -30,7 +30,7 @@ P = "p"
 
 
 @dataclass(frozen=True)
-class ControllerSettings(ABC):
+class ControllerSettings(Declared, ABC):
     """The parameters of an extension's controllers beyond Kp, each declared with
     :func:`relnet.params.param` (a frozen dataclass), and the terms they add to the
     command. Each method gets ``controller``, the name the run gives (``pi``, ...)."""
@@ -73,14 +73,6 @@ class ControllerSettings(ABC):
     def suffix(self, controller: str) -> str:
         """What a stored trial's key adds for them (after ``_<controller>``)."""
         return ""
-
-    def values(self) -> Dict[str, Any]:
-        """Every field, by name."""
-        return {f.name: getattr(self, f.name) for f in fields(self)}
-
-    def flag(self, name: str) -> str:
-        """The command-line flag that sets field ``name`` (for messages)."""
-        return flag_of(self, name)
 
     @classmethod
     def inert(cls, values: Dict[str, Any]) -> bool:
@@ -193,11 +185,8 @@ def control_from_options(args: argparse.Namespace) -> Optional[ControllerSetting
     (None for P); another controller's option given is refused, naming it."""
     mine = settings_class(args.controller)
     for cls in installed_settings():
-        if cls is mine:
-            continue
-        for name, p, default in declared(cls):
-            if getattr(args, OPTION_PREFIX + name, default) != default:
-                having = ", ".join(c for c in controllers()[1:] if settings_class(c) is cls)
-                raise UsageError(f"{p.flag} is an option of --controller {having}, not of "
-                                 f"--controller {args.controller}")
+        for p in given_options(cls, args, OPTION_PREFIX) if cls is not mine else ():
+            having = ", ".join(c for c in controllers()[1:] if settings_class(c) is cls)
+            raise UsageError(f"{p.flag} is an option of --controller {having}, not of "
+                             f"--controller {args.controller}")
     return None if mine is None else settings_from(mine, args, prefix=OPTION_PREFIX)

@@ -162,25 +162,27 @@ def test_an_installed_package_declares_a_plant_by_entry_point(monkeypatch):
         plants._declared.cache_clear()
 
 
+@dataclass(frozen=True)
+class _NeverMade(PlantSettings):
+    """A plant refused before it is made."""
+
+    def make(self, start: float, schedule: Any) -> Plant:
+        raise AssertionError("a refused plant was made")
+
+
 def test_a_plant_may_not_take_a_flag_or_a_field_another_has():
     @dataclass(frozen=True)
-    class Slippery(PlantSettings):
+    class Slippery(_NeverMade):
         name = "slippery"
         friction_n_m: float = param(0.0, "--slip", "friction again")
-
-        def make(self, start: float, schedule: Any) -> Plant:
-            raise AssertionError
 
     with pytest.raises(TypeError, match="--slip already belong"):
         register_plant(Slippery)
 
     @dataclass(frozen=True)
-    class Hiding(PlantSettings):
+    class Hiding(_NeverMade):
         name = "hiding"
         kp: float = param(1.0, "--hiding-kp", "a gain of its own")
-
-        def make(self, start: float, schedule: Any) -> Plant:
-            raise AssertionError
 
     with pytest.raises(TypeError, match="its kp would hide the run's"):
         LoopSettings(plant=Hiding())
