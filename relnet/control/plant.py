@@ -209,8 +209,22 @@ def recorded_plant(data: Mapping[str, Any]) -> PlantSettings:
 OPTION_PREFIX = "plant_"
 
 
+def check_plants_apart() -> None:
+    """Refuse two plants that declare a parameter of one name or flag: their options
+    would share a destination, and one plant's default would be the other's (a
+    TypeError naming both, for the plant's author)."""
+    owner: Dict[str, str] = {}
+    for name in plant_names():
+        for field_name, p, _ in declared(plant_class(name)):
+            for key in (field_name, p.flag):
+                if owner.setdefault(key, name) != name:
+                    raise TypeError(f"plants {owner[key]!r} and {name!r} both declare "
+                                    f"{key}: name it for the plant")
+
+
 def add_plant_options(parser: argparse.ArgumentParser) -> None:
     """The options of every plant's parameters (``--plant`` itself is the run's)."""
+    check_plants_apart()
     for name in plant_names():
         add_params(parser, plant_class(name), prefix=OPTION_PREFIX)
 

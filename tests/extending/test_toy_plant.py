@@ -202,3 +202,25 @@ def test_the_rotors_parameters_are_its_own_and_read_back_from_a_record():
     assert LoopSettings.from_json(record).plant == settings.plant
     with pytest.raises(TypeError):
         LoopSettings(friction_n_m=0.05)
+
+
+def test_two_plants_declaring_one_parameter_are_refused_naming_both(monkeypatch):
+    """Every installed plant's parameters are its own (a field named as another plant's
+    once took that plant's default), and a plant that repeats one is named."""
+    from dataclasses import dataclass
+
+    from relnet.control import plant as seam
+    from relnet.params import PLANT, param
+    seam.check_plants_apart()
+
+    @dataclass(frozen=True)
+    class Twin(PlantSettings):
+        name = "twin"
+        step_s: float = param(0.01, "--twin-step", "a step", unit="s", low=0.0,
+                              low_open=True, high=1.0, stage=PLANT)
+
+        def make(self, start, schedule):
+            raise AssertionError("never made")
+    monkeypatch.setitem(seam._REGISTERED, "twin", Twin)
+    with pytest.raises(TypeError, match="plants 'gym' and 'twin' both declare step_s"):
+        seam.check_plants_apart()
