@@ -54,20 +54,19 @@ def _experiments(args: Namespace, engine: str, trials: int, executor: Any) -> No
 def _studies(args: Namespace, trials: int, executor: Any) -> tuple[list, list[str]]:
     """Each study's figures (run; with ``--figures-only`` or ``--quick``, drawn from what
     is stored: a study is minutes of runtime trials, the quick reproduction is not), and
-    a line for each that had nothing stored to draw."""
+    a line for each that had nothing stored to draw or cannot run here."""
     spec = StudyRun(args.results, args.checked.figures, args.profile,
                     args.checked.sweep.chips, trials, args.checked.sweep.workers, executor)
     made: list = []
     absent: list[str] = []
     for study in studies().values():
-        if not (args.figures_only or args.quick):
-            made += study.run(spec)
-            continue
+        running = not (args.figures_only or args.quick)
         try:
-            made += study.draw(spec)
+            made += study.run(spec) if running else study.draw(spec)
         except MissingResults as err:
+            # a study that cannot run here (its extra is not installed) says so
             why = " (--quick runs no study)" if args.quick and not args.figures_only else ""
-            absent.append(f"not drawn{why}: {err}")
+            absent.append(f"not {'run' if running else 'drawn'}{why}: {err}")
     return made, absent
 
 

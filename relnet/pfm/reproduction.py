@@ -15,10 +15,9 @@ from relnet.pfm.report import draw, loop_table, pursuit_table, transfer_table
 from relnet.pfm.study import (MATCHED_GAINS, loop_trial, pointer_transfer, pointer_trim,
                               pursuit_trial)
 from relnet.storage import write_json_atomic, write_text_atomic
-from relnet.study.studies import StudyRun
+from relnet.study.studies import StudyRun, stored_for_drawing
 from relnet.storage import file_digest
-from relnet.study.sweep import load_result, run_trials, stored_results
-from relnet.study.trials import MissingResults
+from relnet.study.sweep import run_trials, stored_results
 
 #: Its name: the figures' and the command's.
 NAME = "pfm_loop"
@@ -121,16 +120,11 @@ class PFMLoopStudy:
         of an edited protocol or default is stale, as :func:`run_trials` judges it)."""
         folder = Path(spec.results) / FOLDER
         needed = [*transfer_trials(spec), *loop_trials(spec), *pursuit_trials(spec)]
-        stored = stored_results([*needed, *trimmed_transfer_trials(spec)], folder)
-        missing = sorted(key for key, _, _ in needed if stored[key] is None)
-        if missing:
-            stale = [key for key in missing if load_result(folder, key) is not None]
-            raise MissingResults(f"{NAME}: {len(missing)} trial(s) not in {folder} as "
-                                 f"their spec asks now ({len(stale)} of them stored from "
-                                 f"another; first {missing[0]}); relnet reproduce or "
-                                 f"python experiments/pfm_loop.py makes them")
-        return _write(spec, {k: v for k, v in stored.items() if v is not None},
-                      "relnet reproduce --figures-only")
+        stored = stored_for_drawing(NAME, needed, folder, "experiments/pfm_loop.py")
+        # a trimmed transfer stored as its spec asks is drawn too
+        trimmed = stored_results(trimmed_transfer_trials(spec), folder)
+        stored.update({k: v for k, v in trimmed.items() if v is not None})
+        return _write(spec, stored, "relnet reproduce --figures-only")
 
 
 #: The object the entry point names.

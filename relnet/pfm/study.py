@@ -25,13 +25,12 @@ from relnet.control.schedules import Step, experiment, make_schedule
 from relnet.control.settings import LoopSettings
 from relnet.network.calibration_record import Calibration
 from relnet.network.encoding import Encoder
-from relnet.network.kept_calibration import keep_calibration, with_kept_calibration
 from relnet.pfm.motor import MATCHED_GAINS, DCMotor, PulsedMotor
 from relnet.pfm.pointer_trim import TRIM_ERRORS, TRIM_WINDOW_S, trim_record
 from relnet.pfm.pointers import PointerConfig, pointer_slices, side_rates
 from relnet.pfm.settings import PFMSettings
 from relnet.storage import file_digest
-from relnet.study.experiments import calibration_file
+from relnet.study.experiments import calibrated
 
 if TYPE_CHECKING:  # the names of annotations only
     from relnet.network.builder import Built
@@ -73,18 +72,6 @@ def held_rates(built: Built, encoder: Encoder, errors: tuple[float, ...],
         mine = (t >= start + settle_s) & (i >= c.start) & (i < c.stop)
         rows.append(np.bincount(i[mine] - c.start, minlength=c.stop - c.start) / window_s)
     return np.asarray(rows, dtype=float)
-
-
-def calibrated(settings: LoopSettings, store: Optional[str]) -> LoopSettings:
-    """``settings`` on their chip's calibration, named: the one kept under ``store``'s
-    ``calibrations/`` (a reproduction's results, where its other experiments keep
-    theirs: one store), or, without ``store``, the user's kept one; measured on first
-    use (said on stderr). A chip without mismatch runs as it is."""
-    if store is None or settings.mismatch_seed(settings.chip()) is None:
-        return replace(settings, calibration=with_kept_calibration(settings).calibration)
-    path = calibration_file(store, settings.profile, settings.chip_seed, settings.dt_ms)
-    keep_calibration(settings, path)
-    return replace(settings, calibration=str(Calibration.file(path)))
 
 
 def _open_loop(profile: str, chip_seed: int, control: PFMSettings,

@@ -25,7 +25,8 @@ from relnet.control.schedules import Step, experiment, make_schedule
 from relnet.control.settings import RUNTIME, LoopSettings, OpenLoopSettings
 from relnet.network.chip_settings import CALIBRATION_MODES, FRESH, RAW
 from relnet.network.extensions import P, installed_settings, settings_class
-from relnet.network.kept_calibration import keep_calibration, kept_name
+from relnet.network.calibration_record import Calibration
+from relnet.network.kept_calibration import keep_calibration, kept_name, with_kept_calibration
 from relnet.network.relational import RelationalConfig
 from relnet.params import declared
 from relnet.storage import save_npz_atomic
@@ -231,6 +232,18 @@ def calibration_file(out_dir: str | Path, profile: str, chip_seed: int,
     name = kept_name(load_profile(profile), load_model(None).digest, chip_seed, network,
                      DEFAULT_DT_MS if dt_ms is None else dt_ms)
     return Path(out_dir) / "calibrations" / name
+
+
+def calibrated(settings: LoopSettings, store: Optional[str]) -> LoopSettings:
+    """``settings`` on their chip's calibration, named: the one kept under ``store``'s
+    ``calibrations/`` (a reproduction's results, where its other experiments keep
+    theirs: one store), or, without ``store``, the user's kept one; measured on first
+    use (said on stderr). A chip without mismatch runs as it is."""
+    if store is None or settings.mismatch_seed(settings.chip()) is None:
+        return replace(settings, calibration=with_kept_calibration(settings).calibration)
+    path = calibration_file(store, settings.profile, settings.chip_seed, settings.dt_ms)
+    keep_calibration(settings, path)
+    return replace(settings, calibration=str(Calibration.file(path)))
 
 
 def measure_calibrations(profile: Profile, files: set[tuple[str, int, float | None]],

@@ -16,6 +16,8 @@ from pathlib import Path
 from typing import Any, Dict, List, Protocol
 
 from relnet.errors import RelnetError
+from relnet.study.sweep import load_result, stored_results
+from relnet.study.trials import MissingResults
 
 #: The entry-point group that names the studies ``relnet reproduce`` runs.
 GROUP = "relnet.studies"
@@ -74,3 +76,20 @@ def studies() -> Dict[str, Study]:
                              f"{err}") from err
     found.update(_REGISTERED)
     return dict(sorted(found.items()))
+
+
+def stored_for_drawing(name: str, needed: List[Any], folder: Path,
+                       script: str) -> Dict[str, dict]:
+    """The trials ``needed`` (``(key, function, kwargs)``) stored in ``folder`` as their
+    spec asks now, by key, for study ``name``'s drawing; a MissingResults naming how
+    many are not (and how many of those were stored from another spec) and what makes
+    them (``relnet reproduce`` or ``script``)."""
+    stored = stored_results(needed, folder)
+    missing = sorted(key for key, _, _ in needed if stored[key] is None)
+    if missing:
+        stale = [key for key in missing if load_result(folder, key) is not None]
+        raise MissingResults(f"{name}: {len(missing)} trial(s) not in {folder} as their "
+                             f"spec asks now ({len(stale)} of them stored from another; "
+                             f"first {missing[0]}); relnet reproduce or python {script} "
+                             f"makes them")
+    return {k: v for k, v in stored.items() if v is not None}

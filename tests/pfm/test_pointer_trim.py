@@ -135,6 +135,7 @@ def test_the_study_draws_only_trials_stored_as_their_spec_asks_now(tmp_path):
     from relnet.pfm import reproduction as r
     from relnet.study.studies import StudyRun
     from relnet.study.sweep import _finish, spec_digest
+    from relnet.study.trials import MissingResults
     spec = StudyRun(tmp_path, tmp_path / "figures", "ideal", chips=1, trials=1)
     folder = tmp_path / r.FOLDER
     folder.mkdir()
@@ -143,8 +144,8 @@ def test_the_study_draws_only_trials_stored_as_their_spec_asks_now(tmp_path):
         _finish(folder, key, {"stored": True}, spec_digest(fn, kwargs))
     key, fn, kwargs = needed[0]
     _finish(folder, key, {"stored": True}, spec_digest(fn, {**kwargs, "window_s": 1.0}))
-    with pytest.raises(r.MissingResults, match=r"1 trial\(s\).*1 of them stored from "
-                                               r"another; first transfer_chip1"):
+    with pytest.raises(MissingResults, match=r"1 trial\(s\).*1 of them stored from "
+                                             r"another; first transfer_chip1"):
         r.STUDY.draw(spec)
     trim = folder / "pointer_trim_chip1.json"
     trim.write_text("{}")
