@@ -31,6 +31,7 @@ except Exception:                            # building from a tree not installe
 
 extensions = ["myst_nb", "sphinx.ext.autodoc", "numpydoc", "sphinx.ext.viewcode"]
 source_suffix = {".md": "myst-nb", ".rst": "restructuredtext"}
+html_static_path = ["_static"]
 exclude_patterns = ["_build", "notes/README.md", "**/.ipynb_checkpoints"]
 myst_enable_extensions = ["dollarmath", "colon_fence"]
 myst_heading_anchors = 3

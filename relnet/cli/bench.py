@@ -8,6 +8,7 @@ from relnet.chip.profiles import load_profile
 from relnet.chip.quantities import require_positive
 from relnet.cli.options import named, report, time_step
 from relnet.cli.parsers import BENCH_DURATION_S, BENCH_REPEATS
+from relnet.control.plant import plant_of
 from relnet.errors import UsageError
 from relnet.study.bench import reproduce_quick, run_bench, table
 
@@ -27,7 +28,26 @@ def _realtime(args: Namespace) -> int:
     return int(named(args.realtime_handler)(args))
 
 
+def _plant(args: Namespace) -> int:
+    """``--plant NAME``: the plants' bench of what NAME adds to the loop
+    (:mod:`relnet.plants.plant_bench`), refused beside the other measurements."""
+    given = [flag for flag, on in (("--quick", args.quick), ("--reproduce", args.reproduce),
+                                   ("--realtime", args.realtime)) if on]
+    if given:
+        raise UsageError(f"--plant {args.plant} measures on its own: give it without "
+                         f"{' and '.join(given)}")
+    plant_of(args.plant)                    # an unknown plant: refused before any work
+    if args.duration is not None:
+        require_positive(args.duration, "--duration")
+    if args.repeat is not None and args.repeat < 1:
+        raise UsageError(f"--repeat {args.repeat}: must be at least 1")
+    args.dt_ms = time_step(args.dt_ms)
+    return int(named(args.plant_handler)(args))
+
+
 def run(args: Namespace) -> int:
+    if args.plant is not None:
+        return _plant(args)
     if args.realtime:
         return _realtime(args)
     if args.quick and args.duration is not None:

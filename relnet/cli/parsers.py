@@ -196,10 +196,16 @@ def add_bench(sub: Any) -> None:
                    "and how late the events of a paced step come (--duration S, --dt; "
                    "needs relnet[plants]); on its own, without --quick, --reproduce or "
                    "--repeat")
+    p.add_argument("--plant", default=None, metavar="NAME",
+                   help="measure what plant NAME (icub, gym:ENV_ID, ...) adds to the "
+                   "runtime loop's wall time: the same steps of --duration S (default 10 "
+                   "s) with the rotor and with NAME, --repeat K each (default 3); on its "
+                   "own, without --quick, --reproduce or --realtime")
     add_profile(p)
     add_json(p)
-    # --realtime's bench is the plants' own, named as a handler is (relnet.plants)
-    p.set_defaults(handler="relnet.cli.bench:run", realtime_handler="relnet.plants.bench:run")
+    # --realtime's and --plant's benches are the plants' own, named as a handler is
+    p.set_defaults(handler="relnet.cli.bench:run", realtime_handler="relnet.plants.bench:run",
+                   plant_handler="relnet.plants.plant_bench:run")
 
 
 def add_plant(sub: Any) -> None:
