@@ -135,7 +135,7 @@ class Param:
 
     def help_text(self, default: Any) -> str:
         """``help`` with the default appended, for ``--help``."""
-        if self.kind is bool or default is None or "(default" in self.help:
+        if self.kind is bool or default is None or default == "" or "(default" in self.help:
             return self.help
         shown = ",".join(default) if self.kind is tuple else f"{default:g}" \
             if isinstance(default, float) else str(default)

@@ -273,10 +273,11 @@ def _script_parse_default(script, name):
 def _other_meaning(flag, where):
     """A declared flag that means something else in an entry point: the file an export
     writes, the folder a figure goes to (not the results folder), the bench's measure of
-    real time (not a run paced by it)."""
+    real time (not a run paced by it) and of a plant's cost (not the plant a run drives:
+    without it the bench measures no plant)."""
     return ((flag == "--out" and (where in ("relnet export-config", "relnet export-netlist")
                                   or where.startswith("figures/")))
-            or (flag == "--realtime" and where == "relnet bench"))
+            or (flag in ("--realtime", "--plant") and where == "relnet bench"))
 
 
 def _declarations():

@@ -317,3 +317,17 @@ def test_the_video_falls_back_to_the_next_opengl_and_without_one_is_refused_firs
     finally:
         icub_video.renderer_backend.cache_clear()
     assert not Path("head.mp4").exists()
+
+
+def test_bench_measures_what_the_icub_adds_to_the_loop_and_refuses_other_measures(capsys):
+    assert main(["bench", "--plant", "icub", "--duration", "0.5", "--repeat", "1",
+                 "--profile", "ideal", "--json"]) == 0
+    r = json.loads(capsys.readouterr().out)
+    assert r["plant"] == "icub" and r["duration_s"] == 0.5 and r["repeats"] == 1
+    assert r["rotor_wall_s"] > 0 and r["plant_wall_s"] > 0
+    assert r["plant_added_fraction"] == pytest.approx(r["plant_wall_s"] / r["rotor_wall_s"] - 1)
+    for other in (["--quick"], ["--realtime"], ["--repeat", "0"]):
+        assert main(["bench", "--plant", "icub", *other]) == 2
+    assert main(["bench", "--plant", "nope"]) == 2
+    err = capsys.readouterr().err
+    assert "without --quick" in err and "one of rotor" in err
