@@ -14,8 +14,8 @@ from typing import Any, Callable, Dict, List, Tuple
 from relnet.pfm.report import draw, loop_table, pursuit_table, transfer_table
 from relnet.pfm.study import (MATCHED_GAINS, loop_trial, pointer_transfer, pointer_trim,
                               pursuit_trial)
-from relnet.storage import write_json_atomic, write_text_atomic
-from relnet.study.studies import StudyRun, stored_for_drawing
+from relnet.storage import write_text_atomic
+from relnet.study.studies import StudyRun, stored_for_drawing, write_sources
 from relnet.storage import file_digest
 from relnet.study.sweep import run_trials, stored_results
 
@@ -86,9 +86,7 @@ def _write(spec: StudyRun, trials: Dict[str, dict], made_by: str) -> List[Path]:
     paths = [figures / f"{NAME}.md", figures / f"{NAME}.png", figures / f"{NAME}.sources.json"]
     write_text_atomic(paths[0], text + "\n")
     draw(loops, paths[1])
-    write_json_atomic(paths[2], {"made_by": made_by, "profile": spec.profile,
-                                 "results": str(Path(spec.results) / FOLDER),
-                                 "trials": sorted(trials)})
+    write_sources(paths[2], made_by, spec, FOLDER, list(trials))
     return paths
 
 

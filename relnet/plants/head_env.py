@@ -32,7 +32,44 @@ _OWN_OPTIONS = ("start", "target")
 _FROM_THE_START = SimpleNamespace(onset_s=0.0)
 
 
-class HeadYawEnv(gymnasium.Env):
+class YawEnv(gymnasium.Env):
+    """A head's yaw as an environment: an action commands its velocity (rad/s) for one
+    ``dt``; the reward is minus the normalised distance from the reset's ``target``. A
+    subclass makes its joint in ``reset`` (``self.joint``) and says how to drive and read
+    it."""
+
+    joint: Any = None
+    target: float | None = None
+
+    def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        """Command the yaw's velocity ``action[0]`` (rad/s) and advance one ``dt``.
+
+        Returns
+        -------
+        tuple
+            The observation (angle, angular velocity), the reward (minus the distance
+            from the target, 0 without one), and never terminated nor truncated.
+        """
+        if self.joint is None:
+            raise gymnasium.error.ResetNeeded("call reset() before step()")
+        self._drive(float(np.asarray(action, dtype=float).reshape(-1)[0]))
+        reward = 0.0 if self.target is None else -abs(self._position() - self.target)
+        return self._observation(), reward, False, False, {}
+
+    def _drive(self, rad_s: float) -> None:
+        """Command ``rad_s`` and advance the joint one ``dt``."""
+        raise NotImplementedError
+
+    def _position(self) -> float:
+        """The joint's normalised position."""
+        raise NotImplementedError
+
+    def _observation(self) -> np.ndarray:
+        """The joint's angle (rad) and velocity (rad/s)."""
+        raise NotImplementedError
+
+
+class HeadYawEnv(YawEnv):
     """The iCub head's yaw joint: see the module's docstring."""
 
     metadata = {"render_modes": []}
@@ -64,29 +101,21 @@ class HeadYawEnv(gymnasium.Env):
         start = float(options.pop("start", 0.5))
         self.target = options.pop("target", None)
         rotor = Rotor(**options)
-        self.rotor = PymunkYaw(start=start, params=self.params,
-                               disturbance_deg_s=rotor.disturbance_deg_s,
-                               disturbance_from_s=rotor.onset(_FROM_THE_START),
-                               load_torque_n_m=rotor.load_torque_n_m,
-                               friction_n_m=rotor.friction_n_m)
+        self.rotor = self.joint = PymunkYaw(start=start, params=self.params,
+                                            disturbance_deg_s=rotor.disturbance_deg_s,
+                                            disturbance_from_s=rotor.onset(_FROM_THE_START),
+                                            load_torque_n_m=rotor.load_torque_n_m,
+                                            friction_n_m=rotor.friction_n_m)
         return self._observation(), {}
 
-    def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
-        """Command the joint's velocity ``action[0]`` (rad/s) and advance one ``dt``.
-
-        Returns
-        -------
-        tuple
-            The observation (angle, angular velocity), the reward (minus the distance
-            from the target, 0 without one), and never terminated nor truncated.
-        """
-        if self.rotor is None:
-            raise gymnasium.error.ResetNeeded("call reset() before step()")
-        velocity = float(np.asarray(action, dtype=float).reshape(-1)[0])
-        self.rotor.command(math.degrees(velocity))
+    def _drive(self, rad_s: float) -> None:
+        assert self.rotor is not None, "reset() makes the rotor"
+        self.rotor.command(math.degrees(rad_s))
         self.rotor.advance(self.dt)
-        reward = 0.0 if self.target is None else -abs(self.rotor.position() - self.target)
-        return self._observation(), reward, False, False, {}
+
+    def _position(self) -> float:
+        assert self.rotor is not None, "reset() makes the rotor"
+        return self.rotor.position()
 
     def _observation(self) -> np.ndarray:
         assert self.rotor is not None, "reset() makes the rotor"

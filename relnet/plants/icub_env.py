@@ -22,6 +22,7 @@ import numpy as np
 from gymnasium import spaces
 
 from relnet.errors import UsageError
+from relnet.plants.head_env import YawEnv
 from relnet.plants.icub import VELOCITY_LIMIT_DEG_S
 from relnet.plants.icub_model import DEFAULT_MODEL, YAW, NeckYaw, head_model
 
@@ -33,7 +34,7 @@ _OPTIONS = ("start", "target")
 _STEP_S = 1e-3
 
 
-class ICubHeadEnv(gymnasium.Env):
+class ICubHeadEnv(YawEnv):
     """The iCub's neck yaw in MuJoCo: see the module's docstring."""
 
     metadata = {"render_modes": []}
@@ -65,26 +66,18 @@ class ICubHeadEnv(gymnasium.Env):
                              f"(it takes {', '.join(_OPTIONS)})")
         start = float(options.get("start", 0.5))
         self.target = options.get("target")
-        self.head = NeckYaw(self.model, self.low + start * (self.high - self.low))
+        self.head = self.joint = NeckYaw(self.model,
+                                         self.low + start * (self.high - self.low))
         return self._observation(), {}
 
-    def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
-        """Command the yaw's velocity ``action[0]`` (rad/s) and advance one ``dt``.
-
-        Returns
-        -------
-        tuple
-            The observation (angle, angular velocity), the reward (minus the distance
-            from the target, 0 without one), and never terminated nor truncated.
-        """
-        if self.head is None:
-            raise gymnasium.error.ResetNeeded("call reset() before step()")
-        velocity = float(np.asarray(action, dtype=float).reshape(-1)[0])
-        self.head.set_velocity(velocity)
+    def _drive(self, rad_s: float) -> None:
+        assert self.head is not None, "reset() makes the head"
+        self.head.set_velocity(rad_s)
         self.head.step(1)
-        position = (self.head.angle() - self.low) / (self.high - self.low)
-        reward = 0.0 if self.target is None else -abs(position - self.target)
-        return self._observation(), reward, False, False, {}
+
+    def _position(self) -> float:
+        assert self.head is not None, "reset() makes the head"
+        return (self.head.angle() - self.low) / (self.high - self.low)
 
     def _observation(self) -> np.ndarray:
         assert self.head is not None, "reset() makes the head"

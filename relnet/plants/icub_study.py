@@ -22,9 +22,9 @@ from relnet.control.settings import RUNTIME, LoopSettings
 from relnet.errors import UsageError
 from relnet.plants.icub_model import head_model
 from relnet.plants.icub_report import draw, table
-from relnet.storage import write_json_atomic, write_text_atomic
+from relnet.storage import write_text_atomic
 from relnet.study.experiments import calibrated
-from relnet.study.studies import StudyRun, stored_for_drawing
+from relnet.study.studies import StudyRun, stored_for_drawing, write_sources
 from relnet.study.sweep import run_trials
 from relnet.study.trials import MissingResults
 
@@ -86,9 +86,7 @@ def _write(spec: StudyRun, done: Dict[str, dict], made_by: str) -> List[Path]:
     paths = [figures / f"{NAME}.md", figures / f"{NAME}.png", figures / f"{NAME}.sources.json"]
     write_text_atomic(paths[0], table(rows) + "\n")
     draw(rows, paths[1])
-    write_json_atomic(paths[2], {"made_by": made_by, "profile": spec.profile,
-                                 "results": str(Path(spec.results) / FOLDER),
-                                 "trials": sorted(done)})
+    write_sources(paths[2], made_by, spec, FOLDER, list(done))
     return paths
 
 

@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any, Dict, List, Protocol
 
 from relnet.errors import RelnetError
+from relnet.storage import write_json_atomic
 from relnet.study.sweep import load_result, stored_results
 from relnet.study.trials import MissingResults
 
@@ -93,3 +94,13 @@ def stored_for_drawing(name: str, needed: List[Any], folder: Path,
                              f"first {missing[0]}); relnet reproduce or python {script} "
                              f"makes them")
     return {k: v for k, v in stored.items() if v is not None}
+
+
+def write_sources(path: Path, made_by: str, spec: StudyRun, folder: str,
+                  keys: List[str]) -> Path:
+    """A study's ``<name>.sources.json``: what made its figures (``made_by``), on which
+    profile, from which trials (``keys``) of ``spec``'s results ``folder``."""
+    write_json_atomic(path, {"made_by": made_by, "profile": spec.profile,
+                             "results": str(Path(spec.results) / folder),
+                             "trials": sorted(keys)})
+    return path
