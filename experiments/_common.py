@@ -13,7 +13,9 @@ from relnet.control.settings import SWEEP_ENGINE, LoopSettings
 from relnet.errors import RelnetError
 from relnet.network.extensions import add_control_options, control_from_options
 from relnet.params import add_params, settings_from
+from relnet.storage import require_writable
 from relnet.study.experiments import resolved, run_experiment
+from relnet.study.studies import StudyRun
 from relnet.study.specs import Protocol
 from relnet.study.sweep import Executors, SweepOptions
 
@@ -89,6 +91,21 @@ def executor(args: Namespace, engine: str = "runtime") -> Any:
         _OPEN.callback(_EXECUTORS.clear)          # after the pool has shut down
         _EXECUTORS["run"] = Executors(args.scheduler, args.workers, _OPEN)
     return _EXECUTORS["run"].get(engine)
+
+
+def study_spec(args: Namespace) -> StudyRun:
+    """The :class:`relnet.study.studies.StudyRun` of a study's script: its results under
+    ``--out``, its figures under ``--figures`` (default OUT/figures, checked writable)."""
+    figures = Path(args.figures or Path(args.out) / "figures")
+    require_writable(figures, "--figures")
+    return StudyRun(Path(args.out), figures, args.profile, args.chips, args.trials,
+                    args.workers, executor(args))
+
+
+def add_figures_option(parser: ArgumentParser) -> None:
+    """A study script's ``--figures DIR``."""
+    parser.add_argument("--figures", metavar="DIR", help="where the table goes "
+                        "(default: OUT/figures)")
 
 
 def print_table(table: list[dict[str, Any]]) -> None:

@@ -11,32 +11,19 @@ FIGURES/icub_loop.png and the trials it was made from to FIGURES/icub_loop.sourc
     python experiments/icub_loop.py [--chips 3] [--trials 3] [--profile dynapse1_mm10]
 """
 from __future__ import annotations
-from argparse import ArgumentParser
-from pathlib import Path
 
 from relnet.plants.icub_study import STUDY
-from relnet.storage import require_writable
-from relnet.study.studies import StudyRun
 
-from _common import executor, parse, run
+from _common import add_figures_option, parse, run, study_spec
 
 
 #: the published figures and tables (in figures/) this script's results make
 FIGURES = ('icub_loop',)
 
 
-def _options(parser: ArgumentParser) -> None:
-    parser.add_argument("--figures", metavar="DIR", help="where the table goes "
-                        "(default: OUT/figures)")
-
-
 def main() -> None:
-    args = parse(__doc__, trials=3, chips=3, engine=False, extra=_options)
-    figures = Path(args.figures or Path(args.out) / "figures")
-    require_writable(figures, "--figures")
-    spec = StudyRun(Path(args.out), figures, args.profile, args.chips, args.trials,
-                    args.workers, executor(args))
-    made = STUDY.run(spec, made_by="experiments/icub_loop.py")
+    args = parse(__doc__, trials=3, chips=3, engine=False, extra=add_figures_option)
+    made = STUDY.run(study_spec(args), made_by="experiments/icub_loop.py")
     print(made[0].read_text(), end="")
 
 

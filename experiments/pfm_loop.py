@@ -19,13 +19,9 @@ With --trim-pointers, each chip's pointer entries are also fitted to its C
 """
 from __future__ import annotations
 from argparse import ArgumentParser
-from pathlib import Path
-
 from relnet.pfm.reproduction import STUDY
-from relnet.storage import require_writable
-from relnet.study.studies import StudyRun
 
-from _common import executor, parse, run
+from _common import add_figures_option, parse, run, study_spec
 
 
 #: the published figures and tables (in figures/) this script's results make
@@ -33,8 +29,7 @@ FIGURES = ('pfm_loop',)
 
 
 def _options(parser: ArgumentParser) -> None:
-    parser.add_argument("--figures", metavar="DIR", help="where the table goes "
-                        "(default: OUT/figures)")
+    add_figures_option(parser)
     parser.add_argument("--trim-pointers", action="store_true", help="also fit each "
                         "chip's pointer entries (kept as OUT/pfm/pointer_trim_chipN.json, "
                         "for --pointer-trim) and measure the transfer with them; the "
@@ -43,11 +38,8 @@ def _options(parser: ArgumentParser) -> None:
 
 def main() -> None:
     args = parse(__doc__, trials=3, chips=3, engine=False, extra=_options)
-    figures = Path(args.figures or Path(args.out) / "figures")
-    require_writable(figures, "--figures")
-    spec = StudyRun(Path(args.out), figures, args.profile, args.chips, args.trials,
-                    args.workers, executor(args))
-    made = STUDY.run(spec, made_by="experiments/pfm_loop.py", trim=args.trim_pointers)
+    made = STUDY.run(study_spec(args), made_by="experiments/pfm_loop.py",
+                     trim=args.trim_pointers)
     print(made[0].read_text(), end="")
 
 

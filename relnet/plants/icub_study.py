@@ -50,14 +50,13 @@ def icub_trial(experiment: str, plant: str, kp: float, profile: str, chip_seed: 
     """One trial of ``experiment`` at ``kp`` for ``duration_s`` driving ``plant`` on
     calibrated chip ``chip_seed`` (its calibration kept under ``store``): its measures
     and trajectory."""
-    duration = duration_s
     settings = calibrated(LoopSettings(kp=kp, tau_s=0.75, profile=profile,
-                                       chip_seed=chip_seed, seed=seed, duration_s=duration,
+                                       chip_seed=chip_seed, seed=seed, duration_s=duration_s,
                                        engine=RUNTIME, plant=plant_of(plant)), store)
     result = run_closed_loop(make_schedule(experiment), settings, progress=False)
     s, m = result.series, result.measures
     return {"experiment": experiment, "plant": plant, "kp": kp, "chip_seed": chip_seed,
-            "seed": seed, "duration_s": duration, **{k: m.get(k) for k in KEPT},
+            "seed": seed, "duration_s": duration_s, **{k: m.get(k) for k in KEPT},
             # the trajectory (every 20 ms read), for the figure
             "t": np.round(s["t"], 4).tolist(), "position": np.round(s["position"], 5).tolist(),
             "target": np.round(s["target"], 5).tolist()}
