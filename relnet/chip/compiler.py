@@ -12,7 +12,7 @@ import tempfile
 from typing import Dict
 
 #: gcc flag that honours the ``omp simd`` pragma the compiled loop adds to the chip's
-#: state update (see :func:`relnet.control.compiled.build.vectorised`).
+#: state update (see :func:`relnet.chip.program_build.vectorised`).
 SIMD_FLAG = "-fopenmp-simd"
 
 

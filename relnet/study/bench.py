@@ -113,13 +113,13 @@ def standalone_bare(duration_s: float, profile_name: str = BENCH_PROFILE,
                     dt_ms: float = DEFAULT_DT_MS) -> dict[str, Any]:
     """RTF of the same bare network in Brian2's cpp_standalone (the reference limit), and
     its compile time; in a subprocess, since a device is chosen once per process. Built
-    as the compiled loop is (:func:`relnet.control.compiled.build.compile_program`),
+    as the compiled loop is (:func:`relnet.chip.program_build.compile_program`),
     so that the two differ only by the plant, encoder and decoder."""
     code = f"""
 import json, time
 from brian2 import second
 from relnet.chip.device import standalone_device
-from relnet.control.compiled.build import compile_program
+from relnet.chip.program_build import compile_program
 from relnet.study.bench import _bare_network
 project = "@SCRATCH@"
 with standalone_device(project) as device:

@@ -1,4 +1,4 @@
-"""The compiled program's build (:mod:`relnet.control.compiled.build`): the common headers
+"""The compiled program's build (:mod:`relnet.chip.program_build`): the common headers
 precompiled on a first build and gone after it, nothing rebuilt when nothing changed,
 and each object's code the same instruction for instruction with or without them."""
 import json
@@ -8,7 +8,7 @@ import sys
 
 import pytest
 
-from relnet.control.compiled.build import PCH, with_precompiled_header
+from relnet.chip.program_build import PCH, with_precompiled_header
 
 pytestmark = pytest.mark.skipif(shutil.which("g++") is None or shutil.which("objdump") is None,
                                 reason="needs g++ and objdump")
@@ -20,7 +20,7 @@ from brian2 import Network, ms
 from relnet.chip.device import standalone_device
 from relnet.chip.groups import make_neuron_group
 from relnet.chip.profiles import load_profile
-from relnet.control.compiled.build import compile_program
+from relnet.chip.program_build import compile_program
 folder = Path(sys.argv[1])
 with standalone_device(folder) as device:
     group = make_neuron_group(100, load_profile("ideal"), name="chip")

@@ -1,12 +1,12 @@
 """The chip's compiled state update vectorises on AVX2 as on AVX-512: the edits of
-:func:`relnet.control.compiled.build.vectorised` on Brian2's generated code."""
+:func:`relnet.chip.program_build.vectorised` on Brian2's generated code."""
 import shutil
 import subprocess
 import sys
 
 import pytest
 
-from relnet.control.compiled.build import _REFRACTORY, vectorised
+from relnet.chip.program_build import _REFRACTORY, vectorised
 
 GENERATE = """
 import sys

@@ -130,7 +130,7 @@ def test_the_sweep_lock_refuses_while_held(tmp_path):
 
 
 def test_a_damaged_compiled_program_is_dropped_and_said(tmp_path, capsys):
-    from relnet.control.compiled import build
+    from relnet.chip import program_build as build
     binary = tmp_path / "main"
     binary.write_bytes(b"\x7fELF a program")
     build.stamp(binary).write_text(build.digest(binary))

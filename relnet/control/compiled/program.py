@@ -24,12 +24,13 @@ from brian2 import amp, farad, get_unit, prefs, second
 from relnet.chip import equations
 from relnet.chip.device import standalone_device
 from relnet.chip.groups import derived_values, neuron_parameters
-from relnet.control.compiled.build import compile_program
-from relnet.control.compiled.cache import (Structure, building, claim_slot,
-                                           copy_built_program, seed_from_sibling)
+from relnet.chip.program_build import compile_program
+from relnet.chip.program_cache import (building, claim_slot, copy_built_program,
+                                       seed_from_sibling)
+from relnet.chip.stopwatch import make_stopwatch, steps_of
+from relnet.control.compiled.cache import Structure
 from relnet.control.compiled.models import (make_controller, make_generators, make_monitors,
-                                            make_schedule, make_stopwatch, make_traces,
-                                            steps_of)
+                                            make_schedule, make_traces)
 from relnet.control.compiled.run_args import Trial, run_values
 from relnet.control.yaw import YawParameters
 from relnet.errors import SimulationError, UsageError
@@ -126,7 +127,7 @@ class CompiledLoop:
                            inputs=self.generators, model=self.model)
         traces = make_traces(s, self.built.views["C"], self.controller)
         self.sensed, self.acted = make_monitors(s, self.controller, self.term_names)
-        self.stopwatch = make_stopwatch(s)
+        self.stopwatch = make_stopwatch(s.dt_ms)
         self.built.network.add(self.controller, traces, self.sensed, self.acted,
                                self.stopwatch)
         self.readers = (None if self.terms is None

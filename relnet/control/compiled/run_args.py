@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 from brian2 import Hz, second
 
-from relnet.control.compiled.models import steps_of
+from relnet.chip.stopwatch import steps_of
 from relnet.control.yaw import YawParameters
 from relnet.errors import UsageError
 from relnet.params import RUN, staged

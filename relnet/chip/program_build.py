@@ -27,7 +27,7 @@ from collections.abc import Callable
 from brian2 import prefs
 from brian2.codegen.cpp_prefs import get_compiler_and_args
 
-from relnet.control.compiled.cache import digest, stamp
+from relnet.chip.program_cache import digest, stamp
 
 _CLOCK_RESET = re.compile(r"^\s*_array_\w*clock_(timestep\[0\] = 0|t\[0\] = 0\.0);$")
 _IDLE_CLOCK = re.compile(r"^\s*\w+\.add\(&\w+, NULL\);$")
