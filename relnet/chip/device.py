@@ -21,6 +21,17 @@ from brian2.devices.device import RuntimeDevice, all_devices, reset_device
 from relnet.chip.compiler import SIMD_FLAG
 from relnet.errors import UsageError
 
+#: How many times this process has started Brian2's cpp_standalone device afresh: a
+#: program built at another count can no longer be run (:func:`standalone_generation`).
+_STARTS = [0]
+
+
+def standalone_generation() -> int:
+    """The number of programs this process has begun to build on the cpp_standalone
+    device (:func:`standalone_device`). Brian2 has one such device per process, and a
+    program can be run only until the next is begun, so a program kept for reuse keeps
+    this number and is built again when it has changed."""
+    return _STARTS[0]
 
 
 def require_runtime(what: str) -> None:
@@ -52,6 +63,7 @@ def standalone_device(directory: str | Path) -> Iterator[CPPStandaloneDevice]:
     # Brian2 has one cpp_standalone device per process: a new program starts it afresh
     # (a program built on it before can no longer be run)
     all_devices["cpp_standalone"].reinit()
+    _STARTS[0] += 1
     # Brian2 names an object after the living ones ("acted_codeobject_1" while an
     # "acted_codeobject" lives): with the old program's objects collected, a program
     # gets the names, and so the sources, it has in a new process, and its cached

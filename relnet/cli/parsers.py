@@ -162,7 +162,8 @@ def add_calibrate(sub: Any) -> None:
     p = sub.add_parser("calibrate", help="calibrate a chip from spikes: trim each hidden "
                        "neuron's A and B weights (CAM multiplicities)")
     add_chip(p, "profile", "model", "chip_seed", "mismatch", "dt_ms", "n", "without")
-    add_params(p, CalibrationSettings, only=("duration_s", "input_layer", "rest", "rest_s"))
+    add_params(p, CalibrationSettings, only=("duration_s", "input_layer", "rest", "rest_s",
+                                              "engine"))
     p.add_argument("--save", metavar="FILE", help="write FILE.npz (every choice and rate) "
                    "and FILE.json (the summary)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")

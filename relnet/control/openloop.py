@@ -207,7 +207,7 @@ def _hold_and_decode(built: Built, schedule: HeldPairs, settings: OpenLoopSettin
         if k != held[0]:
             held[0] = k
             a, b = schedule.points[k]
-            encoder.set(a if a is None else built.trim.encode(a), b)
+            encoder.set(a if a is None else built.trim.encode(a, b), b)
         encoder.apply()
 
     ops = [built.every(settings.encode_period_s, encode, when="start", name="encoder"),

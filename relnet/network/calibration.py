@@ -52,9 +52,12 @@ from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.chip.model import load_model
 from relnet.errors import PlacementError, UsageError
 from relnet.netlist.checker import check
-from relnet.network.calibration_bench import Bench
-from relnet.network.calibration_rest import REST_PASSES, calibrate_rests
-from relnet.network.calibration_record import (Calibration, CalibrationSettings,
+from relnet.chip.compiler import compiler_works
+from relnet.network.calibration_bench import SIMULATIONS, Bench
+from relnet.network.calibration_program import BenchTiming, CompiledBench
+from relnet.network.calibration_rest import (DECODE_PERIOD_S, ENCODE_PERIOD_S, FOLLOW_HZ,
+                                             REST_PASSES, SLOPE_PAIRS, calibrate_rests)
+from relnet.network.calibration_record import (ENGINE_WORDS, Calibration, CalibrationSettings,
                                                half_to_twice, hidden_projections,
                                                input_projections, twin_projections)
 
@@ -111,9 +114,12 @@ def calibrate(netlist: "Netlist", profile: "Profile", mismatch_seed: "int | None
     total = (sum(len(half_to_twice(p)) for p in inputs.values()) + 2 * top + top * top
              + (len(half_to_twice(next(iter(twins.values())))) if twins else 0)
              + (REST_PASSES if cfg.rest else 0))
-    with tqdm(total=total, desc="calibration", unit="config", disable=not progress,
-              leave=False) as bar:
-        bench = Bench(netlist, profile, mismatch_seed, cfg, dt_ms or DEFAULT_DT_MS, model, bar)
+    # the bench compiled as one program (relnet.network.calibration_program), or not
+    engine = bench_engine(cfg.engine)
+    with tqdm(total=total, desc=f"calibration ({ENGINE_WORDS[engine]})", unit="config",
+              disable=not progress, leave=False) as bar:
+        bench = make_bench(engine, netlist, profile, mismatch_seed, cfg,
+                           dt_ms or DEFAULT_DT_MS, model, bar)
         layer = _choose_input_layer(bench, inputs, profile)
         hidden, measured, target = _choose_hidden(bench, roles, profile)
         if twins:
@@ -126,21 +132,40 @@ def calibrate(netlist: "Netlist", profile: "Profile", mismatch_seed: "int | None
                              rates=measured,
                              inputs={x: {"m_in": c["m_in"]} for x, c in layer.items()},
                              dt_ms=float(dt_ms or DEFAULT_DT_MS),
-                             profile_digest=profile.digest, model_digest=model.digest)
+                             profile_digest=profile.digest, model_digest=model.digest,
+                             engine=engine)
         if cfg.rest:
-            result.rest = _rest_phase(result, bench, mismatch_seed, bar)
+            # the last phase: the rests of the chip as calibrated so far, the trim that
+            # puts them on target, and the rests with it
+            result.rest = calibrate_rests(bench.on(applied(result, netlist, profile)), bar)
     return result
 
 
-def _rest_phase(result: Calibration, bench: Bench, mismatch_seed: "int | None",
-                bar: "tqdm") -> dict:
-    """The last phase (:mod:`relnet.network.calibration_rest`): the rests of the chip as
-    calibrated so far, the trim that puts them on target, and the rests with it."""
-    calibrated_net = applied(result, bench.netlist, bench.profile)
-    on_chip = Bench(calibrated_net, bench.profile, mismatch_seed, bench.cfg,
-                    bench.dt_ms, bench.model, bar)
-    on_chip.calls = bench.calls
-    return calibrate_rests(on_chip, bar)
+def bench_engine(engine: str) -> str:
+    """``"standalone"`` or ``"runtime"``: ``engine`` itself, or for ``"auto"`` the
+    compiled bench where a C++ compiler works (:func:`relnet.chip.compiler.compiler_works`)."""
+    if engine not in ("auto", *ENGINE_WORDS):
+        raise UsageError(f"calibration engine {engine!r}: one of auto, "
+                         f"{', '.join(ENGINE_WORDS)}")
+    if engine == "auto":
+        return "standalone" if compiler_works() else "runtime"
+    return engine
+
+
+def make_bench(engine: str, netlist: Netlist, profile: Profile, mismatch_seed: int | None,
+               cfg: CalibrationSettings, dt_ms: float, model: NeuronModel,
+               bar: "tqdm") -> Bench:
+    """The calibration's bench on ``engine`` (``"standalone"`` or ``"runtime"``); the
+    compiled one runs as many copies at once as the rest phase's loops split in two
+    (at least as many as the default settings' do, so that shorter calibrations share
+    their program)."""
+    if engine == "runtime":
+        return Bench(netlist, profile, mismatch_seed, cfg, dt_ms, model, bar)
+    # each rest pass holds half the slope's pairs beside its targets' loops
+    loops = max(cfg.rest_points, CalibrationSettings().rest_points) + len(SLOPE_PAIRS) // 2
+    timing = BenchTiming(copies=-(-loops // SIMULATIONS), encode_period_s=ENCODE_PERIOD_S,
+                         decode_period_s=DECODE_PERIOD_S, follow_hz=FOLLOW_HZ)
+    return CompiledBench(netlist, profile, mismatch_seed, cfg, dt_ms, model, bar, timing)
 
 
 def _choose_input_layer(bench: Bench, inputs: dict, profile: Profile) -> dict[str, Any]:

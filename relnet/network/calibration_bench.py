@@ -82,11 +82,15 @@ class Bench:
     its neurons emptied; :meth:`count` measures configurations side by side. The
     generators' projections keep their CAM counts unless :meth:`keep` sets others."""
 
+    #: Brian2's device the simulations run on (the compiled bench's: standalone)
+    engine = "runtime"
+
     def __init__(self, netlist: Netlist, profile: Profile, mismatch_seed: int | None,
                  cfg: CalibrationSettings, dt_ms: float, model: NeuronModel | None,
                  bar: Any) -> None:
         refuse_biases(netlist, profile)
         self.netlist, self.profile, self.cfg, self.model = netlist, profile, cfg, model
+        self.mismatch_seed = mismatch_seed
         self.dt_ms, self.bar = dt_ms, bar
         self.values = neuron_parameters(netlist.neurons, profile,
                                         core_parameters(netlist, profile), seed=mismatch_seed,
@@ -94,6 +98,13 @@ class Bench:
         self.kinds = {p.name: p.kind for p in netlist.populations}
         self.kept: Dict[int, np.ndarray] = {}
         self.calls = 0
+
+    def on(self, netlist: Netlist) -> Bench:
+        """This bench with ``netlist``'s CAM counts (the same chip), its calls counted on."""
+        other = Bench(netlist, self.profile, self.mismatch_seed, self.cfg, self.dt_ms,
+                      self.model, self.bar)
+        other.calls = self.calls
+        return other
 
     def rates_of(self, pop: str, hz: np.ndarray) -> np.ndarray:
         """The entries of ``hz`` (one per chip neuron) that belong to ``pop``."""

@@ -53,9 +53,19 @@ class CalibrationSettings:
                        "the target's encoding and the command's gain to put it on target",
                        kind=bool, negate=True)
     rest_points: int = 13        # targets over [0.1, 0.9] the rests are measured at
-    rest_settle_s: float = 1.5   # the copies' loops settle this long before the window
-    rest_s: float = param(2.0, "--rest-window", "how long each rest is averaged",
+    rest_settle_s: float = 1.0   # the copies' loops settle this long before the window
+    #: 10 s: a rest's noise (its standard error) is then about 0.003, the 2 s it was
+    #: left 0.008 (docs/notes/compiled-calibration.md)
+    rest_s: float = param(10.0, "--rest-window", "how long each rest is averaged",
                           unit="s", low=0.0, low_open=True, metavar="S")
+
+    #: how, not what: which Brian2 device runs the bench (a kept calibration serves
+    #: whichever measured it)
+    engine: str = param("auto", "--engine", "standalone (the bench compiled as one "
+                        "cpp_standalone program, built once per network structure), runtime "
+                        "(Brian2's runtime device, several times slower) or auto (standalone "
+                        "where a C++ compiler works)", kind=str,
+                        choices=("auto", "standalone", "runtime"), metavar="ENGINE")
 
     def __post_init__(self) -> None:
         check_declared(self)
@@ -71,6 +81,9 @@ class CalibrationSettings:
             raise UsageError(f"calibration max_per_input = {self.max_per_input!r}: "
                              f"a whole number >= 1")
 
+#: How the report names the engine that measured a calibration.
+ENGINE_WORDS = {"standalone": "compiled bench", "runtime": "runtime engine"}
+
 #: The calibration file's format: 2 adds the rest trim; a kept file of format 1 is
 #: measured again, a file given by name is used without a trim.
 FORMAT = 2
@@ -79,6 +92,8 @@ FORMAT = 2
 REST = "rest"
 REST_ARRAYS = ("targets", "encoded", "before", "after")
 REST_NUMBERS = ("gain", "slope_before", "slope_after")
+#: The rests' noise (each rest's standard error over its window), in files that have it.
+REST_NOISE = ("noise_before", "noise_after")
 
 #: Environment variable naming the folder of kept calibrations (default: the user cache).
 CALIBRATION_ENV = "RELNET_CALIBRATION_DIR"
@@ -121,6 +136,8 @@ class Calibration:
     rest: dict = field(default_factory=dict, repr=False)
     #: what the file holds: 1, the CAM counts; 2, also the rest trim
     format: int = FORMAT
+    #: the engine that measured it: "standalone" (compiled) or "runtime"; a record
+    engine: Optional[str] = None
 
     def rest_trim(self) -> RestTrim:
         """The host's share of this calibration (:data:`NO_TRIM` if it measured none)."""
@@ -144,7 +161,8 @@ class Calibration:
                 "worst_rest_offset_after": _worst(r["after"], r["targets"]),
                 "slope_before": _f(r["slope_before"]), "slope_after": _f(r["slope_after"]),
                 "gain": _f(r["gain"]),
-                "worst_shift": _f(np.max(np.abs(np.subtract(r["encoded"], r["targets"]))))}
+                "worst_shift": _f(np.max(np.abs(np.subtract(r["encoded"], r["targets"])))),
+                **_noise_summary(r)}
 
     def apply(self, netlist: Netlist) -> Netlist:
         """Return a copy of ``netlist`` with the calibrated multiplicities (A -> H,
@@ -226,7 +244,9 @@ class Calibration:
         """The readable report of ``relnet calibrate``."""
         lines = [f"calibration of {self.netlist} on {self.profile}, chip seed "
                  f"{self.mismatch_seed}: target {self.target_hz:.1f} Hz with both inputs (the "
-                 f"median at the nominal weights)", "",
+                 f"median at the nominal weights)"
+                 + (f"; measured on the {ENGINE_WORDS.get(self.engine, self.engine)}"
+                    if self.engine else ""), "",
                  f"  {'population':<10} {'neurons':>7} {'off':>4} {'rate before (Hz)':>17} "
                  f"{'spread after':>12}  multiplicities used"]
         for pop, row in self.summary().items():
@@ -247,7 +267,10 @@ class Calibration:
                     f"trim, {worst('worst_rest_offset_after')} after",
                 f"  slope of c across the diagonal {rest['slope_before']:.3f}, gain "
                 f"{rest['gain']:.3f}; the target's encoding shifted by at most "
-                f"{rest['worst_shift']:.3f}"]
+                f"{rest['worst_shift']:.3f}"] + (
+            [f"  each rest averaged over {self.settings.get('rest_s')} s: noise (standard "
+             f"error) {rest['rest_noise']:.4f} rms, {rest['rest_noise_worst']:.4f} at worst"]
+            if rest.get("rest_noise") is not None else [])
 
     def _spread(self, pop: str, on: np.ndarray | None) -> dict[str, float | None]:
         rates = self.rates.get(pop)
@@ -264,7 +287,7 @@ class Calibration:
                 "netlist": self.netlist, "settings": self.settings,
                 "target_hz": self.target_hz, "dt_ms": self.dt_ms,
                 "profile_digest": self.profile_digest, "model_digest": self.model_digest,
-                "format": self.format, "populations": self.summary(),
+                "format": self.format, "engine": self.engine, "populations": self.summary(),
                 "rest": self.rest_summary()}
 
     def save(self, path: str | Path) -> None:
@@ -278,7 +301,7 @@ class Calibration:
         arrays.update({f"{pop}.{key}": value for pop, rates in self.rates.items()
                        for key, value in rates.items()})
         arrays.update({f"{REST}.{key}": np.asarray(self.rest[key], float)
-                       for key in REST_ARRAYS if self.rest})
+                       for key in REST_ARRAYS + REST_NOISE if key in self.rest})
         meta = {k: v for k, v in self.to_json().items() if k not in ("populations", "rest")}
         if self.rest:
             meta[REST] = {key: float(self.rest[key]) for key in REST_NUMBERS}
@@ -328,7 +351,7 @@ class Calibration:
         return cls(rates=rates, hidden=hidden, inputs=inputs, dt_ms=meta.get("dt_ms"),
                    profile_digest=meta.get("profile_digest"),
                    model_digest=meta.get("model_digest"), rest=rest, format=int(version),
-                   **fields)
+                   engine=meta.get("engine"), **fields)
 
 
 def _require_weights(path: str | Path, hidden: Mapping[str, Any],
@@ -370,8 +393,22 @@ def _require_rest(path: str | Path, rest: Mapping[str, Any] | None) -> None:
         raise UsageError(f"{path}: {err}") from None
 
 
-def _list(values: Any) -> list[float | None]:
-    return [_f(x) if np.isfinite(x) else None for x in np.asarray(values, float)]
+def _noise_summary(rest: Mapping[str, Any]) -> dict[str, Any]:
+    """The rests' noise, where measured: each rest's standard error over its window
+    (before and after the trim), their root mean square and the largest."""
+    if not all(key in rest for key in REST_NOISE):
+        return {}
+    both = np.concatenate([np.asarray(rest[key], float) for key in REST_NOISE])
+    both = both[np.isfinite(both)]
+    return {"noise_before": _list(rest["noise_before"], 4),
+            "noise_after": _list(rest["noise_after"], 4),
+            "rest_noise": round(float(np.sqrt(np.mean(both ** 2))), 4) if len(both) else None,
+            "rest_noise_worst": round(float(np.max(both)), 4) if len(both) else None}
+
+
+def _list(values: Any, digits: int = 3) -> list[float | None]:
+    return [round(float(x), digits) if np.isfinite(x) else None
+            for x in np.asarray(values, float)]
 
 
 def _worst(rests: Any, targets: Any) -> float | None:

@@ -31,6 +31,7 @@ from brian2 import seed as brian_seed
 from relnet.chip.codegen import code_object_class
 from relnet.network.builder import every
 from relnet.network.calibration_bench import SIMULATIONS, Bench, side_by_side
+from relnet.network.calibration_program import CompiledBench
 from relnet.network.chip_settings import ChipSettings
 from relnet.network.encoding import (LOOP_TAU_S, LOOP_TRACE_RULE, SIGMA, TraceDecoder,
                                      gaussian_rates)
@@ -58,6 +59,8 @@ SLOPE_PAIRS = ((0.3, 0.2), (0.3, -0.2), (0.7, 0.2), (0.7, -0.2))
 NOMINAL_SLOPE = 1.0
 #: Bench simulations the phase runs (the progress bar's share): the rests, then again.
 REST_PASSES = 2
+#: A rest's window is cut into this many parts to measure its noise (:func:`window_mean`).
+NOISE_BATCHES = 4
 #: The gain the trim may set, at most this far from 1 either way.
 GAIN_RANGE = (0.75, 1.33)
 
@@ -70,6 +73,7 @@ class Rests:
     encoded: np.ndarray    #: what A encoded for each
     rests: np.ndarray      #: the mean b over the window (nan: C silent)
     slope: float           #: mean dc / d(a - b) over :data:`SLOPE_PAIRS` (nan: none)
+    noise: np.ndarray      #: each rest's standard error (:func:`window_mean`)
 
     def offsets(self) -> np.ndarray:
         """rest - target, per target."""
@@ -93,11 +97,16 @@ def calibrate_rests(bench: Bench, progress: "tqdm") -> Dict[str, object]:
     <relnet.network.calibration_record.Calibration.rest>` holds (``slope_after`` is the
     measured slope times the gain: the gain acts on the host, not on the chip)."""
     targets = rest_targets(bench.cfg.rest_points)
-    before = measure_rests(bench, targets, targets, with_slope=True)
+    # the held pairs are half in each pass (they encode a and b as given, trim or not),
+    # so that a pass's copies are fewer
+    half = len(SLOPE_PAIRS) // 2
+    before = measure_rests(bench, targets, targets, SLOPE_PAIRS[:half])
     progress.update(1)
     encoded = _inverse(before)
-    after = measure_rests(bench, targets, encoded, with_slope=False)
+    after = measure_rests(bench, targets, encoded, SLOPE_PAIRS[half:])
     progress.update(1)
+    slopes = [x for x in (before.slope, after.slope) if np.isfinite(x)]
+    before.slope = float(np.mean(slopes)) if slopes else float("nan")
     worse = ~(np.abs(after.offsets()) < np.abs(before.offsets()))
     encoded = np.where(worse, targets, encoded)
     after.rests = np.where(worse, before.rests, after.rests)
@@ -107,7 +116,8 @@ def calibrate_rests(bench: Bench, progress: "tqdm") -> Dict[str, object]:
     RestTrim(tuple(targets.tolist()), tuple(encoded.tolist()), gain)   # checks it
     return {"targets": targets, "encoded": encoded, "before": before.rests,
             "after": after.rests, "gain": gain, "slope_before": before.slope,
-            "slope_after": before.slope * gain}
+            "slope_after": before.slope * gain, "noise_before": before.noise,
+            "noise_after": np.where(worse, before.noise, after.noise)}
 
 
 def _inverse(rests: Rests) -> np.ndarray:
@@ -133,32 +143,67 @@ def _inverse(rests: Rests) -> np.ndarray:
 
 
 def measure_rests(bench: Bench, targets: np.ndarray, encoded: np.ndarray,
-                  with_slope: bool) -> Rests:
+                  slope_pairs: Sequence[tuple[float, float]] = ()) -> Rests:
     """The rests of the loop with A encoding ``encoded[k]`` for target ``targets[k]``
-    (and, ``with_slope``, the slope from :data:`SLOPE_PAIRS`), on copies of
-    ``bench``'s chip side by side."""
-    held = [(b + d, b) for b, d in SLOPE_PAIRS] if with_slope else []
+    (and the slope of c from ``slope_pairs``, some of :data:`SLOPE_PAIRS`), on copies of
+    ``bench``'s chip side by side, compiled or not (``bench.engine``)."""
+    held = [(b + d, b) for b, d in slope_pairs]
     drives = [(float(e), float(a), True) for e, a in zip(encoded, targets)]
     drives += [(a, b, False) for a, b in held]
+    cfg = bench.cfg
+    if isinstance(bench, CompiledBench):
+        weights = loop_weights(bench)
+        samples = bench.follow([(weights, (a, b), f) for a, b, f in drives],
+                               cfg.settle_s + cfg.rest_settle_s,
+                               cfg.settle_s + cfg.rest_settle_s + cfg.rest_s)
+    else:
+        samples = _runtime_samples(bench, drives)
+    means, noise = np.array([window_mean(list(x)) for x in samples]).T
+    rests = means[:len(targets)]
+    slopes = [c / (a - b) for (a, b), c in zip(held, means[len(targets):]) if np.isfinite(c)]
+    return Rests(np.asarray(targets, float), np.asarray(encoded, float), rests,
+                 float(np.mean(slopes)) if slopes else float("nan"),
+                 noise[:len(targets)])
+
+
+def window_mean(samples: Sequence[float]) -> tuple[float, float]:
+    """The mean of one copy's samples over the window, and its noise: the standard
+    error of the means of :data:`NOISE_BATCHES` consecutive parts of the window (the
+    loop's samples are correlated over about its 0.5 s time constant, so the samples'
+    own spread would understate it). nan where there are no samples (C silent)."""
+    x = np.asarray(samples, float)
+    if len(x) == 0:
+        return float("nan"), float("nan")
+    if len(x) < 2 * NOISE_BATCHES:
+        return float(x.mean()), float("nan")
+    parts = [part.mean() for part in np.array_split(x, NOISE_BATCHES)]
+    return float(x.mean()), float(np.std(parts, ddof=1) / np.sqrt(NOISE_BATCHES))
+
+
+def loop_weights(bench: Bench) -> list:
+    """The copies' connections between chip neurons: all of the chip's, as calibrated."""
+    return [(p, p.multiplicity) for p in bench.netlist.projections
+            if bench.kinds[p.pre] != "input"]
+
+
+def _runtime_samples(bench: Bench, drives: Sequence[tuple]) -> List[Any]:
+    """Each drive's samples over the window, on the runtime engine: the drives split
+    among :data:`SIMULATIONS` simulations, side by side."""
     parts = [part for part in (drives[k::SIMULATIONS] for k in range(SIMULATIONS)) if part]
     measured = side_by_side(lambda part, seed: _follow(bench, part, seed),
                             list(zip(parts, bench.seeds(len(parts)))))
     out: List[Any] = [None] * len(drives)
     for k, values in enumerate(measured):
         out[k::SIMULATIONS] = values
-    rests = np.array(out[:len(targets)])
-    slopes = [c / (a - b) for (a, b), c in zip(held, out[len(targets):]) if np.isfinite(c)]
-    return Rests(np.asarray(targets, float), np.asarray(encoded, float), rests,
-                 float(np.mean(slopes)) if slopes else float("nan"))
+    return out
 
 
-def _follow(bench: Bench, drives: Sequence[tuple], seed: int) -> List[float]:
+def _follow(bench: Bench, drives: Sequence[tuple], seed: int) -> List[List[float]]:
     """One simulation of ``drives`` ([(a encoded, b start, follows)]): for a copy that
-    follows, its mean b over the window; for one held, its mean c."""
+    follows, its b at every encoder period of the window; for one held, its c at every
+    decoder period of the window at which C spoke."""
     cfg = bench.cfg
-    weights = [(p, p.multiplicity) for p in bench.netlist.projections
-               if bench.kinds[p.pre] != "input"]
-    copies = bench.copies([(weights, (a, b)) for a, b, _ in drives])
+    copies = bench.copies([(loop_weights(bench), (a, b)) for a, b, _ in drives])
     loop = _CopyLoop(copies, np.array([[a, b] for a, b, _ in drives], float),
                      np.array([f for _, _, f in drives]), cfg.rate_hz)
     brian_seed(seed)
@@ -174,7 +219,7 @@ def _follow(bench: Bench, drives: Sequence[tuple], seed: int) -> List[float]:
     network.run((cfg.settle_s + cfg.rest_settle_s) * second, namespace={})
     loop.start_averaging()
     network.run(cfg.rest_s * second, namespace={})
-    return loop.means()
+    return loop.samples
 
 
 class _CopyLoop:
@@ -187,7 +232,7 @@ class _CopyLoop:
         self.per, (_, self.c_first, self.c_size) = layout.neurons, layout.chip["C"]
         self.blocks = [layout.inputs[x][1:] for x in ("A_in", "B_in")]
         self.velocity, self.c = np.zeros(len(values)), np.full(len(values), np.nan)
-        self.sums, self.count = np.zeros(len(values)), np.zeros(len(values))
+        self.samples: List[List[float]] = [[] for _ in range(len(values))]
         self.averaging = False
         self.network: Any = None
         self.readers: List[Any] = []
@@ -226,11 +271,5 @@ class _CopyLoop:
         self.copies.generators.rates_ = self.rates.ravel()
 
     def _add(self, value: np.ndarray) -> None:
-        seen = np.isfinite(value)
-        self.sums[seen] += value[seen]
-        self.count += seen
-
-    def means(self) -> List[float]:
-        """Each copy's mean b (a joint) or c (held) over the window (nan: none)."""
-        return np.where(self.count > 0, self.sums / np.maximum(self.count, 1),
-                        np.nan).tolist()
+        for k in np.flatnonzero(np.isfinite(value)):
+            self.samples[k].append(float(value[k]))

@@ -171,6 +171,11 @@ def unusable(path: str | Path, profile: Profile, mismatch_seed: int | None, netl
     return _other_method(kept.settings)
 
 
+#: Calibration settings that say how it was measured, not what: a kept calibration
+#: serves whichever engine measured it.
+HOW_NOT_WHAT = ("engine",)
+
+
 def _other_method(measured_with: dict) -> "str | None":
     """Why a kept calibration measured with settings ``measured_with`` is not the one a
     calibration on first use makes now (a setting of
@@ -178,6 +183,8 @@ def _other_method(measured_with: dict) -> "str | None":
     default has changed since, or that this relnet does not know), or None."""
     now = asdict(calibration.CalibrationSettings())
     for key in sorted(set(now) | set(measured_with)):
+        if key in HOW_NOT_WHAT:
+            continue
         if measured_with.get(key) != now.get(key):
             return (f"it was measured with {key} = {measured_with.get(key)!r}, a "
                     f"calibration now uses {now.get(key)!r}")

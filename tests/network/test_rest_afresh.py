@@ -10,7 +10,6 @@ from relnet.chip.equations import DEFAULT_DT_MS
 from relnet.chip.model import load_model
 from relnet.chip.profiles import load_profile
 from relnet.network import calibration
-from relnet.network.calibration_bench import Bench
 from relnet.network.calibration_rest import measure_rests
 from relnet.network.chip_settings import ChipSettings
 from relnet.network.prepare import resolve_chip
@@ -35,13 +34,13 @@ def _afresh(chip_seed):
     chip = resolve_chip(ChipSettings(profile=profile.name, chip_seed=chip_seed), profile)
     net, seed, cal = placed_netlist(profile), chip.mismatch_seed, chip.calibration
     cfg = calibration.CalibrationSettings(seed=99)
-    bench = Bench(calibration.applied(cal, net, profile), profile, seed, cfg, DEFAULT_DT_MS,
-                  load_model(None), tqdm(disable=True))
+    bench = calibration.make_bench(calibration.bench_engine(cfg.engine),
+                                   calibration.applied(cal, net, profile), profile, seed, cfg,
+                                   DEFAULT_DT_MS, load_model(None), tqdm(disable=True))
     targets, trim = np.asarray(cal.rest["targets"]), cal.rest_trim()
-    raw = measure_rests(bench, targets, targets, with_slope=False)
-    again = measure_rests(bench, targets, targets, with_slope=False)
-    trimmed = measure_rests(bench, targets, np.array([trim.encode(a) for a in targets]),
-                            with_slope=False)
+    raw = measure_rests(bench, targets, targets)
+    again = measure_rests(bench, targets, targets)
+    trimmed = measure_rests(bench, targets, np.array([trim.encode(a) for a in targets]))
     return raw, again, trimmed
 
 
@@ -55,7 +54,7 @@ def test_no_target_rests_further_off_trimmed_than_raw_beyond_the_noise(chip_seed
     matters, its rms offset below the raw chip's."""
     raw, again, trimmed = _afresh(chip_seed)
     noise = float(np.sqrt(np.mean((raw.rests - again.rests) ** 2)))
-    assert 0 < noise < 0.02, noise                # what a 2 s rest window gives
+    assert 0 < noise < 0.012, noise               # what an 8 s rest window gives
     worse = np.abs(trimmed.offsets()) - np.abs(raw.offsets())
     assert np.all(worse <= NOISES * noise), dict(zip(raw.targets.round(3), worse.round(4)))
     rms = lambda r: float(np.sqrt(np.mean(r.offsets() ** 2)))   # noqa: E731

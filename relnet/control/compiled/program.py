@@ -22,7 +22,7 @@ import numpy as np
 from brian2 import amp, farad, get_unit, prefs, second
 
 from relnet.chip import equations
-from relnet.chip.device import standalone_device
+from relnet.chip.device import standalone_device, standalone_generation
 from relnet.chip.groups import derived_values, neuron_parameters
 from relnet.chip.program_build import compile_program
 from relnet.chip.program_cache import (building, claim_slot, copy_built_program,
@@ -71,6 +71,8 @@ class CompiledLoop:
         self.directory: Path | None = Path(directory) if directory else None
         self.lock: IO[str] | None = None
         self.runs, self.build_s = 0, 0.0
+        #: the device's start this program was built on (it runs until the next)
+        self.generation = -1
         self.device: Any = None            # Brian2's cpp_standalone device, once built
 
     def compile(self) -> CompiledLoop:
@@ -92,7 +94,7 @@ class CompiledLoop:
         assert self.directory is not None, "compile() gives the program its folder"
         self.directory.mkdir(parents=True, exist_ok=True)
         with standalone_device(self.directory) as device:
-            self.device = device
+            self.device, self.generation = device, standalone_generation()
             self._create()
             compile_program(device, self.directory, self.built.neurons.name)
 
@@ -105,8 +107,8 @@ class CompiledLoop:
             self.lock = None
         if getattr(self, "built", None) is not None:
             self.built.release()
-        for name in ("controller", "generators", "target_schedule", "held_b", "sensed",
-                     "acted", "stopwatch", "readers", "terms", "term_names", "device"):
+        for name in ("controller", "generators", "target_schedule", "held_b", "trim_shift",
+                     "sensed", "acted", "stopwatch", "readers", "terms", "term_names", "device"):
             setattr(self, name, None)
 
     def _create(self) -> None:
@@ -121,8 +123,10 @@ class CompiledLoop:
         self.controller = make_controller(s, self.term_names, yaw)
         self.target_schedule = make_schedule(s, "target_schedule")
         self.held_b = make_schedule(s, "held_b")
+        self.trim_shift = make_schedule(s, "trim_shift")
         self.generators = make_generators(s, self.netlist, self.controller,
-                                          (self.target_schedule, self.held_b), yaw)
+                                          (self.target_schedule, self.held_b,
+                                           self.trim_shift), yaw)
         self.built = build(self.netlist, self.profile, seed=None, dt_ms=s.dt_ms,
                            inputs=self.generators, model=self.model)
         traces = make_traces(s, self.built.views["C"], self.controller)
@@ -167,11 +171,12 @@ class CompiledLoop:
         held_b = getattr(schedule, "b", None)
         start = settings.start if settings.start is not None else schedule(0.0)
         ctl = self.controller
+        targets = self._per_read(schedule, times)
         args.update({
-            # A encodes the target as the calibration's trim has it (the series records
-            # the target itself)
-            self.target_schedule: np.array([chip.trim.encode(a) for a in
-                                            self._per_read(schedule, times)]),
+            # A encodes the target shifted by the calibration's trim near the joint (the
+            # series records the target itself)
+            self.target_schedule: targets,
+            self.trim_shift: np.array([chip.trim.shifted(a) - a for a in targets]),
             self.held_b: self._per_read(held_b, times),
             self.generators.holds_b: float(held_b is not None),
         })

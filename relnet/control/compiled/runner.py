@@ -8,6 +8,7 @@ from typing import Any, Dict, TYPE_CHECKING
 
 import numpy as np
 
+from relnet.chip.device import standalone_generation
 from relnet.control.compiled.cache import Structure
 from relnet.control.compiled.program import CompiledLoop
 from relnet.control.yaw import YawParameters
@@ -28,7 +29,8 @@ def compiled_loop(structure: Structure, profile: Profile, model: NeuronModel,
     """This process's compiled program of ``structure`` (building it if this is the
     first trial of that structure here; the compiler only redoes what changed)."""
     loop = _CURRENT.get("loop")
-    if loop is None or loop.structure != structure:
+    # another program built since (a compiled calibration's) ended this one's device
+    if loop is None or loop.structure != structure or loop.generation != standalone_generation():
         if progress:
             print(f"building the compiled loop for trials up to {structure.capacity_s:g} s "
                   f"on {structure.profile} (the first build compiles, about 10 s)",
