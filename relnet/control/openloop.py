@@ -44,11 +44,12 @@ class OpenLoopResult:
     sim_s: float
     brian_objects: int
     series: dict = field(default_factory=dict, repr=False)
-    #: the chip's rest trim (:meth:`relnet.network.rest_trim.RestTrim.recorded`)
+    #: the chip's rest trim (:meth:`relnet.network.rest_trim.RestTrim.recorded`): the
+    #: closed loop's; the open loop does not apply it (``trim_applied``)
     trim: dict = field(default_factory=lambda: {"trim_gain": 1.0, "trim_worst_shift": 0.0})
 
     def to_json(self) -> dict[str, Any]:
-        return {**self.trim, "rmse": self.rmse, "max_abs_err": self.max_abs_err,
+        return {**self.trim, "trim_applied": False, "rmse": self.rmse, "max_abs_err": self.max_abs_err,
                 "latency_s": self.latency_s, "points": self.points,
                 "wall_s": self.wall_s, "sim_s": self.sim_s,
                 "wall_per_sim_s": self.wall_s / self.sim_s if self.sim_s else None,
@@ -64,8 +65,9 @@ class OpenLoopResult:
                  + calibration_note(s),
                  "", f"  {'a':>6} {'b':>6} {'a-b':>7} {'decoded':>8} {'error':>7}"]
         if self.trim["trim_worst_shift"]:
-            lines[1:1] = [f"  A encodes each target as the calibration's rest trim has it "
-                          f"(shifted by at most {self.trim['trim_worst_shift']:.3f})"]
+            lines[1:1] = [f"  A encodes each target itself: the calibration's rest trim "
+                          f"(a shift of at most {self.trim['trim_worst_shift']:.3f}) puts a "
+                          f"closed loop's rest on target, and is not applied here"]
         lines += [f"  {a:6.3f} {b:6.3f} {a - b:7.3f} {c:8.3f} {c - (a - b):7.3f}"
                   for a, b, c in self.points]
         lines += ["", f"  RMSE {self.rmse:.4f}, max |error| {self.max_abs_err:.4f}, median "
@@ -207,7 +209,8 @@ def _hold_and_decode(built: Built, schedule: HeldPairs, settings: OpenLoopSettin
         if k != held[0]:
             held[0] = k
             a, b = schedule.points[k]
-            encoder.set(a if a is None else built.trim.encode(a, b), b)
+            # no rest trim: it moves c's zero where a loop rests, and off a - b elsewhere
+            encoder.set(a, b)
         encoder.apply()
 
     ops = [built.every(settings.encode_period_s, encode, when="start", name="encoder"),

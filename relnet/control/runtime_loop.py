@@ -80,8 +80,7 @@ class _Loop:
                                   f"its state is not finite")
         # the encoder reads within the joint's range; a plant overshooting its own
         # limits by a rounding error is read at the limit
-        sensed = min(1.0, max(0.0, b))
-        self.encoder.set(self.built.trim.encode(a, sensed), sensed)
+        self.encoder.set(self.built.trim.encode(a), min(1.0, max(0.0, b)))
         self.encoder.apply()
         for key, value in (("t", t), ("target", a), ("position", b)):
             self.rec[key].append(value)

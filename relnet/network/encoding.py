@@ -70,14 +70,11 @@ holds_b : 1 (shared, constant)  # 1: B_in encodes the held schedule (open loop),
 GENERATOR_THRESHOLD = "rand() < rate * dt"
 
 #: Paper Eq. 1, with the plant's angle read as the encoder does (normalised, within the
-#: joint's range) and the target from the schedule's TimedArray, shifted by the rest
-#: trim's ``trim_shift`` as near the joint is to it
-#: (:func:`relnet.network.rest_trim.nearness`); in the open loop B encodes its own held
-#: schedule instead of the plant.
+#: joint's range) and the target from the schedule's TimedArray; in the open loop B
+#: encodes its own held schedule instead of the plant.
 ENCODE = """
 b_value = holds_b * held_b(t) + (1 - holds_b) * clip((theta_plant * 180 / pi + limit_deg) / (2 * limit_deg), 0, 1)
-near = clip((trim_far - abs(target_schedule(t) - b_value)) / (trim_far - trim_near), 0, 1)
-value = reads_plant * b_value + (1 - reads_plant) * (target_schedule(t) + near * trim_shift(t))
+value = reads_plant * b_value + (1 - reads_plant) * target_schedule(t)
 rate = encodes * rate_max * exp(-(k_in - value * (n_in - 1))**2 / (2 * sigma**2))
 """
 

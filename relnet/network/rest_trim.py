@@ -11,32 +11,14 @@ A encode, for a target ``a``, the value ``encoded(a)`` at which the calibration 
 the loop to rest on ``a`` (:mod:`relnet.network.calibration_rest`). The gain scales the
 command so that the slope of c across the diagonal is the same on every chip.
 
-The shift belongs where the loop rests: with the joint near the target. Far from it c
-should read a - b, and an A shifted by ``encoded(a) - a`` reads it off by the shift (on
-chip 1, random pairs the calibration did not use decoded at RMSE 0.040 trimmed against
-0.029 untrimmed, the worst where |a - b| nears 0.8). So the shift acts in full while
-|a - b| is within :data:`TRIM_NEAR`, fades out by :data:`TRIM_FAR` and is off beyond
-(:meth:`RestTrim.encode` given ``b``).
-
 :data:`NO_TRIM` is the identity: a raw chip, or a calibration that measured none.
 """
 from dataclasses import dataclass
-from typing import Optional, Tuple
+from typing import Tuple
 
 import numpy as np
 
 from relnet.errors import UsageError
-
-#: The shift acts in full while the joint is this near the target (|a - b|)...
-TRIM_NEAR = 0.02
-#: ... and not at all from this far; linearly in between.
-TRIM_FAR = 0.1
-
-
-def nearness(distance: float) -> float:
-    """How much of the trim's shift acts with the joint ``distance`` (|a - b|) from the
-    target: 1 within :data:`TRIM_NEAR`, 0 beyond :data:`TRIM_FAR`, linear between."""
-    return float(min(1.0, max(0.0, (TRIM_FAR - distance) / (TRIM_FAR - TRIM_NEAR))))
 
 
 @dataclass(frozen=True)
@@ -75,18 +57,8 @@ class RestTrim:
         """True when it changes nothing."""
         return self.gain == 1.0 and np.allclose(self.targets, self.encoded, atol=0.0)
 
-    def encode(self, target: float, b: Optional[float] = None) -> float:
-        """The value A encodes for ``target`` (in [0, 1]) with the joint at ``b``: the
-        target shifted by the trim as much as :func:`nearness` says (``b`` not given:
-        in full, as where the loop rests)."""
-        shifted = self.shifted(target)
-        if b is None:
-            return shifted
-        return float(target + nearness(abs(target - b)) * (shifted - target))
-
-    def shifted(self, target: float) -> float:
-        """``target`` shifted in full: where the calibration measured the loop to rest
-        on it (interpolated between its targets, the end offsets kept beyond them)."""
+    def encode(self, target: float) -> float:
+        """The value A encodes for ``target`` (in [0, 1])."""
         t, e = np.asarray(self.targets), np.asarray(self.encoded)
         if target <= t[0]:
             value = target + e[0] - t[0]

@@ -13,7 +13,7 @@ from relnet.network.calibration_rest import Rests, _inverse
 from relnet.network.kept_calibration import unusable
 from relnet.network.prepare import prepare
 from relnet.network.relational import RelationalConfig, relational_netlist
-from relnet.network.rest_trim import NO_TRIM, TRIM_FAR, TRIM_NEAR, RestTrim, nearness
+from relnet.network.rest_trim import NO_TRIM, RestTrim
 
 N, CHIP = 6, 2
 SETTINGS = calibration.CalibrationSettings(duration_s=0.5, rest_points=7, rest_s=1.0)
@@ -108,33 +108,21 @@ def test_a_rest_trim_round_trips_and_a_file_without_one_is_measured_again(
         Calibration.load(tmp_path / "short")
 
 
-def test_the_trims_shift_acts_near_the_target_and_fades_out_beyond():
-    """In full within TRIM_NEAR of the target, half way between TRIM_NEAR and TRIM_FAR,
-    not at all beyond; without the joint's place, in full."""
-    trim = RestTrim((0.0, 1.0), (0.2, 1.0))            # 0.5 encoded as 0.6
-    half = (TRIM_NEAR + TRIM_FAR) / 2
-    assert trim.encode(0.5) == trim.encode(0.5, 0.5) == pytest.approx(0.6)
-    assert trim.encode(0.5, 0.5 - TRIM_NEAR) == pytest.approx(0.6)
-    assert trim.encode(0.5, 0.5 + half) == pytest.approx(0.55)
-    assert trim.encode(0.5, 0.5 - TRIM_FAR) == trim.encode(0.5, 0.9) == 0.5
-    assert nearness(0.0) == 1.0 and nearness(1.0) == 0.0
-
-
-def test_the_open_loop_encodes_the_target_as_the_trim_has_it(ideal):
-    """On a chip without mismatch c follows a - b; a trim that encodes 0.5 as 0.6 moves
-    the decoded c at (0.5, 0.5) by about 0.1, measured from C's spikes, and leaves the
-    pair (0.4, 0.0), far from the diagonal, as it was, spike for spike."""
+def test_the_open_loop_encodes_the_target_itself_trim_or_not(ideal):
+    """The rest trim puts a closed loop's rest on target; the open loop, which does not
+    rest, encodes each pair as given: a trim that would encode 0.5 as 0.6 leaves its
+    decoded c spike for spike as it was, and its record says it was not applied."""
     settings = OpenLoopSettings(profile="ideal", n=8, hold_s=1.0, seed=4)
     pairs = [(0.4, 0.0), (0.5, 0.5)]
     built = prepare(settings, ideal)
     plain = run_openloop(pairs, settings, ideal, progress=False, built=built)
     built = prepare(settings, ideal)
     built.trim = RestTrim((0.0, 1.0), (0.2, 1.0))
-    shifted = run_openloop(pairs, settings, ideal, progress=False, built=built)
-    assert shifted.trim["trim_worst_shift"] == pytest.approx(0.2)
-    assert shifted.points[0][2] == plain.points[0][2]
-    moved = shifted.points[1][2] - plain.points[1][2]
-    assert 0.05 < moved < 0.15
+    trimmed = run_openloop(pairs, settings, ideal, progress=False, built=built)
+    assert trimmed.trim["trim_worst_shift"] == pytest.approx(0.2)
+    assert trimmed.points == plain.points
+    assert trimmed.to_json()["trim_applied"] is False
+    assert "not applied" in trimmed.table("ideal")
 
 
 def test_the_copies_joint_follows_as_the_loop_at_kp_100_does():

@@ -36,7 +36,6 @@ from relnet.control.yaw import YawParameters
 from relnet.network.encoding import (ENCODE, GENERATOR_MODEL, GENERATOR_THRESHOLD,
                                      PAPER_TRACE_MODEL, PAPER_TRACE_ON_PRE, PAPER_TRACE_READ, SIGMA,
                                      TRACE_MODEL, TRACE_ON_PRE)
-from relnet.network.rest_trim import TRIM_FAR, TRIM_NEAR
 
 if TYPE_CHECKING:  # the names of annotations only
     from relnet.control.compiled.cache import Structure
@@ -60,30 +59,26 @@ def make_controller(structure: Structure, terms: Sequence[str],
 
 def make_schedule(structure: Structure, name: str) -> TimedArray:
     """A value per encoder period, given as a run-time argument: the target a(t)
-    (``target_schedule``), the open loop's held b(t) (``held_b``) or the rest trim's
-    full shift of the target (``trim_shift``)."""
+    (``target_schedule``) or the open loop's held b(t) (``held_b``)."""
     steps = int(round(structure.capacity_s / structure.encode_period_s)) + 1
     return TimedArray(np.zeros(steps), dt=structure.encode_period_s * second, name=name)
 
 
 def make_generators(structure: Structure, netlist: Netlist, controller: NeuronGroup,
-                    schedules: tuple[TimedArray, TimedArray, TimedArray],
+                    schedules: tuple[TimedArray, TimedArray],
                     yaw: YawParameters | None = None) -> NeuronGroup:
-    """The input generators of ``netlist``: A_in encodes the target (shifted by the rest
-    trim near the joint), B_in the plant's angle (read through a linked variable) or,
-    with ``holds_b``, the held b; every other one is silent. ``schedules``: the
-    TimedArrays of :func:`make_schedule` for the target, the held b and the trim's
-    shift."""
+    """The input generators of ``netlist``: A_in encodes the target, B_in the plant's
+    angle (read through a linked variable) or, with ``holds_b``, the held b; every other
+    one is silent. ``schedules``: the two TimedArrays of :func:`make_schedule`."""
     yaw = yaw or YawParameters()
-    target_schedule, held_b, trim_shift = schedules
+    target_schedule, held_b = schedules
     n, offsets = structure.n, netlist.offsets()
     size = max(netlist.inputs, 1)
     generators = NeuronGroup(size, GENERATOR_MODEL, threshold=GENERATOR_THRESHOLD,
                              dt=structure.dt_ms * ms, name="generators",
                              namespace={"limit_deg": yaw.limit_deg, "n_in": n,
                                         "sigma": SIGMA, "target_schedule": target_schedule,
-                                        "held_b": held_b, "trim_shift": trim_shift,
-                                        "trim_near": TRIM_NEAR, "trim_far": TRIM_FAR})
+                                        "held_b": held_b})
     k_in, reads, encodes = (np.zeros(size) for _ in range(3))
     for name, is_b in (("A_in", 0), ("B_in", 1)):
         sl = slice(offsets[name], offsets[name] + n)

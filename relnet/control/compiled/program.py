@@ -107,8 +107,8 @@ class CompiledLoop:
             self.lock = None
         if getattr(self, "built", None) is not None:
             self.built.release()
-        for name in ("controller", "generators", "target_schedule", "held_b", "trim_shift",
-                     "sensed", "acted", "stopwatch", "readers", "terms", "term_names", "device"):
+        for name in ("controller", "generators", "target_schedule", "held_b", "sensed",
+                     "acted", "stopwatch", "readers", "terms", "term_names", "device"):
             setattr(self, name, None)
 
     def _create(self) -> None:
@@ -123,10 +123,8 @@ class CompiledLoop:
         self.controller = make_controller(s, self.term_names, yaw)
         self.target_schedule = make_schedule(s, "target_schedule")
         self.held_b = make_schedule(s, "held_b")
-        self.trim_shift = make_schedule(s, "trim_shift")
         self.generators = make_generators(s, self.netlist, self.controller,
-                                          (self.target_schedule, self.held_b,
-                                           self.trim_shift), yaw)
+                                          (self.target_schedule, self.held_b), yaw)
         self.built = build(self.netlist, self.profile, seed=None, dt_ms=s.dt_ms,
                            inputs=self.generators, model=self.model)
         traces = make_traces(s, self.built.views["C"], self.controller)
@@ -173,10 +171,11 @@ class CompiledLoop:
         ctl = self.controller
         targets = self._per_read(schedule, times)
         args.update({
-            # A encodes the target shifted by the calibration's trim near the joint (the
-            # series records the target itself)
-            self.target_schedule: targets,
-            self.trim_shift: np.array([chip.trim.shifted(a) - a for a in targets]),
+            # A encodes the target as the calibration's trim has it where the loop closes
+            # (the trim puts its rest on target; an open loop, which does not rest,
+            # encodes the target itself); the series records the target
+            self.target_schedule: (targets if held_b is not None
+                                   else np.array([chip.trim.encode(a) for a in targets])),
             self.held_b: self._per_read(held_b, times),
             self.generators.holds_b: float(held_b is not None),
         })
