@@ -441,10 +441,15 @@ class BenchTiming:
 
     def capacity_s(self, cfg: CalibrationSettings) -> float:
         """The length of the program that runs a calibration with settings ``cfg``: its
-        longest run, rounded up to :data:`CAPACITY_STEP_S` (a run stops at its own
-        length, so other windows up to that share the program)."""
-        longest = max(cfg.settle_s + cfg.duration_s, cfg.settle_s + cfg.rest_settle_s + cfg.rest_s)
+        longest run or the default settings', whichever is longer, rounded up to
+        :data:`CAPACITY_STEP_S` (a run stops at its own length, so shorter calibrations
+        share the default's program)."""
+        longest = max(_longest_run(cfg), _longest_run(type(cfg)()))
         return float(CAPACITY_STEP_S * np.ceil(longest / CAPACITY_STEP_S))
+
+
+def _longest_run(cfg: CalibrationSettings) -> float:
+    return max(cfg.settle_s + cfg.duration_s, cfg.settle_s + cfg.rest_settle_s + cfg.rest_s)
 
 
 #: Programs are built for runs of a whole number of these seconds.

@@ -147,7 +147,7 @@ def keep(path: str | Path, profile: Profile, chip_seed: int, mismatch_seed: int 
         why = unusable(path, profile, mismatch_seed, netlist_name, model_digest)
         return why and f"cannot serve this chip ({why})"
     keep_file(KeptFile(kept, f"chip {chip_seed} of {profile.name}", "calibrated",
-                       "calibrating it from its spikes (about 20 s compiled, two minutes on "
+                       "calibrating it from its spikes (about 20 s compiled, 80 s on "
                        "the runtime engine)", stale, measure,
                        companions=(kept.with_suffix(".json"),),
                        hint=" (--raw runs it uncalibrated)", known=known), say or say_on_stderr)

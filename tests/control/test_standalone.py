@@ -36,7 +36,10 @@ def _standalone(runs, cache, **env):
 
 
 def _programs(cache):
-    return sorted(Path(cache).glob("*/slot*/main"))
+    """The loop programs in ``cache`` (not the calibration's bench, kept beside them)."""
+    return sorted(p for p in Path(cache).glob("*/slot*/main")
+                  if json.loads((p.parent.parent / "structure.json").read_text())
+                  .get("program") != "calibration")
 
 
 def _structures(cache):

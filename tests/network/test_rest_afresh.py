@@ -33,7 +33,8 @@ def _afresh(chip_seed):
     profile = load_profile("dynapse1_mm10")
     chip = resolve_chip(ChipSettings(profile=profile.name, chip_seed=chip_seed), profile)
     net, seed, cal = placed_netlist(profile), chip.mismatch_seed, chip.calibration
-    cfg = calibration.CalibrationSettings(seed=99)
+    # 4 s windows: the noise bound is measured here, from two repeats, not assumed
+    cfg = calibration.CalibrationSettings(seed=99, rest_s=4.0)
     bench = calibration.make_bench(calibration.bench_engine(cfg.engine),
                                    calibration.applied(cal, net, profile), profile, seed, cfg,
                                    DEFAULT_DT_MS, load_model(None), tqdm(disable=True))
@@ -54,7 +55,7 @@ def test_no_target_rests_further_off_trimmed_than_raw_beyond_the_noise(chip_seed
     matters, its rms offset below the raw chip's."""
     raw, again, trimmed = _afresh(chip_seed)
     noise = float(np.sqrt(np.mean((raw.rests - again.rests) ** 2)))
-    assert 0 < noise < 0.012, noise               # what an 8 s rest window gives
+    assert 0 < noise < 0.015, noise               # what a 4 s rest window gives
     worse = np.abs(trimmed.offsets()) - np.abs(raw.offsets())
     assert np.all(worse <= NOISES * noise), dict(zip(raw.targets.round(3), worse.round(4)))
     rms = lambda r: float(np.sqrt(np.mean(r.offsets() ** 2)))   # noqa: E731

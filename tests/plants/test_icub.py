@@ -220,15 +220,8 @@ def test_a_video_of_another_kind_is_refused_before_any_work():
         ICub(video="head.avi")
 
 
-#: Chip 2's loop rests 0.014-0.029 off its target with the rotor too (seeds 1-3), within
-#: the band where its C sticks to a neuron near c = 0 (docs/icub.md): the iCub's 0.030
-#: on seed 1 misses 0.02 for the chip's sake. Strict: a chip 2 that rests is said.
-_CHIP_2 = pytest.mark.xfail(strict=True, reason="chip 2 rests 0.030 off with the iCub, "
-                            "0.014-0.029 with the rotor over seeds 1-3 (docs/icub.md)")
-
-
 @pytest.mark.slow
-@pytest.mark.parametrize("chip", [1, pytest.param(2, marks=_CHIP_2), 3])
+@pytest.mark.parametrize("chip", [1, 2, 3])
 def test_the_step_rests_within_002_of_target(chip, capsys):
     """The acceptance step (Kp 100, 0.3 to 0.7, 10 s) on a calibrated chip: the iCub
     rests (the mean distance over the last 2.5 s) within 0.02 of its target."""
