@@ -18,10 +18,10 @@ from relnet.network.run_chip import placed_netlist
 #: How many times the measurement's noise a trimmed rest may lie further off than the
 #: raw one: the noise is the rms difference of two measurements of the raw rests, as
 #: the difference of the trimmed and the raw one is; at three times it, a target the
-#: trim leaves alone exceeds it by chance at 0.3 % (measured 2026-12-25, seed 99, on
-#: chips 1 / 7 / 13: the rms repeat difference 0.012 / 0.015 / 0.011, so the bound
-#: 0.036 / 0.045 / 0.034; the largest excess 0.011 / 0.030 / 0.010; the rms offset
-#: trimmed 0.016 / 0.022 / 0.012 against raw 0.022 / 0.038 / 0.022).
+#: trim leaves alone exceeds it by chance at 0.3 % (measured 2026-12-25, seed 99, 4 s
+#: windows, on chips 1 / 7 / 13: the rms repeat difference 0.0058 / 0.0056 / 0.0051, so
+#: the bound 0.017 / 0.017 / 0.015; the largest excess 0.001 / 0.012 / 0.010; the rms
+#: offset trimmed 0.009 / 0.009 / 0.008 against raw 0.033 / 0.020 / 0.016).
 NOISES = 3.0
 
 
