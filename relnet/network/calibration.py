@@ -54,7 +54,7 @@ from relnet.errors import PlacementError, UsageError
 from relnet.netlist.checker import check
 from relnet.chip.compiler import compiler_works
 from relnet.network.calibration_bench import SIMULATIONS, Bench
-from relnet.network.calibration_program import BenchTiming, CompiledBench
+from relnet.network.compiled_bench import BenchTiming, CompiledBench
 from relnet.network.calibration_rest import (DECODE_PERIOD_S, ENCODE_PERIOD_S, FOLLOW_HZ,
                                              REST_PASSES, SLOPE_PAIRS, calibrate_rests)
 from relnet.network.calibration_record import (ENGINE_WORDS, Calibration, CalibrationSettings,

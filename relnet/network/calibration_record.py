@@ -54,17 +54,14 @@ class CalibrationSettings:
                        kind=bool, negate=True)
     rest_points: int = 13        # targets over [0.1, 0.9] the rests are measured at
     rest_settle_s: float = 1.0   # the copies' loops settle this long before the window
-    #: 10 s: a rest's noise (its standard error) is then about 0.003, the 2 s it was
-    #: left 0.008 (docs/notes/compiled-calibration.md)
+    #: 10 s: a rest's noise is then about 0.003, at 2 s 0.008 (docs/notes/compiled-calibration.md)
     rest_s: float = param(10.0, "--rest-window", "how long each rest is averaged",
                           unit="s", low=0.0, low_open=True, metavar="S")
 
-    #: how, not what: which Brian2 device runs the bench (a kept calibration serves
-    #: whichever measured it)
-    engine: str = param("auto", "--engine", "standalone (the bench compiled as one "
-                        "cpp_standalone program, built once per network structure), runtime "
-                        "(Brian2's runtime device, several times slower) or auto (standalone "
-                        "where a C++ compiler works)", kind=str,
+    #: how, not what (a kept calibration serves whichever engine measured it)
+    engine: str = param("auto", "--engine", "standalone (the bench compiled, built once per "
+                        "network structure), runtime (several times slower) or auto "
+                        "(standalone where a C++ compiler works)", kind=str,
                         choices=("auto", "standalone", "runtime"), metavar="ENGINE")
 
     def __post_init__(self) -> None:
@@ -81,14 +78,13 @@ class CalibrationSettings:
             raise UsageError(f"calibration max_per_input = {self.max_per_input!r}: "
                              f"a whole number >= 1")
 
-#: How the report names the engine that measured a calibration.
+#: How the report names the engine that measured a calibration (:attr:`Calibration.engine`).
 ENGINE_WORDS = {"standalone": "compiled bench", "runtime": "runtime engine"}
 
 #: The calibration file's format: 2 adds the rest trim; a kept file of format 1 is
 #: measured again, a file given by name is used without a trim.
 FORMAT = 2
-#: The npz prefix of the rest trim's arrays (and its key in the file's meta, for its
-#: numbers).
+#: The npz prefix of the rest trim's arrays (and its numbers' key in the file's meta).
 REST = "rest"
 REST_ARRAYS = ("targets", "encoded", "before", "after")
 REST_NUMBERS = ("gain", "slope_before", "slope_after")
@@ -399,11 +395,10 @@ def _noise_summary(rest: Mapping[str, Any]) -> dict[str, Any]:
     if not all(key in rest for key in REST_NOISE):
         return {}
     both = np.concatenate([np.asarray(rest[key], float) for key in REST_NOISE])
-    both = both[np.isfinite(both)]
-    return {"noise_before": _list(rest["noise_before"], 4),
-            "noise_after": _list(rest["noise_after"], 4),
-            "rest_noise": round(float(np.sqrt(np.mean(both ** 2))), 4) if len(both) else None,
-            "rest_noise_worst": round(float(np.max(both)), 4) if len(both) else None}
+    both = both[np.isfinite(both)] if np.isfinite(both).any() else np.array([np.nan])
+    return {**{key: _list(rest[key], 4) for key in REST_NOISE},
+            "rest_noise": _list([np.sqrt(np.mean(both ** 2))], 4)[0],
+            "rest_noise_worst": _list([np.max(both)], 4)[0]}
 
 
 def _list(values: Any, digits: int = 3) -> list[float | None]:

@@ -31,7 +31,7 @@ from brian2 import seed as brian_seed
 from relnet.chip.codegen import code_object_class
 from relnet.network.builder import every
 from relnet.network.calibration_bench import SIMULATIONS, Bench, side_by_side
-from relnet.network.calibration_program import CompiledBench
+from relnet.network.compiled_bench import CompiledBench
 from relnet.network.chip_settings import ChipSettings
 from relnet.network.encoding import (LOOP_TAU_S, LOOP_TRACE_RULE, SIGMA, TraceDecoder,
                                      gaussian_rates)

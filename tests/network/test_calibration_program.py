@@ -10,7 +10,8 @@ from relnet.chip.device import standalone_generation
 from relnet.chip.model import load_model
 from relnet.chip.profiles import load_profile
 from relnet.network import calibration
-from relnet.network.calibration_program import CompiledBench, netlist_digest
+from relnet.network.calibration_program import netlist_digest
+from relnet.network.compiled_bench import CompiledBench
 from relnet.network.calibration_record import CalibrationSettings, hidden_projections
 from relnet.network.calibration_rest import measure_rests, window_mean
 from relnet.network.relational import RelationalConfig
@@ -101,7 +102,8 @@ def test_the_program_is_built_per_network_structure_not_per_chip_or_weights(chip
     other = CompiledBench(net, profile, 7, CalibrationSettings(rest_s=9.0, seed=3), 0.1,
                           load_model(None), tqdm(disable=True), first.timing)
     assert other.program is first.program and standalone_generation() == built
-    assert other.structure == first.structure and other.structure.netlist_digest == netlist_digest(net)
+    assert other.structure == first.structure
+    assert other.structure.netlist_digest == netlist_digest(net)
     smaller = placed_netlist(profile, RelationalConfig(n=8))
     assert netlist_digest(smaller) != netlist_digest(net)
 
