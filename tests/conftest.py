@@ -57,9 +57,10 @@ def _session_caches(tmp_path_factory):
 
 
 #: The smallest calibration: 0.1 s windows, at most 2 entries per input, rests of 3
-#: targets over 0.2 s.
+#: targets over 0.2 s, on the runtime bench (for so little, building a compiled bench for
+#: each network size the tests use would cost more than it saves).
 QUICK_CALIBRATION = dict(duration_s=0.1, settle_s=0.05, max_per_input=2, rest_points=3,
-                         rest_settle_s=0.1, rest_s=0.2)
+                         rest_settle_s=0.1, rest_s=0.2, engine="runtime")
 
 
 def use_quick_calibration(mp: pytest.MonkeyPatch) -> None:
