@@ -70,10 +70,10 @@ def check_fresh_calibration(settings: "OpenLoopSettings | LoopSettings") -> None
     """Refuse a ``fresh`` calibration on the compiled engine (named, not ``auto``)."""
     flag = settings.flag
     if settings.calibration == FRESH and settings.engine == STANDALONE:
-        raise UsageError(f"{flag('calibration')} fresh needs {flag('engine')} runtime: the "
-                         f"calibration runs Brian2's runtime device; for the compiled "
-                         f"engine use the kept one (auto) or calibrate first (relnet "
-                         f"calibrate --save FILE) and give {flag('calibration')} FILE")
+        raise UsageError(f"{flag('calibration')} fresh needs {flag('engine')} runtime: a "
+                         f"fresh calibration is measured inside the run's own process; for "
+                         f"the compiled engine use the kept one (auto) or calibrate first "
+                         f"(relnet calibrate --save FILE) and give {flag('calibration')} FILE")
 
 
 #: The trace rule of the open loop's decoder (its TraceDecoder's default).
