@@ -6,7 +6,7 @@ from typing import Any, TYPE_CHECKING
 from collections.abc import Mapping, Sequence
 
 import numpy as np
-from brian2 import NeuronGroup, Synapses, amp, farad, get_device, volt
+from brian2 import NeuronGroup, Synapses, amp, farad, get_device, get_unit, volt
 from brian2.codegen.runtime.numpy_rt import NumpyCodeObject
 from brian2.devices.device import RuntimeDevice
 
@@ -170,6 +170,21 @@ def derived_values(values: Mapping[str, Any], profile: Profile,
     return {name: np.asarray(eval(compile(expression, f"DERIVED[{name!r}]", "eval"),
                                   {"__builtins__": {}}, names), dtype=float)
             for name, expression in load_model(model).derived.items()}
+
+
+def parameter_arguments(group: NeuronGroup, values: Mapping[str, Any], profile: Profile,
+                        model: NeuronModel | None = None) -> dict[Any, Any]:
+    """A compiled program's run arguments that give ``group`` the per-neuron parameters
+    ``values`` (SI arrays, as from :func:`neuron_parameters`) and the constants derived
+    from them (:func:`derived_values`), each with its unit: a chip's mismatch given to a
+    program built without it."""
+    args = {getattr(group, key): value * (amp if key in equations.PARAMETERS["currents"]
+                                          else farad)
+            for key, value in values.items()}
+    for key, value in derived_values(values, profile, model).items():
+        view = getattr(group, key)
+        args[view] = value * get_unit(view.dim)
+    return args
 
 
 def make_synapses(source: Any, target: NeuronGroup, synapse_type: str | Sequence[str], pre: Any,

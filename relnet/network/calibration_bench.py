@@ -82,9 +82,6 @@ class Bench:
     its neurons emptied; :meth:`count` measures configurations side by side. The
     generators' projections keep their CAM counts unless :meth:`keep` sets others."""
 
-    #: Brian2's device the simulations run on (the compiled bench's: standalone)
-    engine = "runtime"
-
     def __init__(self, netlist: Netlist, profile: Profile, mismatch_seed: int | None,
                  cfg: CalibrationSettings, dt_ms: float, model: NeuronModel | None,
                  bar: Any) -> None:

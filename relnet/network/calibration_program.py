@@ -32,12 +32,11 @@ from pathlib import Path
 from typing import IO, TYPE_CHECKING, Any
 
 import numpy as np
-from brian2 import (Clock, NeuronGroup, Network, StateMonitor, Synapses, amp, farad,
-                    get_unit, linked_var, ms, prefs, second)
+from brian2 import (Clock, NeuronGroup, Network, StateMonitor, Synapses, linked_var, ms, prefs,
+                    second)
 
-from relnet.chip import equations
 from relnet.chip.device import standalone_device, standalone_generation
-from relnet.chip.groups import derived_values, make_neuron_group, make_synapses
+from relnet.chip.groups import make_neuron_group, make_synapses, parameter_arguments
 from relnet.chip.program_build import compile_program
 from relnet.chip.program_cache import building, claim_slot, copy_built_program, seed_from_sibling
 from relnet.chip.stopwatch import make_stopwatch
@@ -277,14 +276,8 @@ class BenchProgram:
     def chip_arguments(self, values: dict) -> dict:
         """The run arguments that give every copy the chip's parameters ``values``."""
         k = self.structure.copies
-        tiled = {key: np.tile(v, k) for key, v in values.items()}
-        args = {getattr(self.neurons, key): value * (amp if key in equations.PARAMETERS["currents"]
-                                                     else farad)
-                for key, value in tiled.items()}
-        for key, value in derived_values(tiled, self.profile, self.model).items():
-            view = getattr(self.neurons, key)
-            args[view] = value * get_unit(view.dim)
-        return args
+        return parameter_arguments(self.neurons, {key: np.tile(v, k) for key, v in values.items()},
+                                   self.profile, self.model)
 
 
 def _input_size(netlist: Netlist) -> int:

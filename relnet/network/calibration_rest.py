@@ -146,7 +146,7 @@ def measure_rests(bench: Bench, targets: np.ndarray, encoded: np.ndarray,
                   slope_pairs: Sequence[tuple[float, float]] = ()) -> Rests:
     """The rests of the loop with A encoding ``encoded[k]`` for target ``targets[k]``
     (and the slope of c from ``slope_pairs``, some of :data:`SLOPE_PAIRS`), on copies of
-    ``bench``'s chip side by side, compiled or not (``bench.engine``)."""
+    ``bench``'s chip side by side, compiled (a CompiledBench) or not."""
     held = [(b + d, b) for b, d in slope_pairs]
     drives = [(float(e), float(a), True) for e, a in zip(encoded, targets)]
     drives += [(a, b, False) for a, b in held]

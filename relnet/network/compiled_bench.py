@@ -50,8 +50,6 @@ class CompiledBench(Bench):
     run by the compiled program: ``copies`` configurations a run, the runs of one call
     side by side where a core is free."""
 
-    engine = "standalone"
-
     def __init__(self, netlist: Netlist, profile: Profile, mismatch_seed: int | None,
                  cfg: CalibrationSettings, dt_ms: float, model: NeuronModel,
                  bar: Any, timing: BenchTiming) -> None:

@@ -19,11 +19,10 @@ from typing import IO, TYPE_CHECKING, Any
 from collections.abc import Callable
 
 import numpy as np
-from brian2 import amp, farad, get_unit, prefs, second
+from brian2 import prefs, second
 
-from relnet.chip import equations
 from relnet.chip.device import standalone_device, standalone_generation
-from relnet.chip.groups import derived_values, neuron_parameters
+from relnet.chip.groups import neuron_parameters, parameter_arguments
 from relnet.chip.program_build import compile_program
 from relnet.chip.program_cache import (building, claim_slot, copy_built_program,
                                        seed_from_sibling)
@@ -158,13 +157,7 @@ class CompiledLoop:
                                    core_parameters(self.built.netlist, self.profile),
                                    seed=chip.mismatch_seed,
                                    blocks=self.built.netlist.mismatch_blocks())
-        neurons = self.built.neurons
-        args = {getattr(neurons, key): value * (amp if key in equations.PARAMETERS["currents"]
-                                                 else farad)
-                for key, value in values.items()}
-        for key, value in derived_values(values, self.profile, self.model).items():
-            view = getattr(neurons, key)
-            args[view] = value * get_unit(view.dim)
+        args = parameter_arguments(self.built.neurons, values, self.profile, self.model)
         times = self._read_times(settings)
         held_b = getattr(schedule, "b", None)
         start = settings.start if settings.start is not None else schedule(0.0)
